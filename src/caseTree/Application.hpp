@@ -1,0 +1,53 @@
+/*---------------------------------------------------------------------------*\
+Description
+    The top of every executable: parse the command line, answer -help and
+    -version, run the body, and turn any gf::Error (or other exception) into
+    one message on stderr and exit status 1. This is the one place where
+    granularFoam prints on behalf of its libraries.
+
+Usage
+    int main(int argc, char** argv)
+    {
+        gf::ArgSpec spec("pivFoam", "...");
+        ...
+        return gf::runApplication(spec, argc, argv, [](const gf::ArgList& args, gf::Log& log)
+        {
+            log.info("processing " + std::to_string(n) + " pairs");
+            gf::Progress progress("SV1", n, log.progressSink());
+            ...
+            return 0;
+        });
+    }
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "caseTree/ArgList.hpp"
+#include "caseTree/Progress.hpp"
+
+#include <functional>
+#include <string>
+
+namespace gf
+{
+
+//- Messages of an executable: info to stdout, warnings to stderr
+class Log
+{
+public:
+    explicit Log(std::string executable);
+    void info(const std::string& line) const;
+    void warning(const std::string& line) const;
+    //- A bar with rate and ETA on a terminal, a line every few seconds in a log file
+    Progress::Sink progressSink() const;
+    bool quiet = false;
+
+private:
+    std::string executable_;
+};
+
+int runApplication(const ArgSpec& spec, int argc, char** argv,
+                   const std::function<int(const ArgList&, Log&)>& body);
+
+std::string versionString();
+
+} // namespace gf

@@ -1,0 +1,1 @@
+gf_add_library(caseTree DEPS gf_caseDict VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

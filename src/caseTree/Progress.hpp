@@ -1,0 +1,51 @@
+/*---------------------------------------------------------------------------*\
+Description
+    Progress of a long loop, with rate and ETA. The library does not print:
+    Progress formats lines and hands them to a sink that the executable
+    provides (Application gives one that draws a bar on a terminal and writes
+    a line every `logInterval` seconds otherwise).
+
+Usage
+    gf::Progress progress("pivFoam SV1", nPairs, app.progressSink());
+    for (...) { ...; progress.advance(); }   // thread-safe
+    progress.finish();
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <mutex>
+#include <string>
+
+namespace gf
+{
+
+class Progress
+{
+public:
+    //- sink(line, final): `final` is true for the closing line
+    using Sink = std::function<void(const std::string& line, bool final)>;
+
+    Progress(std::string label, long total, Sink sink, double intervalSeconds = 2.0);
+
+    void advance(long n = 1);
+    void finish();
+
+    long done() const { return done_.load(); }
+    //- "label: 120/400 (30%) 14.2/s, ETA 0:19"
+    std::string line() const;
+
+    static std::string formatDuration(double seconds);
+
+private:
+    std::string label_;
+    long total_;
+    Sink sink_;
+    double interval_;
+    std::atomic<long> done_{0};
+    std::chrono::steady_clock::time_point start_, lastReport_;
+    std::mutex mutex_;
+};
+
+} // namespace gf

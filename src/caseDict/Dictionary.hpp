@@ -3,7 +3,7 @@ Description
     gf::Dictionary: OpenFOAM-syntax case dictionaries.
 
     Syntax: FoamFile header (read and skipped), `key value;`, sub-dictionaries
-    `name { ... }`, lists `( ... )`, `//` and `/* */` comments, `#include "file"`
+    `name { ... }`, lists `( ... )`, line (//) and block comments, `#include "file"`
     (relative to the including file), `$var` (scoped: this dictionary, then its
     parents), `$dict/key` and `$/top/key` paths, quoted strings, integers,
     floats, booleans (yes/no/on/off/true/false), units in brackets after a
@@ -91,6 +91,11 @@ class Dictionary
 public:
     Dictionary();
     explicit Dictionary(const std::string& name);
+    //- Deep copies; sub-dictionaries are re-parented to the copy
+    Dictionary(const Dictionary& other);
+    Dictionary(Dictionary&& other) noexcept;
+    Dictionary& operator=(const Dictionary& other);
+    Dictionary& operator=(Dictionary&& other) noexcept;
 
     //- Read a file; throws gf::Error with file and line on any syntax error
     static Dictionary read(const std::string& path);
@@ -173,16 +178,14 @@ public:
 private:
     friend class DictionaryParser;
 
-    struct Context { double d43 = 0.0; };
-
-    std::vector<Token> valueTokens(const std::string& key) const;
-    void adopt(Dictionary& child) const;
+    void reparentChildren();
+    const Dictionary& top() const;
 
     std::string name_;
     std::string file_;
     int line_ = 0;
     const Dictionary* parent_ = nullptr;
-    std::shared_ptr<Context> context_;
+    double d43_ = 0.0;       //!< used on the top dictionary only
     std::vector<Entry> entries_;
 };
 

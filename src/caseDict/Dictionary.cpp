@@ -1,0 +1,721 @@
+#include "caseDict/Dictionary.hpp"
+
+#include "caseDict/DictionaryParser.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace gf
+{
+
+// * * * * * * * * * * * * * * * Tokens and values * * * * * * * * * * * * * //
+
+double Token::number() const
+{
+    return std::stod(text);
+}
+
+namespace
+{
+
+std::string tokenText(const Token& t)
+{
+    if (t.kind == Token::Kind::string)
+    {
+        std::string quoted = "\"";
+        for (char c : t.text)
+        {
+            if (c == '"' || c == '\\') quoted += '\\';
+            quoted += c;
+        }
+        return quoted + "\"";
+    }
+    return t.text;
+}
+
+std::string joinTokens(const std::vector<Token>& tokens)
+{
+    std::string out;
+    bool noSpace = true;
+    for (const Token& t : tokens)
+    {
+        const bool closing = t.kind == Token::Kind::punctuation && (t.text == ")" || t.text == "]");
+        if (!noSpace && !closing) out += ' ';
+        out += tokenText(t);
+        noSpace = t.kind == Token::Kind::punctuation && (t.text == "(" || t.text == "[");
+    }
+    return out;
+}
+
+std::size_t editDistance(const std::string& a, const std::string& b)
+{
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i)
+    {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j)
+        {
+            const std::size_t above = row[j];
+            const bool same = std::tolower(static_cast<unsigned char>(a[i - 1]))
+                           == std::tolower(static_cast<unsigned char>(b[j - 1]));
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string closest(const std::string& word, const std::vector<std::string>& candidates)
+{
+    std::string best;
+    std::size_t bestDistance = std::numeric_limits<std::size_t>::max();
+    for (const std::string& c : candidates)
+    {
+        const std::size_t d = editDistance(word, c);
+        if (d < bestDistance)
+        {
+            bestDistance = d;
+            best = c;
+        }
+    }
+    const std::size_t allowed = std::max<std::size_t>(2, word.size()/3);
+    return bestDistance <= allowed ? best : std::string();
+}
+
+std::string sortedList(std::vector<std::string> names)
+{
+    std::sort(names.begin(), names.end());
+    std::string out;
+    for (const std::string& n : names)
+    {
+        out += (out.empty() ? "" : ", ") + n;
+    }
+    return out;
+}
+
+} // namespace
+
+
+std::string Entry::valueText() const
+{
+    if (dict)
+    {
+        return dict->str();
+    }
+    return joinTokens(tokens);
+}
+
+
+double Quantity::in(const std::string& units, double d43) const
+{
+    const Unit target = Unit::parse(units);
+    if (!hasUnit)
+    {
+        if (target.dimension.dimensionless() && target.d43Power == 0)
+        {
+            return value/target.toSI;
+        }
+        throw Error("keyword '" + keyword + "' needs units, e.g. " + std::to_string(value)
+                    + " [" + units + "]").at(file, line).forKeyword(keyword);
+    }
+    try
+    {
+        return value*unit.factorTo(target, d43);
+    }
+    catch (const Error& e)
+    {
+        throw Error("keyword '" + keyword + "': " + e.message()).at(file, line).forKeyword(keyword);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Construction * * * * * * * * * * * * * * * //
+
+Dictionary::Dictionary() = default;
+
+Dictionary::Dictionary(const std::string& name)
+:
+    name_(name)
+{}
+
+Dictionary::Dictionary(const Dictionary& other)
+:
+    name_(other.name_),
+    file_(other.file_),
+    line_(other.line_),
+    parent_(other.parent_),
+    d43_(other.d43_),
+    entries_(other.entries_)
+{
+    for (Entry& e : entries_)
+    {
+        if (e.dict) e.dict = std::make_shared<Dictionary>(*e.dict);
+    }
+    reparentChildren();
+}
+
+Dictionary::Dictionary(Dictionary&& other) noexcept
+:
+    name_(std::move(other.name_)),
+    file_(std::move(other.file_)),
+    line_(other.line_),
+    parent_(other.parent_),
+    d43_(other.d43_),
+    entries_(std::move(other.entries_))
+{
+    reparentChildren();
+}
+
+Dictionary& Dictionary::operator=(const Dictionary& other)
+{
+    if (this != &other)
+    {
+        Dictionary copy(other);
+        *this = std::move(copy);
+    }
+    return *this;
+}
+
+Dictionary& Dictionary::operator=(Dictionary&& other) noexcept
+{
+    name_ = std::move(other.name_);
+    file_ = std::move(other.file_);
+    line_ = other.line_;
+    parent_ = other.parent_;
+    d43_ = other.d43_;
+    entries_ = std::move(other.entries_);
+    reparentChildren();
+    return *this;
+}
+
+void Dictionary::reparentChildren()
+{
+    for (Entry& e : entries_)
+    {
+        if (e.dict) e.dict->parent_ = this;
+    }
+}
+
+const Dictionary& Dictionary::top() const
+{
+    const Dictionary* d = this;
+    while (d->parent_) d = d->parent_;
+    return *d;
+}
+
+Dictionary Dictionary::read(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+    {
+        throw Error(std::filesystem::exists(path) ? "cannot read file" : "file does not exist").at(path);
+    }
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    return parse(buffer.str(), path);
+}
+
+Dictionary Dictionary::parse(const std::string& text, const std::string& fileName)
+{
+    Dictionary dict(std::filesystem::path(fileName).filename().string());
+    dict.file_ = fileName;
+    dict.line_ = 1;
+    std::vector<std::string> stack;
+    if (std::filesystem::exists(fileName))
+    {
+        stack.push_back(std::filesystem::weakly_canonical(fileName).string());
+    }
+    DictionaryParser parser(stack);
+    parser.parseInto(dict, text, fileName);
+    return dict;
+}
+
+
+// * * * * * * * * * * * * * * * * Access * * * * * * * * * * * * * * * * * //
+
+std::string Dictionary::path() const
+{
+    if (!parent_) return name_;
+    return parent_->path() + "/" + name_;
+}
+
+std::vector<std::string> Dictionary::keywords() const
+{
+    std::vector<std::string> keys;
+    for (const Entry& e : entries_) keys.push_back(e.keyword);
+    return keys;
+}
+
+const Entry* Dictionary::findEntry(const std::string& key) const
+{
+    for (const Entry& e : entries_)
+    {
+        if (e.keyword == key) return &e;
+    }
+    return nullptr;
+}
+
+bool Dictionary::found(const std::string& key) const
+{
+    return findEntry(key) != nullptr;
+}
+
+bool Dictionary::isDict(const std::string& key) const
+{
+    const Entry* e = findEntry(key);
+    return e && e->isDict();
+}
+
+const Entry* Dictionary::findPath(const std::string& path) const
+{
+    const Dictionary* d = this;
+    std::string rest = path;
+    while (true)
+    {
+        const std::size_t slash = rest.find('/');
+        const std::string head = rest.substr(0, slash);
+        const Entry* e = d->findEntry(head);
+        if (!e) return nullptr;
+        if (slash == std::string::npos) return e;
+        if (!e->isDict()) return nullptr;
+        d = e->dict.get();
+        rest = rest.substr(slash + 1);
+    }
+}
+
+const Entry& Dictionary::lookupEntry(const std::string& key) const
+{
+    const Entry* e = findEntry(key);
+    if (!e)
+    {
+        throw Error::undefinedKeyword(file_, line_, path(), key);
+    }
+    return *e;
+}
+
+const Dictionary& Dictionary::subDict(const std::string& key) const
+{
+    const Entry& e = lookupEntry(key);
+    if (!e.isDict())
+    {
+        throw Error("keyword '" + key + "' in dictionary '" + path()
+                    + "' is not a sub-dictionary (expected '" + key + " { ... }')")
+            .at(e.file, e.line).inDictionary(path()).forKeyword(key);
+    }
+    return *e.dict;
+}
+
+Dictionary& Dictionary::subDict(const std::string& key)
+{
+    return const_cast<Dictionary&>(static_cast<const Dictionary&>(*this).subDict(key));
+}
+
+Dictionary Dictionary::subOrEmptyDict(const std::string& key) const
+{
+    if (found(key)) return subDict(key);
+    Dictionary empty(key);
+    empty.file_ = file_;
+    empty.line_ = line_;
+    empty.parent_ = this;
+    return empty;
+}
+
+Quantity Dictionary::lookupQuantity(const std::string& key) const
+{
+    const Entry& e = lookupEntry(key);
+    Quantity q;
+    q.keyword = key;
+    q.file = e.file;
+    q.line = e.line;
+    const auto& t = e.tokens;
+    if (t.empty() || t[0].kind != Token::Kind::number)
+    {
+        throw error("keyword '" + key + "' expects a number"
+                    + (t.empty() ? std::string() : ", found '" + joinTokens(t) + "'"), key);
+    }
+    q.value = t[0].number();
+    if (t.size() == 1) return q;
+    if (t.size() >= 3 && t[1].text == "[" && t.back().text == "]")
+    {
+        std::string unitText;
+        for (std::size_t k = 2; k + 1 < t.size(); ++k)
+        {
+            unitText += (unitText.empty() ? "" : " ") + t[k].text;
+        }
+        try
+        {
+            q.unit = Unit::parse(unitText);
+        }
+        catch (const Error& err)
+        {
+            throw error("keyword '" + key + "': " + err.message(), key);
+        }
+        q.hasUnit = true;
+        return q;
+    }
+    throw error("keyword '" + key + "' expects one number with optional units such as"
+                " 0.04 [mm], found '" + joinTokens(t) + "'", key);
+}
+
+std::string Dictionary::lookupChoice
+(
+    const std::string& key, const std::vector<std::string>& choices
+) const
+{
+    const std::string word = lookup<std::string>(key);
+    if (std::find(choices.begin(), choices.end(), word) == choices.end())
+    {
+        const std::string hint = closest(word, choices);
+        throw error("keyword '" + key + "' is '" + word + "' but must be one of: "
+                    + sortedList(choices) + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"),
+                    key);
+    }
+    return word;
+}
+
+std::string Dictionary::lookupChoiceOrDefault
+(
+    const std::string& key, const std::vector<std::string>& choices, const std::string& deflt
+) const
+{
+    return found(key) ? lookupChoice(key, choices) : deflt;
+}
+
+void Dictionary::setD43(double d43Metres)
+{
+    const_cast<Dictionary&>(top()).d43_ = d43Metres;
+}
+
+double Dictionary::d43() const
+{
+    return top().d43_;
+}
+
+std::vector<std::string> Dictionary::unknownKeywords(const std::vector<std::string>& known) const
+{
+    std::vector<std::string> warnings;
+    for (const Entry& e : entries_)
+    {
+        if (std::find(known.begin(), known.end(), e.keyword) != known.end()) continue;
+        const std::string hint = closest(e.keyword, known);
+        warnings.push_back
+        (
+            Error("unknown keyword '" + e.keyword + "' in dictionary '" + path() + "'"
+                  + (hint.empty() ? std::string(" (known: " + sortedList(known) + ")")
+                                  : " (did you mean '" + hint + "'?)"))
+                .at(e.file, e.line).what()
+        );
+    }
+    return warnings;
+}
+
+Error Dictionary::error(const std::string& message, const std::string& key) const
+{
+    Error e(message);
+    const Entry* entry = key.empty() ? nullptr : findEntry(key);
+    e.at(entry ? entry->file : file_, entry ? entry->line : line_).inDictionary(path());
+    if (!key.empty()) e.forKeyword(key);
+    return e;
+}
+
+
+// * * * * * * * * * * * * * * * * * Edit * * * * * * * * * * * * * * * * * //
+
+void Dictionary::set(const std::string& key, const std::string& valueText)
+{
+    Dictionary parsed = parse(key + " " + valueText + (valueText.find('{') == 0 ? "" : ";"),
+                              file_.empty() ? name_ : file_);
+    Entry entry = parsed.entries_.at(0);
+    if (entry.dict)
+    {
+        entry.dict->parent_ = this;
+    }
+    for (Entry& e : entries_)
+    {
+        if (e.keyword == key)
+        {
+            entry.file = e.file;
+            entry.line = e.line;
+            e = entry;
+            return;
+        }
+    }
+    entry.file = file_;
+    entry.line = line_;
+    entries_.push_back(entry);
+}
+
+Dictionary& Dictionary::addSubDict(const std::string& key)
+{
+    if (isDict(key)) return subDict(key);
+    remove(key);
+    Entry entry;
+    entry.keyword = key;
+    entry.file = file_;
+    entry.line = line_;
+    entry.dict = std::make_shared<Dictionary>(key);
+    entry.dict->file_ = file_;
+    entry.dict->line_ = line_;
+    entry.dict->parent_ = this;
+    entries_.push_back(entry);
+    return *entries_.back().dict;
+}
+
+bool Dictionary::remove(const std::string& key)
+{
+    const auto before = entries_.size();
+    entries_.erase(std::remove_if(entries_.begin(), entries_.end(),
+                                  [&](const Entry& e) { return e.keyword == key; }),
+                   entries_.end());
+    return entries_.size() != before;
+}
+
+namespace
+{
+
+void writeEntries(std::ostream& out, const Dictionary& dict, int indent)
+{
+    const std::string pad(4*indent, ' ');
+    for (const Entry& e : dict.entries())
+    {
+        if (e.isDict())
+        {
+            out << pad << e.keyword << "\n" << pad << "{\n";
+            writeEntries(out, *e.dict, indent + 1);
+            out << pad << "}\n";
+        }
+        else
+        {
+            std::string key = e.keyword;
+            if (key.size() < 15) key.resize(15, ' ');
+            out << pad << key << ' ' << joinTokens(e.tokens) << ";\n";
+        }
+    }
+}
+
+} // namespace
+
+std::string Dictionary::str(bool header, const std::string& object) const
+{
+    std::ostringstream out;
+    if (header)
+    {
+        out << "/*--------------------------------*- C++ -*----------------------------------*\\\n"
+               "  granularFoam\n"
+               "\\*---------------------------------------------------------------------------*/\n"
+               "FoamFile\n{\n"
+               "    version     2.0;\n"
+               "    format      ascii;\n"
+               "    class       dictionary;\n"
+               "    object      " << (object.empty() ? name_ : object) << ";\n}\n"
+               "// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n\n";
+    }
+    writeEntries(out, *this, 0);
+    return out.str();
+}
+
+
+// * * * * * * * * * * * * * * * Conversions * * * * * * * * * * * * * * * * //
+
+namespace detail
+{
+
+namespace
+{
+
+//- Split value tokens into the value part and an optional trailing [unit]
+std::vector<Token> valuePart(const Entry& e, std::string* unitText)
+{
+    std::vector<Token> t = e.tokens;
+    unitText->clear();
+    if (t.size() >= 3 && t.back().kind == Token::Kind::punctuation && t.back().text == "]")
+    {
+        std::size_t open = t.size() - 1;
+        while (open > 0 && t[open].text != "[") --open;
+        if (t[open].text == "[")
+        {
+            for (std::size_t k = open + 1; k + 1 < t.size(); ++k)
+            {
+                *unitText += (unitText->empty() ? "" : " ") + t[k].text;
+            }
+            t.resize(open);
+        }
+    }
+    return t;
+}
+
+double unitFactor(const Dictionary& d, const Entry& e, const std::string& unitText,
+                  const Unit* expected, const std::string& example)
+{
+    if (!expected)
+    {
+        if (unitText.empty()) return 1.0;
+        Unit given;
+        try { given = Unit::parse(unitText); }
+        catch (const Error& err) { throw Error("keyword '" + e.keyword + "': " + err.message()).at(e.file, e.line).inDictionary(d.path()).forKeyword(e.keyword); }
+        if (given.dimension.dimensionless() && given.d43Power == 0) return given.toSI;
+        throw Error("keyword '" + e.keyword + "' takes a plain number here, not one in ["
+                    + unitText + "]").at(e.file, e.line).inDictionary(d.path()).forKeyword(e.keyword);
+    }
+    if (unitText.empty())
+    {
+        if (expected->dimension.dimensionless() && expected->d43Power == 0) return 1.0/expected->toSI;
+        throw Error("keyword '" + e.keyword + "' needs units, e.g. " + example + " ["
+                    + expected->text + "]").at(e.file, e.line).inDictionary(d.path()).forKeyword(e.keyword);
+    }
+    try
+    {
+        const Unit given = Unit::parse(unitText);
+        return given.factorTo(*expected, d.d43());
+    }
+    catch (const Error& err)
+    {
+        throw Error("keyword '" + e.keyword + "': " + err.message())
+            .at(e.file, e.line).inDictionary(d.path()).forKeyword(e.keyword);
+    }
+}
+
+Error typeError(const Dictionary& d, const Entry& e, const std::string& expected)
+{
+    const std::string found = e.isDict() ? std::string("a dictionary") : "'" + joinTokens(e.tokens) + "'";
+    return Error("keyword '" + e.keyword + "' expects " + expected + ", found " + found)
+        .at(e.file, e.line).inDictionary(d.path()).forKeyword(e.keyword);
+}
+
+double numberOf(const Dictionary& d, const Entry& e, const Token& t)
+{
+    if (t.kind != Token::Kind::number) throw typeError(d, e, "a number");
+    return t.number();
+}
+
+std::vector<Token> listItems(const Dictionary& d, const Entry& e, const std::vector<Token>& t,
+                             const std::string& what)
+{
+    if (e.isDict() || t.size() < 2 || t.front().text != "(" || t.back().text != ")")
+    {
+        throw typeError(d, e, "a list " + what + " in ( )");
+    }
+    std::vector<Token> items(t.begin() + 1, t.end() - 1);
+    for (const Token& item : items)
+    {
+        if (item.kind == Token::Kind::punctuation)
+        {
+            throw typeError(d, e, "a flat list " + what);
+        }
+    }
+    return items;
+}
+
+} // namespace
+
+
+void convert(const Dictionary& d, const Entry& e, double& v, const Unit* expected)
+{
+    if (e.isDict()) throw typeError(d, e, "a number");
+    std::string unitText;
+    const std::vector<Token> t = valuePart(e, &unitText);
+    if (t.size() != 1) throw typeError(d, e, "one number");
+    const double raw = numberOf(d, e, t[0]);
+    v = raw*unitFactor(d, e, unitText, expected, t[0].text);
+}
+
+void convert(const Dictionary& d, const Entry& e, float& v, const Unit* expected)
+{
+    double value = 0;
+    convert(d, e, value, expected);
+    v = static_cast<float>(value);
+}
+
+void convert(const Dictionary& d, const Entry& e, long& v, const Unit* expected)
+{
+    if (e.isDict() || e.tokens.size() != 1 || e.tokens[0].kind != Token::Kind::number
+     || !e.tokens[0].integer)
+    {
+        throw typeError(d, e, "an integer");
+    }
+    v = std::stol(e.tokens[0].text);
+    if (expected && !(expected->dimension.dimensionless() && expected->d43Power == 0))
+    {
+        throw typeError(d, e, "a value with units");
+    }
+}
+
+void convert(const Dictionary& d, const Entry& e, int& v, const Unit* expected)
+{
+    long value = 0;
+    convert(d, e, value, expected);
+    if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max())
+    {
+        throw typeError(d, e, "an integer in the range of int");
+    }
+    v = static_cast<int>(value);
+}
+
+void convert(const Dictionary& d, const Entry& e, bool& v, const Unit*)
+{
+    if (!e.isDict() && e.tokens.size() == 1 && e.tokens[0].kind == Token::Kind::word)
+    {
+        const std::string& w = e.tokens[0].text;
+        if (w == "yes" || w == "on" || w == "true") { v = true; return; }
+        if (w == "no" || w == "off" || w == "false") { v = false; return; }
+    }
+    throw typeError(d, e, "a switch (yes/no, on/off, true/false)");
+}
+
+void convert(const Dictionary& d, const Entry& e, std::string& v, const Unit*)
+{
+    if (!e.isDict() && e.tokens.size() == 1
+     && (e.tokens[0].kind == Token::Kind::word || e.tokens[0].kind == Token::Kind::string))
+    {
+        v = e.tokens[0].text;
+        return;
+    }
+    if (!e.isDict() && e.tokens.size() == 1 && e.tokens[0].kind == Token::Kind::number)
+    {
+        throw Error("keyword '" + e.keyword + "' expects a word, found the number " + e.tokens[0].text)
+            .at(e.file, e.line).inDictionary(d.path()).forKeyword(e.keyword);
+    }
+    throw typeError(d, e, "a word");
+}
+
+void convert(const Dictionary& d, const Entry& e, std::vector<double>& v, const Unit* expected)
+{
+    std::string unitText;
+    const std::vector<Token> t = valuePart(e, &unitText);
+    const std::vector<Token> items = listItems(d, e, t, "of numbers");
+    const double factor = unitFactor(d, e, unitText, expected, items.empty() ? "1" : items[0].text);
+    v.clear();
+    for (const Token& item : items) v.push_back(numberOf(d, e, item)*factor);
+}
+
+void convert(const Dictionary& d, const Entry& e, std::vector<int>& v, const Unit*)
+{
+    const std::vector<Token> items = listItems(d, e, e.tokens, "of integers");
+    v.clear();
+    for (const Token& item : items)
+    {
+        if (item.kind != Token::Kind::number || !item.integer) throw typeError(d, e, "a list of integers");
+        v.push_back(std::stoi(item.text));
+    }
+}
+
+void convert(const Dictionary& d, const Entry& e, std::vector<std::string>& v, const Unit*)
+{
+    const std::vector<Token> items = listItems(d, e, e.tokens, "of words");
+    v.clear();
+    for (const Token& item : items)
+    {
+        if (item.kind == Token::Kind::number) throw typeError(d, e, "a list of words");
+        v.push_back(item.text);
+    }
+}
+
+} // namespace detail
+} // namespace gf

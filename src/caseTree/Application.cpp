@@ -1,0 +1,81 @@
+#include "caseTree/Application.hpp"
+
+#include "caseDict/Error.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <unistd.h>
+
+namespace gf
+{
+
+Log::Log(std::string executable)
+:
+    executable_(std::move(executable))
+{}
+
+void Log::info(const std::string& line) const
+{
+    if (!quiet) std::cout << line << std::endl;
+}
+
+void Log::warning(const std::string& line) const
+{
+    std::cerr << executable_ << ": warning: " << line << std::endl;
+}
+
+Progress::Sink Log::progressSink() const
+{
+    const bool terminal = ::isatty(STDOUT_FILENO);
+    const bool silent = quiet;
+    return [terminal, silent](const std::string& line, bool final)
+    {
+        if (silent) return;
+        if (terminal)
+        {
+            std::cout << "\r\033[K" << line << (final ? "\n" : "") << std::flush;
+        }
+        else
+        {
+            std::cout << line << std::endl;
+        }
+    };
+}
+
+std::string versionString()
+{
+    return "granularFoam 0.1.0";
+}
+
+int runApplication(const ArgSpec& spec, int argc, char** argv,
+                   const std::function<int(const ArgList&, Log&)>& body)
+{
+    Log log(spec.executable());
+    try
+    {
+        ArgList args(spec, argc, argv);
+        if (args.helpRequested())
+        {
+            std::cout << spec.usage();
+            return 0;
+        }
+        if (args.versionRequested())
+        {
+            std::cout << spec.executable() << " (" << versionString() << ")\n";
+            return 0;
+        }
+        return body(args, log);
+    }
+    catch (const Error& e)
+    {
+        std::cerr << spec.executable() << ": " << e.what() << std::endl;
+        return 1;
+    }
+    catch (const std::exception& e)
+    {
+        std::cerr << spec.executable() << ": error: " << e.what() << std::endl;
+        return 1;
+    }
+}
+
+} // namespace gf

@@ -1,0 +1,249 @@
+#include "caseTree/VtkWriter.hpp"
+
+#include "caseDict/Error.hpp"
+#include "caseTree/CaseTree.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLImageDataReader.h>
+#include <vtkXMLImageDataWriter.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <iomanip>
+#include <sstream>
+
+namespace gf
+{
+
+namespace
+{
+
+vtkSmartPointer<vtkFloatArray> makeArray(const std::string& name, const std::vector<float>& values,
+                                         int components)
+{
+    auto array = vtkSmartPointer<vtkFloatArray>::New();
+    array->SetName(name.c_str());
+    array->SetNumberOfComponents(components);
+    array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()/components));
+    std::copy(values.begin(), values.end(), array->GetPointer(0));
+    return array;
+}
+
+template<class Writer>
+void writeAtomically(Writer* writer, const std::filesystem::path& path)
+{
+    if (!path.parent_path().empty())
+    {
+        std::filesystem::create_directories(path.parent_path());
+    }
+    const std::filesystem::path temp = temporaryPathFor(path);
+    writer->SetFileName(temp.string().c_str());
+    writer->SetDataModeToBinary();
+    writer->SetCompressorTypeToZLib();
+    if (writer->Write() != 1)
+    {
+        std::error_code ec;
+        std::filesystem::remove(temp, ec);
+        throw Error("VTK could not write the file").at(path.string());
+    }
+    commitTemporary(temp, path);
+}
+
+} // namespace
+
+
+VtiImage::VtiImage(int nx, int nz, std::array<double, 2> origin, std::array<double, 2> spacing)
+:
+    nx_(nx), nz_(nz), origin_(origin), spacing_(spacing)
+{
+    if (nx <= 0 || nz <= 0)
+    {
+        throw Error("image data needs at least one point in each direction");
+    }
+}
+
+void VtiImage::addField(const std::string& name, const std::vector<float>& values)
+{
+    if (values.size() != static_cast<std::size_t>(nx_)*nz_)
+    {
+        throw Error("field '" + name + "' has " + std::to_string(values.size()) + " values for a "
+                    + std::to_string(nx_) + "x" + std::to_string(nz_) + " image");
+    }
+    scalars_.emplace_back(name, values);
+}
+
+void VtiImage::addVectorField(const std::string& name, const std::vector<float>& x,
+                              const std::vector<float>& z)
+{
+    const std::size_t n = static_cast<std::size_t>(nx_)*nz_;
+    if (x.size() != n || z.size() != n)
+    {
+        throw Error("vector field '" + name + "' does not match the image size");
+    }
+    std::vector<float> xyz(3*n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        xyz[3*i] = x[i];
+        xyz[3*i + 1] = 0.0f;
+        xyz[3*i + 2] = z[i];
+    }
+    vectors_.emplace_back(name, std::move(xyz));
+}
+
+void VtiImage::write(const std::filesystem::path& path) const
+{
+    vtkNew<vtkImageData> image;
+    // the image lies in the x-z plane: VTK's second axis is z, third is the single y layer
+    image->SetDimensions(nx_, nz_, 1);
+    image->SetOrigin(origin_[0], origin_[1], 0.0);
+    image->SetSpacing(spacing_[0], spacing_[1], 1.0);
+    for (const auto& [name, values] : scalars_)
+    {
+        image->GetPointData()->AddArray(makeArray(name, values, 1));
+    }
+    for (const auto& [name, values] : vectors_)
+    {
+        image->GetPointData()->AddArray(makeArray(name, values, 3));
+    }
+    vtkNew<vtkXMLImageDataWriter> writer;
+    writer->SetInputData(image);
+    writeAtomically(writer.GetPointer(), path);
+}
+
+
+void VtpParticles::setPoints(const std::vector<float>& x, const std::vector<float>& y,
+                             const std::vector<float>& z)
+{
+    if (x.size() != y.size() || x.size() != z.size())
+    {
+        throw Error("particle coordinates have different lengths");
+    }
+    points_.resize(3*x.size());
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+        points_[3*i] = x[i];
+        points_[3*i + 1] = y[i];
+        points_[3*i + 2] = z[i];
+    }
+}
+
+void VtpParticles::addField(const std::string& name, const std::vector<float>& values)
+{
+    if (3*values.size() != points_.size())
+    {
+        throw Error("particle field '" + name + "' does not match the number of particles");
+    }
+    scalars_.emplace_back(name, values);
+}
+
+void VtpParticles::addVectorField(const std::string& name, const std::vector<float>& x,
+                                  const std::vector<float>& y, const std::vector<float>& z)
+{
+    if (3*x.size() != points_.size() || y.size() != x.size() || z.size() != x.size())
+    {
+        throw Error("particle vector field '" + name + "' does not match the number of particles");
+    }
+    std::vector<float> xyz(3*x.size());
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+        xyz[3*i] = x[i];
+        xyz[3*i + 1] = y[i];
+        xyz[3*i + 2] = z[i];
+    }
+    vectors_.emplace_back(name, std::move(xyz));
+}
+
+void VtpParticles::write(const std::filesystem::path& path) const
+{
+    const vtkIdType n = static_cast<vtkIdType>(points_.size()/3);
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToFloat();
+    points->SetNumberOfPoints(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+        points->SetPoint(i, points_[3*i], points_[3*i + 1], points_[3*i + 2]);
+    }
+    vtkNew<vtkCellArray> vertices;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+        vertices->InsertNextCell(1, &i);
+    }
+    vtkNew<vtkPolyData> poly;
+    poly->SetPoints(points);
+    poly->SetVerts(vertices);
+    for (const auto& [name, values] : scalars_)
+    {
+        poly->GetPointData()->AddArray(makeArray(name, values, 1));
+    }
+    for (const auto& [name, values] : vectors_)
+    {
+        poly->GetPointData()->AddArray(makeArray(name, values, 3));
+    }
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetInputData(poly);
+    writeAtomically(writer.GetPointer(), path);
+}
+
+
+void writePvd(const std::filesystem::path& path,
+              const std::vector<std::pair<double, std::string>>& timesAndFiles)
+{
+    std::ostringstream out;
+    out << "<?xml version=\"1.0\"?>\n"
+           "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+           "  <Collection>\n";
+    out << std::setprecision(10);
+    for (const auto& [time, file] : timesAndFiles)
+    {
+        out << "    <DataSet timestep=\"" << time << "\" group=\"\" part=\"0\" file=\""
+            << file << "\"/>\n";
+    }
+    out << "  </Collection>\n</VTKFile>\n";
+    atomicWriteText(path, out.str());
+}
+
+
+std::vector<float> readVtiField(const std::filesystem::path& path, const std::string& name,
+                                int* nx, int* nz, int component)
+{
+    if (!std::filesystem::exists(path))
+    {
+        throw Error("file does not exist").at(path.string());
+    }
+    vtkNew<vtkXMLImageDataReader> reader;
+    reader->SetFileName(path.string().c_str());
+    reader->Update();
+    vtkImageData* image = reader->GetOutput();
+    if (!image || reader->GetErrorCode() != 0)
+    {
+        throw Error("not a readable VTK image data file").at(path.string());
+    }
+    int dims[3];
+    image->GetDimensions(dims);
+    if (nx) *nx = dims[0];
+    if (nz) *nz = dims[1];
+    vtkDataArray* array = image->GetPointData()->GetArray(name.c_str());
+    if (!array)
+    {
+        throw Error("no point array '" + name + "'").at(path.string());
+    }
+    const int components = array->GetNumberOfComponents();
+    if (component >= components)
+    {
+        throw Error("array '" + name + "' has no component " + std::to_string(component)).at(path.string());
+    }
+    std::vector<float> values(static_cast<std::size_t>(array->GetNumberOfTuples()));
+    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+    {
+        values[i] = static_cast<float>(array->GetComponent(i, component < 0 ? 0 : component));
+    }
+    return values;
+}
+
+} // namespace gf

@@ -22,3 +22,7 @@ endforeach()
 
 add_subdirectory(cli)
 gf_add_subdirectories(validation)
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME check-docs COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/checkDocs.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(check-docs PROPERTIES LABELS "quick;docs")

@@ -161,7 +161,7 @@ void writeFrame(const std::filesystem::path& path, const Frame& frame)
     for (const char* name : fieldNames)
     {
         char padded[nameBytes] = {};
-        std::strncpy(padded, name, nameBytes);
+        std::memcpy(padded, name, std::strlen(name));   // names are shorter than 8
         out.append(padded, nameBytes);
     }
     for (const auto& column : frame.columns())

@@ -9,3 +9,17 @@ foreach(exe ${executables})
   add_test(NAME ${exe}.badOption COMMAND ${exe} -noSuchOption)
   set_tests_properties(${exe}.badOption PROPERTIES LABELS "quick;cli" WILL_FAIL TRUE)
 endforeach()
+
+# Bad input gives one line naming file and line, and exit status 1
+set(expectError ${CMAKE_CURRENT_SOURCE_DIR}/expectError.sh)
+set(cliData ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME gfDictionary.malformed COMMAND ${expectError}
+  "unterminatedDict at line 6: dictionary 'passes' opened at line 6 has no closing '}'"
+  $<TARGET_FILE:gfDictionary> ${cliData}/unterminatedDict)
+add_test(NAME gfDictionary.undefinedKeyword COMMAND ${expectError}
+  "undefinedKeyDict at line [0-9]+: keyword 'windowSizes' is undefined in dictionary 'undefinedKeyDict/passes'"
+  $<TARGET_FILE:gfDictionary> ${cliData}/undefinedKeyDict -entry passes/windowSizes -value)
+add_test(NAME gfDictionary.missingFile COMMAND ${expectError}
+  "noSuchDict: file does not exist" $<TARGET_FILE:gfDictionary> ${cliData}/noSuchDict)
+set_tests_properties(gfDictionary.malformed gfDictionary.undefinedKeyword gfDictionary.missingFile
+  PROPERTIES LABELS "quick;cli")

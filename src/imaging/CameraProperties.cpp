@@ -1,0 +1,165 @@
+#include "imaging/CameraProperties.hpp"
+
+#include "caseDict/Dictionary.hpp"
+
+#include <algorithm>
+
+namespace gf
+{
+
+namespace
+{
+
+constexpr double paperPixelSize = 4e-5;     // m/px, paper section 2.3 (0.04 mm/pixel)
+constexpr double paperDepthOfField = 2.0;   // d43, paper section 2.4
+constexpr double defaultSurfaceMargin = 4.0;  // d43 of head room for saltating grains
+
+//- A view key from the view's own dictionary, else the top level
+const Dictionary& owner(const Dictionary& view, const Dictionary& top, const std::string& key)
+{
+    return view.found(key) ? view : top;
+}
+
+} // namespace
+
+
+CameraProperties CameraProperties::read(const std::filesystem::path& path, const ChuteWalls& walls)
+{
+    CameraProperties cam;
+    cam.file_ = path.string();
+    Dictionary dict = std::filesystem::exists(path)
+                    ? Dictionary::read(path.string())
+                    : Dictionary::parse("", path.string());
+    dict.setD43(walls.flowD43);
+
+    cam.frameRate_ = dict.lookupOrDefault<double>("frameRate", "Hz", 0.0);
+    if (cam.frameRate_ < 0.0)
+    {
+        throw dict.error("frameRate must be > 0", "frameRate");
+    }
+    cam.imageFormat_ = dict.lookupChoiceOrDefault("imageFormat", {"png16", "png8", "tiff16"}, "png8");
+    cam.truth_ = dict.lookupOrDefault<bool>("truth", false);
+
+    const Dictionary render = dict.subOrEmptyDict("render");
+    cam.render_ = RenderOptions::read(render, walls.flowD43);
+    for (const std::string& w : render.unknownKeywords(RenderOptions::keywords()))
+    {
+        cam.warnings_.push_back(w);
+    }
+
+    std::vector<std::pair<std::string, Dictionary>> viewDicts;
+    if (dict.found("views"))
+    {
+        const Dictionary& views = dict.subDict("views");
+        cam.viewsLine_ = views.line();
+        for (const Entry& e : views.entries())
+        {
+            if (!e.isDict())
+            {
+                throw views.error("entry '" + e.keyword + "' of views is not a dictionary "
+                                  "(expected e.g. SV1 { wall yLow; })", e.keyword);
+            }
+            viewDicts.emplace_back(e.keyword, *e.dict);
+        }
+        if (viewDicts.empty())
+        {
+            throw dict.error("views is empty", "views");
+        }
+    }
+    else
+    {
+        viewDicts.emplace_back("SV1", Dictionary::parse("wall yLow;", cam.file_));
+        viewDicts.emplace_back("SV2", Dictionary::parse("wall yHigh;", cam.file_));
+    }
+
+    for (auto& [name, view] : viewDicts)
+    {
+        view.setD43(walls.flowD43);
+        ViewSpec spec;
+        CameraView& v = spec.view;
+        v.name = name;
+        v.d43 = walls.flowD43;
+        v.wall = view.lookupChoice("wall", {"yHigh", "yLow"}) == "yLow"
+               ? CameraView::Wall::yLow : CameraView::Wall::yHigh;
+        v.wallY = v.wall == CameraView::Wall::yLow ? walls.yLow : walls.yHigh;
+        v.pixelSize = owner(view, dict, "pixelSize")
+                          .lookupOrDefault<double>("pixelSize", "m", paperPixelSize);
+        v.depthOfField = owner(view, dict, "depthOfField")
+                          .lookupOrDefault<double>("depthOfField", "m",
+                                                   paperDepthOfField*walls.flowD43);
+        spec.surfaceMargin = owner(view, dict, "surfaceMargin")
+                          .lookupOrDefault<double>("surfaceMargin", "m",
+                                                   defaultSurfaceMargin*walls.flowD43);
+        if (!(v.pixelSize > 0.0))
+        {
+            throw owner(view, dict, "pixelSize").error("pixelSize must be > 0", "pixelSize");
+        }
+        if (!(v.depthOfField > 0.0))
+        {
+            throw owner(view, dict, "depthOfField").error("depthOfField must be > 0", "depthOfField");
+        }
+        const Dictionary& originDict = owner(view, dict, "origin");
+        if (originDict.found("origin"))
+        {
+            const auto o = originDict.lookup<std::vector<double>>("origin", "m");
+            if (o.size() != 2)
+            {
+                throw originDict.error("origin must be (x0 z0) with a length unit", "origin");
+            }
+            v.x0 = o[0];
+            v.z0 = o[1];
+            spec.hasOrigin = true;
+        }
+        const Dictionary& resolutionDict = owner(view, dict, "resolution");
+        if (resolutionDict.found("resolution"))
+        {
+            const auto r = resolutionDict.lookup<std::vector<int>>("resolution");
+            if (r.size() != 2 || r[0] < 1 || r[1] < 1)
+            {
+                throw resolutionDict.error("resolution must be (nx nz), both >= 1", "resolution");
+            }
+            v.nx = r[0];
+            v.nz = r[1];
+            spec.hasResolution = true;
+        }
+        for (const std::string& w : view.unknownKeywords(
+                 {"depthOfField", "origin", "pixelSize", "resolution", "surfaceMargin", "wall"}))
+        {
+            cam.warnings_.push_back(w);
+        }
+        cam.views_.push_back(spec);
+    }
+    return cam;
+}
+
+
+std::vector<CameraProperties::ViewSpec> CameraProperties::select
+(
+    const std::vector<std::string>& names
+) const
+{
+    if (names.empty())
+    {
+        return views_;
+    }
+    std::vector<ViewSpec> chosen;
+    for (const std::string& name : names)
+    {
+        auto it = std::find_if(views_.begin(), views_.end(),
+                               [&name](const ViewSpec& s) { return s.view.name == name; });
+        if (it == views_.end())
+        {
+            std::vector<std::string> valid;
+            for (const ViewSpec& s : views_) valid.push_back(s.view.name);
+            std::sort(valid.begin(), valid.end());
+            std::string list;
+            for (const std::string& v : valid) list += (list.empty() ? "" : " ") + v;
+            throw Error("view '" + name + "' is not defined in views (valid: " + list + ")")
+                .at(file_, viewsLine_).forKeyword("views");
+        }
+        chosen.push_back(*it);
+    }
+    return chosen;
+}
+
+} // namespace gf

@@ -1,0 +1,385 @@
+#include "imaging/SideViewRenderer.hpp"
+
+#include "caseDict/Error.hpp"
+#include "dem/FrameFile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace gf
+{
+
+namespace
+{
+
+constexpr int tileSize = 32;   // px; (32*s)^2 floats per buffer stay in L2 for s <= 4
+
+std::uint64_t nameKey(const std::string& name)
+{
+    std::uint64_t h = 1469598103934665603ULL;   // FNV-1a
+    for (unsigned char c : name)
+    {
+        h = (h ^ c)*1099511628211ULL;
+    }
+    return h;
+}
+
+} // namespace
+
+
+SideViewRenderer::SideViewRenderer(const RenderOptions& options)
+:
+    options_(options),
+    texture_(options)
+{}
+
+
+void SideViewRenderer::collect
+(
+    const Frame& frame, const CameraView& view, double periodLength,
+    double timeShift, std::vector<Disc>& discs
+) const
+{
+    discs.clear();
+    const double p = view.pixelSize;
+    const double periodPx = periodLength > 0.0 ? periodLength/p : 0.0;
+    const std::size_t n = frame.size();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const double y = frame.y[i] + timeShift*frame.vy[i];
+        const double distance = view.distanceFromWall(y);
+        if (distance > view.depthOfField)
+        {
+            continue;
+        }
+        Disc disc;
+        disc.radiusMetres = 0.5*frame.d[i];
+        disc.radius = disc.radiusMetres/p;
+        if (!(disc.radius > 0.0))
+        {
+            continue;
+        }
+        disc.column = view.column(frame.x[i] + timeShift*frame.vx[i]);
+        disc.row = view.row(frame.z[i] + timeShift*frame.vz[i]);
+        disc.depth = distance/p;
+        disc.vx = frame.vx[i];
+        disc.vz = frame.vz[i];
+        disc.id = frame.id[i];
+        disc.textureId = static_cast<std::uint64_t>(std::llround(std::max(0.0f, frame.id[i])));
+        disc.albedo = static_cast<float>(texture_.albedo(disc.textureId));
+
+        if (disc.row + disc.radius < -0.5 || disc.row - disc.radius > view.nz - 0.5)
+        {
+            continue;
+        }
+        const double baseColumn = disc.column;
+        for (int k = -1; k <= 1; ++k)
+        {
+            if (k != 0 && periodPx <= 0.0)
+            {
+                continue;
+            }
+            disc.column = baseColumn + k*periodPx;
+            if (disc.column + disc.radius >= -0.5 && disc.column - disc.radius <= view.nx - 0.5)
+            {
+                discs.push_back(disc);
+            }
+        }
+    }
+}
+
+
+void SideViewRenderer::drawTiles
+(
+    const std::vector<Disc>& discs, const CameraView& view,
+    cv::Mat1f& accumulate, SideViewImage* truth
+) const
+{
+    const int s = options_.supersampling;
+    const int nx = view.nx, nz = view.nz;
+    const int tilesX = (nx + tileSize - 1)/tileSize;
+    const int tilesZ = (nz + tileSize - 1)/tileSize;
+
+    std::vector<std::vector<int>> bins(static_cast<std::size_t>(tilesX)*tilesZ);
+    for (std::size_t d = 0; d < discs.size(); ++d)
+    {
+        const Disc& disc = discs[d];
+        const int c0 = std::max(0, static_cast<int>(std::floor(disc.column - disc.radius + 0.5)));
+        const int c1 = std::min(nx - 1, static_cast<int>(std::floor(disc.column + disc.radius + 0.5)));
+        const int r0 = std::max(0, static_cast<int>(std::floor(disc.row - disc.radius + 0.5)));
+        const int r1 = std::min(nz - 1, static_cast<int>(std::floor(disc.row + disc.radius + 0.5)));
+        if (c0 > c1 || r0 > r1)
+        {
+            continue;
+        }
+        for (int tz = r0/tileSize; tz <= r1/tileSize; ++tz)
+        {
+            for (int tx = c0/tileSize; tx <= c1/tileSize; ++tx)
+            {
+                bins[static_cast<std::size_t>(tz)*tilesX + tx].push_back(static_cast<int>(d));
+            }
+        }
+    }
+
+    const int subSide = tileSize*s;
+    const float infinity = std::numeric_limits<float>::infinity();
+    std::vector<float> subDepth(static_cast<std::size_t>(subSide)*subSide);
+    std::vector<float> subValue(subDepth.size());
+    std::vector<float> pixelDepth(static_cast<std::size_t>(tileSize)*tileSize);
+    std::vector<int> pixelOwner(pixelDepth.size());
+
+    const double ambient = options_.ambient, diffuse = options_.diffuse;
+    const auto& light = options_.lightDirection;
+    const bool flat = options_.shading == RenderOptions::Shading::flat;
+    const bool textured = options_.textureAmplitude > 0.0;
+    const double invS = 1.0/s;
+    const float background = static_cast<float>(options_.background);
+
+    for (int tz = 0; tz < tilesZ; ++tz)
+    {
+        for (int tx = 0; tx < tilesX; ++tx)
+        {
+            const auto& bin = bins[static_cast<std::size_t>(tz)*tilesX + tx];
+            const int pc0 = tx*tileSize, pr0 = tz*tileSize;
+            const int pc1 = std::min(nx, pc0 + tileSize), pr1 = std::min(nz, pr0 + tileSize);
+            const int tileW = pc1 - pc0, tileH = pr1 - pr0;
+
+            if (bin.empty())
+            {
+                for (int r = pr0; r < pr1; ++r)
+                    for (int c = pc0; c < pc1; ++c)
+                        accumulate(r, c) += background;
+                continue;
+            }
+
+            std::fill(subDepth.begin(), subDepth.end(), infinity);
+            std::fill(subValue.begin(), subValue.end(), background);
+            if (truth)
+            {
+                std::fill(pixelDepth.begin(), pixelDepth.end(), infinity);
+                std::fill(pixelOwner.begin(), pixelOwner.end(), -1);
+            }
+
+            // Sub-sample (i, j) of the tile sits at pixel coordinate pc0 + (i + 0.5)/s - 0.5
+            const int si1 = tileW*s, sj1 = tileH*s;
+            for (int d : bin)
+            {
+                const Disc& disc = discs[d];
+                const double r = disc.radius, r2 = r*r, invR = 1.0/r;
+                const double localCol = disc.column - pc0, localRow = disc.row - pr0;
+                const int j0 = std::max(0, static_cast<int>(std::ceil((localRow - r + 0.5)*s - 0.5)));
+                const int j1 = std::min(sj1 - 1, static_cast<int>(std::floor((localRow + r + 0.5)*s - 0.5)));
+                for (int j = j0; j <= j1; ++j)
+                {
+                    const double dz = (j + 0.5)*invS - 0.5 - localRow;
+                    const double w2 = r2 - dz*dz;
+                    if (w2 <= 0.0)
+                    {
+                        continue;
+                    }
+                    const double w = std::sqrt(w2);
+                    const int i0 = std::max(0, static_cast<int>(std::ceil((localCol - w + 0.5)*s - 0.5)));
+                    const int i1 = std::min(si1 - 1, static_cast<int>(std::floor((localCol + w + 0.5)*s - 0.5)));
+                    float* depthRow = subDepth.data() + static_cast<std::size_t>(j)*subSide;
+                    float* valueRow = subValue.data() + static_cast<std::size_t>(j)*subSide;
+                    for (int i = i0; i <= i1; ++i)
+                    {
+                        const double dx = (i + 0.5)*invS - 0.5 - localCol;
+                        const double h2 = w2 - dx*dx;
+                        if (h2 <= 0.0)
+                        {
+                            continue;
+                        }
+                        const double h = std::sqrt(h2);
+                        const float depth = static_cast<float>(disc.depth - h);
+                        if (depth >= depthRow[i])
+                        {
+                            continue;
+                        }
+                        depthRow[i] = depth;
+                        double value;
+                        if (flat)
+                        {
+                            value = ambient + diffuse;
+                        }
+                        else
+                        {
+                            // camera frame: right, up (row axis points down), towards the camera
+                            const double n0 = dx*invR, n1 = -dz*invR, n2 = h*invR;
+                            const double lambert = n0*light[0] + n1*light[1] + n2*light[2];
+                            value = ambient + diffuse*std::max(0.0, lambert);
+                        }
+                        if (textured)
+                        {
+                            value *= 1.0 + options_.textureAmplitude
+                                *texture_.pattern(disc.textureId, {dx*invR, -dz*invR, h*invR},
+                                                  disc.radiusMetres);
+                        }
+                        valueRow[i] = static_cast<float>(disc.albedo*value);
+                    }
+                }
+
+                if (truth)
+                {
+                    const int r0 = std::max(0, static_cast<int>(std::ceil(localRow - r)));
+                    const int r1 = std::min(tileH - 1, static_cast<int>(std::floor(localRow + r)));
+                    for (int pr = r0; pr <= r1; ++pr)
+                    {
+                        const double dz = pr - localRow;
+                        const double w2 = r2 - dz*dz;
+                        if (w2 <= 0.0)
+                        {
+                            continue;
+                        }
+                        const double w = std::sqrt(w2);
+                        const int c0 = std::max(0, static_cast<int>(std::ceil(localCol - w)));
+                        const int c1 = std::min(tileW - 1, static_cast<int>(std::floor(localCol + w)));
+                        for (int pc = c0; pc <= c1; ++pc)
+                        {
+                            const double dx = pc - localCol;
+                            const double h2 = w2 - dx*dx;
+                            if (h2 <= 0.0)
+                            {
+                                continue;
+                            }
+                            const float depth = static_cast<float>(disc.depth - std::sqrt(h2));
+                            const std::size_t k = static_cast<std::size_t>(pr)*tileSize + pc;
+                            if (depth < pixelDepth[k])
+                            {
+                                pixelDepth[k] = depth;
+                                pixelOwner[k] = d;
+                            }
+                        }
+                    }
+                }
+            }
+
+            const float norm = 1.0f/(s*s);
+            for (int pr = 0; pr < tileH; ++pr)
+            {
+                for (int pc = 0; pc < tileW; ++pc)
+                {
+                    float sum = 0.0f;
+                    for (int j = 0; j < s; ++j)
+                    {
+                        const float* row = subValue.data() + static_cast<std::size_t>(pr*s + j)*subSide + pc*s;
+                        for (int i = 0; i < s; ++i)
+                        {
+                            sum += row[i];
+                        }
+                    }
+                    accumulate(pr0 + pr, pc0 + pc) += sum*norm;
+                }
+            }
+
+            if (truth)
+            {
+                for (int pr = 0; pr < tileH; ++pr)
+                {
+                    for (int pc = 0; pc < tileW; ++pc)
+                    {
+                        const int owner = pixelOwner[static_cast<std::size_t>(pr)*tileSize + pc];
+                        if (owner < 0)
+                        {
+                            continue;
+                        }
+                        const std::size_t k = static_cast<std::size_t>(pr0 + pr)*nx + pc0 + pc;
+                        truth->truthVx[k] = discs[owner].vx;
+                        truth->truthVz[k] = discs[owner].vz;
+                        truth->truthId[k] = discs[owner].id;
+                    }
+                }
+            }
+        }
+    }
+}
+
+
+SideViewImage SideViewRenderer::render
+(
+    const Frame& frame, const CameraView& view, double periodLength,
+    std::uint64_t imageIndex, bool truth
+) const
+{
+    if (view.nx <= 0 || view.nz <= 0 || !(view.pixelSize > 0.0))
+    {
+        throw Error("view '" + view.name + "' has an empty pixel grid ("
+                    + std::to_string(view.nx) + " x " + std::to_string(view.nz) + " px)");
+    }
+    SideViewImage image;
+    image.intensity = cv::Mat1f(view.nz, view.nx, 0.0f);
+    if (truth)
+    {
+        const std::size_t n = static_cast<std::size_t>(view.nx)*view.nz;
+        const float nan = std::numeric_limits<float>::quiet_NaN();
+        image.hasTruth = true;
+        image.truthVx.assign(n, nan);
+        image.truthVz.assign(n, nan);
+        image.truthId.assign(n, -1.0f);
+    }
+
+    const bool blurred = options_.exposureTime > 0.0 && options_.exposureSamples > 1;
+    const int samples = blurred ? options_.exposureSamples : 1;
+    std::vector<Disc> discs;
+    for (int k = 0; k < samples; ++k)
+    {
+        const double shift = blurred ? options_.exposureTime*((k + 0.5)/samples - 0.5) : 0.0;
+        collect(frame, view, periodLength, shift, discs);
+        // truth (which grain is seen where) from the sub-exposure nearest mid-exposure
+        const bool truthHere = truth && (!blurred || k == samples/2);
+        if (k == 0 || truthHere)
+        {
+            image.drawn = 0;
+            for (const Disc& d : discs)
+            {
+                // count each grain once, not its periodic copies
+                image.drawn += (d.column >= -0.5 && d.column < view.nx - 0.5) ? 1 : 0;
+            }
+        }
+        drawTiles(discs, view, image.intensity, truthHere ? &image : nullptr);
+    }
+    if (samples > 1)
+    {
+        image.intensity *= 1.0/samples;
+    }
+
+    if (options_.noiseSigma > 0.0)
+    {
+        const std::uint64_t key = GrainTexture::hash(GrainTexture::hash(options_.noiseSeed)
+                                                     ^ nameKey(view.name))
+                                ^ GrainTexture::hash(imageIndex + 0x7f4a7c15ULL);
+        const float sigma = static_cast<float>(options_.noiseSigma);
+        for (int r = 0; r < view.nz; ++r)
+        {
+            float* row = image.intensity.ptr<float>(r);
+            for (int c = 0; c < view.nx; ++c)
+            {
+                const std::uint64_t pixel = static_cast<std::uint64_t>(r)*view.nx + c;
+                row[c] += sigma*static_cast<float>(GrainTexture::normalFromKey(key ^ (pixel*0x9e3779b97f4a7c15ULL)));
+            }
+        }
+    }
+    return image;
+}
+
+
+cv::Mat SideViewRenderer::quantise(const cv::Mat1f& intensity, int bits)
+{
+    cv::Mat out;
+    if (bits == 8)
+    {
+        intensity.convertTo(out, CV_8U, 255.0);      // saturating, rounds to nearest
+    }
+    else if (bits == 16)
+    {
+        intensity.convertTo(out, CV_16U, 65535.0);
+    }
+    else
+    {
+        throw Error("image bit depth must be 8 or 16, not " + std::to_string(bits));
+    }
+    return out;
+}
+
+} // namespace gf

@@ -1,0 +1,5 @@
+gf_add_library(imaging DEPS gf_caseTree gf_dem ${OpenCV_LIBS})
+target_include_directories(gf_imaging PUBLIC ${OpenCV_INCLUDE_DIRS})
+if(GF_WITH_OPENMP)
+  target_link_libraries(gf_imaging PUBLIC OpenMP::OpenMP_CXX)
+endif()

@@ -1,7 +1,6 @@
 #include "imaging/SideViewSequence.hpp"
 
 #include "caseDict/Error.hpp"
-#include "caseTree/DatWriter.hpp"
 #include "caseTree/VtkWriter.hpp"
 #include "dem/FrameFile.hpp"
 #include "imaging/CameraProperties.hpp"
@@ -391,15 +390,17 @@ SideViewSequence::Summary SideViewSequence::run(const Progress::Sink& sink) cons
     {
         for (std::size_t v = 0; v < summary.views.size(); ++v)
         {
-            DatTable table({{"index", ""}, {"time", "s"}});
-            table.addComment("renderSideViews: view " + summary.views[v].name + ", "
-                             + std::to_string(nImages) + " images at "
-                             + formatNumber(frameRate) + " Hz");
+            // DatTable's 8 digits would cost 1e-4 of the frame interval at t ~ 10 s; the same
+            // format with 15 digits keeps PIV's dt exact
+            std::ostringstream table;
+            table.precision(15);
+            table << "# renderSideViews: view " << summary.views[v].name << ", " << nImages
+                  << " images at " << formatNumber(frameRate) << " Hz\n# index time [s]\n";
             for (long image = 0; image < nImages; ++image)
             {
-                table.addRow({static_cast<double>(image), times[selected[image]]});
+                table << image << " " << times[selected[image]] << "\n";
             }
-            table.write(staging[v] / "times.dat");
+            atomicWriteText(staging[v] / "times.dat", table.str());
             atomicWriteText(staging[v] / "viewInfo", summary.views[v].viewInfoText());
         }
         for (std::size_t v = 0; v < summary.views.size(); ++v)

@@ -1,0 +1,166 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::MuIChuteSolver (see the header).
+\*---------------------------------------------------------------------------*/
+#include "continuum/MuIChuteSolver.hpp"
+
+#include "continuum/MuIRheology.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace gf
+{
+
+namespace
+{
+
+constexpr double pi = 3.14159265358979323846;
+
+//- Value of the grid profile f at height zq (linear interpolation, f(h) above h)
+double interpolate(const std::vector<double>& z, const std::vector<double>& f, double zq)
+{
+    if (zq <= z.front()) return f.front();
+    if (zq >= z.back()) return f.back();
+    const double dz = z[1] - z[0];
+    const std::size_t i = std::min<std::size_t>(std::size_t(zq/dz), z.size() - 2);
+    const double w = (zq - z[i])/dz;
+    return (1.0 - w)*f[i] + w*f[i + 1];
+}
+
+//- Mean of f over [a, b] by Simpson-like dense sampling of the interpolant
+double binMean(const std::vector<double>& z, const std::vector<double>& f, double a, double b)
+{
+    constexpr int samples = 32;
+    double sum = 0.0;
+    for (int k = 0; k < samples; ++k)
+    {
+        sum += interpolate(z, f, a + (k + 0.5)*(b - a)/samples);
+    }
+    return sum/samples;
+}
+
+} // namespace
+
+
+MuIChuteSolver::MuIChuteSolver(MuINumerics numerics)
+:
+    numerics_(numerics)
+{}
+
+
+MuIChuteSolution MuIChuteSolver::solve(const MuIProperties& p) const
+{
+    p.check();
+    const double muR = p.rollingResistance;
+    const MuIRheology law(p.muS + muR, p.mu2 + muR, p.I0);
+    const double tanTheta = std::tan(p.slope);
+    if (tanTheta >= law.mu2())
+    {
+        std::ostringstream msg;
+        msg << "slope " << p.slope*180.0/pi << " deg: tan(slope) = " << tanTheta
+            << " is at or above mu2 + rollingResistance = " << law.mu2()
+            << ": no steady mu(I) flow";
+        throw Error(msg.str());
+    }
+
+    const int n = numerics_.gridPoints;
+    const double phiRest = p.solidFraction - p.rollingDilation*muR;
+    const double holdup = p.solidFraction*p.flowHeight;
+    const double rhoG = p.density*p.gravity;
+    const double wallCoefficient = p.wallFriction > 0.0 ? 2.0*p.wallFriction/p.channelWidth : 0.0;
+
+    MuIChuteSolution s;
+    s.particleDiameter = p.particleDiameter;
+    std::vector<double> phi(n + 1, phiRest), column(n + 1), wallLoad(n + 1), muEff(n + 1);
+    s.z.assign(n + 1, 0.0);
+    s.inertialNumber.assign(n + 1, 0.0);
+    s.pressure.assign(n + 1, 0.0);
+
+    double h = 0.0;
+    bool converged = false;
+    for (int iter = 1; iter <= numerics_.maxIterations; ++iter)
+    {
+        // holdup fixes h: ∫_0^1 φ dζ h = holdup
+        double meanPhi = 0.0;
+        for (int i = 0; i < n; ++i) meanPhi += 0.5*(phi[i] + phi[i + 1]);
+        meanPhi /= n;
+        h = holdup/meanPhi;
+        const double dz = h/n;
+
+        column[n] = 0.0;
+        wallLoad[n] = 0.0;
+        for (int i = n; i >= 0; --i)
+        {
+            s.z[i] = i*dz;
+            if (i < n)
+            {
+                column[i] = column[i + 1] + 0.5*dz*(phi[i] + phi[i + 1]);
+            }
+            s.pressure[i] = rhoG*std::cos(p.slope)*column[i];
+            if (i < n)
+            {
+                wallLoad[i] = wallLoad[i + 1] + 0.5*dz*(s.pressure[i] + s.pressure[i + 1]);
+            }
+        }
+
+        double change = 0.0;
+        for (int i = 0; i <= n; ++i)
+        {
+            // at the surface P -> 0 and τ/P -> tan θ
+            muEff[i] = i == n ? tanTheta
+                     : (rhoG*std::sin(p.slope)*column[i] - wallCoefficient*wallLoad[i])/s.pressure[i];
+            s.inertialNumber[i] = law.inertialNumber(muEff[i]);
+            const double phiNew = std::max(phiRest - p.dilatancy*s.inertialNumber[i], 0.05);
+            change = std::max(change, std::abs(phiNew - phi[i]));
+            phi[i] = phiNew;
+        }
+        s.iterations = iter;
+        if (change <= numerics_.tolerance)
+        {
+            converged = true;
+            break;
+        }
+    }
+    if (!converged)
+    {
+        throw Error("muIChuteSolver: packing and flow height did not converge in "
+                    + std::to_string(numerics_.maxIterations) + " iterations");
+    }
+
+    // shear rate, velocity (no slip at z = 0) and temperature
+    const double dz = h/n;
+    const double temperatureScale =
+        p.temperatureCoefficient/(1.0 - p.restitution*p.restitution)*(1.0 - p.pivTemperatureLoss);
+    std::vector<double> shearRate(n + 1);
+    s.u.assign(n + 1, 0.0);
+    s.T.assign(n + 1, 0.0);
+    for (int i = 0; i <= n; ++i)
+    {
+        shearRate[i] = s.inertialNumber[i]*std::sqrt(s.pressure[i]/p.density)/p.particleDiameter;
+        const double gd = shearRate[i]*p.particleDiameter;
+        s.T[i] = temperatureScale*gd*gd;
+        if (i > 0)
+        {
+            s.u[i] = s.u[i - 1] + 0.5*dz*(shearRate[i - 1] + shearRate[i]);
+        }
+    }
+    s.solidFraction = phi;
+    s.flowHeight = h;
+    s.surfaceVelocity = s.u[n];
+
+    const double bin = numerics_.binHeight > 0.0 ? numerics_.binHeight : p.particleDiameter;
+    const int bins = int(std::ceil(h/bin - 1e-9));
+    for (int k = 0; k < bins; ++k)
+    {
+        const double lo = k*bin;
+        const double hi = std::min((k + 1)*bin, h);
+        s.binZ.push_back((k + 0.5)*bin);
+        s.binU.push_back(binMean(s.z, s.u, lo, hi));
+        s.binT.push_back(binMean(s.z, s.T, lo, hi));
+    }
+    return s;
+}
+
+} // namespace gf

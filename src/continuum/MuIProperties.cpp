@@ -1,0 +1,181 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::MuIProperties (see the header).
+\*---------------------------------------------------------------------------*/
+#include "continuum/MuIProperties.hpp"
+
+#include <algorithm>
+#include <map>
+#include <sstream>
+
+namespace gf
+{
+
+namespace
+{
+
+using Member = double MuIProperties::*;
+
+const std::map<std::string, Member>& memberTable()
+{
+    static const std::map<std::string, Member> table =
+    {
+        {"slope", &MuIProperties::slope},
+        {"particleDiameter", &MuIProperties::particleDiameter},
+        {"density", &MuIProperties::density},
+        {"gravity", &MuIProperties::gravity},
+        {"solidFraction", &MuIProperties::solidFraction},
+        {"dilatancy", &MuIProperties::dilatancy},
+        {"flowHeight", &MuIProperties::flowHeight},
+        {"muS", &MuIProperties::muS},
+        {"mu2", &MuIProperties::mu2},
+        {"I0", &MuIProperties::I0},
+        {"rollingResistance", &MuIProperties::rollingResistance},
+        {"rollingDilation", &MuIProperties::rollingDilation},
+        {"wallFriction", &MuIProperties::wallFriction},
+        {"channelWidth", &MuIProperties::channelWidth},
+        {"temperatureCoefficient", &MuIProperties::temperatureCoefficient},
+        {"restitution", &MuIProperties::restitution},
+        {"pivTemperatureLoss", &MuIProperties::pivTemperatureLoss},
+    };
+    return table;
+}
+
+Member member(const std::string& key)
+{
+    const auto& table = memberTable();
+    const auto it = table.find(key);
+    if (it == table.end())
+    {
+        std::string valid;
+        for (const std::string& k : MuIProperties::keywords())
+        {
+            valid += (valid.empty() ? "" : " ") + k;
+        }
+        throw Error("unknown muIProperties keyword '" + key + "'; valid keywords: " + valid);
+    }
+    return it->second;
+}
+
+} // namespace
+
+
+MuINumerics MuINumerics::read(const Dictionary& controlDict, double particleDiameter)
+{
+    Dictionary dict = controlDict;
+    dict.setD43(particleDiameter);
+    MuINumerics n;
+    n.binHeight = dict.lookupOrDefault<double>("binHeight", "m", particleDiameter);
+    n.gridPoints = dict.lookupOrDefault<int>("gridPoints", 800);
+    n.tolerance = dict.lookupOrDefault<double>("tolerance", 1e-12);
+    n.maxIterations = dict.lookupOrDefault<int>("maxIterations", 200);
+    if (n.binHeight <= 0.0)
+    {
+        throw dict.error("binHeight must be positive", "binHeight");
+    }
+    if (n.gridPoints < 20)
+    {
+        throw dict.error("gridPoints must be at least 20", "gridPoints");
+    }
+    return n;
+}
+
+
+MuIProperties MuIProperties::read(const Dictionary& source, std::vector<std::string>* warnings)
+{
+    Dictionary dict = source;
+    MuIProperties p;
+    p.particleDiameter = dict.lookup<double>("particleDiameter", "m");
+    dict.setD43(p.particleDiameter);
+    p.slope = dict.lookup<double>("slope", "rad");
+    p.density = dict.lookupOrDefault<double>("density", "kg/m^3", p.density);
+    p.gravity = dict.lookupOrDefault<double>("gravity", "m/s^2", p.gravity);
+    p.solidFraction = dict.lookupOrDefault<double>("solidFraction", p.solidFraction);
+    p.dilatancy = dict.lookupOrDefault<double>("dilatancy", p.dilatancy);
+    p.flowHeight = dict.lookup<double>("flowHeight", "m");
+    p.muS = dict.lookup<double>("muS");
+    p.mu2 = dict.lookup<double>("mu2");
+    p.I0 = dict.lookup<double>("I0");
+    p.rollingResistance = dict.lookupOrDefault<double>("rollingResistance", p.rollingResistance);
+    p.rollingDilation = dict.lookupOrDefault<double>("rollingDilation", p.rollingDilation);
+    p.wallFriction = dict.lookupOrDefault<double>("wallFriction", p.wallFriction);
+    p.channelWidth = dict.lookupOrDefault<double>("channelWidth", "m", p.channelWidth);
+    p.temperatureCoefficient =
+        dict.lookupOrDefault<double>("temperatureCoefficient", p.temperatureCoefficient);
+    p.restitution = dict.lookupOrDefault<double>("restitution", p.restitution);
+    p.pivTemperatureLoss = dict.lookupOrDefault<double>("pivTemperatureLoss", p.pivTemperatureLoss);
+
+    if (p.wallFriction > 0.0 && p.channelWidth <= 0.0)
+    {
+        throw dict.error("wallFriction > 0 needs a positive channelWidth", "channelWidth");
+    }
+    try
+    {
+        p.check();
+    }
+    catch (const Error& e)
+    {
+        throw Error(e.message()).at(dict.file(), 0);
+    }
+    if (warnings)
+    {
+        *warnings = dict.unknownKeywords(keywords());
+    }
+    return p;
+}
+
+
+std::vector<std::string> MuIProperties::keywords()
+{
+    std::vector<std::string> keys;
+    for (const auto& [key, m] : memberTable())
+    {
+        keys.push_back(key);
+    }
+    std::sort(keys.begin(), keys.end());
+    return keys;
+}
+
+
+double MuIProperties::get(const std::string& key) const
+{
+    return this->*member(key);
+}
+
+
+void MuIProperties::set(const std::string& key, double value)
+{
+    this->*member(key) = value;
+}
+
+
+void MuIProperties::check() const
+{
+    std::ostringstream msg;
+    if (!(particleDiameter > 0.0)) msg << "particleDiameter must be positive; ";
+    if (!(density > 0.0)) msg << "density must be positive; ";
+    if (!(gravity > 0.0)) msg << "gravity must be positive; ";
+    if (!(slope > 0.0 && slope < 1.5707963267948966)) msg << "slope must be in (0, 90) deg; ";
+    if (!(solidFraction > 0.0 && solidFraction < 1.0)) msg << "solidFraction must be in (0, 1); ";
+    if (!(dilatancy >= 0.0)) msg << "dilatancy must not be negative; ";
+    if (!(flowHeight > 0.0)) msg << "flowHeight must be positive; ";
+    if (!(rollingResistance >= 0.0)) msg << "rollingResistance must not be negative; ";
+    if (!(rollingDilation >= 0.0)) msg << "rollingDilation must not be negative; ";
+    if (!(solidFraction - rollingDilation*rollingResistance > 0.05))
+        msg << "rollingDilation*rollingResistance leaves no solid fraction; ";
+    if (!(wallFriction >= 0.0)) msg << "wallFriction must not be negative; ";
+    if (wallFriction > 0.0 && !(channelWidth > 0.0)) msg << "wallFriction needs channelWidth; ";
+    if (!(temperatureCoefficient >= 0.0)) msg << "temperatureCoefficient must not be negative; ";
+    if (!(restitution >= 0.0 && restitution < 1.0)) msg << "restitution must be in [0, 1); ";
+    if (!(pivTemperatureLoss >= 0.0 && pivTemperatureLoss < 1.0))
+        msg << "pivTemperatureLoss must be in [0, 1); ";
+    if (!(muS >= 0.0 && mu2 > muS && I0 > 0.0)) msg << "need 0 <= muS < mu2 and I0 > 0; ";
+    std::string text = msg.str();
+    if (!text.empty())
+    {
+        text.resize(text.size() - 2);
+        throw Error("muIProperties: " + text);
+    }
+}
+
+} // namespace gf

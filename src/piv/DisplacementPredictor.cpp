@@ -1,0 +1,125 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::DisplacementPredictor (see DisplacementPredictor.hpp).
+\*---------------------------------------------------------------------------*/
+#include "piv/DisplacementPredictor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gf
+{
+
+DisplacementPredictor::DisplacementPredictor(const VectorField& f)
+:
+    grid_(f.grid), u_(f.u), v_(f.v)
+{
+    const int nx = f.nx(), ny = f.ny();
+    std::vector<char> known(f.size());
+    std::size_t nKnown = 0;
+    for (std::size_t k = 0; k < f.size(); ++k)
+    {
+        known[k] = f.flag[k] != VectorFlag::masked && f.flag[k] != VectorFlag::rejected
+                && std::isfinite(u_[k]) && std::isfinite(v_[k]);
+        nKnown += known[k];
+    }
+    if (nKnown == 0)
+    {
+        std::fill(u_.begin(), u_.end(), 0.0);
+        std::fill(v_.begin(), v_.end(), 0.0);
+        return;
+    }
+    while (nKnown < f.size())
+    {
+        std::vector<std::size_t> layer;
+        std::vector<std::pair<double, double>> values;
+        for (int j = 0; j < ny; ++j)
+            for (int i = 0; i < nx; ++i)
+            {
+                const std::size_t k = f.index(i, j);
+                if (known[k]) continue;
+                double su = 0, sv = 0;
+                int n = 0;
+                for (int b = std::max(0, j - 1); b <= std::min(ny - 1, j + 1); ++b)
+                    for (int a = std::max(0, i - 1); a <= std::min(nx - 1, i + 1); ++a)
+                    {
+                        const std::size_t q = f.index(a, b);
+                        if (known[q]) { su += u_[q]; sv += v_[q]; ++n; }
+                    }
+                if (n) { layer.push_back(k); values.emplace_back(su / n, sv / n); }
+            }
+        for (std::size_t m = 0; m < layer.size(); ++m)
+        {
+            u_[layer[m]] = values[m].first;
+            v_[layer[m]] = values[m].second;
+            known[layer[m]] = 1;
+        }
+        nKnown += layer.size();
+    }
+}
+
+void DisplacementPredictor::at(double x, double y, double& u, double& v) const
+{
+    if (zero()) { u = v = 0.0; return; }
+    const double gx = std::clamp((x - grid_.centreX(0)) / grid_.step, 0.0, double(grid_.nx - 1));
+    const double gy = std::clamp((y - grid_.centreY(0)) / grid_.step, 0.0, double(grid_.ny - 1));
+    const int i0 = std::min(static_cast<int>(gx), std::max(0, grid_.nx - 2));
+    const int j0 = std::min(static_cast<int>(gy), std::max(0, grid_.ny - 2));
+    const int i1 = std::min(i0 + 1, grid_.nx - 1), j1 = std::min(j0 + 1, grid_.ny - 1);
+    const double fx = gx - i0, fy = gy - j0;
+    auto idx = [&](int i, int j) { return static_cast<std::size_t>(j) * grid_.nx + i; };
+    auto lerp2 = [&](const std::vector<double>& q)
+    {
+        return (1 - fy) * ((1 - fx) * q[idx(i0, j0)] + fx * q[idx(i1, j0)])
+             + fy * ((1 - fx) * q[idx(i0, j1)] + fx * q[idx(i1, j1)]);
+    };
+    u = lerp2(u_);
+    v = lerp2(v_);
+}
+
+void DisplacementPredictor::toPixels(int width, int height, PivImage& du, PivImage& dv) const
+{
+    du = PivImage(width, height);
+    dv = PivImage(width, height);
+    if (zero()) return;
+    // Column weights are the same for every row: compute them once.
+    std::vector<int> i0s(width), i1s(width);
+    std::vector<double> fxs(width);
+    for (int x = 0; x < width; ++x)
+    {
+        const double gx = std::clamp((x - grid_.centreX(0)) / grid_.step, 0.0, double(grid_.nx - 1));
+        const int i0 = std::min(static_cast<int>(gx), std::max(0, grid_.nx - 2));
+        i0s[x] = i0;
+        i1s[x] = std::min(i0 + 1, grid_.nx - 1);
+        fxs[x] = gx - i0;
+    }
+    #pragma omp parallel for schedule(static)
+    for (int y = 0; y < height; ++y)
+    {
+        const double gy = std::clamp((y - grid_.centreY(0)) / grid_.step, 0.0, double(grid_.ny - 1));
+        const int j0 = std::min(static_cast<int>(gy), std::max(0, grid_.ny - 2));
+        const int j1 = std::min(j0 + 1, grid_.ny - 1);
+        const double fy = gy - j0;
+        const double* u0 = u_.data() + static_cast<std::size_t>(j0) * grid_.nx;
+        const double* u1 = u_.data() + static_cast<std::size_t>(j1) * grid_.nx;
+        const double* v0 = v_.data() + static_cast<std::size_t>(j0) * grid_.nx;
+        const double* v1 = v_.data() + static_cast<std::size_t>(j1) * grid_.nx;
+        float* ru = du.row(y);
+        float* rv = dv.row(y);
+        for (int x = 0; x < width; ++x)
+        {
+            const int i0 = i0s[x], i1 = i1s[x];
+            const double fx = fxs[x];
+            ru[x] = static_cast<float>
+            (
+                (1 - fy) * ((1 - fx) * u0[i0] + fx * u0[i1]) + fy * ((1 - fx) * u1[i0] + fx * u1[i1])
+            );
+            rv[x] = static_cast<float>
+            (
+                (1 - fy) * ((1 - fx) * v0[i0] + fx * v0[i1]) + fy * ((1 - fx) * v1[i0] + fx * v1[i1])
+            );
+        }
+    }
+}
+
+} // namespace gf

@@ -1,0 +1,55 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::FftCorrelator: cross-correlation of two interrogation windows through
+    FFTW single-precision real-to-complex transforms,
+        R(s) = sum_x a(x) b(x + s) = IFFT( conj(FFT a) . FFT b ),
+    so the peak sits at the displacement of b relative to a.
+
+    Modes (run-time selection by keyword):
+        circular   window size P = W (periodic wrap-around; PIVlab's default)
+        linear     windows zero-padded to P = 2W (no wrap-around)
+
+    The plane is P x P, row-major, zero displacement at index (P/2, P/2).
+    Plans are made once per plane size and per thread (FFTW's planner is
+    serialised by a mutex; execution is thread-safe), and reused.
+
+Usage
+    gf::FftCorrelator corr(32, gf::FftCorrelator::Mode::circular);
+    std::vector<float> plane(corr.planeSize() * corr.planeSize());
+    corr.correlate(windowA, windowB, plane.data());   // W*W floats each
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace gf
+{
+
+class FftCorrelator
+{
+public:
+    enum class Mode { circular, linear };
+
+    FftCorrelator(int windowSize, Mode mode = Mode::circular);
+
+    int windowSize() const { return windowSize_; }
+    int planeSize() const { return planeSize_; }
+    Mode mode() const { return mode_; }
+
+    //- a, b: windowSize^2 floats (mean already removed); plane: planeSize^2 floats
+    void correlate(const float* a, const float* b, float* plane) const;
+
+    static Mode modeFromName(const std::string& name);
+    static std::vector<std::string> modeNames();   //!< sorted
+
+    //- Plan the transforms for this size on the calling thread now (optional)
+    void prepare() const;
+
+private:
+    int windowSize_;
+    int planeSize_;
+    Mode mode_;
+};
+
+} // namespace gf

@@ -1,0 +1,187 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::MultiPassPiv (see MultiPassPiv.hpp).
+\*---------------------------------------------------------------------------*/
+#include "piv/MultiPassPiv.hpp"
+
+#include "caseDict/Error.hpp"
+#include "piv/CorrelationPeak.hpp"
+#include "piv/DisplacementPredictor.hpp"
+#include "piv/FftCorrelator.hpp"
+#include "piv/GlobalStdFilter.hpp"
+#include "piv/ImageDeformer.hpp"
+#include "piv/NormalisedMedianTest.hpp"
+#include "piv/OutlierReplacement.hpp"
+#include "piv/PeakRatioFilter.hpp"
+#include "piv/SubPixelFit.hpp"
+#include "piv/WindowExtractor.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace gf
+{
+
+MultiPassPiv::MultiPassPiv(const PivSettings& settings)
+:
+    settings_(settings)
+{
+    settings_.check();
+}
+
+VectorField MultiPassPiv::correlatePass
+(
+    const PivImage& a, const PivImage& b, const PivMask& mask, int windowSize,
+    const DisplacementPredictor& predictor
+) const
+{
+    const WindowGrid grid = WindowGrid::make(a.width(), a.height(), windowSize, settings_.overlap);
+    VectorField field(grid);
+    const FftCorrelator correlator(windowSize, settings_.correlation);
+    const SubPixelFit subPixel(settings_.subPixel);
+    const int W = windowSize;
+    const int P = correlator.planeSize();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const long n = static_cast<long>(grid.count());
+
+    #pragma omp parallel
+    {
+        std::vector<float> wa(static_cast<std::size_t>(W) * W), wb(wa.size());
+        std::vector<float> plane(static_cast<std::size_t>(P) * P);
+        correlator.prepare();
+
+        #pragma omp for schedule(static)
+        for (long k = 0; k < n; ++k)
+        {
+            const int i = static_cast<int>(k % grid.nx), j = static_cast<int>(k / grid.nx);
+            const int x0 = grid.windowX(i), y0 = grid.windowY(j);
+            double pu = 0.0, pv = 0.0;
+            predictor.at(grid.centreX(i), grid.centreY(j), pu, pv);
+
+            if
+            (
+                !mask.empty()
+             && maskedFraction(mask, a.width(), x0, y0, W) > settings_.maskedFractionLimit
+            )
+            {
+                field.u[k] = field.v[k] = nan;
+                field.flag[k] = VectorFlag::masked;
+                continue;
+            }
+            const WindowStats sa = extractWindow(a, x0, y0, W, mask, wa.data());
+            const WindowStats sb = extractWindow(b, x0, y0, W, mask, wb.data());
+            // texture-free: no fluctuation above float round-off of the mean
+            auto flat = [W](const WindowStats& s)
+            {
+                const double scale = std::max(1e-30, s.mean * s.mean);
+                return !(s.sumSquares > 1e-10 * scale * W * W);
+            };
+            field.u[k] = pu;
+            field.v[k] = pv;
+            if (flat(sa) || flat(sb))
+            {
+                field.flag[k] = VectorFlag::rejected;
+                continue;
+            }
+            correlator.correlate(wa.data(), wb.data(), plane.data());
+            if (settings_.disableAutocorrelation)
+            {
+                float lowest = plane[0];
+                for (float value : plane) lowest = std::min(lowest, value);
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx)
+                        plane[(P / 2 + dy) * P + (P / 2 + dx)] = lowest;
+            }
+            const CorrelationPeak peak = CorrelationPeak::find(plane.data(), P);
+            field.peakRatio[k] = peak.peakRatio();
+            field.correlation[k] = peak.value / std::sqrt(sa.sumSquares * sb.sumSquares);
+            if (peak.onBorder)
+            {
+                field.flag[k] = VectorFlag::rejected;
+                continue;
+            }
+            const SubPixelResult s = subPixel.fit(plane.data(), P, peak);
+            const double u = pu + (peak.ix - P / 2) + s.dx;
+            const double v = pv + (peak.iy - P / 2) + s.dy;
+            if (!std::isfinite(u) || !std::isfinite(v))
+            {
+                field.flag[k] = VectorFlag::rejected;
+                continue;
+            }
+            field.u[k] = u;
+            field.v[k] = v;
+        }
+    }
+    return field;
+}
+
+void MultiPassPiv::validate(VectorField& field) const
+{
+    if (settings_.medianTest)
+    {
+        NormalisedMedianTest
+        (
+            settings_.medianThreshold, settings_.medianEpsilon, settings_.medianNeighbourhood
+        ).apply(field);
+    }
+    GlobalStdFilter(settings_.stdThreshold).apply(field);
+    PeakRatioFilter(settings_.peakRatioThreshold).apply(field);
+    OutlierReplacement().apply(field);
+}
+
+VectorField MultiPassPiv::process(const PivImage& a, const PivImage& b, const PivMask& mask)
+{
+    if (a.width() != b.width() || a.height() != b.height())
+    {
+        throw Error
+        (
+            "the images of a pair differ in size: " + std::to_string(a.width()) + "x"
+          + std::to_string(a.height()) + " and " + std::to_string(b.width()) + "x"
+          + std::to_string(b.height()) + " px"
+        );
+    }
+    if (!mask.empty() && mask.size() != a.size())
+    {
+        throw Error("the mask does not have the size of the images");
+    }
+    settings_.check(a.width(), a.height());
+    passFields_.clear();
+
+    const ImageDeformer deformer(settings_.interpolation);
+    DisplacementPredictor predictor;
+    for (std::size_t p = 0; p < settings_.windowSizes.size(); ++p)
+    {
+        VectorField field;
+        if (predictor.zero())
+        {
+            field = correlatePass(a, b, mask, settings_.windowSizes[p], predictor);
+        }
+        else
+        {
+            PivImage du, dv;
+            predictor.toPixels(a.width(), a.height(), du, dv);
+            const double fa = settings_.symmetricDeformation ? -0.5 : 0.0;
+            const double fb = settings_.symmetricDeformation ? 0.5 : 1.0;
+            const PivImage b2 = deformer.deform(b, du, dv, fb);
+            if (fa != 0.0)
+            {
+                const PivImage a2 = deformer.deform(a, du, dv, fa);
+                field = correlatePass(a2, b2, mask, settings_.windowSizes[p], predictor);
+            }
+            else
+            {
+                field = correlatePass(a, b2, mask, settings_.windowSizes[p], predictor);
+            }
+        }
+        validate(field);
+        passFields_.push_back(field);
+        if (p + 1 < settings_.windowSizes.size())
+        {
+            predictor = DisplacementPredictor(field);
+        }
+    }
+    return passFields_.back();
+}
+
+} // namespace gf

@@ -1,0 +1,106 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::NormalisedMedianTest (see NormalisedMedianTest.hpp).
+\*---------------------------------------------------------------------------*/
+#include "piv/NormalisedMedianTest.hpp"
+
+#include "caseDict/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace gf
+{
+
+namespace
+{
+
+double median(double* begin, double* end)
+{
+    const std::ptrdiff_t n = end - begin;
+    double* mid = begin + n / 2;
+    std::nth_element(begin, mid, end);
+    if (n % 2 == 1) return *mid;
+    const double upper = *mid;
+    const double lower = *std::max_element(begin, mid);
+    return 0.5 * (lower + upper);
+}
+
+} // namespace
+
+NormalisedMedianTest::NormalisedMedianTest(double threshold, double epsilon, int neighbourhood)
+:
+    threshold_(threshold), epsilon_(epsilon), radius_(neighbourhood / 2)
+{
+    if (neighbourhood != 3 && neighbourhood != 5)
+    {
+        throw Error
+        (
+            "normalised median neighbourhood " + std::to_string(neighbourhood)
+          + " is not one of 3, 5"
+        );
+    }
+    if (!(threshold > 0.0)) throw Error("normalised median threshold must be > 0");
+    if (!(epsilon >= 0.0)) throw Error("normalised median epsilon must be >= 0");
+}
+
+double NormalisedMedianTest::residual(const VectorField& f, int i, int j) const
+{
+    double us[24], vs[24], du[24], dv[24];
+    int n = 0;
+    for (int b = j - radius_; b <= j + radius_; ++b)
+    {
+        if (b < 0 || b >= f.ny()) continue;
+        for (int a = i - radius_; a <= i + radius_; ++a)
+        {
+            if (a < 0 || a >= f.nx() || (a == i && b == j)) continue;
+            const std::size_t k = f.index(a, b);
+            if (f.flag[k] != VectorFlag::valid) continue;
+            us[n] = f.u[k];
+            vs[n] = f.v[k];
+            ++n;
+        }
+    }
+    if (n < 3) return std::numeric_limits<double>::quiet_NaN();
+    std::copy(us, us + n, du);
+    std::copy(vs, vs + n, dv);
+    const double um = median(du, du + n);
+    const double vm = median(dv, dv + n);
+    for (int k = 0; k < n; ++k)
+    {
+        du[k] = std::abs(us[k] - um);
+        dv[k] = std::abs(vs[k] - vm);
+    }
+    const double ru = median(du, du + n);
+    const double rv = median(dv, dv + n);
+    const std::size_t k = f.index(i, j);
+    const double nu = std::abs(f.u[k] - um) / (ru + epsilon_);
+    const double nv = std::abs(f.v[k] - vm) / (rv + epsilon_);
+    return std::sqrt(nu * nu + nv * nv);
+}
+
+std::size_t NormalisedMedianTest::apply(VectorField& f) const
+{
+    std::vector<char> reject(f.size(), 0);
+    #pragma omp parallel for schedule(static)
+    for (int j = 0; j < f.ny(); ++j)
+    {
+        for (int i = 0; i < f.nx(); ++i)
+        {
+            const std::size_t k = f.index(i, j);
+            if (f.flag[k] != VectorFlag::valid) continue;
+            const double r = residual(f, i, j);
+            reject[k] = (r > threshold_);
+        }
+    }
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < f.size(); ++k)
+    {
+        if (reject[k]) { f.flag[k] = VectorFlag::rejected; ++n; }
+    }
+    return n;
+}
+
+} // namespace gf

@@ -1,0 +1,145 @@
+/*---------------------------------------------------------------------------*\
+Description
+    PivSettings::read: the correlation chain's part of system/pivDict
+    (docs/dictionaries.md, section system/pivDict).
+
+        windowSizes (4 2 1 0.5) [d43];     // or (64 32 16 8) [px]
+        overlap     0.5;
+        correlation circular;              // circular | linear
+        subPixel    gauss2x3;              // gauss2x3 | gauss2D | centroid
+        deformation { interpolation spline; images symmetric; }
+        disableAutocorrelation no;
+        validation
+        {
+            normalisedMedian { threshold 2; epsilon 0.1 [px]; neighbourhood 3; }
+            stdThreshold 7;
+            peakRatioThreshold 0;
+        }
+        mask { maskedFraction 0.5; ... }
+
+    Window sizes in [d43] are converted with d43 and the pixel size, then
+    rounded to the nearest even number of pixels.
+\*---------------------------------------------------------------------------*/
+#include "piv/PivSettings.hpp"
+
+#include "caseDict/Dictionary.hpp"
+
+#include <cmath>
+
+namespace gf
+{
+
+namespace
+{
+
+//- The unit text written after a list value: "(64 32) [px]" -> "px"
+std::string unitOf(const Entry& e)
+{
+    std::string text;
+    bool inside = false;
+    for (const Token& t : e.tokens)
+    {
+        if (t.kind == Token::Kind::punctuation && t.text == "[") { inside = true; continue; }
+        if (t.kind == Token::Kind::punctuation && t.text == "]") break;
+        if (inside) text += t.text;
+    }
+    return text;
+}
+
+} // namespace
+
+PivSettings PivSettings::read(const Dictionary& dict, double pixelSize, double d43)
+{
+    PivSettings s;
+    const Entry& sizes = dict.lookupEntry("windowSizes");
+    const std::string unitText = unitOf(sizes);
+    if (unitText.empty())
+    {
+        throw dict.error("keyword 'windowSizes' needs a unit: [px] or [d43]", "windowSizes");
+    }
+    std::vector<double> pixels;
+    const Unit unit = Unit::parse(unitText);
+    if (unit.dimension == Unit::parse("px").dimension)
+    {
+        pixels = dict.lookup<std::vector<double>>("windowSizes", "px");
+    }
+    else
+    {
+        if (!(pixelSize > 0.0))
+        {
+            throw dict.error("windowSizes in [" + unitText + "] need the pixel size", "windowSizes");
+        }
+        if (unit.d43Power != 0 && !(d43 > 0.0))
+        {
+            throw dict.error
+            (
+                "windowSizes in [d43] need d43: give 'd43' in pivDict or run demChuteFoam "
+                "(dem/chuteGeometry flowD43)", "windowSizes"
+            );
+        }
+        Dictionary copy = dict;
+        if (d43 > 0.0) copy.setD43(d43);
+        for (double metres : copy.lookup<std::vector<double>>("windowSizes", "m"))
+        {
+            pixels.push_back(metres / pixelSize);
+        }
+    }
+    s.windowSizes.clear();
+    for (double p : pixels)
+    {
+        s.windowSizes.push_back(2 * static_cast<int>(std::lround(0.5 * p)));
+    }
+
+    s.overlap = dict.lookupOrDefault<double>("overlap", 0.5);
+    s.correlation = FftCorrelator::modeFromName
+    (
+        dict.lookupChoiceOrDefault("correlation", FftCorrelator::modeNames(), "circular")
+    );
+    s.subPixel = SubPixelFit::methodFromName
+    (
+        dict.lookupChoiceOrDefault("subPixel", SubPixelFit::methodNames(), "gauss2x3")
+    );
+    const Dictionary deformation = dict.subOrEmptyDict("deformation");
+    s.interpolation = ImageDeformer::interpolationFromName
+    (
+        deformation.lookupChoiceOrDefault
+        (
+            "interpolation", ImageDeformer::interpolationNames(), "spline"
+        )
+    );
+    s.symmetricDeformation =
+        deformation.lookupChoiceOrDefault("images", {"second", "symmetric"}, "symmetric")
+     == "symmetric";
+    s.disableAutocorrelation = dict.lookupOrDefault<bool>("disableAutocorrelation", false);
+
+    const Dictionary validation = dict.subOrEmptyDict("validation");
+    if (validation.found("normalisedMedian") && !validation.isDict("normalisedMedian"))
+    {
+        s.medianTest = validation.lookup<bool>("normalisedMedian");
+    }
+    else
+    {
+        const Dictionary median = validation.subOrEmptyDict("normalisedMedian");
+        s.medianTest = median.lookupOrDefault<bool>("enabled", true);
+        s.medianThreshold = median.lookupOrDefault<double>("threshold", 2.0);
+        s.medianEpsilon = median.found("epsilon")
+            ? median.lookup<double>("epsilon", "px") : 0.1;
+        s.medianNeighbourhood = median.lookupOrDefault<int>("neighbourhood", 3);
+    }
+    s.stdThreshold = validation.lookupOrDefault<double>("stdThreshold", 7.0);
+    s.peakRatioThreshold = validation.lookupOrDefault<double>("peakRatioThreshold", 0.0);
+    s.maskedFractionLimit =
+        dict.subOrEmptyDict("mask").lookupOrDefault<double>("maskedFraction", 0.5);
+
+    try
+    {
+        s.check();
+    }
+    catch (const Error& e)
+    {
+        throw dict.error(e.message(), "windowSizes");
+    }
+    return s;
+}
+
+} // namespace gf

@@ -1,0 +1,69 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::PivSettings checks (see PivSettings.hpp).
+\*---------------------------------------------------------------------------*/
+#include "piv/PivSettings.hpp"
+
+#include "caseDict/Error.hpp"
+
+#include <string>
+
+namespace gf
+{
+
+void PivSettings::check() const
+{
+    if (windowSizes.empty()) throw Error("the pass list (windowSizes) is empty");
+    if (static_cast<int>(windowSizes.size()) > maxPasses)
+    {
+        throw Error
+        (
+            std::to_string(windowSizes.size()) + " passes given; at most "
+          + std::to_string(maxPasses) + " are allowed"
+        );
+    }
+    for (std::size_t p = 0; p < windowSizes.size(); ++p)
+    {
+        const int w = windowSizes[p];
+        if (w < 4 || w % 2 != 0)
+        {
+            throw Error("window size " + std::to_string(w) + " px must be even and at least 4 px");
+        }
+        if (p > 0 && w > windowSizes[p - 1])
+        {
+            throw Error
+            (
+                "the pass list grows: pass " + std::to_string(p + 1) + " has window "
+              + std::to_string(w) + " px after " + std::to_string(windowSizes[p - 1])
+              + " px; windows must not grow from pass to pass"
+            );
+        }
+    }
+    if (!(overlap >= 0.0 && overlap < 1.0))
+    {
+        throw Error("overlap " + std::to_string(overlap) + " is outside [0, 1)");
+    }
+    if (medianNeighbourhood != 3 && medianNeighbourhood != 5)
+    {
+        throw Error("median neighbourhood " + std::to_string(medianNeighbourhood)
+                  + " is not one of 3, 5");
+    }
+}
+
+void PivSettings::check(int width, int height) const
+{
+    check();
+    for (int w : windowSizes)
+    {
+        if (w > width || w > height)
+        {
+            throw Error
+            (
+                "window size " + std::to_string(w) + " px is larger than the image ("
+              + std::to_string(width) + "x" + std::to_string(height) + " px)"
+            );
+        }
+    }
+}
+
+} // namespace gf

@@ -1,0 +1,68 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::PivSettings: everything the multi-pass chain needs, in pixels, and
+    its check against an image size. Read from system/pivDict by
+    PivSettings::read (PivDictReader.cpp), or filled in code (tests, bench).
+
+    Property              | Description                                | Default
+    windowSizes           | per pass, <= 4, non-increasing, even [px]  | (64 32 16)
+    overlap               | window overlap fraction                    | 0.5
+    correlation           | circular | linear (zero-padded)            | circular
+    subPixel              | gauss2x3 | gauss2D | centroid              | gauss2x3
+    interpolation         | image deformation: spline|bicubic|bilinear | spline
+                            (bilinear/bicubic leave a 0.02-0.03 px bias on
+                            3 px particles: measured, test_piv_multipass)
+    deformation           | symmetric (A and B by half) | second (B)   | symmetric
+    disableAutocorrelation| suppress the zero-displacement peak        | no
+    median{threshold, epsilon [px], neighbourhood 3|5}                 | 2, 0.1, 3
+    stdThreshold          | global std filter, <= 0 disables           | 7
+    peakRatioThreshold    | reject below, <= 1 disables                | 0
+    maskedFractionLimit   | windows more masked than this get no vector| 0.5
+
+Usage
+    gf::PivSettings s;  s.windowSizes = {64, 32, 16};
+    s.check(width, height);          // gf::Error on a bad configuration
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "piv/FftCorrelator.hpp"
+#include "piv/ImageDeformer.hpp"
+#include "piv/SubPixelFit.hpp"
+
+#include <vector>
+
+namespace gf
+{
+
+class Dictionary;
+
+struct PivSettings
+{
+    static constexpr int maxPasses = 4;   // paper §2.4: at most 4 passes
+
+    std::vector<int> windowSizes{64, 32, 16};
+    double overlap = 0.5;
+    FftCorrelator::Mode correlation = FftCorrelator::Mode::circular;
+    SubPixelFit::Method subPixel = SubPixelFit::Method::gauss2x3;
+    ImageDeformer::Interpolation interpolation = ImageDeformer::Interpolation::spline;
+    bool symmetricDeformation = true;
+    bool disableAutocorrelation = false;
+
+    bool medianTest = true;
+    double medianThreshold = 2.0;
+    double medianEpsilon = 0.1;            // px, Westerweel & Scarano 2005
+    int medianNeighbourhood = 3;
+    double stdThreshold = 7.0;             // PIVlab's default
+    double peakRatioThreshold = 0.0;
+    double maskedFractionLimit = 0.5;
+
+    //- Throws gf::Error for an empty, too long or growing pass list, odd or
+    //  too small windows, or a window larger than the image
+    void check(int width, int height) const;
+    void check() const;
+
+    //- From a pivDict; window sizes in [px] or [d43] (needs d43 and pixelSize)
+    static PivSettings read(const Dictionary& pivDict, double pixelSize, double d43);
+};
+
+} // namespace gf

@@ -1,0 +1,340 @@
+/*---------------------------------------------------------------------------*\
+Description
+    Known-answer tests of each step of the PIV chain: window grid, FFT
+    correlation (integer circular shift exact, linear mode), peak finding with
+    border rejection and peak ratio, sub-pixel fits, normalised median test,
+    global std and peak-ratio filters, replacement, predictor and deformation.
+\*---------------------------------------------------------------------------*/
+#include "piv/CorrelationPeak.hpp"
+#include "piv/DisplacementPredictor.hpp"
+#include "piv/FftCorrelator.hpp"
+#include "piv/GlobalStdFilter.hpp"
+#include "piv/ImageDeformer.hpp"
+#include "piv/NormalisedMedianTest.hpp"
+#include "piv/OutlierReplacement.hpp"
+#include "piv/PeakRatioFilter.hpp"
+#include "piv/SubPixelFit.hpp"
+#include "piv/SyntheticImages.hpp"
+#include "piv/WindowExtractor.hpp"
+#include "piv/WindowGrid.hpp"
+#include "caseDict/Error.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace gf;
+
+namespace
+{
+
+std::vector<float> randomWindow(int W, unsigned seed)
+{
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    std::vector<float> w(W * W);
+    for (float& v : w) v = u(rng);
+    float mean = 0;
+    for (float v : w) mean += v;
+    mean /= w.size();
+    for (float& v : w) v -= mean;
+    return w;
+}
+
+// b(x) = a(x - s), periodically
+std::vector<float> circularShift(const std::vector<float>& a, int W, int sx, int sy)
+{
+    std::vector<float> b(W * W);
+    for (int y = 0; y < W; ++y)
+        for (int x = 0; x < W; ++x)
+            b[y * W + x] = a[((y - sy + W) % W) * W + (x - sx + W) % W];
+    return b;
+}
+
+// A 2D Gaussian peak sampled on a plane, centred at (P/2 + cx, P/2 + cy)
+std::vector<float> gaussianPlane(int P, double cx, double cy, double sigma, double base = 0.0)
+{
+    std::vector<float> plane(P * P);
+    for (int y = 0; y < P; ++y)
+        for (int x = 0; x < P; ++x)
+        {
+            const double dx = x - (P / 2 + cx), dy = y - (P / 2 + cy);
+            plane[y * P + x] = base + std::exp(-(dx * dx + dy * dy) / (2 * sigma * sigma));
+        }
+    return plane;
+}
+
+VectorField uniformField(int nx, int ny, double u, double v)
+{
+    WindowGrid g;
+    g.windowSize = 16; g.step = 8; g.nx = nx; g.ny = ny;
+    VectorField f(g);
+    for (std::size_t k = 0; k < f.size(); ++k) { f.u[k] = u; f.v[k] = v; f.peakRatio[k] = 3; }
+    return f;
+}
+
+} // namespace
+
+TEST(PivWindowGrid, CountsCentresAndErrors)
+{
+    const WindowGrid g = WindowGrid::make(100, 60, 32, 0.5);
+    EXPECT_EQ(g.step, 16);
+    EXPECT_EQ(g.nx, 5);           // (100 - 32)/16 + 1
+    EXPECT_EQ(g.ny, 2);
+    EXPECT_EQ(g.originX, 2);      // (100 - 96)/2: grid centred
+    EXPECT_DOUBLE_EQ(g.centreX(0), 2 + 15.5);
+    EXPECT_THROW(WindowGrid::make(100, 60, 64, 0.5), Error);   // larger than the image
+    EXPECT_THROW(WindowGrid::make(100, 60, 16, 1.0), Error);
+}
+
+TEST(PivCorrelator, IntegerCircularShiftIsExact)
+{
+    for (int W : {8, 16, 32})
+    {
+        FftCorrelator corr(W);
+        const auto a = randomWindow(W, 7 + W);
+        for (auto [sx, sy] : std::vector<std::pair<int, int>>{{3, -2}, {-1, 1}, {0, 0}, {W / 2 - 1, -(W / 2 - 1)}})
+        {
+            const auto b = circularShift(a, W, sx, sy);
+            std::vector<float> plane(W * W);
+            corr.correlate(a.data(), b.data(), plane.data());
+            const CorrelationPeak p = CorrelationPeak::find(plane.data(), W);
+            EXPECT_EQ(p.ix - W / 2, sx) << "W " << W;
+            EXPECT_EQ(p.iy - W / 2, sy) << "W " << W;
+            double ss = 0;
+            for (float v : a) ss += v * v;
+            // circular correlation of a window with its own shift: the peak is the energy
+            EXPECT_NEAR(p.value, ss, 1e-4 * ss);
+        }
+    }
+}
+
+TEST(PivCorrelator, LinearModeIsZeroPaddedAndFindsShift)
+{
+    const int W = 16;
+    FftCorrelator corr(W, FftCorrelator::Mode::linear);
+    EXPECT_EQ(corr.planeSize(), 32);
+    // a localised blob, shifted without wrap-around
+    std::vector<float> a(W * W, 0.0f), b(W * W, 0.0f);
+    for (int y = 4; y < 8; ++y) for (int x = 5; x < 9; ++x) a[y * W + x] = 1.0f;
+    for (int y = 4; y < 8; ++y) for (int x = 5; x < 9; ++x) b[(y + 3) * W + (x - 4)] = 1.0f;
+    std::vector<float> plane(32 * 32);
+    corr.correlate(a.data(), b.data(), plane.data());
+    const CorrelationPeak p = CorrelationPeak::find(plane.data(), 32);
+    EXPECT_EQ(p.ix - 16, -4);
+    EXPECT_EQ(p.iy - 16, 3);
+    EXPECT_NEAR(p.value, 16.0, 1e-4);
+    EXPECT_EQ(FftCorrelator::modeFromName("linear"), FftCorrelator::Mode::linear);
+    EXPECT_THROW(FftCorrelator::modeFromName("phase"), Error);
+    EXPECT_THROW(FftCorrelator(15), Error);
+}
+
+TEST(PivPeak, BorderPeakIsRejectedAndRatioMeasured)
+{
+    const int P = 16;
+    auto plane = gaussianPlane(P, 2, 1, 1.0);
+    // a second peak of height 0.5 far away
+    plane[2 * P + 2] = 0.5f;
+    CorrelationPeak p = CorrelationPeak::find(plane.data(), P);
+    EXPECT_FALSE(p.onBorder);
+    EXPECT_EQ(p.ix, P / 2 + 2);
+    EXPECT_NEAR(p.peakRatio(), (1.0 - p.minValue) / (0.5 - p.minValue), 1e-6);
+    auto edge = gaussianPlane(P, -P / 2, 0, 1.0);   // peak at column 0
+    EXPECT_TRUE(CorrelationPeak::find(edge.data(), P).onBorder);
+}
+
+TEST(PivSubPixel, GaussianFitsRecoverAGaussianPeak)
+{
+    const int P = 16;
+    for (auto [cx, cy] : std::vector<std::pair<double, double>>{{0.3, -0.4}, {-0.45, 0.2}, {0.0, 0.49}})
+    {
+        const auto plane = gaussianPlane(P, cx, cy, 1.2);
+        const CorrelationPeak p = CorrelationPeak::find(plane.data(), P);
+        for (auto m : {SubPixelFit::Method::gauss2x3, SubPixelFit::Method::gauss2D})
+        {
+            const SubPixelResult r = SubPixelFit(m).fit(plane.data(), P, p);
+            EXPECT_FALSE(r.fallback);
+            EXPECT_NEAR(p.ix - P / 2 + r.dx, cx, 1e-5);
+            EXPECT_NEAR(p.iy - P / 2 + r.dy, cy, 1e-5);
+        }
+        // the centroid is biased towards the cell centre but has the right sign
+        const SubPixelResult c = SubPixelFit(SubPixelFit::Method::centroid).fit(plane.data(), P, p);
+        const double x = p.ix - P / 2 + c.dx;
+        EXPECT_LT(std::abs(x - cx), 0.3);
+        EXPECT_GE(x * cx, 0.0);
+    }
+}
+
+TEST(PivSubPixel, FallsBackToCentroidWhenTheLogIsUndefined)
+{
+    const int P = 8;
+    std::vector<float> plane(P * P, 0.0f);
+    plane[4 * P + 4] = 1.0f;
+    plane[4 * P + 5] = 0.5f;   // left neighbour 0, min 0: ln 0 undefined
+    const CorrelationPeak p = CorrelationPeak::find(plane.data(), P);
+    const SubPixelResult r = SubPixelFit().fit(plane.data(), P, p);
+    EXPECT_TRUE(r.fallback);
+    EXPECT_NEAR(r.dx, 0.5 / 1.5, 1e-6);
+    EXPECT_NEAR(r.dy, 0.0, 1e-9);
+    EXPECT_THROW(SubPixelFit::methodFromName("parabola"), Error);
+}
+
+TEST(PivValidation, MedianTestCatchesPlantedOutliers)
+{
+    VectorField f = uniformField(12, 10, 2.0, -1.0);
+    std::mt19937 rng(3);
+    std::normal_distribution<double> noise(0.0, 0.03);
+    for (std::size_t k = 0; k < f.size(); ++k) { f.u[k] += noise(rng); f.v[k] += noise(rng); }
+    const std::vector<std::size_t> planted{f.index(3, 3), f.index(7, 5), f.index(0, 0), f.index(11, 9)};
+    f.u[planted[0]] += 2.0;
+    f.v[planted[1]] -= 1.5;
+    f.u[planted[2]] = -4.0;
+    f.v[planted[3]] = 6.0;
+    const std::size_t n = NormalisedMedianTest(2.0, 0.1, 3).apply(f);
+    EXPECT_EQ(n, planted.size());
+    for (std::size_t k : planted) EXPECT_EQ(f.flag[k], VectorFlag::rejected);
+
+    // 5x5 neighbourhood finds them too; a gentle linear gradient is not rejected
+    VectorField g = uniformField(12, 10, 0, 0);
+    for (int j = 0; j < 10; ++j) for (int i = 0; i < 12; ++i) g.u[g.index(i, j)] = 0.3 * j;
+    g.u[g.index(5, 5)] += 1.0;
+    EXPECT_EQ(NormalisedMedianTest(2.0, 0.1, 5).apply(g), 1u);
+    EXPECT_EQ(g.flag[g.index(5, 5)], VectorFlag::rejected);
+    EXPECT_THROW(NormalisedMedianTest(2.0, 0.1, 4), Error);
+}
+
+TEST(PivValidation, StdAndPeakRatioFilters)
+{
+    VectorField f = uniformField(10, 10, 1.0, 0.0);
+    std::mt19937 rng(5);
+    std::normal_distribution<double> noise(0.0, 0.1);
+    for (std::size_t k = 0; k < f.size(); ++k) f.u[k] += noise(rng);
+    f.u[17] = 30.0;
+    EXPECT_EQ(GlobalStdFilter(5.0).apply(f), 1u);
+    EXPECT_EQ(f.flag[17], VectorFlag::rejected);
+    EXPECT_EQ(GlobalStdFilter(0.0).apply(f), 0u);
+    f.peakRatio[40] = 1.1;
+    EXPECT_EQ(PeakRatioFilter(1.3).apply(f), 1u);
+    EXPECT_EQ(f.flag[40], VectorFlag::rejected);
+}
+
+TEST(PivValidation, ReplacementInterpolatesAndFlags)
+{
+    VectorField f = uniformField(9, 9, 0, 0);
+    for (int j = 0; j < 9; ++j) for (int i = 0; i < 9; ++i) f.u[f.index(i, j)] = i;  // linear in x
+    for (int j = 3; j <= 5; ++j)
+        for (int i = 3; i <= 5; ++i) { f.u[f.index(i, j)] = 99; f.flag[f.index(i, j)] = VectorFlag::rejected; }
+    f.flag[f.index(0, 8)] = VectorFlag::masked;
+    f.u[f.index(0, 8)] = NAN;
+    EXPECT_EQ(OutlierReplacement(50).apply(f), 9u);
+    for (int j = 3; j <= 5; ++j)
+        for (int i = 3; i <= 5; ++i)
+        {
+            EXPECT_EQ(f.flag[f.index(i, j)], VectorFlag::replaced);
+            EXPECT_NEAR(f.u[f.index(i, j)], i, 0.05);
+        }
+    EXPECT_EQ(f.flag[f.index(0, 8)], VectorFlag::masked);   // masked stays masked
+
+    // nothing valid to interpolate from: masked with NaN, never valid
+    VectorField g = uniformField(4, 4, 0, 0);
+    for (auto& fl : g.flag) fl = VectorFlag::rejected;
+    OutlierReplacement().apply(g);
+    for (std::size_t k = 0; k < g.size(); ++k)
+    {
+        EXPECT_EQ(g.flag[k], VectorFlag::masked);
+        EXPECT_TRUE(std::isnan(g.u[k]));
+    }
+}
+
+TEST(PivPredictor, InterpolatesBetweenCentresAndHoldsOutside)
+{
+    const WindowGrid grid = WindowGrid::make(64, 64, 16, 0.5);   // centres 7.5, 15.5, ...
+    VectorField f(grid);
+    for (int j = 0; j < f.ny(); ++j)
+        for (int i = 0; i < f.nx(); ++i)
+        {
+            f.u[f.index(i, j)] = 0.1 * grid.centreX(i);
+            f.v[f.index(i, j)] = -0.2 * grid.centreY(j);
+        }
+    f.flag[f.index(2, 2)] = VectorFlag::masked;   // filled for the predictor
+    f.u[f.index(2, 2)] = NAN;
+    DisplacementPredictor pred(f);
+    double u, v;
+    pred.at(20.0, 30.0, u, v);
+    EXPECT_NEAR(u, 2.0, 0.15);   // hole at (2,2) filled by neighbour mean
+    EXPECT_NEAR(v, -6.0, 1e-9);
+    pred.at(40.0, 40.0, u, v);
+    EXPECT_NEAR(u, 4.0, 1e-9);
+    pred.at(0.0, 0.0, u, v);     // outside the centres: the edge value
+    EXPECT_NEAR(u, 0.75, 1e-9);
+    PivImage du, dv;
+    pred.toPixels(64, 64, du, dv);
+    EXPECT_NEAR(du(40, 40), 4.0, 1e-5);
+    EXPECT_NEAR(dv(40, 63), -0.2 * grid.centreY(grid.ny - 1), 1e-5);
+}
+
+TEST(PivDeformer, ShiftsAPlaneAndASmoothImage)
+{
+    PivImage img(32, 32);
+    for (int y = 0; y < 32; ++y) for (int x = 0; x < 32; ++x) img(x, y) = 2.0f * x + 3.0f * y;
+    PivImage du(32, 32, 1.25f), dv(32, 32, -0.5f);
+    for (auto m : {ImageDeformer::Interpolation::bilinear, ImageDeformer::Interpolation::bicubic})
+    {
+        const PivImage out = ImageDeformer(m).deform(img, du, dv, 1.0);
+        // a linear ramp is reproduced exactly by both kernels
+        EXPECT_NEAR(out(10, 10), 2.0 * 11.25 + 3.0 * 9.5, 1e-4);
+    }
+    // bicubic is closer than bilinear on a smooth, curved image
+    PivImage s(64, 64);
+    for (int y = 0; y < 64; ++y) for (int x = 0; x < 64; ++x) s(x, y) = std::sin(0.4 * x) * std::cos(0.3 * y);
+    PivImage zu(64, 64, 0.5f), zv(64, 64, 0.25f);
+    double eLin = 0, eCub = 0;
+    const PivImage lin = ImageDeformer(ImageDeformer::Interpolation::bilinear).deform(s, zu, zv, 1.0);
+    const PivImage cub = ImageDeformer(ImageDeformer::Interpolation::bicubic).deform(s, zu, zv, 1.0);
+    for (int y = 8; y < 56; ++y)
+        for (int x = 8; x < 56; ++x)
+        {
+            const double truth = std::sin(0.4 * (x + 0.5)) * std::cos(0.3 * (y + 0.25));
+            eLin = std::max(eLin, std::abs(lin(x, y) - truth));
+            eCub = std::max(eCub, std::abs(cub(x, y) - truth));
+        }
+    EXPECT_LT(eCub, 0.3 * eLin);
+    EXPECT_LT(eLin, 0.05);
+    EXPECT_THROW(ImageDeformer::interpolationFromName("lanczos"), Error);
+}
+
+TEST(PivWindow, ExtractRemovesMeanAndHonoursMask)
+{
+    PivImage img(8, 8, 5.0f);
+    img(2, 2) = 9.0f;
+    std::vector<float> w(16);
+    PivMask none;
+    WindowStats s = extractWindow(img, 0, 0, 4, none, w.data());
+    EXPECT_NEAR(s.mean, 5.25, 1e-9);
+    EXPECT_NEAR(w[2 * 4 + 2], 3.75, 1e-6);
+    PivMask mask(64, 0);
+    mask[2 * 8 + 2] = 1;
+    s = extractWindow(img, 0, 0, 4, mask, w.data());
+    EXPECT_NEAR(s.mean, 5.0, 1e-9);
+    EXPECT_NEAR(s.sumSquares, 0.0, 1e-12);   // texture-free once the masked pixel is out
+    EXPECT_NEAR(s.maskedFraction, 1.0 / 16, 1e-12);
+}
+
+TEST(PivSynthetic, SeededAndShifted)
+{
+    SyntheticImages::Options o;
+    o.seed = 11;
+    auto [a, b] = SyntheticImages(o).pair(64, 48, [](double, double) { return std::pair{0.0, 0.0}; });
+    auto [c, d] = SyntheticImages(o).pair(64, 48, [](double, double) { return std::pair{0.0, 0.0}; });
+    ASSERT_EQ(a.width(), 64);
+    double diff = 0, sum = 0;
+    for (std::size_t k = 0; k < a.size(); ++k)
+    {
+        diff += std::abs(a.data()[k] - b.data()[k]) + std::abs(a.data()[k] - c.data()[k]);
+        sum += a.data()[k];
+    }
+    EXPECT_EQ(diff, 0.0);          // zero displacement: B == A; same seed: same image
+    // about density * area * (pi d^2 / 8) * mean scale of intensity
+    EXPECT_NEAR(sum / (64 * 48), 0.05 * M_PI * 9 / 8 * 0.75, 0.03);
+}

@@ -125,10 +125,9 @@ SteadyStateDetector::intervals(const std::vector<Sample>& samples) const
         out[k].start = t0 + k*options_.interval;
         out[k].end = t0 + (k + 1)*options_.interval;
     }
-    const double tiny = 1e-9*options_.interval;
     for (const Sample& s : samples)
     {
-        const int k = int(std::floor((s.time - t0 + tiny)/options_.interval));
+        const int k = intervalOf(s.time, t0);
         if (k < 0 || k >= int(out.size()))
         {
             continue;
@@ -155,6 +154,12 @@ SteadyStateDetector::intervals(const std::vector<Sample>& samples) const
         iv.agreesWithPrevious = k > 0 && agree(out[k - 1], iv);
     }
     return out;
+}
+
+
+int SteadyStateDetector::intervalOf(double t, double t0) const
+{
+    return int(std::floor((t - t0)/options_.interval + 1e-9));
 }
 
 
@@ -229,7 +234,13 @@ SteadyStateDetector::Window SteadyStateDetector::detect(const std::vector<Sample
         w.end = w.intervals[last].end;
         if (options_.maximumDuration > 0)
         {
-            w.end = std::min(w.end, w.start + options_.maximumDuration);
+            const int whole = std::max
+            (
+                options_.minimumIntervals,
+                int(std::floor(options_.maximumDuration/options_.interval + 1e-9))
+            );
+            w.lastInterval = std::min(last, first + whole - 1);
+            w.end = w.intervals[w.lastInterval].end;
         }
         return w;
     }

@@ -17,7 +17,8 @@ Description
     The window is the earliest run of agreeing consecutive intervals that
     holds at least `minimumIntervals` intervals and passes the trend check;
     it starts at the start of the run's first interval and ends at the end of
-    its last (or after `maximumDuration`, when that is set). A run that fails
+    its last (or after `maximumDuration`, rounded down to whole intervals,
+    when that is set). A run that fails
     the trend check is retried without its first interval.
 
     A frame's sample (sampleOf): the weighted mean and standard deviation of
@@ -95,6 +96,9 @@ public:
 
     //- Samples in time order; throws gf::Error on bad options or unsorted times
     Window detect(const std::vector<Sample>& samples) const;
+
+    //- Interval of a time t of a record that starts at t0 (as detect() counts)
+    int intervalOf(double t, double t0) const;
 
     //- Interval statistics alone
     std::vector<Interval> intervals(const std::vector<Sample>& samples) const;

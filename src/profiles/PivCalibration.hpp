@@ -1,0 +1,74 @@
+/*---------------------------------------------------------------------------*\
+Description
+    The paper's PIV calibration (§3.2.2, Fig 7): over every height bin of
+    every view of every case, pair the DEM truth of the slice a view sees
+    (postProcessing/granularProfiles/demSV1/profiles.dat) with the PIV of
+    that view (pivSV1/profiles.dat), and fit through the origin
+
+        velocity_DEM = a velocity_PIV        (vx against u)
+        T_DEM2D      = k T_PIV               (T2D against T)
+
+    with R^2, the share of points within 10 % and 20 % of the fit, and a
+    bootstrap 95 % interval on k (OriginFit). A bin is used when both sides
+    are finite (NaN bins are skipped, never zero) and the DEM solid fraction
+    there is at least minSolidFraction (bins above the free surface hold a
+    few saltating grains, not a flow). The DEM and PIV tables must have the
+    same binHeight and bins that line up, or gf::Error names both files.
+
+Usage
+    gf::PivCalibration c;
+    c.minSolidFraction = 0.05;
+    for (const auto& dir : cases) c.addCase(dir);
+    c.fit();
+    gf::atomicWriteText(tree.constant()/"pivCalibration", c.dictionaryText());
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "caseTree/CaseTree.hpp"
+#include "caseTree/DatWriter.hpp"
+#include "profiles/OriginFit.hpp"
+
+#include <string>
+#include <vector>
+
+namespace gf
+{
+
+class PivCalibration
+{
+public:
+    struct Pair
+    {
+        int caseIndex = 0;
+        std::string view;
+        double zD43 = 0;
+        double demVelocity = 0, pivVelocity = 0;
+        double demTemperature = 0, pivTemperature = 0;
+    };
+
+    double minSolidFraction = 0.05;
+    int resamples = 2000;
+    std::uint64_t seed = 1;
+
+    std::vector<std::string> cases;
+    std::vector<Pair> pairs;
+    int skippedBins = 0;
+    OriginFit velocity, temperature;
+
+    //- Every pivSV*/profiles.dat of the case with its demSV*; gf::Error when none
+    void addCase(const fs::path& caseDir);
+    //- One pair of tables; returns the number of pairs added
+    int addTables(int caseIndex, const std::string& view, const fs::path& demFile,
+                  const fs::path& pivFile);
+
+    void fit();
+
+    //- constant/pivCalibration, OpenFOAM syntax with a FoamFile header
+    std::string dictionaryText() const;
+    //- One row per pair (case index, view number, zD43, velocities, temperatures, k T_PIV)
+    DatTable pairTable() const;
+    //- Fig 7 style: velocity, T and corrected T correlations
+    std::string plotScript(const std::string& pairsFile, const std::string& png) const;
+};
+
+} // namespace gf

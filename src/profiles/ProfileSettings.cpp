@@ -1,0 +1,238 @@
+#include "profiles/ProfileSettings.hpp"
+
+#include "caseDict/Error.hpp"
+
+#include <sstream>
+
+namespace gf
+{
+
+namespace
+{
+
+std::optional<Dictionary> readIfPresent(const CaseTree& tree, const fs::path& relative,
+                                        double d43)
+{
+    if (!tree.has(relative))
+    {
+        return std::nullopt;
+    }
+    Dictionary d = Dictionary::read(tree.display(tree.root()/relative));
+    if (d43 > 0)
+    {
+        d.setD43(d43);
+    }
+    return d;
+}
+
+} // namespace
+
+
+ProfileSettings ProfileSettings::read(const CaseTree& tree, const std::string& source)
+{
+    ProfileSettings s;
+    s.tree_ = &tree;
+
+    const auto geometry = readIfPresent(tree, "dem/chuteGeometry", 0.0);
+    auto post = readIfPresent(tree, "system/postProcessDict", 0.0);
+    if (geometry)
+    {
+        s.hasGeometry = true;
+        s.xLength = geometry->lookup<double>("xLength", "m");
+        s.yLow = geometry->lookup<double>("yLow", "m");
+        s.yHigh = geometry->lookup<double>("yHigh", "m");
+        s.baseTop = geometry->lookup<double>("baseTop", "m");
+        s.d43 = geometry->lookup<double>("flowD43", "m");
+    }
+    if (post && post->found("d43"))
+    {
+        s.d43 = post->lookup<double>("d43", "m");
+    }
+    if (!(s.d43 > 0))
+    {
+        throw Error("the flow d43 is unknown: no dem/chuteGeometry (run demChuteFoam) and no "
+                    "'d43' in system/postProcessDict").at(tree.display(tree.root()/"dem/chuteGeometry"));
+    }
+    if (post)
+    {
+        post->setD43(s.d43);
+        if (post->found("baseTop"))
+        {
+            s.baseTop = post->lookup<double>("baseTop", "m");
+        }
+        else if (!geometry)
+        {
+            throw post->error("keyword 'baseTop' is needed when there is no dem/chuteGeometry");
+        }
+    }
+    else if (!geometry)
+    {
+        throw Error("no dem/chuteGeometry and no system/postProcessDict giving d43 and baseTop")
+            .at(tree.display(tree.root()/"system/postProcessDict"));
+    }
+
+    const Dictionary empty("postProcessDict");
+    const Dictionary& p = post ? *post : empty;
+    s.binHeight = p.lookupOrDefault<double>("binHeight", "m", s.d43);
+    if (!(s.binHeight > 0))
+    {
+        throw p.error("binHeight must be positive", "binHeight");
+    }
+    if (p.found("steadyWindow"))
+    {
+        const auto w = p.lookup<std::vector<double>>("steadyWindow", "s");
+        if (w.size() != 2 || !(w[1] > w[0]))
+        {
+            throw p.error("steadyWindow must be (t0 t1) with t1 > t0, in [s]", "steadyWindow");
+        }
+        s.steadyWindow = std::make_pair(w[0], w[1]);
+    }
+
+    const Dictionary steady = p.subOrEmptyDict("steadyState");
+    s.steadyState.interval = steady.lookupOrDefault<double>("interval", "s", 0.25);
+    s.steadyState.tolerance = steady.lookupOrDefault<double>
+    (
+        "tolerance", source == "dem" ? demTolerance : footageTolerance
+    );
+    s.steadyState.heightTolerance = steady.lookupOrDefault<double>("heightTolerance", 0.10);
+    s.steadyState.trendDuration = steady.lookupOrDefault<double>("trendDuration", "s", 1.0);
+    s.steadyState.minimumIntervals = steady.lookupOrDefault<int>("minimumIntervals", 2);
+    s.steadyState.maximumDuration = steady.lookupOrDefault<double>("duration", "s", 0.0);
+
+    const Dictionary transient = p.subOrEmptyDict("transient");
+    s.columnWidth = transient.lookupOrDefault<double>("columnWidth", "m", defaultColumnWidth*s.d43);
+    s.regionWidth = transient.lookupOrDefault<double>("regionWidth", "m", defaultRegionWidth*s.d43);
+    if (transient.found("columnCentre"))
+    {
+        s.columnCentre = transient.lookup<double>("columnCentre", "m");
+    }
+
+    s.depthOfField = defaultDepthOfField*s.d43;
+    if (const auto camera = readIfPresent(tree, "constant/cameraProperties", s.d43))
+    {
+        s.depthOfField = camera->lookupOrDefault<double>("depthOfField", "m", s.depthOfField);
+    }
+
+    if (tree.has("constant/pivCalibration"))
+    {
+        const auto calibration = readIfPresent(tree, "constant/pivCalibration", s.d43);
+        s.pivCalibrationFile = tree.display(tree.root()/"constant/pivCalibration");
+        s.temperatureFactor = calibration->lookup<double>("temperatureFactor");
+    }
+    return s;
+}
+
+
+ProfileSettings::Slice ProfileSettings::wholeDomain() const
+{
+    if (!hasGeometry)
+    {
+        throw Error("DEM profiles need dem/chuteGeometry (run demChuteFoam first)");
+    }
+    std::ostringstream d;
+    d << "whole width, y from " << yLow << " to " << yHigh << " m";
+    return {"dem", yLow, yHigh, d.str()};
+}
+
+
+std::string ProfileSettings::wallOf(const std::string& view) const
+{
+    std::string wall = view == "SV2" ? "yHigh" : "yLow";
+    const fs::path info = fs::path("images")/view/"viewInfo";
+    for (const fs::path& file : {info, fs::path("constant/cameraProperties")})
+    {
+        if (!tree_ || !tree_->has(file))
+        {
+            continue;
+        }
+        Dictionary d = Dictionary::read(tree_->display(tree_->root()/file));
+        const Entry* e = file == info ? d.findEntry("wall") : d.findPath("views/" + view + "/wall");
+        if (e && !e->tokens.empty())
+        {
+            const std::string& first = e->tokens.front().text;
+            if (first == "yLow" || first == "yHigh")
+            {
+                return first;
+            }
+            if (e->tokens.front().kind == Token::Kind::number)
+            {
+                // a coordinate: the nearer wall (a bare number is taken as metres)
+                const double y = e->tokens.front().number();
+                return std::abs(y - yLow) <= std::abs(y - yHigh) ? "yLow" : "yHigh";
+            }
+            throw Error("wall of view " + view + " must be yLow or yHigh, found '" + first + "'")
+                .at(e->file, e->line);
+        }
+    }
+    return wall;
+}
+
+
+ProfileSettings::Slice ProfileSettings::viewSlice(const std::string& view) const
+{
+    wholeDomain();
+    const std::string wall = wallOf(view);
+    // the depth of field the renderer used for this view, when it says so
+    double depth = depthOfField;
+    const fs::path info = fs::path("images")/view/"viewInfo";
+    if (tree_ && tree_->has(info))
+    {
+        Dictionary d = Dictionary::read(tree_->display(tree_->root()/info));
+        d.setD43(d43);
+        depth = d.lookupOrDefault<double>("depthOfField", "m", depth);
+    }
+    Slice s;
+    s.name = "dem" + view;
+    if (wall == "yLow")
+    {
+        s.yMin = yLow;
+        s.yMax = yLow + depth;
+    }
+    else
+    {
+        s.yMin = yHigh - depth;
+        s.yMax = yHigh;
+    }
+    std::ostringstream d;
+    d << "view " << view << ": centres within " << depth << " m of the wall " << wall
+      << " (y from " << s.yMin << " to " << s.yMax << " m)";
+    s.description = d.str();
+    return s;
+}
+
+
+double ProfileSettings::cameraValue
+(
+    const std::string& view, const std::string& key, const std::string& units
+) const
+{
+    const fs::path info = fs::path("images")/view/"viewInfo";
+    for (const fs::path& file : {info, fs::path("constant/cameraProperties")})
+    {
+        if (tree_->has(file))
+        {
+            Dictionary d = Dictionary::read(tree_->display(tree_->root()/file));
+            d.setD43(d43);
+            if (d.found(key))
+            {
+                return d.lookup<double>(key, units);
+            }
+        }
+    }
+    throw Error("keyword '" + key + "' is in neither " + tree_->display(tree_->root()/info)
+                + " nor constant/cameraProperties").forKeyword(key);
+}
+
+
+double ProfileSettings::pixelSize(const std::string& view) const
+{
+    return cameraValue(view, "pixelSize", "m");
+}
+
+
+double ProfileSettings::frameRate(const std::string& view) const
+{
+    return cameraValue(view, "frameRate", "Hz");
+}
+
+} // namespace gf

@@ -1,0 +1,93 @@
+/*---------------------------------------------------------------------------*\
+Description
+    Everything granularProfiles reads from a case, in SI:
+
+    dem/chuteGeometry (written by demChuteFoam; optional for footage)
+        xLength yLow yHigh baseTop [m], flowD43 [m]
+    system/postProcessDict (optional)
+        Property        | Description                                  | Required | Default           | Units
+        binHeight       | height of a profile bin                      | no       | 1 [d43]           | length
+        baseTop         | base of the bins (footage without DEM)       | no       | chuteGeometry     | length
+        d43             | flow d43 (footage without DEM)               | no       | chuteGeometry     | length
+        steadyWindow    | (t0 t1): skip detection, use this window      | no       | detected          | time
+        steadyState     | {interval tolerance heightTolerance trendDuration minimumIntervals duration}
+        transient       | {columnWidth regionWidth columnCentre}       | no       | 23, 10 [d43]; centre of the data
+    constant/cameraProperties (optional)
+        depthOfField [d43 or m] (default 2 d43), pixelSize, frameRate,
+        views { SV1 { wall yLow; } SV2 { wall yHigh; } } (defaults SV1 yLow, SV2 yHigh)
+    images/<view>/viewInfo (optional, preferred for pixelSize, frameRate, depthOfField)
+    constant/pivCalibration (optional): temperatureFactor k
+
+Usage
+    gf::ProfileSettings s = gf::ProfileSettings::read(tree, "dem");
+    gf::HeightBins bins = s.bins(zTop);
+    gf::ProfileSettings::Slice sv1 = s.viewSlice("SV1");
+    double toMetresPerSecond = s.pixelSize("SV1")*s.frameRate("SV1");
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "caseTree/CaseTree.hpp"
+#include "profiles/HeightBins.hpp"
+#include "profiles/SteadyStateDetector.hpp"
+
+#include <optional>
+#include <string>
+#include <utility>
+
+namespace gf
+{
+
+class ProfileSettings
+{
+public:
+    //- The paper's steady-state tolerances (§2.1, §2.3, after Arran et al. 2024)
+    static constexpr double demTolerance = 0.05;
+    static constexpr double footageTolerance = 0.10;
+    //- Paper §2.5 / §3.3.2 defaults, in d43
+    static constexpr double defaultColumnWidth = 23.0;
+    static constexpr double defaultRegionWidth = 10.0;
+    static constexpr double defaultDepthOfField = 2.0;
+
+    struct Slice
+    {
+        std::string name;          //!< dem, demSV1, demSV2
+        double yMin = 0, yMax = 0;
+        std::string description;
+    };
+
+    //- `source`: "dem" or "piv" (chooses the default steady-state tolerance)
+    static ProfileSettings read(const CaseTree& tree, const std::string& source);
+
+    double d43 = 0;
+    double baseTop = 0;
+    double binHeight = 0;
+    bool hasGeometry = false;
+    double xLength = 0, yLow = 0, yHigh = 0;
+    double depthOfField = 0;
+    std::optional<std::pair<double, double>> steadyWindow;   //!< given in postProcessDict
+    SteadyStateDetector::Options steadyState;
+    double columnWidth = 0, regionWidth = 0;
+    std::optional<double> columnCentre;
+    std::optional<double> temperatureFactor;                 //!< k of constant/pivCalibration
+    std::string pivCalibrationFile;
+
+    HeightBins bins(double zTop) const { return HeightBins::covering(baseTop, binHeight, zTop); }
+
+    //- Whole width and the near-wall slices of the views (needs dem/chuteGeometry)
+    Slice wholeDomain() const;
+    Slice viewSlice(const std::string& view) const;
+    //- "yLow" or "yHigh"
+    std::string wallOf(const std::string& view) const;
+
+    //- From images/<view>/viewInfo, else constant/cameraProperties; gf::Error when neither has it
+    double pixelSize(const std::string& view) const;
+    double frameRate(const std::string& view) const;
+
+private:
+    double cameraValue(const std::string& view, const std::string& key,
+                       const std::string& units) const;
+
+    const CaseTree* tree_ = nullptr;
+};
+
+} // namespace gf

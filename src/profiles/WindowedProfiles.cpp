@@ -1,0 +1,111 @@
+#include "profiles/WindowedProfiles.hpp"
+
+#include "caseDict/Error.hpp"
+
+#include <sstream>
+
+namespace gf
+{
+
+WindowedProfiles::WindowedProfiles
+(
+    const HeightBins& bins, int subsets, const SteadyStateDetector::Options& options,
+    const std::optional<std::pair<double, double>>& window
+)
+:
+    bins_(bins),
+    subsets_(subsets),
+    detector_(options),
+    given_(window),
+    inGivenWindow_(subsets, ProfileAccumulator(bins))
+{}
+
+
+void WindowedProfiles::addFrame
+(
+    double time, const std::vector<ProfileAccumulator>& subsets,
+    const SteadyStateDetector::Sample& sample
+)
+{
+    if (int(subsets.size()) != subsets_)
+    {
+        throw Error("a frame brings " + std::to_string(subsets.size()) + " subsets, expected "
+                    + std::to_string(subsets_));
+    }
+    if (!samples_.empty() && !(time > samples_.back().time))
+    {
+        std::ostringstream msg;
+        msg << "frames are not in increasing time order at t = " << time << " s";
+        throw Error(msg.str());
+    }
+    SteadyStateDetector::Sample s = sample;
+    s.time = time;
+    samples_.push_back(s);
+
+    if (given_)
+    {
+        const double tiny = 1e-9*(given_->second - given_->first);
+        if (time >= given_->first - tiny && time <= given_->second + tiny)
+        {
+            for (int k = 0; k < subsets_; ++k) inGivenWindow_[k].merge(subsets[k]);
+            ++framesInGiven_;
+        }
+        return;
+    }
+    const int interval = detector_.intervalOf(time, samples_.front().time);
+    while (int(perInterval_.size()) <= interval)
+    {
+        perInterval_.emplace_back(subsets_, ProfileAccumulator(bins_));
+    }
+    for (int k = 0; k < subsets_; ++k) perInterval_[interval][k].merge(subsets[k]);
+}
+
+
+WindowedProfiles::Result WindowedProfiles::finish() const
+{
+    Result r;
+    r.framesSeen = int(samples_.size());
+    if (samples_.empty())
+    {
+        throw Error("no frames to average");
+    }
+    r.firstTime = samples_.front().time;
+    r.lastTime = samples_.back().time;
+    r.profiles.assign(subsets_, ProfileAccumulator(bins_));
+    if (given_)
+    {
+        r.windowGiven = true;
+        r.window.found = true;
+        r.window.start = given_->first;
+        r.window.end = given_->second;
+        r.window.intervals = detector_.intervals(samples_);
+        if (framesInGiven_ == 0)
+        {
+            std::ostringstream msg;
+            msg << "no frame lies in the steady window " << given_->first << " to "
+                << given_->second << " s (frames span " << r.firstTime << " to " << r.lastTime
+                << " s)";
+            throw Error(msg.str()).forKeyword("steadyWindow");
+        }
+        r.profiles = inGivenWindow_;
+        r.frames = framesInGiven_;
+        return r;
+    }
+    r.window = detector_.detect(samples_);
+    if (!r.window.found)
+    {
+        std::ostringstream msg;
+        msg << "no steady window in " << r.firstTime << " to " << r.lastTime << " s: "
+            << r.window.reason << " (give one as steadyWindow (t0 t1) [s] in "
+            << "system/postProcessDict, or use -transient)";
+        throw Error(msg.str());
+    }
+    for (int i = r.window.firstInterval; i <= r.window.lastInterval; ++i)
+    {
+        for (int k = 0; k < subsets_; ++k) r.profiles[k].merge(perInterval_[i][k]);
+    }
+    r.frames = r.profiles.front().frames();
+    return r;
+}
+
+} // namespace gf

@@ -1,0 +1,64 @@
+/*---------------------------------------------------------------------------*\
+Description
+    Time-averaged profiles over a steady window, in one pass over the frames.
+    Each frame brings one ProfileAccumulator per subset (e.g. whole domain,
+    SV1 slice, SV2 slice) and one steady-state sample. Frames are pooled per
+    steady-state interval as they come (WeightedMoments merge exactly), so the
+    frames need not be kept; once the window is known its intervals are
+    pooled into the profile of each subset. With a given window, frames with
+    t0 <= t <= t1 are pooled and no detection is done.
+
+Usage
+    gf::WindowedProfiles w(bins, 3, settings.steadyState, settings.steadyWindow);
+    for (frame ...) w.addFrame(t, {whole, sv1, sv2}, gf::SteadyStateDetector::sampleOf(...));
+    gf::WindowedProfiles::Result r = w.finish();     // gf::Error when no steady window
+    r.window.start, r.window.end, r.profiles[1], r.frames
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "profiles/ProfileAccumulator.hpp"
+#include "profiles/SteadyStateDetector.hpp"
+
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace gf
+{
+
+class WindowedProfiles
+{
+public:
+    struct Result
+    {
+        SteadyStateDetector::Window window;
+        bool windowGiven = false;
+        std::vector<ProfileAccumulator> profiles;   //!< pooled over the window, per subset
+        int frames = 0;                             //!< frames in the window
+        int framesSeen = 0;
+        double firstTime = 0, lastTime = 0;
+    };
+
+    WindowedProfiles(const HeightBins& bins, int subsets,
+                     const SteadyStateDetector::Options& options,
+                     const std::optional<std::pair<double, double>>& window = std::nullopt);
+
+    //- Frames in increasing time order; one accumulator per subset
+    void addFrame(double time, const std::vector<ProfileAccumulator>& subsets,
+                  const SteadyStateDetector::Sample& sample);
+
+    //- Throws gf::Error (with the detector's reason) when no window holds frames
+    Result finish() const;
+
+private:
+    HeightBins bins_;
+    int subsets_;
+    SteadyStateDetector detector_;
+    std::optional<std::pair<double, double>> given_;
+    std::vector<SteadyStateDetector::Sample> samples_;
+    std::vector<std::vector<ProfileAccumulator>> perInterval_;   //!< [interval][subset]
+    std::vector<ProfileAccumulator> inGivenWindow_;
+    int framesInGiven_ = 0;
+};
+
+} // namespace gf

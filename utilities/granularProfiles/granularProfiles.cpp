@@ -1,0 +1,391 @@
+/*---------------------------------------------------------------------------*\
+Application
+    granularProfiles
+
+Description
+    Velocity, variance and granular-temperature profiles of a case at height
+    intervals of binHeight (1 d43) above the rough base (paper §2.5):
+
+    -source dem        DEM truth from dem/frames: volume-weighted means and
+                       variances, T_2D (eq 2), T_3D (eq 1), solid fraction, for
+                       the whole domain (subset dem) and the near-wall slices
+                       seen by the side views (demSV1, demSV2: centres within
+                       depthOfField of the wall)
+    -source piv        PIV of one view (-view SV1, subset pivSV1): valid vectors
+                       only, T_PIV = 1/2 <u'^2 + w'^2> (eqs 3-4) about each bin's
+                       time mean; also k T_PIV when constant/pivCalibration exists
+    -transient         frame by frame instead (flows that never become steady):
+                       mean velocity over a columnWidth column, T from the
+                       spatial variance in a regionWidth region of the same frame
+
+    The steady window is system/postProcessDict's steadyWindow, or for PIV of
+    synthetic footage the window of the DEM profiles (like for like), or the
+    paper's criterion (SteadyStateDetector). It is written in each header.
+
+    Output: postProcessing/granularProfiles/<subset>/profiles.dat (or
+    transient.dat), steadyState.dat (interval statistics), a gnuplot script
+    beside each and the PNG it draws.
+
+Usage
+    granularProfiles -case cases/chuteFixed38 -source dem
+    granularProfiles -case cases/chuteFixed38 -source piv -view SV1
+    granularProfiles -case cases/erodible -source piv -view SV1 -transient
+\*---------------------------------------------------------------------------*/
+#include "caseTree/Application.hpp"
+#include "caseTree/CaseTree.hpp"
+#include "caseTree/DatWriter.hpp"
+#include "dem/FrameFile.hpp"
+#include "profiles/BagnoldFit.hpp"
+#include "profiles/DemProfile.hpp"
+#include "profiles/PivField.hpp"
+#include "profiles/PivSeries.hpp"
+#include "profiles/ProfileSettings.hpp"
+#include "profiles/ProfileTables.hpp"
+#include "profiles/TransientProfiles.hpp"
+#include "profiles/WindowedProfiles.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <iomanip>
+#include <sstream>
+
+using namespace gf;
+
+namespace
+{
+
+const std::string utility = "granularProfiles";
+
+std::string number(double v)
+{
+    std::ostringstream s;
+    s << std::setprecision(8) << v;
+    return s.str();
+}
+
+//- Run gnuplot on `script` in its folder; a missing or failing gnuplot is a warning only
+void drawPlot(const fs::path& script, const Log& log)
+{
+    const std::string command = "cd '" + script.parent_path().string() + "' && gnuplot '"
+                              + script.filename().string() + "' > /dev/null 2>&1";
+    if (std::system(command.c_str()) != 0)
+    {
+        log.warning("gnuplot failed on " + script.string() + " (the data are written; run it by hand)");
+    }
+}
+
+void writeSteadyStateTable(const fs::path& file, const SteadyStateDetector::Window& w,
+                           const std::string& velocityUnits)
+{
+    DatTable t({{"start", "s"}, {"end", "s"}, {"samples", ""}, {"meanVelocity", velocityUnits},
+                {"velocityStd", velocityUnits}, {"flowHeight", "m"}, {"agreesWithPrevious", ""},
+                {"inWindow", ""}});
+    t.addComment("granularProfiles: steady-state intervals (Arran et al. 2024 criterion)");
+    t.addComment("steadyWindow " + number(w.start) + " " + number(w.end) + " [s]");
+    for (std::size_t k = 0; k < w.intervals.size(); ++k)
+    {
+        const auto& iv = w.intervals[k];
+        const bool in = iv.start >= w.start - 1e-12 && iv.end <= w.end + 1e-12;
+        t.addRow({iv.start, iv.end, double(iv.samples), iv.meanVelocity, iv.velocityStd,
+                  iv.flowHeight, iv.agreesWithPrevious ? 1.0 : 0.0, in ? 1.0 : 0.0});
+    }
+    t.write(file);
+}
+
+std::vector<std::string> commonComments(const ProfileSettings& s, const std::string& what,
+                                        const WindowedProfiles::Result& r,
+                                        const std::string& windowFrom)
+{
+    return {
+        "granularProfiles: " + what,
+        "steadyWindow " + number(r.window.start) + " " + number(r.window.end) + " [s]",
+        "steadyWindowFrom " + windowFrom,
+        "frames " + std::to_string(r.frames),
+        "binHeight " + number(s.binHeight) + " [m]",
+        "baseTop " + number(s.baseTop) + " [m]",
+        "d43 " + number(s.d43) + " [m]",
+        "z: bin centre in the chute frame (z = 0 the floor); zD43: bin centre above baseTop in d43"
+    };
+}
+
+void addComments(DatTable& t, const std::vector<std::string>& comments)
+{
+    for (const std::string& c : comments) t.addComment(c);
+}
+
+//- Bagnold fit of a velocity profile, as a header line (the DEM validation reads it)
+std::string bagnoldComment(const DatTable& t, const std::string& velocity)
+{
+    const auto z = t.column("zD43"), v = t.column(velocity);
+    try
+    {
+        const BagnoldFit fit = BagnoldFit::fit(z, v);
+        return "bagnoldFit A " + number(fit.prefactor) + " [d43^-3/2 m/s] h "
+             + number(fit.depth) + " [d43] R2 " + number(fit.r2);
+    }
+    catch (const Error& e)
+    {
+        return "bagnoldFit none (" + e.message() + ")";
+    }
+}
+
+
+int runDem(const CaseTree& tree, const ProfileSettings& s, bool transient, Log& log)
+{
+    const auto frames = listFrames(tree.frames());
+    if (frames.empty())
+    {
+        throw Error("no frames (frame_NNNNNN.gfr) to read (run demChuteFoam first)")
+            .at(tree.display(tree.frames()));
+    }
+    const Frame first = readFrameHeader(frames.front());
+    double zTop = first.box[5];
+    if (!(zTop > s.baseTop))
+    {
+        const Frame f = readFrame(frames.front());
+        zTop = s.baseTop;
+        for (float z : f.z) zTop = std::max(zTop, 2.0*double(z));
+    }
+    const HeightBins bins = s.bins(zTop);
+    const std::vector<ProfileSettings::Slice> slices
+    {
+        s.wholeDomain(), s.viewSlice("SV1"), s.viewSlice("SV2")
+    };
+    std::vector<DemProfile> dem;
+    for (const auto& slice : slices) dem.emplace_back(bins, slice.yMin, slice.yMax, s.xLength);
+
+    log.info("DEM profiles of " + std::to_string(frames.size()) + " frames, "
+             + std::to_string(bins.size()) + " bins of " + number(s.binHeight) + " m");
+    Progress progress("granularProfiles dem", long(frames.size()), log.progressSink());
+
+    if (transient)
+    {
+        const double centre = s.columnCentre.value_or(0.5*s.xLength);
+        std::vector<TransientProfiles> maps;
+        for (std::size_t k = 0; k < slices.size(); ++k)
+        {
+            maps.emplace_back(bins, centre, s.columnWidth, s.regionWidth);
+        }
+        for (const auto& path : frames)
+        {
+            const Frame f = readFrame(path);
+            for (std::size_t k = 0; k < slices.size(); ++k) maps[k].addFrame(f.time, dem[k].samples(f));
+            progress.advance();
+        }
+        progress.finish();
+        for (std::size_t k = 0; k < slices.size(); ++k)
+        {
+            const fs::path dir = tree.postProcessing(utility, slices[k].name);
+            atomicWriteText(dir/"transient.dat", ProfileTables::transientText
+            (
+                maps[k], s.d43, 1.0,
+                {"granularProfiles: transient DEM, " + slices[k].description,
+                 "columnWidth " + number(s.columnWidth) + " [m] regionWidth "
+                 + number(s.regionWidth) + " [m] columnCentre " + number(centre) + " [m]",
+                 "binHeight " + number(s.binHeight) + " [m]", "d43 " + number(s.d43) + " [m]"}
+            ));
+            atomicWriteText(dir/"transient.gp", ProfileTables::transientPlot
+            (
+                "transient.dat", "transient.png", "DEM " + slices[k].name + ": u and T over time"
+            ));
+            drawPlot(dir/"transient.gp", log);
+            log.info("wrote " + tree.display(dir/"transient.dat"));
+        }
+        return 0;
+    }
+
+    WindowedProfiles windowed(bins, int(slices.size()), s.steadyState, s.steadyWindow);
+    for (const auto& path : frames)
+    {
+        const Frame f = readFrame(path);
+        std::vector<ProfileAccumulator> perSlice;
+        for (const DemProfile& d : dem) perSlice.push_back(d.accumulate(f));
+        windowed.addFrame(f.time, perSlice,
+                          SteadyStateDetector::sampleOf(f.time, dem[0].samples(f), s.baseTop));
+        progress.advance();
+    }
+    progress.finish();
+    const WindowedProfiles::Result r = windowed.finish();
+    const std::string from = r.windowGiven ? "postProcessDict" : "detected";
+    log.info("steady window " + number(r.window.start) + " to " + number(r.window.end)
+             + " s (" + from + "), " + std::to_string(r.frames) + " frames");
+
+    std::vector<std::string> files, titles;
+    for (std::size_t k = 0; k < slices.size(); ++k)
+    {
+        const Profile p = r.profiles[k].profile(dem[k].binVolume());
+        DatTable t = ProfileTables::demTable(p, s.d43);
+        addComments(t, commonComments(s, "DEM truth, " + slices[k].name + ": "
+                                         + slices[k].description, r, from));
+        t.addComment(bagnoldComment(t, "vx"));
+        const fs::path dir = tree.postProcessing(utility, slices[k].name);
+        t.write(dir/"profiles.dat");
+        log.info("wrote " + tree.display(dir/"profiles.dat") + " (" + std::to_string(t.rows())
+                 + " bins)");
+        files.push_back("../" + slices[k].name + "/profiles.dat");
+        titles.push_back(slices[k].name);
+    }
+    const fs::path dir = tree.postProcessing(utility, "dem");
+    writeSteadyStateTable(dir/"steadyState.dat", r.window, "m/s");
+    atomicWriteText(dir/"profiles.gp", ProfileTables::demPlot(files, titles, "profiles.png"));
+    drawPlot(dir/"profiles.gp", log);
+    return 0;
+}
+
+
+//- The window of the DEM profiles of the same slice, for like-for-like PIV of synthetic footage
+std::optional<std::pair<double, double>> demWindow(const CaseTree& tree, const std::string& view)
+{
+    for (const std::string& subset : std::vector<std::string>{"dem" + view, "dem"})
+    {
+        const fs::path file = tree.root()/"postProcessing"/utility/subset/"profiles.dat";
+        if (!fs::exists(file)) continue;
+        std::istringstream in(DatTable::read(file).commentValue("steadyWindow"));
+        double t0, t1;
+        if (in >> t0 >> t1 && t1 > t0) return std::make_pair(t0, t1);
+    }
+    return std::nullopt;
+}
+
+
+int runPiv(const CaseTree& tree, ProfileSettings s, const std::string& view, bool transient,
+           bool detect, Log& log)
+{
+    const double frameRate = s.frameRate(view);
+    const double pixelSize = s.pixelSize(view);
+    const double toSI = pixelSize*frameRate;
+    const PivSeries series = PivSeries::list(tree, view, frameRate);
+    PivField first = PivField::read(series.items.front().path);
+    const double zTop = first.z(first.nz - 1);
+    if (!(zTop >= s.baseTop))
+    {
+        throw Error("the PIV grid (z up to " + number(zTop) + " m) lies below baseTop "
+                    + number(s.baseTop) + " m").at(tree.display(series.items.front().path));
+    }
+    const HeightBins bins = s.bins(zTop);
+    const std::string subset = "piv" + view;
+    log.info("PIV profiles of " + view + ": " + std::to_string(series.items.size()) + " fields, "
+             + std::to_string(bins.size()) + " bins; " + number(pixelSize) + " m/px at "
+             + number(frameRate) + " Hz" + (series.timesFromFile ? "" : " (no times.dat: t = index/frameRate)"));
+    Progress progress("granularProfiles " + subset, long(series.items.size()), log.progressSink());
+    const fs::path dir = tree.postProcessing(utility, subset);
+
+    if (transient)
+    {
+        const double centre = s.columnCentre.value_or(0.5*(first.x(0) + first.x(first.nx - 1)));
+        TransientProfiles maps(bins, centre, s.columnWidth, s.regionWidth);
+        for (const auto& item : series.items)
+        {
+            const PivField f = PivField::read(item.path);
+            maps.addFrame(item.time, f.validSamples());
+            progress.advance();
+        }
+        progress.finish();
+        atomicWriteText(dir/"transient.dat", ProfileTables::transientText
+        (
+            maps, s.d43, toSI,
+            {"granularProfiles: transient PIV, view " + view + " (valid vectors only)",
+             "columnWidth " + number(s.columnWidth) + " [m] regionWidth " + number(s.regionWidth)
+             + " [m] columnCentre " + number(centre) + " [m]",
+             "binHeight " + number(s.binHeight) + " [m]", "d43 " + number(s.d43) + " [m]"}
+        ));
+        atomicWriteText(dir/"transient.gp", ProfileTables::transientPlot
+        (
+            "transient.dat", "transient.png", "PIV " + view + ": u and T over time"
+        ));
+        drawPlot(dir/"transient.gp", log);
+        log.info("wrote " + tree.display(dir/"transient.dat"));
+        return 0;
+    }
+
+    std::string from = "postProcessDict";
+    if (!s.steadyWindow && !detect && s.hasGeometry)
+    {
+        if (const auto w = demWindow(tree, view))
+        {
+            s.steadyWindow = w;
+            from = "dem";
+        }
+    }
+    if (!s.steadyWindow) from = "detected";
+
+    WindowedProfiles windowed(bins, 1, s.steadyState, s.steadyWindow);
+    long valid = 0;
+    for (const auto& item : series.items)
+    {
+        const PivField f = PivField::read(item.path);
+        const auto samples = f.validSamples();
+        valid += long(samples.size());
+        ProfileAccumulator acc(bins);
+        acc.addFrame();
+        for (const auto& sample : samples) acc.add(sample);
+        windowed.addFrame(item.time, {acc},
+                          SteadyStateDetector::sampleOf(item.time, samples, s.baseTop));
+        progress.advance();
+    }
+    progress.finish();
+    if (valid == 0)
+    {
+        throw Error("no valid vector (flag 0) in any PIV field of view " + view)
+            .at(tree.display(tree.piv(view)));
+    }
+    const WindowedProfiles::Result r = windowed.finish();
+    log.info("steady window " + number(r.window.start) + " to " + number(r.window.end)
+             + " s (" + from + "), " + std::to_string(r.frames) + " fields");
+
+    const Profile p = r.profiles[0].profile();
+    DatTable t = ProfileTables::pivTable(p, s.d43, toSI, s.temperatureFactor);
+    addComments(t, commonComments(s, "PIV, view " + view + " (valid vectors only, eqs 3-4)", r, from));
+    t.addComment("pixelSize " + number(pixelSize) + " [m] frameRate " + number(frameRate) + " [Hz]");
+    if (s.temperatureFactor)
+    {
+        t.addComment("temperatureFactor " + number(*s.temperatureFactor) + " from "
+                     + s.pivCalibrationFile);
+    }
+    t.write(dir/"profiles.dat");
+    writeSteadyStateTable(dir/"steadyState.dat", r.window, "px/frame");
+    const fs::path demFile = tree.root()/"postProcessing"/utility/("dem" + view)/"profiles.dat";
+    atomicWriteText(dir/"profiles.gp", ProfileTables::pivPlot
+    (
+        "profiles.dat", fs::exists(demFile) ? "../dem" + view + "/profiles.dat" : "",
+        s.temperatureFactor.has_value(), "profiles.png", view
+    ));
+    drawPlot(dir/"profiles.gp", log);
+    log.info("wrote " + tree.display(dir/"profiles.dat") + " (" + std::to_string(t.rows()) + " bins)");
+    return 0;
+}
+
+} // namespace
+
+
+int main(int argc, char** argv)
+{
+    ArgSpec spec(utility, "Velocity, variance and granular-temperature profiles (DEM truth or PIV).");
+    spec.addOption("source", "dem|piv", "DEM frames or PIV fields (default dem)");
+    spec.addOption("view", "NAME", "the side view of -source piv (default SV1)");
+    spec.addBoolOption("transient", "frame-by-frame maps instead of steady-window averages");
+    spec.addBoolOption("detectWindow", "PIV: detect the steady window even when DEM profiles give one");
+    spec.addDictionary("system/postProcessDict");
+    spec.addDictionary("constant/cameraProperties");
+    spec.addDictionary("constant/pivCalibration");
+    spec.addExample("granularProfiles -case cases/chuteFixed38 -source dem");
+    spec.addExample("granularProfiles -case cases/chuteFixed38 -source piv -view SV2");
+    spec.addExample("granularProfiles -case cases/erodible -source piv -transient");
+
+    return runApplication(spec, argc, argv, [](const ArgList& args, Log& log)
+    {
+        const CaseTree tree(args.caseDir());
+        const std::string source = args.optionOrDefault("source", "dem");
+        if (source != "dem" && source != "piv")
+        {
+            throw Error("-source must be one of: dem piv (got '" + source + "')");
+        }
+        const ProfileSettings settings = ProfileSettings::read(tree, source);
+        if (source == "dem")
+        {
+            return runDem(tree, settings, args.found("transient"), log);
+        }
+        return runPiv(tree, settings, args.optionOrDefault("view", "SV1"), args.found("transient"),
+                      args.found("detectWindow"), log);
+    });
+}

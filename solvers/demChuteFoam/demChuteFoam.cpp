@@ -1,0 +1,84 @@
+/*---------------------------------------------------------------------------*\
+Description
+    demChuteFoam: DEM of steady granular chute flow over a fixed rough bed,
+    LAMMPS driven in process through its C library API. Fill, settle, tilt,
+    flow until the paper's steady-state criterion holds, then record frames.
+    See docs/demChuteFoam.md and src/dem/ChuteRun.hpp.
+
+    Exit status: 0 frames recorded; 1 bad input or a LAMMPS error; 2 the flow
+    was not steady by endTime; 3 the flow stopped (jammed).
+
+Usage
+    demChuteFoam -case cases/chuteFixed38
+    mpirun -np 2 demChuteFoam -case cases/chuteFixed38 -parallel
+\*---------------------------------------------------------------------------*/
+
+#include "caseTree/Application.hpp"
+#include "caseTree/CaseTree.hpp"
+#include "dem/ChuteRun.hpp"
+#include "dem/LammpsSession.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace
+{
+
+// LAMMPS calls exit(1) on any error; say which command failed and what LAMMPS said
+void explainLammpsExit()
+{
+    if (!gf::LammpsSession::inCommand())
+    {
+        return;
+    }
+    std::string reason;
+    std::ifstream log(gf::LammpsSession::logFile());
+    for (std::string line; std::getline(log, line);)
+    {
+        if (line.rfind("ERROR", 0) == 0)
+        {
+            reason = line;
+        }
+    }
+    std::cerr << "demChuteFoam: LAMMPS stopped in command '" << gf::LammpsSession::currentCommand()
+              << "'" << (reason.empty() ? "" : ": " + reason) << " (see "
+              << gf::LammpsSession::logFile() << " in the case)" << std::endl;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    gf::ArgSpec spec("demChuteFoam",
+        "DEM of steady chute flow over a fixed rough bed (LAMMPS through its C library API)");
+    spec.allowParallel();
+    spec.addBoolOption("dryRun", "check the dictionaries, print the plan, write nothing");
+    spec.addDictionary("constant/chuteProperties");
+    spec.addDictionary("constant/granularProperties");
+    spec.addDictionary("system/controlDict");
+    spec.addDictionary("system/demDict");
+    spec.addExample("demChuteFoam -case cases/chuteFixed38");
+    spec.addExample("mpirun -np 2 demChuteFoam -case cases/chuteFixed38 -parallel");
+
+    return gf::runApplication(spec, argc, argv, [](const gf::ArgList& args, gf::Log& log)
+    {
+        gf::RunMessages messages;
+        messages.info = [&log](const std::string& s) { log.info(s); };
+        messages.warning = [&log](const std::string& s) { log.warning(s); };
+        messages.progress = log.progressSink();
+        messages.setQuiet = [&log](bool q) { log.quiet = q; };
+
+        gf::ChuteRun run(gf::CaseTree(args.caseDir()), messages);
+        run.prepare();
+        if (args.found("dryRun"))
+        {
+            log.info("dictionaries are valid (dry run: nothing written)");
+            return 0;
+        }
+        std::atexit(explainLammpsExit);
+        return run.execute(args.parallel());
+    });
+}

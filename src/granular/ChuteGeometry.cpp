@@ -1,0 +1,101 @@
+#include "granular/ChuteGeometry.hpp"
+
+#include "caseDict/Dictionary.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace gf
+{
+
+ChuteGeometry ChuteGeometry::fromDict(Dictionary& dict, double flowD43, double maxFlowDiameter)
+{
+    constexpr double pi = 3.14159265358979323846;
+    dict.setD43(flowD43);
+    ChuteGeometry g;
+    g.slope = dict.lookup<double>("slope", "rad");
+    if (!(g.slope > 0) || !(g.slope < 60.0*pi/180.0))
+    {
+        throw dict.error("slope " + std::to_string(g.slope*180.0/pi)
+                         + " deg is outside (0, 60) deg", "slope");
+    }
+    g.size = dict.lookupChoiceOrDefault("size", {"paper", "small"}, "small");
+    if (!dict.isDict("sizes"))
+    {
+        throw dict.error("sub-dictionary 'sizes' (small and paper domains) is missing", "sizes");
+    }
+    const Dictionary& sizes = dict.subDict("sizes");
+    if (!sizes.isDict(g.size))
+    {
+        throw sizes.error("no sub-dictionary '" + g.size + "' for size " + g.size, g.size);
+    }
+    const Dictionary& s = sizes.subDict(g.size);
+    g.length = s.lookup<double>("length", "m");
+    g.width = s.lookup<double>("width", "m");
+    g.depth = s.lookup<double>("depth", "m");
+    for (const char* key : {"length", "width", "depth"})
+    {
+        const double v = s.lookup<double>(key, "m");
+        if (!(v >= 2.0*maxFlowDiameter))
+        {
+            throw s.error(std::string(key) + " must be at least two of the largest flow grains ("
+                          + std::to_string(2.0*maxFlowDiameter) + " m)", key);
+        }
+    }
+    g.packingFraction = dict.lookupOrDefault<double>("packingFraction", 0.58);
+    if (!(g.packingFraction > 0.1) || !(g.packingFraction < 0.74))
+    {
+        throw dict.error("packingFraction must lie in (0.1, 0.74)", "packingFraction");
+    }
+    g.periodic = dict.lookupOrDefault<bool>("periodic", true);
+    if (!g.periodic)
+    {
+        throw dict.error("only a periodic chute is implemented (periodic yes)", "periodic");
+    }
+    if (!dict.isDict("substrate"))
+    {
+        throw dict.error("sub-dictionary 'substrate' is missing", "substrate");
+    }
+    const Dictionary& sub = dict.subDict("substrate");
+    g.substrateType = sub.lookupChoice("type", {"fixed"});
+    if (!sub.isDict("psd"))
+    {
+        throw sub.error("sub-dictionary 'psd' (base size distribution) is missing", "psd");
+    }
+    g.basePsd = ParticleSizeDistribution::fromDict(sub.subDict("psd"));
+    const double smallest = std::min(g.length, g.width);
+    if (!(g.basePsd.maxDiameter() < smallest))
+    {
+        std::ostringstream msg;
+        msg << "the base size distribution reaches " << g.basePsd.maxDiameter()
+            << " m, larger than the domain (" << smallest << " m between walls or along x)";
+        throw sub.subDict("psd").error(msg.str(), "d43");
+    }
+    return g;
+}
+
+std::string ChuteGeometry::dictionaryText
+(
+    double baseTop, double flowD43, double flowD32, double density
+) const
+{
+    std::ostringstream os;
+    os << std::setprecision(9);
+    os << "FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n"
+       << "    object chuteGeometry;\n}\n"
+       << "// written by demChuteFoam: x downslope, y cross-slope, z base-normal, z = 0 floor\n\n"
+       << "xLength " << length << " [m];\n"
+       << "yLow 0 [m];\n"
+       << "yHigh " << width << " [m];\n"
+       << "baseTop " << baseTop << " [m];\n"
+       << "periodic " << (periodic ? "yes" : "no") << ";\n"
+       << "slope " << slope*180.0/3.14159265358979323846 << " [deg];\n"
+       << "flowD43 " << flowD43 << " [m];\n"
+       << "flowD32 " << flowD32 << " [m];\n"
+       << "baseD43 " << basePsd.d43() << " [m];\n"
+       << "density " << density << " [kg/m^3];\n";
+    return os.str();
+}
+
+} // namespace gf

@@ -4,8 +4,13 @@
 #include "dem/FrameFile.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace gf
 {
@@ -23,6 +28,62 @@ std::uint64_t nameKey(const std::string& name)
         h = (h ^ c)*1099511628211ULL;
     }
     return h;
+}
+
+//- One row of sub-samples of one disc: z-test and Lambert shading,
+//  value = base + max(0, kx*dx + kz + kh*h) with h the sphere height at dx.
+//  SSE2 four at a time (the compiler will not vectorise it without
+//  -ffast-math because of sqrt and min/max semantics), the same arithmetic
+//  in the scalar tail.
+void spanLambert
+(
+    float* depths, float* values, int count, float dx0, float stepX, float w2,
+    float centreDepth, float base, float kx, float kz, float kh
+)
+{
+    const float infinity = std::numeric_limits<float>::infinity();
+    int i = 0;
+#if defined(__SSE2__)
+    const __m128 vW2 = _mm_set1_ps(w2), vCentre = _mm_set1_ps(centreDepth);
+    const __m128 vBase = _mm_set1_ps(base), vKx = _mm_set1_ps(kx), vKz = _mm_set1_ps(kz);
+    const __m128 vKh = _mm_set1_ps(kh), vZero = _mm_setzero_ps(), vInf = _mm_set1_ps(infinity);
+    const __m128 vDx0 = _mm_set1_ps(dx0), vStep = _mm_set1_ps(stepX);
+    const __m128 lanes = _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f);
+    for (; i + 4 <= count; i += 4)
+    {
+        const __m128 index = _mm_add_ps(_mm_set1_ps(static_cast<float>(i)), lanes);
+        const __m128 dx = _mm_add_ps(vDx0, _mm_mul_ps(index, vStep));
+        const __m128 h2 = _mm_sub_ps(vW2, _mm_mul_ps(dx, dx));
+        const __m128 h = _mm_sqrt_ps(_mm_max_ps(h2, vZero));
+        const __m128 inside = _mm_cmpgt_ps(h2, vZero);
+        const __m128 depth = _mm_or_ps(_mm_and_ps(inside, _mm_sub_ps(vCentre, h)),
+                                       _mm_andnot_ps(inside, vInf));
+        const __m128 previous = _mm_loadu_ps(depths + i);
+        const __m128 take = _mm_cmplt_ps(depth, previous);
+        const __m128 lambert = _mm_add_ps(_mm_add_ps(_mm_mul_ps(vKx, dx), vKz), _mm_mul_ps(vKh, h));
+        const __m128 value = _mm_add_ps(vBase, _mm_max_ps(lambert, vZero));
+        const __m128 old = _mm_loadu_ps(values + i);
+        _mm_storeu_ps(values + i, _mm_or_ps(_mm_and_ps(take, value), _mm_andnot_ps(take, old)));
+        _mm_storeu_ps(depths + i, _mm_or_ps(_mm_and_ps(take, depth), _mm_andnot_ps(take, previous)));
+    }
+#endif
+    for (; i < count; ++i)
+    {
+        const float dx = dx0 + static_cast<float>(i)*stepX;
+        const float h2 = w2 - dx*dx;
+        if (!(h2 > 0.0f))
+        {
+            continue;
+        }
+        const float h = std::sqrt(h2);
+        const float depth = centreDepth - h;
+        if (depth < depths[i])
+        {
+            depths[i] = depth;
+            const float lambert = kx*dx + kz + kh*h;
+            values[i] = base + (lambert > 0.0f ? lambert : 0.0f);
+        }
+    }
 }
 
 } // namespace
@@ -183,41 +244,44 @@ void SideViewRenderer::drawTiles
                     const int i1 = std::min(si1 - 1, static_cast<int>(std::floor((localCol + w + 0.5)*s - 0.5)));
                     float* depthRow = subDepth.data() + static_cast<std::size_t>(j)*subSide;
                     float* valueRow = subValue.data() + static_cast<std::size_t>(j)*subSide;
-                    for (int i = i0; i <= i1; ++i)
+                    if (textured)
                     {
-                        const double dx = (i + 0.5)*invS - 0.5 - localCol;
-                        const double h2 = w2 - dx*dx;
-                        if (h2 <= 0.0)
+                        for (int i = i0; i <= i1; ++i)
                         {
-                            continue;
+                            const double dx = (i + 0.5)*invS - 0.5 - localCol;
+                            const double h2 = w2 - dx*dx;
+                            if (h2 <= 0.0)
+                            {
+                                continue;
+                            }
+                            const double h = std::sqrt(h2);
+                            const float depth = static_cast<float>(disc.depth - h);
+                            if (depth >= depthRow[i])
+                            {
+                                continue;
+                            }
+                            depthRow[i] = depth;
+                            // camera frame: right, up (the row axis points down), towards the camera
+                            const std::array<double, 3> normal{{dx*invR, -dz*invR, h*invR}};
+                            const double lambert = normal[0]*light[0] + normal[1]*light[1] + normal[2]*light[2];
+                            const double value = flat ? ambient + diffuse
+                                                      : ambient + diffuse*std::max(0.0, lambert);
+                            valueRow[i] = static_cast<float>(disc.albedo*value*(1.0 + options_.textureAmplitude
+                                *texture_.pattern(disc.textureId, normal, disc.radiusMetres)));
                         }
-                        const double h = std::sqrt(h2);
-                        const float depth = static_cast<float>(disc.depth - h);
-                        if (depth >= depthRow[i])
-                        {
-                            continue;
-                        }
-                        depthRow[i] = depth;
-                        double value;
-                        if (flat)
-                        {
-                            value = ambient + diffuse;
-                        }
-                        else
-                        {
-                            // camera frame: right, up (row axis points down), towards the camera
-                            const double n0 = dx*invR, n1 = -dz*invR, n2 = h*invR;
-                            const double lambert = n0*light[0] + n1*light[1] + n2*light[2];
-                            value = ambient + diffuse*std::max(0.0, lambert);
-                        }
-                        if (textured)
-                        {
-                            value *= 1.0 + options_.textureAmplitude
-                                *texture_.pattern(disc.textureId, {dx*invR, -dz*invR, h*invR},
-                                                  disc.radiusMetres);
-                        }
-                        valueRow[i] = static_cast<float>(disc.albedo*value);
+                        continue;
                     }
+                    // The common case, branch-free so that it vectorises:
+                    // value = albedo*(ambient + diffuse*max(0, n.L)), n = (dx, -dz, h)/r
+                    const float k = flat ? 0.0f : static_cast<float>(disc.albedo*diffuse*invR);
+                    const float base = static_cast<float>(disc.albedo*(flat ? ambient + diffuse : ambient));
+                    const float kx = k*static_cast<float>(light[0]);
+                    const float kz = k*static_cast<float>(-dz*light[1]);
+                    const float kh = k*static_cast<float>(light[2]);
+                    spanLambert(depthRow + i0, valueRow + i0, i1 - i0 + 1,
+                                static_cast<float>((i0 + 0.5)*invS - 0.5 - localCol),
+                                static_cast<float>(invS), static_cast<float>(w2),
+                                static_cast<float>(disc.depth), base, kx, kz, kh);
                 }
 
                 if (truth)

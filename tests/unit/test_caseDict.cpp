@@ -266,6 +266,26 @@ TEST(DictionarySyntax, IntegersVersusFloats)
     EXPECT_GF_ERROR(d.lookup<int>("big"), HasSubstr("at line 7: keyword 'big' expects an integer in the range of int"));
 }
 
+// LIBRARY BUG (kept failing on purpose, see the report): a number out of the range of
+// double or long escapes as std::out_of_range ("stod", "stol") instead of a gf::Error
+// naming the file and line; the executable then prints "error: stod".
+TEST(DictionarySyntax, OutOfRangeNumbersAreErrorsWithFileAndLine)
+{
+    const gf::Dictionary d = parse("a 1;\nhuge 1e400;\ntiny 1e-400;\nbig 99999999999999999999;\n");
+    const auto message = [&](const std::function<void()>& f)
+    {
+        try { f(); }
+        catch (const gf::Error& e) { return std::string(e.what()); }
+        catch (const std::exception& e) { return "not a gf::Error: " + std::string(e.what()); }
+        return std::string("no error");
+    };
+    EXPECT_TEXT(message([&] { d.lookup<double>("huge"); }), HasSubstr("file: system/pivDict at line 2: keyword 'huge'"));
+    EXPECT_TEXT(message([&] { d.lookup<long>("big"); }), HasSubstr("file: system/pivDict at line 4: keyword 'big'"));
+    // 1e-400 underflows: an error or 0 are both acceptable, an escaping std::out_of_range is not
+    const std::string tiny = message([&] { EXPECT_EQ(d.lookup<double>("tiny"), 0.0); });
+    EXPECT_TRUE(tiny == "no error" || tiny.rfind("file: system/pivDict at line 3: ", 0) == 0) << tiny;
+}
+
 TEST(DictionarySyntax, Booleans)
 {
     const gf::Dictionary d = parse
@@ -397,6 +417,14 @@ TEST(DictionaryInclude, UnknownDirective)
     EXPECT_GF_ERROR(parse("a 1;\n#includeEtc \"x\"\n"),
                     Eq("file: system/pivDict at line 2: unknown directive '#includeEtc'"
                        " (known: #include, #includeIfPresent)"));
+}
+
+// LIBRARY BUG (kept failing on purpose, see the report): reading a folder instead of a
+// file gives an empty dictionary, so the user is told later that every keyword is undefined.
+TEST(DictionaryRead, FolderIsNotADictionary)
+{
+    const fs::path dir = testDir();
+    EXPECT_GF_ERROR(gf::Dictionary::read(dir.string()), HasSubstr("file: " + dir.string() + ": "));
 }
 
 TEST(DictionaryRead, MissingFile)
@@ -951,6 +979,21 @@ TEST(DictionaryWrite, CopiesAreDeepAndReparented)
     const gf::Dictionary& inner = copy.subDict("sub").subDict("inner");
     EXPECT_EQ(inner.path(), "pivDict/sub/inner");
     EXPECT_NEAR(inner.lookup<double>("x", "m"), 2e-3, 1e-18);
+}
+
+// LIBRARY BUG (kept failing on purpose, see the report): a copy of a sub-dictionary
+// keeps a raw pointer to the parent of its source. When the source tree is replaced
+// (here) or destroyed (`Dictionary p = Dictionary::read(f).subDict("passes");`, a
+// use-after-free under AddressSanitizer), the copy's path(), d43() and messages change.
+TEST(DictionaryWrite, CopiedSubDictionaryDoesNotDependOnItsSource)
+{
+    gf::Dictionary top = parse("passes { windowSize 2 [d43]; }\n");
+    top.setD43(1e-3);
+    const gf::Dictionary passes = top.subDict("passes");
+    top = parse("other 1;\n", "system/demDict");
+    EXPECT_EQ(passes.path(), "pivDict/passes");
+    EXPECT_DOUBLE_EQ(passes.d43(), 1e-3);
+    EXPECT_GF_ERROR(passes.lookup<int>("absent"), HasSubstr("in dictionary 'pivDict/passes'"));
 }
 
 namespace

@@ -287,6 +287,16 @@ TEST(AtomicWrite, CommitTemporaryAndErrors)
 }
 
 
+// LIBRARY BUG (kept failing on purpose, see the report): a folder reads as "" instead of
+// failing, so DatTable::read of a folder gives an empty table without an error.
+TEST(AtomicWrite, ReadTextFileOfAFolderFails)
+{
+    const fs::path dir = testDir();
+    EXPECT_GF_ERROR(gf::readTextFile(dir), HasSubstr("file: " + dir.string() + ": "));
+    EXPECT_GF_ERROR(gf::DatTable::read(dir), HasSubstr("file: " + dir.string() + ": "));
+}
+
+
 // * * * * * * * * * * * * * * * * .dat tables * * * * * * * * * * * * * * * //
 
 TEST(DatTable, WriteReadRoundTripWithNaNUnitsAndComments)

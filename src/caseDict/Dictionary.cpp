@@ -150,8 +150,9 @@ Dictionary::Dictionary(const Dictionary& other)
     name_(other.name_),
     file_(other.file_),
     line_(other.line_),
-    parent_(other.parent_),
-    d43_(other.d43_),
+    parent_(nullptr),
+    pathPrefix_(other.parent_ ? other.parent_->path() : other.pathPrefix_),
+    d43_(other.d43()),
     entries_(other.entries_)
 {
     for (Entry& e : entries_)
@@ -166,8 +167,9 @@ Dictionary::Dictionary(Dictionary&& other) noexcept
     name_(std::move(other.name_)),
     file_(std::move(other.file_)),
     line_(other.line_),
-    parent_(other.parent_),
-    d43_(other.d43_),
+    parent_(nullptr),
+    pathPrefix_(other.parent_ ? other.parent_->path() : std::move(other.pathPrefix_)),
+    d43_(other.d43()),
     entries_(std::move(other.entries_))
 {
     reparentChildren();
@@ -185,11 +187,13 @@ Dictionary& Dictionary::operator=(const Dictionary& other)
 
 Dictionary& Dictionary::operator=(Dictionary&& other) noexcept
 {
+    if (this == &other) return *this;
+    pathPrefix_ = other.parent_ ? other.parent_->path() : std::move(other.pathPrefix_);
+    d43_ = other.d43();
     name_ = std::move(other.name_);
     file_ = std::move(other.file_);
     line_ = other.line_;
-    parent_ = other.parent_;
-    d43_ = other.d43_;
+    parent_ = nullptr;
     entries_ = std::move(other.entries_);
     reparentChildren();
     return *this;
@@ -212,6 +216,10 @@ const Dictionary& Dictionary::top() const
 
 Dictionary Dictionary::read(const std::string& path)
 {
+    if (std::filesystem::is_directory(path))
+    {
+        throw Error("is a folder, not a dictionary file").at(path);
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in)
     {
@@ -242,8 +250,9 @@ Dictionary Dictionary::parse(const std::string& text, const std::string& fileNam
 
 std::string Dictionary::path() const
 {
-    if (!parent_) return name_;
-    return parent_->path() + "/" + name_;
+    if (parent_) return parent_->path() + "/" + name_;
+    if (!pathPrefix_.empty()) return pathPrefix_ + "/" + name_;
+    return name_;
 }
 
 std::vector<std::string> Dictionary::keywords() const
@@ -323,7 +332,8 @@ Dictionary Dictionary::subOrEmptyDict(const std::string& key) const
     Dictionary empty(key);
     empty.file_ = file_;
     empty.line_ = line_;
-    empty.parent_ = this;
+    empty.pathPrefix_ = path();
+    empty.d43_ = d43();
     return empty;
 }
 
@@ -340,7 +350,14 @@ Quantity Dictionary::lookupQuantity(const std::string& key) const
         throw error("keyword '" + key + "' expects a number"
                     + (t.empty() ? std::string() : ", found '" + joinTokens(t) + "'"), key);
     }
-    q.value = t[0].number();
+    try
+    {
+        q.value = t[0].number();
+    }
+    catch (const std::out_of_range&)
+    {
+        throw error("keyword '" + key + "': the number " + t[0].text + " is out of range", key);
+    }
     if (t.size() == 1) return q;
     if (t.size() >= 3 && t[1].text == "[" && t.back().text == "]")
     {
@@ -589,10 +606,49 @@ Error typeError(const Dictionary& d, const Entry& e, const std::string& expected
         .at(e.file, e.line).inDictionary(d.path()).forKeyword(e.keyword);
 }
 
+Error rangeError(const Dictionary& d, const Entry& e, const Token& t)
+{
+    return Error("keyword '" + e.keyword + "': the number " + t.text + " is out of range")
+        .at(e.file, e.line).inDictionary(d.path()).forKeyword(e.keyword);
+}
+
 double numberOf(const Dictionary& d, const Entry& e, const Token& t)
 {
     if (t.kind != Token::Kind::number) throw typeError(d, e, "a number");
-    return t.number();
+    try
+    {
+        return t.number();
+    }
+    catch (const std::out_of_range&)
+    {
+        throw rangeError(d, e, t);
+    }
+}
+
+//- An integer read through an optional unit: the converted value must be whole
+long integerOf(const Dictionary& d, const Entry& e, const Token& t, double factor)
+{
+    if (t.kind != Token::Kind::number) throw typeError(d, e, "an integer");
+    double value = 0;
+    if (factor == 1.0 && t.integer)
+    {
+        try
+        {
+            return std::stol(t.text);
+        }
+        catch (const std::out_of_range&)
+        {
+            throw rangeError(d, e, t);
+        }
+    }
+    value = numberOf(d, e, t)*factor;
+    const double rounded = std::round(value);
+    if (std::abs(value - rounded) > 1e-9*std::max(1.0, std::abs(value))
+     || std::abs(rounded) > static_cast<double>(std::numeric_limits<long>::max()))
+    {
+        throw typeError(d, e, "an integer");
+    }
+    return static_cast<long>(rounded);
 }
 
 std::vector<Token> listItems(const Dictionary& d, const Entry& e, const std::vector<Token>& t,
@@ -635,16 +691,14 @@ void convert(const Dictionary& d, const Entry& e, float& v, const Unit* expected
 
 void convert(const Dictionary& d, const Entry& e, long& v, const Unit* expected)
 {
-    if (e.isDict() || e.tokens.size() != 1 || e.tokens[0].kind != Token::Kind::number
-     || !e.tokens[0].integer)
+    if (e.isDict()) throw typeError(d, e, "an integer");
+    std::string unitText;
+    const std::vector<Token> t = valuePart(e, &unitText);
+    if (t.size() != 1 || t[0].kind != Token::Kind::number || (!expected && !t[0].integer))
     {
         throw typeError(d, e, "an integer");
     }
-    v = std::stol(e.tokens[0].text);
-    if (expected && !(expected->dimension.dimensionless() && expected->d43Power == 0))
-    {
-        throw typeError(d, e, "a value with units");
-    }
+    v = integerOf(d, e, t[0], unitFactor(d, e, unitText, expected, t[0].text));
 }
 
 void convert(const Dictionary& d, const Entry& e, int& v, const Unit* expected)
@@ -695,14 +749,25 @@ void convert(const Dictionary& d, const Entry& e, std::vector<double>& v, const 
     for (const Token& item : items) v.push_back(numberOf(d, e, item)*factor);
 }
 
-void convert(const Dictionary& d, const Entry& e, std::vector<int>& v, const Unit*)
+void convert(const Dictionary& d, const Entry& e, std::vector<int>& v, const Unit* expected)
 {
-    const std::vector<Token> items = listItems(d, e, e.tokens, "of integers");
+    std::string unitText;
+    const std::vector<Token> t = valuePart(e, &unitText);
+    const std::vector<Token> items = listItems(d, e, t, "of integers");
+    const double factor = unitFactor(d, e, unitText, expected, items.empty() ? "1" : items[0].text);
     v.clear();
     for (const Token& item : items)
     {
-        if (item.kind != Token::Kind::number || !item.integer) throw typeError(d, e, "a list of integers");
-        v.push_back(std::stoi(item.text));
+        if (item.kind != Token::Kind::number || (!expected && !item.integer))
+        {
+            throw typeError(d, e, "a list of integers");
+        }
+        const long value = integerOf(d, e, item, factor);
+        if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max())
+        {
+            throw rangeError(d, e, item);
+        }
+        v.push_back(static_cast<int>(value));
     }
 }
 

@@ -81,6 +81,8 @@ struct Entry
     //  (entryBegin..entryEnd covers the keyword through ';' or '}')
     std::size_t entryBegin = 0, entryEnd = 0, valueBegin = 0, valueEnd = 0;
 
+    bool copied = false;                       //!< made by $var: its spans are the source's
+
     bool isDict() const { return static_cast<bool>(dict); }
     //- The value as it would be written: tokens joined by single spaces
     std::string valueText() const;
@@ -184,7 +186,8 @@ private:
     std::string name_;
     std::string file_;
     int line_ = 0;
-    const Dictionary* parent_ = nullptr;
+    const Dictionary* parent_ = nullptr;   //!< set inside one tree only; copies keep pathPrefix_
+    std::string pathPrefix_;                //!< path of the parent, for a copied sub-dictionary
     double d43_ = 0.0;       //!< used on the top dictionary only
     std::vector<Entry> entries_;
 };

@@ -96,7 +96,12 @@ std::string setEntryInText(const std::string& text, const std::string& fileName,
         if (e && e->file != fileName)
         {
             throw Error("entry '" + path + "' comes from the included file " + e->file
-                        + "; edit that file instead").at(fileName, e->line);
+                        + "; edit that file instead").at(e->file, e->line);
+        }
+        if (e && e->copied)
+        {
+            throw Error("entry '" + path + "' is a copy made by a $variable; edit the original"
+                        " or set the whole dictionary").at(fileName, e->line);
         }
         if (e && last)
         {
@@ -129,10 +134,15 @@ std::string setEntryInText(const std::string& text, const std::string& fileName,
             {
                 block += indentFor(depth + k - level) + "}\n";
             }
-            std::size_t insertAt = text.size();
+            std::size_t insertAt = std::string::npos;
             for (const auto& [dictPath, end] : parsed.bodyEnds)
             {
                 if (dictPath == dict->path()) insertAt = end;
+            }
+            if (insertAt == std::string::npos)
+            {
+                throw Error("dictionary '" + dict->path() + "' is written as a $variable copy;"
+                            " set the whole dictionary instead").at(fileName, dict->line());
             }
             return insertBeforeClosing(text, insertAt, block);
         }
@@ -154,7 +164,12 @@ std::string removeEntryInText(const std::string& text, const std::string& fileNa
     if (e->file != fileName)
     {
         throw Error("entry '" + path + "' comes from the included file " + e->file
-                    + "; edit that file instead").at(fileName, e->line);
+                    + "; edit that file instead").at(e->file, e->line);
+    }
+    if (e->copied)
+    {
+        throw Error("entry '" + path + "' is a copy made by a $variable; edit the original")
+            .at(fileName, e->line);
     }
     std::size_t begin = e->entryBegin;
     std::size_t end = e->entryEnd;

@@ -181,12 +181,44 @@ void DictionaryParser::addEntry(Dictionary& dict, Entry entry) const
     {
         if (existing.keyword == entry.keyword)
         {
-            existing = std::move(entry);   // a later entry overrides, as in OpenFOAM
+            if (existing.isDict() && entry.isDict())
+            {
+                // OpenFOAM's default mode: a repeated sub-dictionary merges into the first
+                for (const Entry& sub : entry.dict->entries())
+                {
+                    Entry copy = sub;
+                    if (copy.dict)
+                    {
+                        copy.dict = std::make_shared<Dictionary>(*copy.dict);
+                        copy.dict->parent_ = existing.dict.get();
+                    }
+                    addEntry(*existing.dict, copy);
+                }
+                return;
+            }
+            existing = std::move(entry);   // a later value overrides, as in OpenFOAM
             return;
         }
     }
     dict.entries_.push_back(std::move(entry));
 }
+
+namespace
+{
+
+void markCopied(Entry& entry)
+{
+    entry.copied = true;
+    if (entry.dict)
+    {
+        for (const Entry& sub : entry.dict->entries())
+        {
+            markCopied(const_cast<Entry&>(sub));
+        }
+    }
+}
+
+} // namespace
 
 
 const Entry* DictionaryParser::resolveVariable
@@ -376,6 +408,7 @@ void DictionaryParser::parseBody
                     copy.dict = std::make_shared<Dictionary>(*copy.dict);
                     copy.dict->parent_ = &dict;
                 }
+                markCopied(copy);
                 addEntry(dict, copy);
             }
             ++i;
@@ -441,6 +474,12 @@ void DictionaryParser::parseBody
                 {
                     break;
                 }
+                else if ((v.text == "{" || v.text == "}") && depth > 0)
+                {
+                    throw Error("list opened at line " + std::to_string(listLine)
+                                + " in keyword '" + entry.keyword + "' is not closed")
+                        .at(fileName, listLine);
+                }
                 else if (v.text == "{" || v.text == "}")
                 {
                     throw Error("keyword '" + entry.keyword + "' is missing its ';' before '"
@@ -479,6 +518,10 @@ void DictionaryParser::parseBody
                 entry.dict = std::make_shared<Dictionary>(*e->dict);
                 entry.dict->name_ = entry.keyword;
                 entry.dict->parent_ = &dict;
+                for (const Entry& sub : entry.dict->entries())
+                {
+                    markCopied(const_cast<Entry&>(sub));
+                }
                 addEntry(dict, std::move(entry));
                 continue;
             }

@@ -136,6 +136,10 @@ void atomicWriteBinary(const fs::path& target, const void* data, std::size_t byt
 
 std::string readTextFile(const fs::path& path)
 {
+    if (fs::is_directory(path))
+    {
+        throw Error("is a folder, not a file").at(path.string());
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in)
     {

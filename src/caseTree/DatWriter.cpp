@@ -3,6 +3,7 @@
 #include "caseDict/Error.hpp"
 #include "caseTree/CaseTree.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -10,6 +11,39 @@
 
 namespace gf
 {
+
+namespace
+{
+
+//- "name [units] name [units with spaces] name" -> columns
+std::vector<DatColumn> parseColumnHeader(const std::string& line)
+{
+    std::vector<DatColumn> columns;
+    std::size_t i = 0;
+    const auto skipSpace = [&] { while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i; };
+    while (true)
+    {
+        skipSpace();
+        if (i >= line.size()) break;
+        std::size_t j = i;
+        while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j])) && line[j] != '[') ++j;
+        DatColumn column{line.substr(i, j - i), ""};
+        i = j;
+        skipSpace();
+        if (i < line.size() && line[i] == '[')
+        {
+            const std::size_t close = line.find(']', i);
+            const std::size_t end = close == std::string::npos ? line.size() : close;
+            column.units = line.substr(i + 1, end - i - 1);
+            i = close == std::string::npos ? line.size() : close + 1;
+        }
+        if (!column.name.empty()) columns.push_back(column);
+    }
+    return columns;
+}
+
+} // namespace
+
 
 DatTable::DatTable(std::vector<DatColumn> columns)
 :
@@ -121,30 +155,7 @@ DatTable DatTable::read(const std::filesystem::path& path)
                 throw Error("table has no '#' header naming its columns").at(path.string(), lineNo);
             }
             // the last header line names the columns: "name [units] name [units] ..."
-            std::istringstream names(headerLines.back());
-            std::string word;
-            while (names >> word)
-            {
-                DatColumn c{word, ""};
-                std::streampos mark = names.tellg();
-                std::string units;
-                if (names >> units && units.front() == '[')
-                {
-                    while (units.back() != ']')
-                    {
-                        std::string more;
-                        if (!(names >> more)) break;
-                        units += " " + more;
-                    }
-                    c.units = units.substr(1, units.size() - 2);
-                }
-                else
-                {
-                    names.clear();
-                    names.seekg(mark);
-                }
-                table.columns_.push_back(c);
-            }
+            table.columns_ = parseColumnHeader(headerLines.back());
             headerLines.pop_back();
             table.comments_ = headerLines;
             haveColumns = true;
@@ -180,13 +191,7 @@ DatTable DatTable::read(const std::filesystem::path& path)
     if (!haveColumns && !headerLines.empty())
     {
         // header only, no rows
-        std::istringstream names(headerLines.back());
-        std::string word;
-        while (names >> word)
-        {
-            if (word.front() == '[') continue;
-            table.columns_.push_back({word, ""});
-        }
+        table.columns_ = parseColumnHeader(headerLines.back());
         headerLines.pop_back();
         table.comments_ = headerLines;
     }

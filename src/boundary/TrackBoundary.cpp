@@ -1,0 +1,268 @@
+/*---------------------------------------------------------------------------*\
+Description
+    The trackBoundary stage (TrackBoundary.hpp).
+\*---------------------------------------------------------------------------*/
+#include "boundary/TrackBoundary.hpp"
+
+#include "boundary/DemColumn.hpp"
+#include "boundary/PivColumn.hpp"
+#include "boundary/ZoneClassifier.hpp"
+#include "caseDict/Error.hpp"
+#include "dem/FrameFile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <regex>
+#include <sstream>
+
+namespace gf
+{
+
+namespace
+{
+
+constexpr double defaultColumnWidth = 23.0;   // d43, the paper's spatio-temporal column (§3.3.2)
+constexpr double defaultBinHeight = 0.5;      // d43, as fine as the last PIV window
+
+// piv/<view>/piv.pvd: <DataSet timestep="t" ... file="NNNNNN.vti"/>
+std::vector<std::pair<double, std::string>> readPvd(const fs::path& pvd)
+{
+    const std::string text = readTextFile(pvd);
+    std::vector<std::pair<double, std::string>> entries;
+    const std::regex dataSet("<DataSet\\b([^>]*)>");
+    const std::regex timestep("timestep\\s*=\\s*\"([^\"]*)\"");
+    const std::regex file("file\\s*=\\s*\"([^\"]*)\"");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), dataSet); it != std::sregex_iterator(); ++it)
+    {
+        const std::string attributes = (*it)[1];
+        std::smatch t, f;
+        if (!std::regex_search(attributes, t, timestep) || !std::regex_search(attributes, f, file))
+        {
+            throw Error("DataSet without timestep or file").at(pvd.string());
+        }
+        entries.emplace_back(std::stod(t[1]), f[1]);
+    }
+    return entries;
+}
+
+std::vector<fs::path> filesWithExtension(const fs::path& dir, const std::string& extension)
+{
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(dir))
+    {
+        if (e.is_regular_file() && e.path().extension() == extension) files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+double lookupScale(const Dictionary& d, const std::string& key, const std::string& units)
+{
+    return d.lookup<double>(key, units);
+}
+
+} // namespace
+
+
+TrackBoundary::TrackBoundary(const CaseTree& tree, const TrackBoundaryOptions& options)
+:
+    tree_(tree)
+{
+    Dictionary postProcess;
+    if (tree.has("system/postProcessDict")) postProcess = tree.readDict("system/postProcessDict");
+    Dictionary boundary = postProcess.subOrEmptyDict("boundary");
+
+    // d43 for [d43] values: the DEM's sampled flow d43, else the dictionary
+    if (tree.has("dem/chuteGeometry"))
+    {
+        d43_ = Dictionary::read((tree.dem() / "chuteGeometry").string()).lookup<double>("flowD43", "m");
+    }
+    if (boundary.found("d43")) d43_ = boundary.lookup<double>("d43", "m");
+    if (d43_ > 0.0) boundary.setD43(d43_);
+
+    source_ = !options.source.empty() ? options.source
+            : boundary.lookupChoiceOrDefault("source", {"dem", "piv"}, "piv");
+    if (source_ != "piv" && source_ != "dem")
+    {
+        throw Error("trackBoundary: unknown source '" + source_ + "'; valid sources: dem piv");
+    }
+    view_ = !options.view.empty() ? options.view : boundary.lookupOrDefault<std::string>("view", "SV1");
+
+    thresholdPx_ = boundary.lookupOrDefault<double>("threshold", "px/frame", pivErrorFloor);
+    if (!(thresholdPx_ > 0.0))
+    {
+        std::ostringstream msg;
+        msg << "boundary: threshold " << thresholdPx_ << " px/frame must be > 0";
+        throw boundary.error(msg.str(), "threshold");
+    }
+    persistence_ = boundary.lookupOrDefault<int>("persistence", 2);
+    minBufferPoints_ = boundary.lookupOrDefault<int>("minBufferPoints", 3);
+    weightBySigma_ = boundary.lookupOrDefault<bool>("weightBySigma", false);
+    ZoneClassifier(thresholdPx_, persistence_, minBufferPoints_);   // validates the settings
+
+    auto lengthInD43 = [&](const std::string& key, double deflt)
+    {
+        if (boundary.found(key)) return boundary.lookup<double>(key, "m");
+        if (!(d43_ > 0.0))
+        {
+            throw boundary.error("boundary: " + key + " defaults to " + std::to_string(int(deflt))
+                                 + " d43, but d43 is unknown: no dem/chuteGeometry and no 'd43' entry", key);
+        }
+        return deflt*d43_;
+    };
+    columnWidth_ = lengthInD43("columnWidth", defaultColumnWidth);
+    if (!(columnWidth_ > 0.0)) throw boundary.error("boundary: columnWidth must be > 0", "columnWidth");
+    if (options.columnCentre) columnCentre_ = options.columnCentre;
+    else if (boundary.found("columnCentre")) columnCentre_ = boundary.lookup<double>("columnCentre", "m");
+    if (boundary.found("initialBedLevel")) initialBedLevel_ = boundary.lookup<double>("initialBedLevel", "m");
+    if (source_ == "dem") binHeight_ = lengthInD43("binHeight", defaultBinHeight);
+
+    // px/frame -> m/s
+    const fs::path viewInfo = tree.images(view_) / "viewInfo";
+    if (fs::exists(viewInfo))
+    {
+        const Dictionary info = Dictionary::read(viewInfo.string());
+        velocityScale_ = lookupScale(info, "pixelSize", "m")*lookupScale(info, "frameRate", "Hz");
+    }
+    else if (tree.has("constant/cameraProperties"))
+    {
+        const Dictionary camera = tree.readDict("constant/cameraProperties");
+        velocityScale_ = lookupScale(camera, "pixelSize", "m")*lookupScale(camera, "frameRate", "Hz");
+    }
+    else
+    {
+        throw Error("trackBoundary: no " + tree.display(viewInfo)
+                    + " and no constant/cameraProperties to convert px/frame (pixelSize, frameRate)");
+    }
+
+    // The frames and their times
+    if (source_ == "piv")
+    {
+        const fs::path dir = tree.piv(view_);
+        if (!fs::is_directory(dir)) throw Error("trackBoundary: no PIV folder " + tree.display(dir));
+        if (fs::exists(dir / "piv.pvd"))
+        {
+            for (const auto& [time, file] : readPvd(dir / "piv.pvd")) inputs_.push_back({time, dir / file});
+        }
+        else
+        {
+            const fs::path timesFile = tree.images(view_) / "times.dat";
+            if (!fs::exists(timesFile))
+            {
+                throw Error("trackBoundary: neither " + tree.display(dir / "piv.pvd") + " nor "
+                            + tree.display(timesFile) + " gives the times of the PIV fields");
+            }
+            const DatTable times = DatTable::read(timesFile);
+            std::map<long, double> timeOf;
+            const std::vector<double> index = times.column("index"), time = times.column("time");
+            for (std::size_t i = 0; i < index.size(); ++i) timeOf[std::lround(index[i])] = time[i];
+            for (const fs::path& f : filesWithExtension(dir, ".vti"))
+            {
+                const long i = std::stol(f.stem().string());
+                if (!timeOf.count(i)) throw Error("trackBoundary: no time for image " + std::to_string(i)).at(timesFile.string());
+                inputs_.push_back({timeOf[i], f});
+            }
+        }
+    }
+    else
+    {
+        for (const fs::path& f : listFrames(tree.frames())) inputs_.push_back({readFrameHeader(f).time, f});
+    }
+    if (inputs_.empty()) throw Error("trackBoundary: no " + source_ + " frames in the case");
+    std::sort(inputs_.begin(), inputs_.end(), [](const Input& a, const Input& b) { return a.time < b.time; });
+}
+
+
+BoundaryTracker TrackBoundary::run(const std::function<void()>& tick) const
+{
+    const ZoneClassifier classify(threshold(), persistence_, minBufferPoints_);
+    const PivColumn pivColumn(columnWidth_, columnCentre_, velocityScale_);
+    const DemColumn demColumn(columnWidth_, columnCentre_, source_ == "dem" ? binHeight_ : 1.0);
+
+    double bed = 0.0;
+    if (initialBedLevel_) bed = *initialBedLevel_;
+    else if (source_ == "piv") bed = pivColumn.topOfData(inputs_.front().path);
+    else bed = demColumn.bedTop(readFrame(inputs_.front().path));
+
+    BoundaryTracker tracker(bed);
+    std::ostringstream map;
+    map << std::setprecision(7)
+        << "# trackBoundary: velocity and granular temperature of the column, one block per frame\n"
+        << "# source " << source_ << (source_ == "piv" ? " view " + view_ : "") << "\n"
+        << "# time [s]   z [m]   u [m/s]   T [m^2/s^2]\n";
+    for (const Input& in : inputs_)
+    {
+        const VelocityProfile p = source_ == "piv" ? pivColumn.sample(in.path)
+                                                   : demColumn.sample(readFrame(in.path));
+        VelocityProfile fitted = p;
+        if (!weightBySigma_) fitted.sigma.clear();
+        try
+        {
+            tracker.add(in.time, classify(fitted));
+        }
+        catch (Error& e)
+        {
+            throw e.at(in.path.string());
+        }
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            map << in.time << ' ' << p.z[i] << ' ';
+            if (std::isfinite(p.u[i])) map << p.u[i]; else map << "nan";
+            map << ' ';
+            if (i < p.T.size() && std::isfinite(p.T[i])) map << p.T[i]; else map << "nan";
+            map << '\n';
+        }
+        map << '\n';
+        if (tick) tick();
+    }
+
+    const fs::path out = outputDir();
+    DatTable zones = tracker.table();
+    std::ostringstream settings;
+    settings << "source " << source_ << (source_ == "piv" ? " view " + view_ : "")
+             << " threshold " << thresholdPx_ << " [px/frame] columnWidth " << columnWidth_ << " [m]";
+    zones.addComment(settings.str());
+    zones.write(out / "zones.dat");
+    atomicWriteText(out / "velocityMap.dat", map.str());
+    atomicWriteText(out / "trackBoundary.gp", trackBoundaryPlotScript(bed, threshold()));
+    return tracker;
+}
+
+
+std::string trackBoundaryPlotScript(double initialBedLevel, double velocityFloor)
+{
+    std::ostringstream s;
+    s << std::setprecision(9)
+      << "# trackBoundary maps (paper Fig 9 c, d, g, h). Run in this folder: gnuplot trackBoundary.gp\n"
+      << "# Colour: velocity / granular temperature of the column, log scale.\n"
+      << "# Lines: substrate top (blue), buffer top (yellow), initial bed level (dashed).\n"
+      << "bed = " << initialBedLevel*1e3 << "   # initial bed level [mm]\n"
+      << "uFloor = " << 0.1*velocityFloor << "   # [m/s] colour floor: a tenth of the threshold\n"
+      << "TFloor = " << 1e-3*velocityFloor*velocityFloor << "   # [m^2/s^2] colour floor\n"
+      << "set terminal pngcairo size 1200,500 enhanced font ',11'\n"
+      << "set view map\n"
+      << "set pm3d map corners2color c1\n"
+      << "set logscale cb\n"
+      << "set format cb '10^{%L}'\n"
+      << "set palette defined (0 '#000004', 1 '#3b0f70', 2 '#8c2981', 3 '#de4968', 4 '#fe9f6d', 5 '#fcfdbf')\n"
+      << "set xlabel 'time [s]'\n"
+      << "set ylabel 'height above the flume base [mm]'\n"
+      << "set key outside below horizontal\n"
+      << "set bmargin 6\n"
+      << "set object 1 rectangle from graph 0,0 to graph 1,1 behind fillcolor rgb 'grey70' fillstyle solid noborder\n"
+      << "floored(v, f) = (v == v ? (v > f ? v : f) : 1/0)   # NaN (no data) stays blank\n"
+      << "lines = \"'zones.dat' using 1:($2*1e3):(0) with lines lc rgb 'blue' lw 2 title 'substrate top', "
+         "'zones.dat' using 1:($3*1e3):(0) with lines lc rgb 'yellow' lw 2 title 'buffer top', "
+         "'zones.dat' using 1:(bed):(0) with lines lc rgb 'white' dt 2 lw 2 title 'initial bed level'\"\n"
+      << "set output 'velocityMap.png'\n"
+      << "set cblabel 'u [m/s]'\n"
+      << "splot 'velocityMap.dat' using 1:($2*1e3):(floored($3, uFloor)) with pm3d notitle, @lines\n"
+      << "set output 'temperatureMap.png'\n"
+      << "set cblabel 'T [m^2/s^2]'\n"
+      << "splot 'velocityMap.dat' using 1:($2*1e3):(floored($4, TFloor)) with pm3d notitle, @lines\n";
+    return s.str();
+}
+
+} // namespace gf

@@ -1,0 +1,1 @@
+gf_add_executable(trackBoundary DEPS gf_boundary)

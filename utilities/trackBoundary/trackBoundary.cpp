@@ -1,0 +1,82 @@
+/*---------------------------------------------------------------------------*\
+Application
+    trackBoundary
+
+Description
+    Frame-by-frame flow-substrate boundary of a transient (erodible-bed) case
+    (paper §2.5, §3.3.2, Figs 3 and 9): the velocity profile of a column of
+    columnWidth (23 d43) in every PIV field, or in every DEM frame, divided into
+    true substrate, buffer, flow and gaseous zones. Writes
+    postProcessing/trackBoundary/zones.dat, velocityMap.dat, trackBoundary.gp,
+    and the maps velocityMap.png and temperatureMap.png (gnuplot).
+    Settings in system/postProcessDict, sub-dictionary boundary
+    (docs/trackBoundary.md, docs/dictionaries.md).
+
+Usage
+    trackBoundary -case cases/chuteErodible31
+    trackBoundary -case cases/chuteErodible31 -source dem
+    trackBoundary -case cases/chuteErodible31 -view SV2 -x 0.004
+\*---------------------------------------------------------------------------*/
+#include "boundary/TrackBoundary.hpp"
+#include "caseTree/Application.hpp"
+
+#include <cstdlib>
+#include <sstream>
+
+using namespace gf;
+
+int main(int argc, char** argv)
+{
+    ArgSpec spec("trackBoundary",
+                 "Track the flow-substrate boundary (substrate, buffer, flow zones) frame by frame.");
+    spec.addOption("source", "piv|dem", "profiles from PIV fields (default) or DEM truth frames");
+    spec.addOption("view", "NAME", "the PIV view (default SV1, or boundary/view)");
+    spec.addOption("x", "METRES", "x of the column centre (default: centre of the field)");
+    spec.addBoolOption("noPlot", "write the gnuplot script but do not run gnuplot");
+    spec.addDictionary("system/postProcessDict");
+    spec.addExample("trackBoundary -case cases/chuteErodible31");
+    spec.addExample("trackBoundary -case cases/chuteErodible31 -source dem");
+
+    return runApplication(spec, argc, argv, [](const ArgList& args, Log& log)
+    {
+        CaseTree tree(args.caseDir());
+        TrackBoundaryOptions options;
+        options.source = args.optionOrDefault("source", "");
+        options.view = args.optionOrDefault("view", "");
+        if (args.found("x")) options.columnCentre = args.optionDouble("x");
+        const TrackBoundary stage(tree, options);
+
+        std::ostringstream what;
+        what << stage.frames() << " " << stage.source() << " frames"
+             << (stage.source() == "piv" ? " of view " + stage.view() : "")
+             << ", column " << stage.columnWidth() << " m, threshold "
+             << stage.thresholdPxPerFrame() << " px/frame (" << stage.threshold() << " m/s)";
+        log.info(what.str());
+        Progress progress("trackBoundary", stage.frames(), log.progressSink());
+        const BoundaryTracker tracker = stage.run([&] { progress.advance(); });
+        progress.finish();
+
+        std::ostringstream summary;
+        summary << "initial bed level " << tracker.initialBedLevel() << " m, maximum erosion depth "
+                << tracker.maxErosionDepth() << " m; buffer zone with R^2 >= 0.9 in "
+                << 100.0*tracker.bufferFraction(0.9) << " % of the frames with flow";
+        log.info(summary.str());
+        const fs::path out = stage.outputDir();
+        log.info("wrote " + tree.display(out / "zones.dat"));
+
+        if (!args.found("noPlot"))
+        {
+            const std::string command = "cd '" + out.string() + "' && gnuplot trackBoundary.gp > /dev/null 2>&1";
+            if (std::system(command.c_str()) != 0)
+            {
+                log.warning("gnuplot failed or is missing: maps not drawn (script " +
+                            tree.display(out / "trackBoundary.gp") + ")");
+            }
+            else
+            {
+                log.info("wrote " + tree.display(out / "velocityMap.png") + ", temperatureMap.png");
+            }
+        }
+        return 0;
+    });
+}

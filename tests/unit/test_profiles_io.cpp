@@ -1,0 +1,255 @@
+/*---------------------------------------------------------------------------*\
+Description
+    src/profiles against the case tree, in temporary cases under GF_TEST_TMP:
+    PivField reads a hand-made .vti back (grid, flags), PivSeries times and
+    its "no PIV output" error, ProfileSettings units and defaults, profile
+    tables (nan bins, trimming), WindowedProfiles pooling, PivCalibration
+    pairing (nan bins skipped, mismatched bins refused).
+\*---------------------------------------------------------------------------*/
+#include "caseDict/Error.hpp"
+#include "caseTree/CaseTree.hpp"
+#include "caseTree/VtkWriter.hpp"
+#include "profiles/PivCalibration.hpp"
+#include "profiles/PivField.hpp"
+#include "profiles/PivSeries.hpp"
+#include "profiles/ProfileSettings.hpp"
+#include "profiles/ProfileTables.hpp"
+#include "profiles/WindowedProfiles.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace gf;
+
+namespace
+{
+
+fs::path freshCase(const std::string& name)
+{
+    const fs::path dir = fs::path(GF_TEST_TMP)/"profilesIo"/name;
+    fs::remove_all(dir);
+    fs::create_directories(dir/"dem");
+    fs::create_directories(dir/"system");
+    fs::create_directories(dir/"constant");
+    return dir;
+}
+
+const char* geometry =
+    "FoamFile { object chuteGeometry; }\n"
+    "xLength 8.75e-3 [m]; yLow 0 [m]; yHigh 8.75e-3 [m]; baseTop 1.2 [mm];\n"
+    "periodic yes; flowD43 8.754e-4 [m];\n";
+
+std::string expectError(const std::function<void()>& f)
+{
+    try { f(); }
+    catch (const Error& e) { return e.what(); }
+    return "(no error)";
+}
+
+} // namespace
+
+
+TEST(PivField, readsGridAndFlagsOfAVti)
+{
+    const fs::path dir = freshCase("vti");
+    VtiImage img(3, 2, {1e-3, 2e-3}, {5e-4, 4e-4});
+    img.addField("u", {1, 2, 3, 4, 5, 6});
+    img.addField("w", {0, 0, 0, 1, 1, 1});
+    img.addField("flag", {0, 1, 2, 0, 0, 0});
+    img.write(dir/"000007.vti");
+    PivField f = PivField::read(dir/"000007.vti");
+    EXPECT_EQ(f.nx, 3);
+    EXPECT_EQ(f.nz, 2);
+    EXPECT_NEAR(f.x0, 1e-3, 1e-12);
+    EXPECT_NEAR(f.z0, 2e-3, 1e-12);
+    EXPECT_NEAR(f.dx, 5e-4, 1e-12);
+    EXPECT_NEAR(f.dz, 4e-4, 1e-12);
+    const auto s = f.validSamples();
+    ASSERT_EQ(s.size(), 4u);                    // flags 1 and 2 left out
+    EXPECT_DOUBLE_EQ(s[0].vx, 1);
+    EXPECT_DOUBLE_EQ(s[1].vx, 4);
+    EXPECT_NEAR(s[1].z, 2.4e-3, 1e-12);         // row j = 1 is higher
+    EXPECT_NEAR(s[3].x, 2e-3, 1e-12);
+}
+
+TEST(PivSeries, timesFromTimesDatAndClearErrors)
+{
+    const fs::path dir = freshCase("series");
+    CaseTree tree(dir);
+    EXPECT_NE(expectError([&] { PivSeries::list(tree, "SV1", 1800); }).find("no PIV output for view SV1"),
+              std::string::npos);
+    fs::create_directories(dir/"piv"/"SV1");
+    EXPECT_NE(expectError([&] { PivSeries::list(tree, "SV1", 1800); }).find("no NNNNNN.vti"),
+              std::string::npos);
+    VtiImage img(2, 2, {0, 0}, {1, 1});
+    img.addField("u", {1, 1, 1, 1});
+    img.write(dir/"piv"/"SV1"/"000010.vti");
+    img.write(dir/"piv"/"SV1"/"000004.vti");
+    atomicWriteText(dir/"piv"/"SV1"/"piv.pvd", "<VTKFile/>");
+    PivSeries byRate = PivSeries::list(tree, "SV1", 200);
+    ASSERT_EQ(byRate.items.size(), 2u);
+    EXPECT_EQ(byRate.items[0].index, 4u);
+    EXPECT_NEAR(byRate.items[1].time, 0.05, 1e-12);
+    fs::create_directories(dir/"images"/"SV1");
+    atomicWriteText(dir/"images"/"SV1"/"times.dat", "# index time [s]\n4 1.25\n10 1.5\n");
+    PivSeries byFile = PivSeries::list(tree, "SV1", 200);
+    EXPECT_TRUE(byFile.timesFromFile);
+    EXPECT_NEAR(byFile.items[0].time, 1.25, 1e-12);
+    atomicWriteText(dir/"images"/"SV1"/"times.dat", "# index time [s]\n4 1.25\n");
+    EXPECT_NE(expectError([&] { PivSeries::list(tree, "SV1", 200); }).find("not listed"),
+              std::string::npos);
+}
+
+TEST(ProfileSettings, unitsDefaultsAndSlices)
+{
+    const fs::path dir = freshCase("settings");
+    atomicWriteText(dir/"dem"/"chuteGeometry", geometry);
+    CaseTree tree(dir);
+    ProfileSettings s = ProfileSettings::read(tree, "dem");
+    EXPECT_NEAR(s.baseTop, 1.2e-3, 1e-15);
+    EXPECT_NEAR(s.binHeight, 8.754e-4, 1e-15);
+    EXPECT_NEAR(s.columnWidth, 23*8.754e-4, 1e-12);
+    EXPECT_NEAR(s.regionWidth, 10*8.754e-4, 1e-12);
+    EXPECT_NEAR(s.steadyState.tolerance, 0.05, 1e-15);
+    EXPECT_NEAR(ProfileSettings::read(tree, "piv").steadyState.tolerance, 0.10, 1e-15);
+    EXPECT_FALSE(s.steadyWindow.has_value());
+    const auto sv2 = s.viewSlice("SV2");
+    EXPECT_EQ(sv2.name, "demSV2");
+    EXPECT_NEAR(sv2.yMin, 8.75e-3 - 2*8.754e-4, 1e-12);
+
+    atomicWriteText(dir/"system"/"postProcessDict",
+        "FoamFile { object postProcessDict; }\nbinHeight 0.5 [d43];\nsteadyWindow (1 4) [s];\n"
+        "transient { columnWidth 20 [mm]; }\nsteadyState { tolerance 0.08; duration 3 [s]; }\n");
+    atomicWriteText(dir/"constant"/"cameraProperties",
+        "FoamFile { object cameraProperties; }\ndepthOfField 3 [d43];\n"
+        "views { SV1 { wall yHigh; } }\npixelSize 0.04 [mm];\nframeRate 1.8 [kHz];\n");
+    atomicWriteText(dir/"constant"/"pivCalibration", "FoamFile { object pivCalibration; }\ntemperatureFactor 1.3;\n");
+    s = ProfileSettings::read(tree, "dem");
+    EXPECT_NEAR(s.binHeight, 0.5*8.754e-4, 1e-15);
+    ASSERT_TRUE(s.steadyWindow.has_value());
+    EXPECT_DOUBLE_EQ(s.steadyWindow->second, 4.0);
+    EXPECT_NEAR(s.columnWidth, 0.02, 1e-15);
+    EXPECT_NEAR(s.steadyState.tolerance, 0.08, 1e-15);
+    EXPECT_NEAR(s.steadyState.maximumDuration, 3.0, 1e-15);
+    EXPECT_NEAR(s.pixelSize("SV1"), 4e-5, 1e-15);
+    EXPECT_NEAR(s.frameRate("SV1"), 1800, 1e-9);
+    ASSERT_TRUE(s.temperatureFactor.has_value());
+    EXPECT_DOUBLE_EQ(*s.temperatureFactor, 1.3);
+    const auto sv1 = s.viewSlice("SV1");                  // wall moved to yHigh
+    EXPECT_NEAR(sv1.yMax, 8.75e-3, 1e-15);
+    EXPECT_NEAR(sv1.yMin, 8.75e-3 - 3*8.754e-4, 1e-12);
+
+    atomicWriteText(dir/"system"/"postProcessDict", "FoamFile { object postProcessDict; }\nbinHeight 1 [s];\n");
+    EXPECT_NE(expectError([&] { ProfileSettings::read(tree, "dem"); }).find("binHeight"), std::string::npos);
+}
+
+TEST(ProfileTables, nanBinsStayNanAndEmptyTopIsTrimmed)
+{
+    HeightBins bins(1e-3, 1e-3, 5);
+    ProfileAccumulator acc(bins);
+    acc.addFrame();
+    acc.add({0, 0, 1.5e-3, 2, 0, 0, 1});
+    acc.add({0, 0, 1.5e-3, 4, 0, 0, 1});
+    acc.add({0, 0, 3.5e-3, 1, 0, 0, 1});     // bin 2; bin 1 empty; bins 3, 4 empty
+    const Profile p = acc.profile();
+    DatTable t = ProfileTables::pivTable(p, 1e-3, 0.5, 1.5);
+    ASSERT_EQ(t.rows(), 3u);
+    EXPECT_TRUE(std::isnan(t.column("T")[1]));
+    EXPECT_NEAR(t.column("u")[0], 1.5, 1e-12);                 // 3 px/frame * 0.5
+    EXPECT_NEAR(t.column("TPx")[0], 0.5, 1e-12);               // var 1 / 2
+    EXPECT_NEAR(t.column("T")[0], 0.5*0.25, 1e-12);
+    EXPECT_NEAR(t.column("Tcorrected")[0], 1.5*0.125, 1e-12);
+    EXPECT_NEAR(t.column("zD43")[2], 2.5, 1e-12);
+    const fs::path dir = freshCase("tables");
+    t.write(dir/"profiles.dat");
+    DatTable back = DatTable::read(dir/"profiles.dat");
+    EXPECT_TRUE(std::isnan(back.column("u")[1]));
+    EXPECT_EQ(ProfileTables::column(back, "T"), 8);
+}
+
+TEST(WindowedProfiles, givenWindowPoolsOnlyItsFrames)
+{
+    HeightBins bins(0, 1, 1);
+    WindowedProfiles w(bins, 1, SteadyStateDetector::Options{}, std::make_pair(1.0, 2.0));
+    for (int k = 0; k < 40; ++k)
+    {
+        const double t = 0.1*k;
+        ProfileAccumulator a(bins);
+        a.addFrame();
+        a.add({0, 0, 0.5, t < 1.0 ? 100.0 : (k % 2 ? 1.0 : 3.0), 0, 0, 1});
+        w.addFrame(t, {a}, {t, 1, 0.1, 1});
+    }
+    const auto r = w.finish();
+    EXPECT_EQ(r.frames, 11);           // t = 1.0 ... 2.0
+    const Profile p = r.profiles[0].profile();
+    EXPECT_NEAR(p.meanX[0], (5*1.0 + 6*3.0)/11.0, 1e-12);
+}
+
+TEST(WindowedProfiles, detectedWindowExcludesTheRamp)
+{
+    HeightBins bins(0, 1, 1);
+    WindowedProfiles w(bins, 1, SteadyStateDetector::Options{});
+    for (int k = 0; k < 300; ++k)
+    {
+        const double t = k/100.0;
+        const double u = t < 1.0 ? 2*t : 2.0;
+        ProfileAccumulator a(bins);
+        a.addFrame();
+        a.add({0, 0, 0.5, u, 0, 0, 1});
+        w.addFrame(t, {a}, {t, u, 0.1*u, 1});
+    }
+    const auto r = w.finish();
+    EXPECT_NEAR(r.window.start, 1.0, 1e-9);
+    EXPECT_NEAR(r.profiles[0].profile().meanX[0], 2.0, 1e-12);
+    EXPECT_NEAR(r.profiles[0].profile().varX[0], 0.0, 1e-20);
+
+    WindowedProfiles never(bins, 1, SteadyStateDetector::Options{});
+    for (int k = 0; k < 300; ++k)
+    {
+        const double t = k/100.0;
+        ProfileAccumulator a(bins);
+        never.addFrame(t, {a}, {t, 1 + t, 0.1*(1 + t), 1});
+    }
+    EXPECT_NE(expectError([&] { never.finish(); }).find("no steady window"), std::string::npos);
+}
+
+TEST(PivCalibration, pairsSkipNanAndRefuseMismatchedBins)
+{
+    const fs::path dir = freshCase("calibration");
+    auto table = [](double binHeight, double offset, const std::vector<std::string>& names,
+                    const std::vector<std::vector<double>>& rows)
+    {
+        std::vector<DatColumn> c;
+        for (const auto& n : names) c.push_back({n, ""});
+        DatTable t(c);
+        t.addComment("binHeight " + std::to_string(binHeight) + " [m]");
+        for (auto row : rows) { row[0] += offset; t.addRow(row); }
+        return t;
+    };
+    const std::vector<std::string> demNames{"z", "zD43", "vx", "T2D", "solidFraction"};
+    const std::vector<std::string> pivNames{"z", "zD43", "u", "T"};
+    table(1, 0, demNames, {{0.5, 0.5, 1, 2, 0.5}, {1.5, 1.5, 2, 4, 0.5}, {2.5, 2.5, 3, NAN, 0.5},
+                           {3.5, 3.5, 4, 8, 0.01}}).write(dir/"dem.dat");
+    table(1, 0, pivNames, {{0.5, 0.5, 1, 1}, {1.5, 1.5, 2, 2}, {2.5, 2.5, 3, 3}, {3.5, 3.5, 4, 4},
+                           {4.5, 4.5, 5, 5}}).write(dir/"piv.dat");
+    PivCalibration c;
+    EXPECT_EQ(c.addTables(0, "SV1", dir/"dem.dat", dir/"piv.dat"), 2);
+    EXPECT_EQ(c.skippedBins, 3);       // nan T2D, solid fraction 0.01, no DEM bin at 4.5
+    c.fit();
+    EXPECT_NEAR(c.temperature.slope, 2.0, 1e-12);
+    EXPECT_NEAR(c.velocity.slope, 1.0, 1e-12);
+
+    table(2, 0, pivNames, {{1, 0.5, 1, 1}}).write(dir/"piv2.dat");
+    EXPECT_NE(expectError([&] { c.addTables(0, "SV1", dir/"dem.dat", dir/"piv2.dat"); })
+              .find("mismatched bin heights"), std::string::npos);
+    table(1, 0.3, pivNames, {{0.5, 0.5, 1, 1}}).write(dir/"piv3.dat");
+    EXPECT_NE(expectError([&] { c.addTables(0, "SV1", dir/"dem.dat", dir/"piv3.dat"); })
+              .find("does not line up"), std::string::npos);
+    EXPECT_NE(expectError([&] { PivCalibration().addCase(dir); }).find("no granularProfiles output"),
+              std::string::npos);
+    const std::string text = c.dictionaryText();
+    const Dictionary d = Dictionary::parse(text, "pivCalibration");
+    EXPECT_NEAR(d.lookup<double>("temperatureFactor"), 2.0, 1e-9);
+    EXPECT_EQ(d.lookup<int>("points"), 2);
+}

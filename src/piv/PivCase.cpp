@@ -1,0 +1,427 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::PivCase (see PivCase.hpp).
+\*---------------------------------------------------------------------------*/
+#include "piv/PivCase.hpp"
+
+#include "caseDict/Dictionary.hpp"
+#include "caseTree/VtkWriter.hpp"
+#include "imaging/ImageSequence.hpp"
+#include "imaging/LensCalibration.hpp"
+#include "piv/ImagePreprocessor.hpp"
+#include "piv/MultiPassPiv.hpp"
+#include "piv/PivMaskBuilder.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <sstream>
+
+namespace gf
+{
+
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t0)
+{
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+PivImage toPivImage(const cv::Mat& m)
+{
+    PivImage img(m.cols, m.rows);
+    for (int y = 0; y < m.rows; ++y)
+    {
+        const float* src = m.ptr<float>(y);
+        std::copy(src, src + m.cols, img.row(y));
+    }
+    return img;
+}
+
+std::string vtiName(long index)
+{
+    char name[32];
+    std::snprintf(name, sizeof(name), "%06ld.vti", index);
+    return name;
+}
+
+std::string str(double v, int digits = 4)
+{
+    std::ostringstream s;
+    s.precision(digits);
+    s << v;
+    return s.str();
+}
+
+struct ViewGeometry
+{
+    double pixelSize = 0.0;
+    double x0 = 0.0, z0 = 0.0;
+    double frameRate = 0.0;
+    double d43 = 0.0;
+    std::string pixelSizeFrom;
+};
+
+//- Value from the view's sub-dictionary of cameraProperties, else the top level
+template<class T>
+std::optional<T> cameraValue
+(
+    const std::optional<Dictionary>& cam, const std::string& view, const std::string& key,
+    const std::string& units
+)
+{
+    if (!cam) return std::nullopt;
+    const Dictionary views = cam->subOrEmptyDict("views");
+    if (views.isDict(view) && views.subDict(view).found(key))
+    {
+        return views.subDict(view).lookup<T>(key, units);
+    }
+    if (cam->found(key)) return cam->lookup<T>(key, units);
+    return std::nullopt;
+}
+
+} // namespace
+
+PivCase::PivCase(const CaseTree& tree, const Options& options)
+:
+    tree_(tree), options_(options)
+{}
+
+PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& warn) const
+{
+    const Dictionary pivDict = tree_.readDict("system/pivDict");
+    std::optional<Dictionary> cam;
+    if (tree_.has("constant/cameraProperties")) cam = tree_.readDict("constant/cameraProperties");
+
+    // Views: option, pivDict, else every folder of images/ and every footage entry
+    std::vector<std::string> views = options_.views;
+    if (views.empty() && pivDict.found("views"))
+    {
+        views = pivDict.lookup<std::vector<std::string>>("views");
+    }
+    if (views.empty())
+    {
+        const fs::path images = tree_.root() / "images";
+        if (fs::is_directory(images))
+        {
+            for (const auto& e : fs::directory_iterator(images))
+            {
+                if (e.is_directory()) views.push_back(e.path().filename().string());
+            }
+        }
+        if (cam && cam->isDict("views"))
+        {
+            for (const std::string& v : cam->subDict("views").keywords())
+            {
+                if (cam->subDict("views").isDict(v) && cam->subDict("views").subDict(v).found("footage")
+                    && std::find(views.begin(), views.end(), v) == views.end())
+                {
+                    views.push_back(v);
+                }
+            }
+        }
+        std::sort(views.begin(), views.end());
+    }
+    if (views.empty())
+    {
+        throw Error
+        (
+            "no views to process: images/ holds no view folder and cameraProperties names no footage"
+        ).at(tree_.display(tree_.root() / "images"));
+    }
+
+    // d43: pivDict, else dem/chuteGeometry flowD43 (viewInfo flowD43 per view below)
+    double caseD43 = pivDict.lookupOrDefault<double>("d43", "m", 0.0);
+    if (!(caseD43 > 0.0) && tree_.has("dem/chuteGeometry"))
+    {
+        caseD43 = tree_.readDict("dem/chuteGeometry").lookupOrDefault<double>("flowD43", "m", 0.0);
+    }
+
+    const std::string pairing = options_.pairing.empty()
+        ? pivDict.lookupChoiceOrDefault("pairing", {"pairwise", "timeResolved"}, "timeResolved")
+        : options_.pairing;
+    if (pairing != "pairwise" && pairing != "timeResolved")
+    {
+        throw Error("unknown pairing '" + pairing + "'; valid: pairwise timeResolved");
+    }
+    const Dictionary frames = pivDict.subOrEmptyDict("frames");
+    const long start = options_.start >= 0 ? options_.start : frames.lookupOrDefault<long>("start", 0);
+    const long endOpt = options_.end >= 0 ? options_.end : frames.lookupOrDefault<long>("end", -1);
+    const long stride = options_.stride > 0 ? options_.stride : frames.lookupOrDefault<long>("stride", 1);
+    if (stride < 1) throw frames.error("frames stride must be >= 1", "stride");
+
+    Summary summary;
+    for (const std::string& view : views)
+    {
+        ViewSummary vs;
+        vs.name = view;
+
+        // Source of the frames
+        fs::path source = tree_.images(view);
+        if (cam)
+        {
+            const Dictionary camViews = cam->subOrEmptyDict("views");
+            if (camViews.isDict(view) && camViews.subDict(view).found("footage"))
+            {
+                source = tree_.root() / camViews.subDict(view).lookup<std::string>("footage");
+            }
+        }
+        ImageSequence seq = ImageSequence::open(source);
+
+        // Geometry: viewInfo (synthetic), else cameraProperties
+        ViewGeometry g;
+        const fs::path viewInfoPath = tree_.images(view) / "viewInfo";
+        std::optional<Dictionary> viewInfo;
+        if (fs::exists(viewInfoPath)) viewInfo = Dictionary::read(tree_.display(viewInfoPath));
+        if (viewInfo && viewInfo->found("pixelSize"))
+        {
+            g.pixelSize = viewInfo->lookup<double>("pixelSize", "m");
+        }
+        else if (auto p = cameraValue<double>(cam, view, "pixelSize", "m"))
+        {
+            g.pixelSize = *p;
+        }
+        if (!(g.pixelSize > 0.0))
+        {
+            throw Error
+            (
+                "no pixel size for view " + view + ": give 'pixelSize' in "
+                "constant/cameraProperties (or run calibrateCamera)"
+            ).at(tree_.display(tree_.constant() / "cameraProperties")).forKeyword("pixelSize");
+        }
+        if (viewInfo && viewInfo->found("origin"))
+        {
+            const auto o = viewInfo->lookup<std::vector<double>>("origin", "m");
+            if (o.size() == 2) { g.x0 = o[0]; g.z0 = o[1]; }
+        }
+        if (viewInfo && viewInfo->found("frameRate"))
+        {
+            g.frameRate = viewInfo->lookup<double>("frameRate", "Hz");
+        }
+        else if (auto f = cameraValue<double>(cam, view, "frameRate", "Hz"))
+        {
+            g.frameRate = *f;
+        }
+        g.d43 = caseD43;
+        if (!(g.d43 > 0.0) && viewInfo && viewInfo->found("flowD43"))
+        {
+            g.d43 = viewInfo->lookup<double>("flowD43", "m");
+        }
+        const std::vector<double> times = seq.times(g.frameRate);
+        if (times.empty())
+        {
+            throw Error
+            (
+                "no times for view " + view + ": no times.dat beside the images and no "
+                "'frameRate' in constant/cameraProperties"
+            ).at(tree_.display(tree_.constant() / "cameraProperties")).forKeyword("frameRate");
+        }
+
+        PivSettings settings = PivSettings::read(pivDict, g.pixelSize, g.d43);
+        ImagePreprocessor pre = ImagePreprocessor::read
+        (
+            pivDict.subOrEmptyDict("preprocessing"), g.pixelSize, g.d43
+        );
+        const PivMaskBuilder masks = PivMaskBuilder::read
+        (
+            pivDict.subOrEmptyDict("mask"), tree_.root(), g.pixelSize, g.d43
+        );
+        std::optional<LensCalibration> lens;
+        if (cam && cam->isDict("lens"))
+        {
+            lens = LensCalibration::fromDict(cam->subDict("lens"));
+        }
+        vs.windowSizes = settings.windowSizes;
+        vs.pixelSize = g.pixelSize;
+        vs.d43 = g.d43;
+        if (g.d43 > 0.0 && settings.windowSizes[0] * g.pixelSize < 4.0 * g.d43 * (1 - 1e-9))
+        {
+            warn
+            (
+                "view " + view + ": first window " + std::to_string(settings.windowSizes[0])
+              + " px = " + str(settings.windowSizes[0] * g.pixelSize / g.d43, 3)
+              + " d43 is below the 4 d43 the paper requires (section 2.4)"
+            );
+        }
+
+        // Pairs over the selected frame range (positions in the sequence)
+        const long n = static_cast<long>(seq.size());
+        const long last = endOpt < 0 ? n - 1 : std::min(endOpt, n - 1);
+        std::vector<std::pair<long, long>> pairs;
+        const long step = pairing == "pairwise" ? 2 * stride : stride;
+        for (long i = start; i + 1 <= last; i += step) pairs.emplace_back(i, i + 1);
+        if (pairs.empty())
+        {
+            warn("view " + view + ": no image pairs in frames " + std::to_string(start) + ".."
+                 + std::to_string(last) + " of " + std::to_string(n));
+        }
+        vs.pairs = static_cast<long>(pairs.size());
+
+        const fs::path outDir = tree_.piv(view);
+        fs::create_directories(outDir);
+
+        // The background: per-pixel minimum of sampled frames of the range
+        auto prepare = [&](const cv::Mat& raw)
+        {
+            cv::Mat img = raw;
+            if (lens) img = lens->undistort(img);
+            return img;
+        };
+        if (pre.settings().background && !pairs.empty())
+        {
+            cv::Mat background;
+            const long count = std::max<long>(1, pre.settings().backgroundFrames);
+            for (long k = 0; k < count; ++k)
+            {
+                const long i = start + (last - start) * k / std::max<long>(1, count - 1);
+                const cv::Mat img = prepare(seq.read(static_cast<std::size_t>(std::min(i, last))));
+                background = background.empty() ? img.clone() : cv::min(background, img);
+            }
+            pre.setBackground(background);
+        }
+
+        MultiPassPiv piv(settings);
+        Progress progress("pivFoam " + view, vs.pairs, progressSink);
+        long cachedIndex = -1;
+        cv::Mat cachedRaw;
+        PivImage cachedImage;
+        bool displacementChecked = false;
+        double validSum = 0.0;
+        const auto viewStart = Clock::now();
+        std::vector<std::pair<double, std::string>> collection;
+
+        for (const auto& [ia, ib] : pairs)
+        {
+            const long firstIndex = seq.index(static_cast<std::size_t>(ia));
+            const std::string name = vtiName(firstIndex);
+            const fs::path target = outDir / name;
+            const double t0 = times[static_cast<std::size_t>(ia)];
+            collection.emplace_back(t0, name);
+            if (!options_.overwrite && fs::exists(target))
+            {
+                ++vs.skipped;
+                progress.advance();
+                continue;
+            }
+            auto load = [&](long i, cv::Mat& raw, PivImage& image)
+            {
+                if (i == cachedIndex) { raw = cachedRaw; image = cachedImage; return; }
+                raw = prepare(seq.read(static_cast<std::size_t>(i)));
+                image = toPivImage(pre.any() ? pre.apply(raw) : raw);
+            };
+            cv::Mat rawA, rawB;
+            PivImage a, b;
+            load(ia, rawA, a);
+            load(ib, rawB, b);
+            cachedIndex = ib;
+            cachedRaw = rawB;
+            cachedImage = b;
+            const double dt = times[static_cast<std::size_t>(ib)] - t0;
+            if (!(dt > 0.0))
+            {
+                throw Error
+                (
+                    "images " + seq.label(static_cast<std::size_t>(ia)) + " and "
+                  + seq.label(static_cast<std::size_t>(ib)) + " have no positive time interval"
+                ).at(tree_.display(seq.source() / "times.dat"));
+            }
+            vs.dt = dt;
+            vs.width = a.width();
+            vs.height = a.height();
+
+            const auto pivStart = Clock::now();
+            VectorField f;
+            try
+            {
+                f = piv.process(a, b, masks.build(rawA, rawB));
+            }
+            catch (const Error& e)
+            {
+                throw Error(e.message()).at(seq.label(static_cast<std::size_t>(ia)));
+            }
+            vs.pivSeconds += since(pivStart);
+
+            // x-z output: row j = 0 is the lowest z = the last image row of windows
+            const int nx = f.nx(), nz = f.ny();
+            const std::size_t count = f.size();
+            std::vector<float> u(count), w(count), ux(count), uz(count), flag(count), ratio(count), corr(count);
+            const double toSpeed = g.pixelSize / dt;
+            double maxDisplacement = 0.0;
+            std::size_t valid = 0;
+            for (int j = 0; j < nz; ++j)
+            {
+                const int row = nz - 1 - j;
+                for (int i = 0; i < nx; ++i)
+                {
+                    const std::size_t k = f.index(i, row);
+                    const std::size_t o = static_cast<std::size_t>(j) * nx + i;
+                    const VectorFlag fl = f.flag[k] == VectorFlag::rejected ? VectorFlag::masked : f.flag[k];
+                    const bool data = fl != VectorFlag::masked;
+                    const float nan = std::numeric_limits<float>::quiet_NaN();
+                    u[o] = data ? static_cast<float>(f.u[k]) : nan;
+                    w[o] = data ? static_cast<float>(-f.v[k]) : nan;
+                    ux[o] = data ? static_cast<float>(f.u[k] * toSpeed) : nan;
+                    uz[o] = data ? static_cast<float>(-f.v[k] * toSpeed) : nan;
+                    flag[o] = static_cast<float>(static_cast<int>(fl));
+                    ratio[o] = static_cast<float>(f.peakRatio[k]);
+                    corr[o] = static_cast<float>(f.correlation[k]);
+                    if (fl == VectorFlag::valid)
+                    {
+                        ++valid;
+                        maxDisplacement = std::max(maxDisplacement, std::hypot(f.u[k], f.v[k]));
+                    }
+                }
+            }
+            validSum += count ? static_cast<double>(valid) / count : 0.0;
+            vs.nx = nx;
+            vs.nz = nz;
+            if (!displacementChecked && valid > 0)
+            {
+                displacementChecked = true;
+                if (settings.windowSizes[0] < 4.0 * maxDisplacement)
+                {
+                    warn
+                    (
+                        "view " + view + ": first window " + std::to_string(settings.windowSizes[0])
+                      + " px is below 4x the largest displacement (" + str(maxDisplacement, 3)
+                      + " px in pair " + name + "); use a larger first window"
+                    );
+                }
+            }
+            const double x0 = g.x0 + f.grid.centreX(0) * g.pixelSize;
+            const double z0 = g.z0 + (a.height() - 1 - f.grid.centreY(nz - 1)) * g.pixelSize;
+            const double spacing = f.grid.step * g.pixelSize;
+            VtiImage vti(nx, nz, {x0, z0}, {spacing, spacing});
+            vti.addField("u", u);
+            vti.addField("w", w);
+            vti.addVectorField("U", ux, uz);
+            vti.addField("flag", flag);
+            vti.addField("peakRatio", ratio);
+            vti.addField("correlation", corr);
+            vti.write(target);
+            ++vs.computed;
+            progress.advance();
+        }
+        progress.finish();
+        vs.seconds = since(viewStart);
+        vs.validFraction = vs.computed ? validSum / vs.computed : 0.0;
+
+        // The collection lists every pair whose output exists
+        std::vector<std::pair<double, std::string>> present;
+        for (const auto& entry : collection)
+        {
+            if (fs::exists(outDir / entry.second)) present.push_back(entry);
+        }
+        writePvd(outDir / "piv.pvd", present);
+        summary.views.push_back(vs);
+    }
+    return summary;
+}
+
+} // namespace gf

@@ -1,0 +1,77 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::PivCase: pivFoam's work on a case directory. For every view it opens
+    the image sequence (images/<view>/, or the view's `footage` file named in
+    constant/cameraProperties), forms the pairs, runs MultiPassPiv on each and
+    writes piv/<view>/NNNNNN.vti (NNNNNN = index of the first image) and
+    piv/<view>/piv.pvd. A pair whose .vti exists is skipped (resume) unless
+    `overwrite`; every file is written atomically.
+
+    Reads: system/pivDict (docs/dictionaries.md), constant/cameraProperties
+    (pixelSize, frameRate, views/<v>/{pixelSize frameRate footage}, lens),
+    images/<view>/viewInfo (pixelSize, origin, frameRate, flowD43) and
+    times.dat when present, dem/chuteGeometry (flowD43) for [d43] windows.
+
+    Output arrays per vector (VTK ImageData in metres, x-z plane, origin =
+    centre of the first window, j = 0 the lowest z, x fastest): u, w
+    [px/frame, w positive up], U [m/s] (x, 0, z), flag (0 valid, 1 replaced,
+    2 masked/no data), peakRatio, correlation.
+
+Usage
+    gf::PivCase::Options o;  o.views = {"SV1"};
+    gf::PivCase piv(gf::CaseTree(caseDir), o);
+    gf::PivCase::Summary s = piv.run(log.progressSink(), [&](auto& w) { log.warning(w); });
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "caseTree/CaseTree.hpp"
+#include "caseTree/Progress.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace gf
+{
+
+class PivCase
+{
+public:
+    struct Options
+    {
+        std::vector<std::string> views;   //!< empty: pivDict `views`, else every view found
+        bool overwrite = false;
+        long start = -1, end = -1, stride = 0;  //!< override pivDict frames (-1/0: keep)
+        std::string pairing;                    //!< override: timeResolved | pairwise
+    };
+
+    struct ViewSummary
+    {
+        std::string name;
+        long pairs = 0, computed = 0, skipped = 0;
+        int width = 0, height = 0;
+        int nx = 0, nz = 0;                     //!< vectors per pair
+        std::vector<int> windowSizes;
+        double pixelSize = 0.0, dt = 0.0, d43 = 0.0;
+        double seconds = 0.0;                   //!< wall time of computed pairs
+        double pivSeconds = 0.0;                //!< of which the correlation chain
+        double validFraction = 0.0;             //!< mean over computed pairs
+    };
+
+    struct Summary
+    {
+        std::vector<ViewSummary> views;
+    };
+
+    using Warn = std::function<void(const std::string&)>;
+
+    PivCase(const CaseTree& tree, const Options& options);
+
+    Summary run(const Progress::Sink& progress, const Warn& warn) const;
+
+private:
+    CaseTree tree_;
+    Options options_;
+};
+
+} // namespace gf

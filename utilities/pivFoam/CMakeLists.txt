@@ -1,0 +1,1 @@
+gf_add_executable(pivFoam DEPS gf_piv)

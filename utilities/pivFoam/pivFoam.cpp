@@ -1,0 +1,90 @@
+/*---------------------------------------------------------------------------*\
+Application
+    pivFoam
+
+Description
+    Multi-pass window-deformation PIV of a case's side-view images, after
+    PIVlab's piv_FFTmulti (paper section 2.4): up to 4 passes, windows in px
+    or d43 (paper: 4/2/1/0.5 d43), 50 % overlap, FFT correlation, 2x3-point
+    Gaussian sub-pixel, normalised median validation, image deformation.
+
+    Reads   system/pivDict, constant/cameraProperties, images/<view>/ (image
+            files, a multi-page TIFF or a video), viewInfo, times.dat,
+            dem/chuteGeometry (flowD43, for windows in [d43])
+    Writes  piv/<view>/NNNNNN.vti per pair (NNNNNN = first image) and
+            piv/<view>/piv.pvd. Pairs whose output exists are skipped.
+    Threads: OMP_NUM_THREADS over the windows. See docs/pivFoam.md.
+
+Usage
+    pivFoam -case cases/chuteFixed38
+    pivFoam -case cases/chuteFixed38 -view SV1 -start 100 -end 400 -stride 2
+    pivFoam -case cases/experiment -pairing pairwise -overwrite
+\*---------------------------------------------------------------------------*/
+#include "caseTree/Application.hpp"
+#include "piv/PivCase.hpp"
+
+#include <cstdio>
+
+using namespace gf;
+
+namespace
+{
+
+std::string fixed(double value, int decimals)
+{
+    char text[64];
+    std::snprintf(text, sizeof(text), "%.*f", decimals, value);
+    return text;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    ArgSpec spec("pivFoam", "Multi-pass window-deformation PIV of the image sequences of a case.");
+    spec.addOption("view", "NAME", "process only this view (default: pivDict views, else all)");
+    spec.addOption("start", "N", "first image of the range (position in the sequence)");
+    spec.addOption("end", "N", "last image of the range (inclusive)");
+    spec.addOption("stride", "N", "use every N-th pair");
+    spec.addOption("pairing", "MODE", "timeResolved (i, i+1) or pairwise (1-2, 3-4)");
+    spec.addBoolOption("overwrite", "recompute pairs whose output exists");
+    spec.addDictionary("system/pivDict");
+    spec.addDictionary("constant/cameraProperties");
+    spec.addExample("pivFoam -case cases/chuteFixed38");
+    spec.addExample("pivFoam -case cases/chuteFixed38 -view SV1 -start 100 -end 400 -stride 2");
+
+    return runApplication(spec, argc, argv, [](const ArgList& args, Log& log)
+    {
+        PivCase::Options options;
+        if (args.found("view")) options.views = {args.option("view")};
+        if (args.found("start")) options.start = args.optionInt("start");
+        if (args.found("end")) options.end = args.optionInt("end");
+        if (args.found("stride")) options.stride = args.optionInt("stride");
+        if (args.found("pairing")) options.pairing = args.option("pairing");
+        options.overwrite = args.found("overwrite");
+
+        const PivCase pivCase(CaseTree(args.caseDir()), options);
+        const PivCase::Summary s = pivCase.run
+        (
+            log.progressSink(), [&log](const std::string& w) { log.warning(w); }
+        );
+        for (const PivCase::ViewSummary& v : s.views)
+        {
+            std::string windows;
+            for (int w : v.windowSizes) windows += (windows.empty() ? "" : "/") + std::to_string(w);
+            log.info("view " + v.name + ": " + std::to_string(v.pairs) + " pairs ("
+                     + std::to_string(v.computed) + " computed, " + std::to_string(v.skipped)
+                     + " already done), windows " + windows + " px, " + std::to_string(v.nx)
+                     + " x " + std::to_string(v.nz) + " vectors, "
+                     + fixed(100.0 * v.validFraction, 1) + " % valid");
+            if (v.computed > 0)
+            {
+                log.info("view " + v.name + ": " + fixed(v.seconds / v.computed, 3)
+                         + " s per pair (" + fixed(v.pivSeconds / v.computed, 3)
+                         + " s correlation chain) on " + std::to_string(v.width) + " x "
+                         + std::to_string(v.height) + " px");
+            }
+        }
+        return 0;
+    });
+}

@@ -11,8 +11,53 @@ GrainTexture::GrainTexture(const RenderOptions& options)
     albedoSpread_(options.albedoSpread),
     textureSize_(options.textureSize),
     octaves_(options.textureOctaves),
-    seed_(options.seed)
+    seed_(options.seed),
+    cache_(std::make_shared<Cache>())
 {}
+
+
+float PatternMap::sample(double right, double up) const
+{
+    const double scale = 0.5*(size - 1);
+    const double u = std::clamp((right + 1.0)*scale, 0.0, size - 1.0);
+    const double v = std::clamp((up + 1.0)*scale, 0.0, size - 1.0);
+    const int i = std::min(static_cast<int>(u), size - 2);
+    const int j = std::min(static_cast<int>(v), size - 2);
+    const float fu = static_cast<float>(u - i), fv = static_cast<float>(v - j);
+    const float* row0 = values.data() + static_cast<std::size_t>(j)*size + i;
+    const float* row1 = row0 + size;
+    return (row0[0]*(1.0f - fu) + row0[1]*fu)*(1.0f - fv) + (row1[0]*(1.0f - fu) + row1[1]*fu)*fv;
+}
+
+
+std::shared_ptr<const PatternMap> GrainTexture::patternMap(std::uint64_t id, double radius) const
+{
+    {
+        std::lock_guard<std::mutex> lock(cache_->mutex);
+        auto it = cache_->maps.find(id);
+        if (it != cache_->maps.end() && it->second.first == radius)
+        {
+            return it->second.second;
+        }
+    }
+    auto map = std::make_shared<PatternMap>();
+    const int n = PatternMap::size;
+    map->values.resize(static_cast<std::size_t>(n)*n);
+    for (int j = 0; j < n; ++j)
+    {
+        const double up = -1.0 + 2.0*j/(n - 1);
+        for (int i = 0; i < n; ++i)
+        {
+            const double right = -1.0 + 2.0*i/(n - 1);
+            const double out = std::sqrt(std::max(0.0, 1.0 - right*right - up*up));
+            map->values[static_cast<std::size_t>(j)*n + i]
+                = static_cast<float>(pattern(id, {right, up, out}, radius));
+        }
+    }
+    std::lock_guard<std::mutex> lock(cache_->mutex);
+    cache_->maps[id] = {radius, map};
+    return map;
+}
 
 
 std::uint64_t GrainTexture::hash(std::uint64_t key)
@@ -57,10 +102,11 @@ double GrainTexture::valueNoise(std::uint64_t grainKey, double x, double y, doub
 
     auto lattice = [grainKey](std::int64_t i, std::int64_t j, std::int64_t k)
     {
-        std::uint64_t h = grainKey;
-        h = hash(h ^ static_cast<std::uint64_t>(i));
-        h = hash(h ^ static_cast<std::uint64_t>(j));
-        h = hash(h ^ static_cast<std::uint64_t>(k));
+        // one mix of the grain key and the lattice point (large odd multipliers keep
+        // neighbouring points apart before splitmix scrambles them)
+        const std::uint64_t h = hash(grainKey ^ (static_cast<std::uint64_t>(i)*0x9e3779b97f4a7c15ULL)
+                                     ^ (static_cast<std::uint64_t>(j)*0xc2b2ae3d27d4eb4fULL)
+                                     ^ (static_cast<std::uint64_t>(k)*0x165667b19e3779f9ULL));
         return static_cast<double>(h >> 11)*0x1.0p-52 - 1.0;   // in [-1, 1)
     };
     double corner[2][2][2];

@@ -14,10 +14,17 @@ Description
       spin is therefore invisible to PIV (as it would be for a featureless
       sphere), while its translation carries the texture exactly.
 
+    Rendering samples the pattern through a per-grain map over the visible
+    hemisphere (48 x 48 values on (n_right, n_up), bilinear), built once per
+    grain id and cached for the run: evaluating the noise at every sub-sample
+    would cost ~50 hashes per sample.
+
 Usage
     gf::GrainTexture texture(options);
     double a = texture.albedo(id);
     double t = texture.pattern(id, {nx, ny, nz}, radius);  // in [-1, 1]
+    auto map = texture.patternMap(id, radius);             // thread-safe, cached
+    float t2 = map->sample(nx, ny);
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -25,9 +32,21 @@ Usage
 
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <mutex>
+#include <unordered_map>
+#include <vector>
 
 namespace gf
 {
+
+struct PatternMap
+{
+    static constexpr int size = 48;
+    std::vector<float> values;   //!< size x size, over n_right (fastest) and n_up in [-1, 1]
+
+    float sample(double right, double up) const;
+};
 
 class GrainTexture
 {
@@ -36,6 +55,9 @@ public:
 
     double albedo(std::uint64_t id) const;
     double pattern(std::uint64_t id, const std::array<double, 3>& normal, double radius) const;
+
+    //- The cached map of pattern() for this grain (built on first use)
+    std::shared_ptr<const PatternMap> patternMap(std::uint64_t id, double radius) const;
 
     //- A standard normal deviate from a 64-bit key (Box-Muller on two hashes)
     static double normalFromKey(std::uint64_t key);
@@ -48,6 +70,13 @@ private:
     double textureSize_;
     int octaves_;
     std::uint64_t seed_;
+
+    struct Cache
+    {
+        std::mutex mutex;
+        std::unordered_map<std::uint64_t, std::pair<double, std::shared_ptr<const PatternMap>>> maps;
+    };
+    std::shared_ptr<Cache> cache_;
 };
 
 } // namespace gf

@@ -86,6 +86,47 @@ void spanLambert
     }
 }
 
+//- As spanLambert, with the value multiplied by (1 + amplitude*pattern), the
+//  pattern read bilinearly from the grain's map at (n_right, n_up)
+void spanTextured
+(
+    float* depths, float* values, int count, float dx0, float stepX, float w2,
+    float centreDepth, float base, float kx, float kz, float kh,
+    const PatternMap& map, float invR, float up, float amplitude
+)
+{
+    constexpr int n = PatternMap::size;
+    const float half = 0.5f*(n - 1);
+    const float v = std::min(std::max((up + 1.0f)*half, 0.0f), n - 1.0f);
+    const int j = std::min(static_cast<int>(v), n - 2);
+    const float fv = v - j;
+    const float* row0 = map.values.data() + static_cast<std::size_t>(j)*n;
+    const float* row1 = row0 + n;
+    for (int i = 0; i < count; ++i)
+    {
+        const float dx = dx0 + static_cast<float>(i)*stepX;
+        const float h2 = w2 - dx*dx;
+        if (!(h2 > 0.0f))
+        {
+            continue;
+        }
+        const float h = std::sqrt(h2);
+        const float depth = centreDepth - h;
+        if (!(depth < depths[i]))
+        {
+            continue;
+        }
+        depths[i] = depth;
+        const float u = std::min(std::max((dx*invR + 1.0f)*half, 0.0f), n - 1.0f);
+        const int c = std::min(static_cast<int>(u), n - 2);
+        const float fu = u - c;
+        const float pattern = (row0[c] + (row0[c + 1] - row0[c])*fu)*(1.0f - fv)
+                            + (row1[c] + (row1[c + 1] - row1[c])*fu)*fv;
+        const float lambert = kx*dx + kz + kh*h;
+        values[i] = (base + (lambert > 0.0f ? lambert : 0.0f))*(1.0f + amplitude*pattern);
+    }
+}
+
 } // namespace
 
 
@@ -228,6 +269,8 @@ void SideViewRenderer::drawTiles
             {
                 const Disc& disc = discs[d];
                 const double r = disc.radius, r2 = r*r, invR = 1.0/r;
+                const std::shared_ptr<const PatternMap> pattern
+                    = textured ? texture_.patternMap(disc.textureId, disc.radiusMetres) : nullptr;
                 const double localCol = disc.column - pc0, localRow = disc.row - pr0;
                 const int j0 = std::max(0, static_cast<int>(std::ceil((localRow - r + 0.5)*s - 0.5)));
                 const int j1 = std::min(sj1 - 1, static_cast<int>(std::floor((localRow + r + 0.5)*s - 0.5)));
@@ -244,40 +287,22 @@ void SideViewRenderer::drawTiles
                     const int i1 = std::min(si1 - 1, static_cast<int>(std::floor((localCol + w + 0.5)*s - 0.5)));
                     float* depthRow = subDepth.data() + static_cast<std::size_t>(j)*subSide;
                     float* valueRow = subValue.data() + static_cast<std::size_t>(j)*subSide;
-                    if (textured)
-                    {
-                        for (int i = i0; i <= i1; ++i)
-                        {
-                            const double dx = (i + 0.5)*invS - 0.5 - localCol;
-                            const double h2 = w2 - dx*dx;
-                            if (h2 <= 0.0)
-                            {
-                                continue;
-                            }
-                            const double h = std::sqrt(h2);
-                            const float depth = static_cast<float>(disc.depth - h);
-                            if (depth >= depthRow[i])
-                            {
-                                continue;
-                            }
-                            depthRow[i] = depth;
-                            // camera frame: right, up (the row axis points down), towards the camera
-                            const std::array<double, 3> normal{{dx*invR, -dz*invR, h*invR}};
-                            const double lambert = normal[0]*light[0] + normal[1]*light[1] + normal[2]*light[2];
-                            const double value = flat ? ambient + diffuse
-                                                      : ambient + diffuse*std::max(0.0, lambert);
-                            valueRow[i] = static_cast<float>(disc.albedo*value*(1.0 + options_.textureAmplitude
-                                *texture_.pattern(disc.textureId, normal, disc.radiusMetres)));
-                        }
-                        continue;
-                    }
-                    // The common case, branch-free so that it vectorises:
                     // value = albedo*(ambient + diffuse*max(0, n.L)), n = (dx, -dz, h)/r
                     const float k = flat ? 0.0f : static_cast<float>(disc.albedo*diffuse*invR);
                     const float base = static_cast<float>(disc.albedo*(flat ? ambient + diffuse : ambient));
                     const float kx = k*static_cast<float>(light[0]);
                     const float kz = k*static_cast<float>(-dz*light[1]);
                     const float kh = k*static_cast<float>(light[2]);
+                    if (textured)
+                    {
+                        spanTextured(depthRow + i0, valueRow + i0, i1 - i0 + 1,
+                                     static_cast<float>((i0 + 0.5)*invS - 0.5 - localCol),
+                                     static_cast<float>(invS), static_cast<float>(w2),
+                                     static_cast<float>(disc.depth), base, kx, kz, kh,
+                                     *pattern, static_cast<float>(invR), static_cast<float>(-dz*invR),
+                                     static_cast<float>(options_.textureAmplitude));
+                        continue;
+                    }
                     spanLambert(depthRow + i0, valueRow + i0, i1 - i0 + 1,
                                 static_cast<float>((i0 + 0.5)*invS - 0.5 - localCol),
                                 static_cast<float>(invS), static_cast<float>(w2),

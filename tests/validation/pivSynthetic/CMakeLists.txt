@@ -1,0 +1,61 @@
+# pivFoam on synthetic cases with a known displacement (makePivCase writes them and checks
+# the output): uniform sub-pixel shift, linear shear, a texture-free band above a "free
+# surface" that the dynamic mask must blank, resume, and the bad-input messages.
+add_executable(makePivCase makePivCase.cpp)
+target_link_libraries(makePivCase PRIVATE gf_piv gf_caseTree)
+target_compile_options(makePivCase PRIVATE ${GF_WARNINGS})
+
+set(root ${CMAKE_BINARY_DIR}/testTmp/pivSynthetic)
+set(labels "validation;piv;quick")
+
+# name: make args, then pivFoam, then check limits
+function(gf_piv_case name maxRms maxBias)
+  set(dir ${root}/${name})
+  string(JOIN " " makeArgs ${ARGN})
+  add_test(NAME pivSynthetic.${name}.make
+    COMMAND sh -c "rm -rf '${dir}' && '$<TARGET_FILE:makePivCase>' make '${dir}' ${makeArgs}")
+  set_tests_properties(pivSynthetic.${name}.make PROPERTIES LABELS "${labels}" TIMEOUT 120
+    FIXTURES_SETUP pivSynthetic.${name}.case)
+  add_test(NAME pivSynthetic.${name}.run COMMAND pivFoam -case ${dir})
+  set_tests_properties(pivSynthetic.${name}.run PROPERTIES LABELS "${labels}" TIMEOUT 120
+    FIXTURES_REQUIRED pivSynthetic.${name}.case FIXTURES_SETUP pivSynthetic.${name}.output)
+  add_test(NAME pivSynthetic.${name}.check COMMAND makePivCase check ${dir} ${maxRms} ${maxBias})
+  set_tests_properties(pivSynthetic.${name}.check PROPERTIES LABELS "${labels}" TIMEOUT 60
+    FIXTURES_REQUIRED pivSynthetic.${name}.output)
+endfunction()
+
+# issue 5: uniform (3.3, 1.7) px, 3 passes down to 16 px: |bias| <= 0.01, RMS <= 0.03
+gf_piv_case(uniform 0.03 0.01 -flow uniform -u 3.3 -v 1.7 -windows "'64 32 16'" -images 3)
+# linear shear u = 8 px z/H, 64/32/16/8 (OpenPIV measured 0.10 px on particle images)
+gf_piv_case(shear 0.10 0.02 -flow shear -u 8 -windows "'64 32 16 8'" -images 2)
+# grain-like discs (20 px, shaded) with empty space above a free surface: masked, never
+# valid there; discs are harder than particles (OpenPIV measured 0.16 px RMS on them)
+gf_piv_case(surface 0.16 0.09 -kind discs -flow uniform -u 2.4 -v -0.6 -surface 64
+            -windows "'64 32 16'" -images 2 -height 256)
+
+# resume: a second run computes nothing
+add_test(NAME pivSynthetic.resume COMMAND pivFoam -case ${root}/uniform)
+set_tests_properties(pivSynthetic.resume PROPERTIES LABELS "${labels}" TIMEOUT 60
+  FIXTURES_REQUIRED pivSynthetic.uniform.output PASS_REGULAR_EXPRESSION "0 computed, 2 already done")
+
+# Bad input: exit non-zero with a message that says why (and names the file).
+function(gf_piv_expect_error name setup regex)
+  set(dir ${root}/bad_${name})
+  add_test(NAME pivSynthetic.bad.${name}
+    COMMAND sh -c "rm -rf '${dir}' && cp -r '${root}/uniform' '${dir}' && rm -rf '${dir}/piv' && cd '${dir}' && ${setup} && \
+out=$('$<TARGET_FILE:pivFoam>' -case '${dir}' 2>&1); rc=$?; echo \"$out\"; [ $rc -eq 1 ] && echo \"$out\" | grep -Eq -e '${regex}'")
+  set_tests_properties(pivSynthetic.bad.${name} PROPERTIES LABELS "${labels}" TIMEOUT 60
+    FIXTURES_REQUIRED pivSynthetic.uniform.case)
+endfunction()
+
+gf_piv_expect_error(truncated "head -c 300 images/SV1/img_000001.png > t && mv t images/SV1/img_000001.png"
+  "img_000001.png.*(unreadable or truncated)")
+gf_piv_expect_error(unreadable "echo garbage > images/SV1/img_000002.png" "img_000002.png")
+gf_piv_expect_error(sizes "'$<TARGET_FILE:makePivCase>' make other -width 128 -images 2 >/dev/null && cp other/images/SV1/img_000001.png images/SV1/img_000001.png"
+  "img_000001.png.*128x192 px in a sequence of 256x192")
+gf_piv_expect_error(windowTooLarge "sed -i 's/(64 32 16)/(512 32 16)/' system/pivDict"
+  "window size 512 px is larger than the image")
+gf_piv_expect_error(passesGrow "sed -i 's/(64 32 16)/(32 64 16)/' system/pivDict"
+  "pivDict.*pass list grows")
+gf_piv_expect_error(windowUnits "sed -i 's/(64 32 16) \\[px\\]/(4 2 1) [d43]/' system/pivDict"
+  "need d43")

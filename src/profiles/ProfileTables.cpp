@@ -118,12 +118,13 @@ DatTable ProfileTables::pivTable
 std::string ProfileTables::transientText
 (
     const TransientProfiles& maps, double d43, double toSI,
-    const std::vector<std::string>& comments
+    const std::vector<std::string>& comments, const std::optional<double>& k
 )
 {
     std::ostringstream out;
     for (const std::string& c : comments) out << "# " << c << "\n";
-    out << "# t [s] z [m] zD43 [] u [m/s] w [m/s] T [m^2/s^2] columnSamples [] regionSamples []\n";
+    out << "# t [s] z [m] zD43 [] u [m/s] w [m/s] T [m^2/s^2] columnSamples [] regionSamples []"
+        << (k ? " Tcorrected [m^2/s^2]" : "") << "\n";
     out << std::setprecision(8);
     const HeightBins& bins = maps.bins();
     auto put = [&out](double v) { if (std::isnan(v)) out << " nan"; else out << ' ' << v; };
@@ -139,6 +140,7 @@ std::string ProfileTables::transientText
             put(maps.temperature()[f][i]*toSI*toSI);
             put(maps.columnSamples()[f][i]);
             put(maps.regionSamples()[f][i]);
+            if (k) put(*k*maps.temperature()[f][i]*toSI*toSI);
             out << "\n";
         }
         out << "\n";

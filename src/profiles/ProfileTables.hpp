@@ -41,9 +41,11 @@ public:
     static DatTable pivTable(const Profile& p, double d43, double metresPerSecondPerPx,
                              const std::optional<double>& temperatureFactor);
 
-    //- Long format with a blank line between frames (gnuplot maps): t z zD43 u w T samples
+    //- Long format with a blank line between frames (gnuplot maps):
+    //  t z zD43 u w T columnSamples regionSamples [Tcorrected = k T]
     static std::string transientText(const TransientProfiles& maps, double d43,
-                                     double velocityToSI, const std::vector<std::string>& comments);
+                                     double velocityToSI, const std::vector<std::string>& comments,
+                                     const std::optional<double>& temperatureFactor = std::nullopt);
 
     //- 1-based column of `name` in the table layout
     static int column(const DatTable& t, const std::string& name);

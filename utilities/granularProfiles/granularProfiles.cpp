@@ -113,15 +113,28 @@ void addComments(DatTable& t, const std::vector<std::string>& comments)
     for (const std::string& c : comments) t.addComment(c);
 }
 
-//- Bagnold fit of a velocity profile, as a header line (the DEM validation reads it)
-std::string bagnoldComment(const DatTable& t, const std::string& velocity)
+//- Bagnold fit of the vx profile over the dense bins (solid fraction at least half its
+//  maximum, so the dilute top is left out), as a header line the DEM validation reads
+std::string bagnoldComment(const DatTable& t)
 {
-    const auto z = t.column("zD43"), v = t.column(velocity);
+    const auto z = t.column("zD43"), v = t.column("vx"), phi = t.column("solidFraction");
+    double phiMax = 0;
+    for (double p : phi) if (std::isfinite(p)) phiMax = std::max(phiMax, p);
+    std::vector<double> zDense, vDense;
+    for (std::size_t i = 0; i < z.size(); ++i)
+    {
+        if (phi[i] >= 0.5*phiMax)
+        {
+            zDense.push_back(z[i]);
+            vDense.push_back(v[i]);
+        }
+    }
     try
     {
-        const BagnoldFit fit = BagnoldFit::fit(z, v);
+        const BagnoldFit fit = BagnoldFit::fit(zDense, vDense);
         return "bagnoldFit A " + number(fit.prefactor) + " [d43^-3/2 m/s] h "
-             + number(fit.depth) + " [d43] R2 " + number(fit.r2);
+             + number(fit.depth) + " [d43] R2 " + number(fit.r2) + " bins "
+             + std::to_string(fit.points);
     }
     catch (const Error& e)
     {
@@ -217,7 +230,11 @@ int runDem(const CaseTree& tree, const ProfileSettings& s, bool transient, Log& 
         DatTable t = ProfileTables::demTable(p, s.d43);
         addComments(t, commonComments(s, "DEM truth, " + slices[k].name + ": "
                                          + slices[k].description, r, from));
-        t.addComment(bagnoldComment(t, "vx"));
+        t.addComment(bagnoldComment(t));
+        if (t.rows() == 0)
+        {
+            log.warning(slices[k].name + ": no flowing particle in " + slices[k].description);
+        }
         const fs::path dir = tree.postProcessing(utility, slices[k].name);
         t.write(dir/"profiles.dat");
         log.info("wrote " + tree.display(dir/"profiles.dat") + " (" + std::to_string(t.rows())
@@ -287,7 +304,8 @@ int runPiv(const CaseTree& tree, ProfileSettings s, const std::string& view, boo
             {"granularProfiles: transient PIV, view " + view + " (valid vectors only)",
              "columnWidth " + number(s.columnWidth) + " [m] regionWidth " + number(s.regionWidth)
              + " [m] columnCentre " + number(centre) + " [m]",
-             "binHeight " + number(s.binHeight) + " [m]", "d43 " + number(s.d43) + " [m]"}
+             "binHeight " + number(s.binHeight) + " [m]", "d43 " + number(s.d43) + " [m]"},
+            s.temperatureFactor
         ));
         atomicWriteText(dir/"transient.gp", ProfileTables::transientPlot
         (

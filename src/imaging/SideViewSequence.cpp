@@ -234,6 +234,36 @@ SideViewSequence::Summary SideViewSequence::run(const Progress::Sink& sink) cons
             surfaceFrames.push_back(readFrame(allFiles[selected[pick]]));
         }
     }
+    // Views without a resolution share one top (the highest over them), so that SV1 and
+    // SV2 images of a case have the same height
+    double commonTop = 0.0;
+    for (const auto& spec : specs)
+    {
+        if (spec.hasResolution)
+        {
+            continue;
+        }
+        const CameraView& v = spec.view;
+        double surface = walls.baseTop;
+        for (const Frame& f : surfaceFrames)
+        {
+            std::vector<double> tops;
+            for (std::size_t i = 0; i < f.size(); ++i)
+            {
+                if (v.distanceFromWall(f.y[i]) <= v.depthOfField)
+                {
+                    tops.push_back(f.z[i] + 0.5*f.d[i]);
+                }
+            }
+            if (!tops.empty())
+            {
+                const std::size_t k = static_cast<std::size_t>(surfacePercentile*(tops.size() - 1));
+                std::nth_element(tops.begin(), tops.begin() + k, tops.end());
+                surface = std::max(surface, static_cast<double>(tops[k]));
+            }
+        }
+        commonTop = std::max(commonTop, surface + spec.surfaceMargin);
+    }
     for (auto& spec : specs)
     {
         CameraView& v = spec.view;
@@ -247,26 +277,7 @@ SideViewSequence::Summary SideViewSequence::run(const Progress::Sink& sink) cons
         if (!spec.hasResolution)
         {
             v.nx = std::max(1, static_cast<int>(std::ceil(walls.xLength/p - 1e-6)));
-            double surface = walls.baseTop;
-            for (const Frame& f : surfaceFrames)
-            {
-                std::vector<double> tops;
-                for (std::size_t i = 0; i < f.size(); ++i)
-                {
-                    if (v.distanceFromWall(f.y[i]) <= v.depthOfField)
-                    {
-                        tops.push_back(f.z[i] + 0.5*f.d[i]);
-                    }
-                }
-                if (!tops.empty())
-                {
-                    const std::size_t k = static_cast<std::size_t>(surfacePercentile*(tops.size() - 1));
-                    std::nth_element(tops.begin(), tops.begin() + k, tops.end());
-                    surface = std::max(surface, tops[k]);
-                }
-            }
-            const double top = surface + spec.surfaceMargin;
-            v.nz = std::max(1, static_cast<int>(std::ceil((top - (v.z0 - 0.5*p))/p - 1e-6)));
+            v.nz = std::max(1, static_cast<int>(std::ceil((commonTop - (v.z0 - 0.5*p))/p - 1e-6)));
         }
         summary.views.push_back(v);
     }

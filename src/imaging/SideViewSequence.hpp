@@ -7,7 +7,7 @@ Description
     the frame times); resolves the default field of view (whole periodic
     length, from z = 0 to the free surface + surfaceMargin, the free surface
     being the highest 99th percentile of grain tops near the wall over up to 16
-    frames); renders the frames in parallel (OpenMP over frames, every view
+    frames; one common height for all default-sized views); renders the frames in parallel (OpenMP over frames, every view
     drawn from one read of each frame) and writes, per view,
 
         images/<view>/img_NNNNNN.png|.tif   NNNNNN = image index from 0

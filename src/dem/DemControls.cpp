@@ -60,7 +60,7 @@ DemControls DemControls::fromDicts
         if (c.stepsPerFrame < 1 || std::abs(ratio - c.stepsPerFrame) > 1e-6*ratio)
         {
             std::ostringstream msg;
-            msg << "the frame period 1/frameRate = " << framePeriod << " s is not a multiple of"
+            msg << "timeStep: the frame period 1/frameRate = " << framePeriod << " s is not a multiple of"
                 << " timeStep " << c.timeStep << " s (ratio " << ratio << ")";
             throw dem.error(msg.str(), "timeStep");
         }

@@ -17,8 +17,9 @@ ChuteGeometry ChuteGeometry::fromDict(Dictionary& dict, double flowD43, double m
     g.slope = dict.lookup<double>("slope", "rad");
     if (!(g.slope > 0) || !(g.slope < 60.0*pi/180.0))
     {
-        throw dict.error("slope " + std::to_string(g.slope*180.0/pi)
-                         + " deg is outside (0, 60) deg", "slope");
+        std::ostringstream msg;
+        msg << "slope " << g.slope*180.0/pi << " deg is outside (0, 60) deg";
+        throw dict.error(msg.str(), "slope");
     }
     g.size = dict.lookupChoiceOrDefault("size", {"paper", "small"}, "small");
     if (!dict.isDict("sizes"))
@@ -68,7 +69,7 @@ ChuteGeometry ChuteGeometry::fromDict(Dictionary& dict, double flowD43, double m
     if (!(g.basePsd.maxDiameter() < smallest))
     {
         std::ostringstream msg;
-        msg << "the base size distribution reaches " << g.basePsd.maxDiameter()
+        msg << "substrate/psd: the base size distribution reaches " << g.basePsd.maxDiameter()
             << " m, larger than the domain (" << smallest << " m between walls or along x)";
         throw sub.subDict("psd").error(msg.str(), "d43");
     }

@@ -3,6 +3,7 @@
 #include "caseDict/Dictionary.hpp"
 
 #include <cmath>
+#include <sstream>
 
 namespace gf
 {
@@ -15,9 +16,10 @@ void requireRange(const Dictionary& dict, const std::string& key, double v, doub
 {
     if (!(loOpen ? v > lo : v >= lo) || !(v <= hi))
     {
-        throw dict.error("'" + key + "' = " + std::to_string(v) + " is outside "
-                         + (loOpen ? "(" : "[") + std::to_string(lo) + ", "
-                         + std::to_string(hi) + "]", key);
+        std::ostringstream msg;
+        msg << "'" << key << "' = " << v << " is outside " << (loOpen ? "(" : "[") << lo << ", "
+            << hi << "]";
+        throw dict.error(msg.str(), key);
     }
 }
 

@@ -92,7 +92,7 @@ ParticleSizeDistribution::ParticleSizeDistribution
     if (std::abs(sum - 1.0) > fractionSumTolerance)
     {
         std::ostringstream msg;
-        msg << "size histogram volume fractions sum to " << sum << ", not 1";
+        msg << "the size histogram's volume fractions sum to " << sum << ", not 1";
         throw Error(msg.str());
     }
     const std::vector<double> n = numberFractions();
@@ -182,7 +182,7 @@ ParticleSizeDistribution ParticleSizeDistribution::fromDict(const Dictionary& di
             throw;
         }
         const std::string key = type == "logNormal" ? "d43" : "volumeFractions";
-        throw dict.error(e.message(), key);
+        throw dict.error(key + ": " + e.message(), key);
     }
 }
 

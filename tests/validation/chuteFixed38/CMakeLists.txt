@@ -1,0 +1,21 @@
+# Validation of demChuteFoam on the tutorial chuteFixed38, shortened: the run reaches a steady
+# state (Allrun exits 0 only then), and the frames show a velocity rising monotonically from ~0
+# at the base, a Bagnold profile (R² >= 0.95) and a bulk solid fraction in [0.50, 0.62].
+add_executable(checkChuteFlow checkChuteFlow.cpp)
+target_link_libraries(checkChuteFlow PRIVATE gf_dem)
+target_compile_options(checkChuteFlow PRIVATE ${GF_WARNINGS})
+
+set(caseDir ${CMAKE_BINARY_DIR}/testTmp/validation/chuteFixed38)
+add_test(NAME chuteFixed38.run
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runCase.sh ${PROJECT_SOURCE_DIR}/cases/chuteFixed38
+          ${caseDir} $<TARGET_FILE_DIR:demChuteFoam> ${PROJECT_SOURCE_DIR}
+          system/controlDict endTime "2.5 [s]"
+          system/controlDict sampleDuration "0.25 [s]"
+          system/controlDict writeInterval "0 [s]"
+          system/controlDict restartInterval "0 [s]")
+set_tests_properties(chuteFixed38.run PROPERTIES LABELS "validation;dem" TIMEOUT 420
+  FIXTURES_SETUP chuteFixed38Run)
+
+add_test(NAME chuteFixed38.profile COMMAND checkChuteFlow ${caseDir})
+set_tests_properties(chuteFixed38.profile PROPERTIES LABELS "validation;dem" TIMEOUT 60
+  FIXTURES_REQUIRED chuteFixed38Run)

@@ -28,7 +28,7 @@ Usage
 
 #include "caseTree/CaseTree.hpp"
 #include "profiles/HeightBins.hpp"
-#include "profiles/SteadyStateDetector.hpp"
+#include "profiles/SteadyWindowDetector.hpp"
 
 #include <optional>
 #include <string>
@@ -65,7 +65,7 @@ public:
     double xLength = 0, yLow = 0, yHigh = 0;
     double depthOfField = 0;
     std::optional<std::pair<double, double>> steadyWindow;   //!< given in postProcessDict
-    SteadyStateDetector::Options steadyState;
+    SteadyWindowDetector::Options steadyState;
     double columnWidth = 0, regionWidth = 0;
     std::optional<double> columnCentre;
     std::optional<double> temperatureFactor;                 //!< k of constant/pivCalibration

@@ -9,7 +9,7 @@ namespace gf
 
 WindowedProfiles::WindowedProfiles
 (
-    const HeightBins& bins, int subsets, const SteadyStateDetector::Options& options,
+    const HeightBins& bins, int subsets, const SteadyWindowDetector::Options& options,
     const std::optional<std::pair<double, double>>& window
 )
 :
@@ -24,7 +24,7 @@ WindowedProfiles::WindowedProfiles
 void WindowedProfiles::addFrame
 (
     double time, const std::vector<ProfileAccumulator>& subsets,
-    const SteadyStateDetector::Sample& sample
+    const SteadyWindowDetector::Sample& sample
 )
 {
     if (int(subsets.size()) != subsets_)
@@ -38,7 +38,7 @@ void WindowedProfiles::addFrame
         msg << "frames are not in increasing time order at t = " << time << " s";
         throw Error(msg.str());
     }
-    SteadyStateDetector::Sample s = sample;
+    SteadyWindowDetector::Sample s = sample;
     s.time = time;
     samples_.push_back(s);
 

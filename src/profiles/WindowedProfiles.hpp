@@ -10,14 +10,14 @@ Description
 
 Usage
     gf::WindowedProfiles w(bins, 3, settings.steadyState, settings.steadyWindow);
-    for (frame ...) w.addFrame(t, {whole, sv1, sv2}, gf::SteadyStateDetector::sampleOf(...));
+    for (frame ...) w.addFrame(t, {whole, sv1, sv2}, gf::SteadyWindowDetector::sampleOf(...));
     gf::WindowedProfiles::Result r = w.finish();     // gf::Error when no steady window
     r.window.start, r.window.end, r.profiles[1], r.frames
 \*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "profiles/ProfileAccumulator.hpp"
-#include "profiles/SteadyStateDetector.hpp"
+#include "profiles/SteadyWindowDetector.hpp"
 
 #include <optional>
 #include <utility>
@@ -31,7 +31,7 @@ class WindowedProfiles
 public:
     struct Result
     {
-        SteadyStateDetector::Window window;
+        SteadyWindowDetector::Window window;
         bool windowGiven = false;
         std::vector<ProfileAccumulator> profiles;   //!< pooled over the window, per subset
         int frames = 0;                             //!< frames in the window
@@ -40,12 +40,12 @@ public:
     };
 
     WindowedProfiles(const HeightBins& bins, int subsets,
-                     const SteadyStateDetector::Options& options,
+                     const SteadyWindowDetector::Options& options,
                      const std::optional<std::pair<double, double>>& window = std::nullopt);
 
     //- Frames in increasing time order; one accumulator per subset
     void addFrame(double time, const std::vector<ProfileAccumulator>& subsets,
-                  const SteadyStateDetector::Sample& sample);
+                  const SteadyWindowDetector::Sample& sample);
 
     //- Throws gf::Error (with the detector's reason) when no window holds frames
     Result finish() const;
@@ -53,9 +53,9 @@ public:
 private:
     HeightBins bins_;
     int subsets_;
-    SteadyStateDetector detector_;
+    SteadyWindowDetector detector_;
     std::optional<std::pair<double, double>> given_;
-    std::vector<SteadyStateDetector::Sample> samples_;
+    std::vector<SteadyWindowDetector::Sample> samples_;
     std::vector<std::vector<ProfileAccumulator>> perInterval_;   //!< [interval][subset]
     std::vector<ProfileAccumulator> inGivenWindow_;
     int framesInGiven_ = 0;

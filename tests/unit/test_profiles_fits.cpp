@@ -7,7 +7,7 @@ Description
 #include "caseDict/Error.hpp"
 #include "profiles/BagnoldFit.hpp"
 #include "profiles/OriginFit.hpp"
-#include "profiles/SteadyStateDetector.hpp"
+#include "profiles/SteadyWindowDetector.hpp"
 
 #include <gtest/gtest.h>
 
@@ -97,12 +97,12 @@ TEST(BagnoldFit, aPlugFlowFitsBadly)
 
 namespace
 {
-std::vector<SteadyStateDetector::Sample> rampThenPlateau(double plateauStart, double rate,
+std::vector<SteadyWindowDetector::Sample> rampThenPlateau(double plateauStart, double rate,
                                                          double frameRate, double endTime)
 {
     std::mt19937 rng(1);
     std::normal_distribution<double> noise(0.0, 0.01);
-    std::vector<SteadyStateDetector::Sample> s;
+    std::vector<SteadyWindowDetector::Sample> s;
     for (int k = 0; k/frameRate < endTime; ++k)
     {
         const double t = k/frameRate;
@@ -114,9 +114,9 @@ std::vector<SteadyStateDetector::Sample> rampThenPlateau(double plateauStart, do
 }
 } // namespace
 
-TEST(SteadyStateDetector, findsThePlateauStartWithinOneInterval)
+TEST(SteadyWindowDetector, findsThePlateauStartWithinOneInterval)
 {
-    SteadyStateDetector detector({});
+    SteadyWindowDetector detector({});
     for (double plateauStart : {1.0, 1.13, 1.6})
     {
         auto w = detector.detect(rampThenPlateau(plateauStart, 0.0, 600, 4.0));
@@ -128,56 +128,56 @@ TEST(SteadyStateDetector, findsThePlateauStartWithinOneInterval)
     }
 }
 
-TEST(SteadyStateDetector, slowAccelerationIsNotSteady)
+TEST(SteadyWindowDetector, slowAccelerationIsNotSteady)
 {
     // 0.3 m/s^2 at 2 m/s: 3.75 % per 0.25 s passes the interval test, the trend does not
-    SteadyStateDetector detector({});
+    SteadyWindowDetector detector({});
     auto w = detector.detect(rampThenPlateau(0.5, 0.3, 600, 4.0));
     EXPECT_FALSE(w.found);
     EXPECT_NE(w.reason.find("drift"), std::string::npos) << w.reason;
 
-    SteadyStateDetector::Options noTrend;
+    SteadyWindowDetector::Options noTrend;
     noTrend.trendDuration = 0;
-    EXPECT_TRUE(SteadyStateDetector(noTrend).detect(rampThenPlateau(0.5, 0.3, 600, 4.0)).found);
+    EXPECT_TRUE(SteadyWindowDetector(noTrend).detect(rampThenPlateau(0.5, 0.3, 600, 4.0)).found);
 }
 
-TEST(SteadyStateDetector, toleranceAndHeightTolerance)
+TEST(SteadyWindowDetector, toleranceAndHeightTolerance)
 {
     // a 6 % step every interval up to 0.75 s, then flat: steady from 0 at 10 % (footage),
     // from 0.75 s at 5 %
-    std::vector<SteadyStateDetector::Sample> s;
+    std::vector<SteadyWindowDetector::Sample> s;
     for (int k = 0; k < 800; ++k)
     {
         const double t = k/400.0;
         s.push_back({t, 1.0 + 0.06*std::min(std::floor(t/0.25), 3.0), 0.2, 0.01});
     }
-    SteadyStateDetector::Options footage;
+    SteadyWindowDetector::Options footage;
     footage.tolerance = 0.10;
     footage.trendDuration = 0;
-    EXPECT_NEAR(SteadyStateDetector(footage).detect(s).start, 0.0, 1e-12);
-    EXPECT_NEAR(SteadyStateDetector({}).detect(s).start, 0.75, 1e-12);
+    EXPECT_NEAR(SteadyWindowDetector(footage).detect(s).start, 0.0, 1e-12);
+    EXPECT_NEAR(SteadyWindowDetector({}).detect(s).start, 0.75, 1e-12);
 
     for (auto& x : s) x.flowHeight = 0.01*std::pow(1.15, std::floor(x.time/0.25));   // growing
-    EXPECT_FALSE(SteadyStateDetector(footage).detect(s).found);
-    SteadyStateDetector::Options bad;
+    EXPECT_FALSE(SteadyWindowDetector(footage).detect(s).found);
+    SteadyWindowDetector::Options bad;
     bad.minimumIntervals = 1;
-    EXPECT_THROW(SteadyStateDetector{bad}, Error);
+    EXPECT_THROW(SteadyWindowDetector{bad}, Error);
 }
 
-TEST(SteadyStateDetector, maximumDurationCutsTheWindow)
+TEST(SteadyWindowDetector, maximumDurationCutsTheWindow)
 {
-    SteadyStateDetector::Options o;
+    SteadyWindowDetector::Options o;
     o.maximumDuration = 1.0;
-    auto w = SteadyStateDetector(o).detect(rampThenPlateau(1.0, 0.0, 600, 4.0));
+    auto w = SteadyWindowDetector(o).detect(rampThenPlateau(1.0, 0.0, 600, 4.0));
     ASSERT_TRUE(w.found);
     EXPECT_NEAR(w.end - w.start, 1.0, 1e-12);
 }
 
-TEST(SteadyStateDetector, sampleOfAFrame)
+TEST(SteadyWindowDetector, sampleOfAFrame)
 {
     std::vector<VelocitySample> s;
     for (int i = 0; i < 100; ++i) s.push_back({0, 0, 1.0 + 0.01*i, (i % 2) ? 3.0 : 1.0, 0, 0, 1});
-    auto x = SteadyStateDetector::sampleOf(0.5, s, 1.0);
+    auto x = SteadyWindowDetector::sampleOf(0.5, s, 1.0);
     EXPECT_DOUBLE_EQ(x.time, 0.5);
     EXPECT_NEAR(x.meanVelocity, 2.0, 1e-12);
     EXPECT_NEAR(x.velocityStd, 1.0, 1e-12);

@@ -171,7 +171,7 @@ TEST(ProfileTables, nanBinsStayNanAndEmptyTopIsTrimmed)
 TEST(WindowedProfiles, givenWindowPoolsOnlyItsFrames)
 {
     HeightBins bins(0, 1, 1);
-    WindowedProfiles w(bins, 1, SteadyStateDetector::Options{}, std::make_pair(1.0, 2.0));
+    WindowedProfiles w(bins, 1, SteadyWindowDetector::Options{}, std::make_pair(1.0, 2.0));
     for (int k = 0; k < 40; ++k)
     {
         const double t = 0.1*k;
@@ -189,7 +189,7 @@ TEST(WindowedProfiles, givenWindowPoolsOnlyItsFrames)
 TEST(WindowedProfiles, detectedWindowExcludesTheRamp)
 {
     HeightBins bins(0, 1, 1);
-    WindowedProfiles w(bins, 1, SteadyStateDetector::Options{});
+    WindowedProfiles w(bins, 1, SteadyWindowDetector::Options{});
     for (int k = 0; k < 300; ++k)
     {
         const double t = k/100.0;
@@ -204,7 +204,7 @@ TEST(WindowedProfiles, detectedWindowExcludesTheRamp)
     EXPECT_NEAR(r.profiles[0].profile().meanX[0], 2.0, 1e-12);
     EXPECT_NEAR(r.profiles[0].profile().varX[0], 0.0, 1e-20);
 
-    WindowedProfiles never(bins, 1, SteadyStateDetector::Options{});
+    WindowedProfiles never(bins, 1, SteadyWindowDetector::Options{});
     for (int k = 0; k < 300; ++k)
     {
         const double t = k/100.0;

@@ -20,7 +20,7 @@ Description
 
     The steady window is system/postProcessDict's steadyWindow, or for PIV of
     synthetic footage the window of the DEM profiles (like for like), or the
-    paper's criterion (SteadyStateDetector). It is written in each header.
+    paper's criterion (SteadyWindowDetector). It is written in each header.
 
     Output: postProcessing/granularProfiles/<subset>/profiles.dat (or
     transient.dat), steadyState.dat (interval statistics), a gnuplot script
@@ -74,7 +74,7 @@ void drawPlot(const fs::path& script, const Log& log)
     }
 }
 
-void writeSteadyStateTable(const fs::path& file, const SteadyStateDetector::Window& w,
+void writeSteadyStateTable(const fs::path& file, const SteadyWindowDetector::Window& w,
                            const std::string& velocityUnits)
 {
     DatTable t({{"start", "s"}, {"end", "s"}, {"samples", ""}, {"meanVelocity", velocityUnits},
@@ -214,7 +214,7 @@ int runDem(const CaseTree& tree, const ProfileSettings& s, bool transient, Log& 
         std::vector<ProfileAccumulator> perSlice;
         for (const DemProfile& d : dem) perSlice.push_back(d.accumulate(f));
         windowed.addFrame(f.time, perSlice,
-                          SteadyStateDetector::sampleOf(f.time, dem[0].samples(f), s.baseTop));
+                          SteadyWindowDetector::sampleOf(f.time, dem[0].samples(f), s.baseTop));
         progress.advance();
     }
     progress.finish();
@@ -338,7 +338,7 @@ int runPiv(const CaseTree& tree, ProfileSettings s, const std::string& view, boo
         acc.addFrame();
         for (const auto& sample : samples) acc.add(sample);
         windowed.addFrame(item.time, {acc},
-                          SteadyStateDetector::sampleOf(item.time, samples, s.baseTop));
+                          SteadyWindowDetector::sampleOf(item.time, samples, s.baseTop));
         progress.advance();
     }
     progress.finish();

@@ -1,4 +1,4 @@
-#include "profiles/SteadyStateDetector.hpp"
+#include "profiles/SteadyWindowDetector.hpp"
 
 #include "caseDict/Error.hpp"
 #include "profiles/WeightedMoments.hpp"
@@ -41,7 +41,7 @@ double slope(const std::vector<double>& x, const std::vector<double>& y)
 } // namespace
 
 
-SteadyStateDetector::Sample SteadyStateDetector::sampleOf
+SteadyWindowDetector::Sample SteadyWindowDetector::sampleOf
 (
     double time, const std::vector<VelocitySample>& samples, double baseTop
 )
@@ -81,7 +81,7 @@ SteadyStateDetector::Sample SteadyStateDetector::sampleOf
 }
 
 
-SteadyStateDetector::SteadyStateDetector(const Options& options)
+SteadyWindowDetector::SteadyWindowDetector(const Options& options)
 :
     options_(options)
 {
@@ -97,8 +97,8 @@ SteadyStateDetector::SteadyStateDetector(const Options& options)
 }
 
 
-std::vector<SteadyStateDetector::Interval>
-SteadyStateDetector::intervals(const std::vector<Sample>& samples) const
+std::vector<SteadyWindowDetector::Interval>
+SteadyWindowDetector::intervals(const std::vector<Sample>& samples) const
 {
     std::vector<Interval> out;
     if (samples.size() < 2)
@@ -157,13 +157,13 @@ SteadyStateDetector::intervals(const std::vector<Sample>& samples) const
 }
 
 
-int SteadyStateDetector::intervalOf(double t, double t0) const
+int SteadyWindowDetector::intervalOf(double t, double t0) const
 {
     return int(std::floor((t - t0)/options_.interval + 1e-9));
 }
 
 
-bool SteadyStateDetector::agree(const Interval& previous, const Interval& next) const
+bool SteadyWindowDetector::agree(const Interval& previous, const Interval& next) const
 {
     return within(previous.meanVelocity, next.meanVelocity, options_.tolerance)
         && within(previous.velocityStd, next.velocityStd, options_.tolerance)
@@ -171,7 +171,7 @@ bool SteadyStateDetector::agree(const Interval& previous, const Interval& next) 
 }
 
 
-bool SteadyStateDetector::trendOk
+bool SteadyWindowDetector::trendOk
 (
     const std::vector<Interval>& ivs, int first, int last
 ) const
@@ -197,7 +197,7 @@ bool SteadyStateDetector::trendOk
 }
 
 
-SteadyStateDetector::Window SteadyStateDetector::detect(const std::vector<Sample>& samples) const
+SteadyWindowDetector::Window SteadyWindowDetector::detect(const std::vector<Sample>& samples) const
 {
     Window w;
     w.intervals = intervals(samples);

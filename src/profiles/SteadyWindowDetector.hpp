@@ -31,9 +31,9 @@ Description
     used.
 
 Usage
-    gf::SteadyStateDetector::Options opt; opt.tolerance = 0.05;
-    gf::SteadyStateDetector detector(opt);
-    gf::SteadyStateDetector::Window w = detector.detect(samples);
+    gf::SteadyWindowDetector::Options opt; opt.tolerance = 0.05;
+    gf::SteadyWindowDetector detector(opt);
+    gf::SteadyWindowDetector::Window w = detector.detect(samples);
     if (w.found) { w.start, w.end; }   else w.reason
 \*---------------------------------------------------------------------------*/
 #pragma once
@@ -46,7 +46,7 @@ Usage
 namespace gf
 {
 
-class SteadyStateDetector
+class SteadyWindowDetector
 {
 public:
     struct Options
@@ -87,7 +87,7 @@ public:
     //- Share of the sample weight below the flow height (99th percentile of z)
     static constexpr double flowHeightQuantile = 0.99;
 
-    explicit SteadyStateDetector(const Options& options);
+    explicit SteadyWindowDetector(const Options& options);
 
     //- One frame's sample: weighted mean and standard deviation of vx, and the
     //  flow height = weighted 99th percentile of z minus baseTop; NaN when empty

@@ -1,0 +1,73 @@
+/*---------------------------------------------------------------------------*\
+Description
+    The bulkingModels stage on a case directory (docs/bulkingModels.md): the
+    erosion laws named in system/postProcessDict (sub-dictionary bulking),
+    driven by the v_f(t) and h(t) that trackBoundary measured
+    (postProcessing/trackBoundary/zones.dat), each calibrated to the observed
+    maximum erosion depth (or with the parameters given), compared with the
+    observed bed level. Writes postProcessing/bulkingModels/:
+
+        bedLevel.dat      time, observed bed level and erosion depth, each law's bed level
+        errors.dat        per law: calibrated parameter, RMS and max-depth errors
+        bulkingModels.gp  gnuplot script of bulkingModels.png (paper Fig 10 style)
+
+    Property      | Description                                      | Default          | Units
+    models        | erosion laws, by name                            | all registered   | words
+    smoothingTime | moving average of v_f before dv_f/dt             | 0.05             | s
+    d43           | flow d43 (bernard2014)                           | dem/chuteGeometry flowD43 | m
+    <law>Coeffs   | the law's coefficients; else read from bulking   |                  |
+    <law>Coeffs/fit | parameter calibrated to the max depth, or none | the law's first  | word
+
+Usage
+    gf::BulkingModels stage(tree);
+    for (const auto& r : stage.run()) ...
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "bulking/BedLevelModel.hpp"
+#include "bulking/ErosionLaw.hpp"
+#include "bulking/FlowSeries.hpp"
+#include "caseTree/CaseTree.hpp"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gf
+{
+
+class BulkingModels
+{
+public:
+    struct Result
+    {
+        std::string name;
+        std::shared_ptr<ErosionLaw> law;
+        std::optional<Calibration> calibration;
+        BedLevelPrediction prediction;
+        PredictionErrors errors;
+    };
+
+    //- `zonesFile` empty: postProcessing/trackBoundary/zones.dat
+    explicit BulkingModels(const CaseTree& tree, const fs::path& zonesFile = {});
+
+    const FlowSeries& series() const { return series_; }
+    const std::vector<std::string>& models() const { return models_; }
+    fs::path outputDir() const { return tree_.postProcessing("bulkingModels"); }
+
+    //- Calibrate, predict, write the outputs
+    std::vector<Result> run() const;
+
+private:
+    const CaseTree& tree_;
+    Dictionary bulking_;
+    double d43_ = 0.0;
+    FlowSeries series_;
+    std::vector<std::string> models_;
+};
+
+//- Fig 10 style plot of bedLevel.dat: observed solid blue, predictions dotted
+std::string bulkingPlotScript(const std::vector<std::string>& laws, double initialBedLevel);
+
+} // namespace gf

@@ -1,0 +1,1 @@
+gf_add_library(bulking DEPS gf_caseTree)

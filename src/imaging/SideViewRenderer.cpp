@@ -146,6 +146,8 @@ void SideViewRenderer::collect
     discs.clear();
     const double p = view.pixelSize;
     const double periodPx = periodLength > 0.0 ? periodLength/p : 0.0;
+    // periodic x: wrap into [xlo, xlo + L) first (unwrapped coordinates are many periods out)
+    const double xlo = frame.box[1] > frame.box[0] ? frame.box[0] : 0.0;
     const std::size_t n = frame.size();
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -162,7 +164,12 @@ void SideViewRenderer::collect
         {
             continue;
         }
-        disc.column = view.column(frame.x[i] + timeShift*frame.vx[i]);
+        double x = frame.x[i] + timeShift*frame.vx[i];
+        if (periodLength > 0.0)
+        {
+            x = xlo + (x - xlo) - periodLength*std::floor((x - xlo)/periodLength);
+        }
+        disc.column = view.column(x);
         disc.row = view.row(frame.z[i] + timeShift*frame.vz[i]);
         disc.depth = distance/p;
         disc.vx = frame.vx[i];

@@ -284,6 +284,15 @@ TEST(SideViewRenderer, PeriodicGrainDrawnAtBothEnds)
     EXPECT_GT(periodic.intensity(20, 49), 0.5);      // the copy one period to the right
     EXPECT_NEAR(open.intensity(20, 49), RenderOptions().background, 1e-6);
     EXPECT_EQ(periodic.drawn, 1);
+
+    // unwrapped coordinates, several periods away, give the same picture
+    Frame far = f;
+    far.x[0] = static_cast<float>(f.x[0] + 3*period);
+    EXPECT_LT(cv::norm(renderer.render(far, view, period, 0, false).intensity, periodic.intensity,
+                       cv::NORM_INF), 1e-3);
+    far.x[0] = static_cast<float>(f.x[0] - 2*period);
+    EXPECT_LT(cv::norm(renderer.render(far, view, period, 0, false).intensity, periodic.intensity,
+                       cv::NORM_INF), 1e-3);
 }
 
 

@@ -18,8 +18,13 @@ Description
 #include <opencv2/imgcodecs.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <regex>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 using namespace gf;
 
@@ -281,4 +286,28 @@ TEST(SideViewSequence, BadDictionaryValuesAreErrors)
     const fs::path noGeometry = makeCase("noGeometry", 2, 1800.0);
     fs::remove(noGeometry / "dem" / "chuteGeometry");
     EXPECT_NE(runError(noGeometry).find("dem/chuteGeometry"), std::string::npos);
+}
+
+
+TEST(SideViewSequence, ImagesDoNotDependOnTheThreadCount)
+{
+    std::string camera = cameraText;
+    camera += "render { noise { sigma 0.02; seed 5; } albedoSpread 0.1; }\n";
+    const fs::path dir = makeCase("threads", 8, 1800.0, camera);
+    std::vector<std::string> first;
+    for (int threads : {1, 2})
+    {
+#ifdef _OPENMP
+        omp_set_num_threads(threads);
+#endif
+        SideViewSequence{CaseTree(dir)}.run(silent());
+        for (long k = 0; k < 8; ++k)
+        {
+            char name[32];
+            std::snprintf(name, sizeof(name), "img_%06ld.png", k);
+            const std::string bytes = readTextFile(dir / "images" / "SV1" / name);
+            if (threads == 1) first.push_back(bytes);
+            else EXPECT_EQ(bytes, first[static_cast<std::size_t>(k)]) << name;
+        }
+    }
 }

@@ -2,6 +2,7 @@
 
 #include "caseDict/Error.hpp"
 
+#include <cmath>
 #include <sstream>
 
 namespace gf
@@ -78,7 +79,12 @@ ProfileSettings ProfileSettings::read(const CaseTree& tree, const std::string& s
     {
         throw p.error("binHeight must be positive", "binHeight");
     }
-    if (p.found("steadyWindow"))
+    const Entry* windowEntry = p.findEntry("steadyWindow");
+    if (windowEntry && windowEntry->tokens.size() == 1 && windowEntry->tokens[0].text == "all")
+    {
+        s.steadyWindow = allFrames();
+    }
+    else if (p.found("steadyWindow"))
     {
         const auto w = p.lookup<std::vector<double>>("steadyWindow", "s");
         if (w.size() != 2 || !(w[1] > w[0]))
@@ -120,6 +126,12 @@ ProfileSettings ProfileSettings::read(const CaseTree& tree, const std::string& s
         s.temperatureFactor = calibration->lookup<double>("temperatureFactor");
     }
     return s;
+}
+
+
+std::pair<double, double> ProfileSettings::allFrames()
+{
+    return {-HUGE_VAL, HUGE_VAL};
 }
 
 

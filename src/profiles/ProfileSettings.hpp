@@ -9,7 +9,7 @@ Description
         binHeight       | height of a profile bin                      | no       | 1 [d43]           | length
         baseTop         | base of the bins (footage without DEM)       | no       | chuteGeometry     | length
         d43             | flow d43 (footage without DEM)               | no       | chuteGeometry     | length
-        steadyWindow    | (t0 t1): skip detection, use this window      | no       | detected          | time
+        steadyWindow    | (t0 t1), or all: skip detection, use this window | no    | detected          | time
         steadyState     | {interval tolerance heightTolerance trendDuration minimumIntervals duration}
         transient       | {columnWidth regionWidth columnCentre}       | no       | 23, 10 [d43]; centre of the data
     constant/cameraProperties (optional)
@@ -65,6 +65,10 @@ public:
     double xLength = 0, yLow = 0, yHigh = 0;
     double depthOfField = 0;
     std::optional<std::pair<double, double>> steadyWindow;   //!< given in postProcessDict
+
+    //- The window `steadyWindow all;` stands for: every frame of the record (for records
+    //  that hold only steady frames, as demChuteFoam writes them)
+    static std::pair<double, double> allFrames();
     SteadyWindowDetector::Options steadyState;
     double columnWidth = 0, regionWidth = 0;
     std::optional<double> columnCentre;

@@ -2,6 +2,8 @@
 
 #include "caseDict/Error.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace gf
@@ -44,7 +46,8 @@ void WindowedProfiles::addFrame
 
     if (given_)
     {
-        const double tiny = 1e-9*(given_->second - given_->first);
+        const double span = given_->second - given_->first;
+        const double tiny = std::isfinite(span) ? 1e-9*span : 0.0;
         if (time >= given_->first - tiny && time <= given_->second + tiny)
         {
             for (int k = 0; k < subsets_; ++k) inGivenWindow_[k].merge(subsets[k]);
@@ -76,8 +79,11 @@ WindowedProfiles::Result WindowedProfiles::finish() const
     {
         r.windowGiven = true;
         r.window.found = true;
-        r.window.start = given_->first;
-        r.window.end = given_->second;
+        // an unbounded window (steadyWindow all) is reported as the record it covers
+        const double spacing = r.framesSeen > 1
+            ? (r.lastTime - r.firstTime)/(r.framesSeen - 1) : 0.0;
+        r.window.start = std::max(given_->first, r.firstTime);
+        r.window.end = std::isfinite(given_->second) ? given_->second : r.lastTime + spacing;
         r.window.intervals = detector_.intervals(samples_);
         if (framesInGiven_ == 0)
         {

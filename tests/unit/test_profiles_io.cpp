@@ -140,6 +140,11 @@ TEST(ProfileSettings, unitsDefaultsAndSlices)
     EXPECT_NEAR(sv1.yMax, 8.75e-3, 1e-15);
     EXPECT_NEAR(sv1.yMin, 8.75e-3 - 3*8.754e-4, 1e-12);
 
+    atomicWriteText(dir/"system"/"postProcessDict", "FoamFile { object postProcessDict; }\nsteadyWindow all;\n");
+    s = ProfileSettings::read(tree, "dem");
+    ASSERT_TRUE(s.steadyWindow.has_value());
+    EXPECT_TRUE(std::isinf(s.steadyWindow->first) && std::isinf(s.steadyWindow->second));
+
     atomicWriteText(dir/"system"/"postProcessDict", "FoamFile { object postProcessDict; }\nbinHeight 1 [s];\n");
     EXPECT_NE(expectError([&] { ProfileSettings::read(tree, "dem"); }).find("binHeight"), std::string::npos);
 }
@@ -184,6 +189,23 @@ TEST(WindowedProfiles, givenWindowPoolsOnlyItsFrames)
     EXPECT_EQ(r.frames, 11);           // t = 1.0 ... 2.0
     const Profile p = r.profiles[0].profile();
     EXPECT_NEAR(p.meanX[0], (5*1.0 + 6*3.0)/11.0, 1e-12);
+}
+
+TEST(WindowedProfiles, allFramesIsReportedAsTheRecord)
+{
+    HeightBins bins(0, 1, 1);
+    WindowedProfiles w(bins, 1, SteadyWindowDetector::Options{}, ProfileSettings::allFrames());
+    for (int k = 0; k < 10; ++k)
+    {
+        ProfileAccumulator a(bins);
+        a.addFrame();
+        a.add({0, 0, 0.5, double(k), 0, 0, 1});
+        w.addFrame(2.0 + 0.01*k, {a}, {0, 1, 0.1, 1});
+    }
+    const auto r = w.finish();
+    EXPECT_EQ(r.frames, 10);
+    EXPECT_NEAR(r.window.start, 2.0, 1e-12);
+    EXPECT_NEAR(r.window.end, 2.10, 1e-12);      // last frame + one frame spacing
 }
 
 TEST(WindowedProfiles, detectedWindowExcludesTheRamp)

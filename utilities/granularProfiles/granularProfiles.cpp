@@ -219,7 +219,8 @@ int runDem(const CaseTree& tree, const ProfileSettings& s, bool transient, Log& 
     }
     progress.finish();
     const WindowedProfiles::Result r = windowed.finish();
-    const std::string from = r.windowGiven ? "postProcessDict" : "detected";
+    const std::string from = !r.windowGiven ? "detected"
+        : std::isfinite(s.steadyWindow->first) ? "postProcessDict" : "allFrames";
     log.info("steady window " + number(r.window.start) + " to " + number(r.window.end)
              + " s (" + from + "), " + std::to_string(r.frames) + " frames");
 
@@ -316,7 +317,8 @@ int runPiv(const CaseTree& tree, ProfileSettings s, const std::string& view, boo
         return 0;
     }
 
-    std::string from = "postProcessDict";
+    std::string from = s.steadyWindow && !std::isfinite(s.steadyWindow->first)
+        ? "allFrames" : "postProcessDict";
     if (!s.steadyWindow && !detect && s.hasGeometry)
     {
         if (const auto w = demWindow(tree, view))
@@ -383,6 +385,8 @@ int main(int argc, char** argv)
     spec.addOption("view", "NAME", "the side view of -source piv (default SV1)");
     spec.addBoolOption("transient", "frame-by-frame maps instead of steady-window averages");
     spec.addBoolOption("detectWindow", "PIV: detect the steady window even when DEM profiles give one");
+    spec.addBoolOption("allFrames", "average over every frame (the record is steady already, as "
+                       "demChuteFoam samples it); as 'steadyWindow all;'");
     spec.addDictionary("system/postProcessDict");
     spec.addDictionary("constant/cameraProperties");
     spec.addDictionary("constant/pivCalibration");
@@ -398,7 +402,11 @@ int main(int argc, char** argv)
         {
             throw Error("-source must be one of: dem piv (got '" + source + "')");
         }
-        const ProfileSettings settings = ProfileSettings::read(tree, source);
+        ProfileSettings settings = ProfileSettings::read(tree, source);
+        if (args.found("allFrames"))
+        {
+            settings.steadyWindow = ProfileSettings::allFrames();
+        }
         if (source == "dem")
         {
             return runDem(tree, settings, args.found("transient"), log);

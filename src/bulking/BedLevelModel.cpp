@@ -45,7 +45,7 @@ BedLevelPrediction predictBedLevel(const ErosionLaw& law, const FlowSeries& seri
 }
 
 
-Calibration calibrateToMaxDepth
+ErosionCalibration calibrateToMaxDepth
 (
     ErosionLaw& law, const FlowSeries& series, const std::string& parameter, double targetMaxDepth
 )
@@ -64,7 +64,7 @@ Calibration calibrateToMaxDepth
         return predictBedLevel(law, series).maxErosionDepth - targetMaxDepth;
     };
 
-    Calibration c;
+    ErosionCalibration c;
     c.parameter = parameter;
     c.target = targetMaxDepth;
     double bestValue = at(0), bestMisfit = std::numeric_limits<double>::max();
@@ -109,9 +109,9 @@ Calibration calibrateToMaxDepth
 }
 
 
-PredictionErrors predictionErrors(const BedLevelPrediction& prediction, const FlowSeries& series)
+BedLevelErrors predictionErrors(const BedLevelPrediction& prediction, const FlowSeries& series)
 {
-    PredictionErrors e;
+    BedLevelErrors e;
     double sum = 0.0;
     int count = 0;
     for (std::size_t i = 0; i < series.observedErosion.size() && i < prediction.erosionDepth.size(); ++i)

@@ -20,8 +20,8 @@ Description
 
 Usage
     gf::BedLevelPrediction p = gf::predictBedLevel(*law, series);
-    gf::Calibration c = gf::calibrateToMaxDepth(*law, series, "lambda", series.maxObservedErosion());
-    gf::PredictionErrors e = gf::predictionErrors(p, series);
+    gf::ErosionCalibration c = gf::calibrateToMaxDepth(*law, series, "lambda", series.maxObservedErosion());
+    gf::BedLevelErrors e = gf::predictionErrors(p, series);
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -41,7 +41,7 @@ struct BedLevelPrediction
     double maxErosionDepth = 0.0;       //!< [m], >= 0
 };
 
-struct Calibration
+struct ErosionCalibration
 {
     std::string parameter;
     double value = 0.0;
@@ -50,7 +50,7 @@ struct Calibration
     bool converged = false;
 };
 
-struct PredictionErrors
+struct BedLevelErrors
 {
     double rms = 0.0;              //!< [m]
     double maxDepthError = 0.0;    //!< [m], predicted - observed
@@ -59,9 +59,9 @@ struct PredictionErrors
 BedLevelPrediction predictBedLevel(const ErosionLaw& law, const FlowSeries& series);
 
 //- Sets the law's parameter to the calibrated value and returns it
-Calibration calibrateToMaxDepth(ErosionLaw& law, const FlowSeries& series,
+ErosionCalibration calibrateToMaxDepth(ErosionLaw& law, const FlowSeries& series,
                                 const std::string& parameter, double targetMaxDepth);
 
-PredictionErrors predictionErrors(const BedLevelPrediction& prediction, const FlowSeries& series);
+BedLevelErrors predictionErrors(const BedLevelPrediction& prediction, const FlowSeries& series);
 
 } // namespace gf

@@ -44,9 +44,9 @@ public:
     {
         std::string name;
         std::shared_ptr<ErosionLaw> law;
-        std::optional<Calibration> calibration;
+        std::optional<ErosionCalibration> calibration;
         BedLevelPrediction prediction;
-        PredictionErrors errors;
+        BedLevelErrors errors;
     };
 
     //- `zonesFile` empty: postProcessing/trackBoundary/zones.dat

@@ -163,7 +163,7 @@ TEST(BedLevelModel, integratesTheRateOverTime)
     EXPECT_NEAR(p.maxErosionDepth, 0.00444512400190939, 1e-15);
 
     s.observedErosion = {0.0, 0.0, 0.0, 0.0, 0.0};
-    const PredictionErrors e = predictionErrors(p, s);
+    const BedLevelErrors e = predictionErrors(p, s);
     double sum = 0;
     for (double d : p.erosionDepth) sum += d*d;
     EXPECT_NEAR(e.rms, std::sqrt(sum/5), 1e-15);
@@ -179,7 +179,7 @@ TEST(BedLevelModel, calibrationReproducesTheMaximumDepthItWasGeneratedFrom)
         const double target = predictBedLevel(truth, s).maxErosionDepth;
         ASSERT_GT(target, 1e-3);
         FagentsBaloga2006 law(dict("vs 0.004 [m/s];"), d43);   // starts from the paper's 1.8
-        const Calibration c = calibrateToMaxDepth(law, s, "lambda", target);
+        const ErosionCalibration c = calibrateToMaxDepth(law, s, "lambda", target);
         EXPECT_TRUE(c.converged);
         EXPECT_NEAR(c.value, 1.3, 1.3e-7);
         EXPECT_NEAR(c.maxDepth, target, 1e-10);
@@ -190,7 +190,7 @@ TEST(BedLevelModel, calibrationReproducesTheMaximumDepthItWasGeneratedFrom)
         FagentsBaloga2006 truth(dict("lambda 0.95 [m^-1]; vs 0.008 [m/s];"), d43);
         const double target = predictBedLevel(truth, s).maxErosionDepth;
         FagentsBaloga2006 law(dict("lambda 0.95 [m^-1];"), d43);
-        const Calibration c = calibrateToMaxDepth(law, s, "vs", target);
+        const ErosionCalibration c = calibrateToMaxDepth(law, s, "vs", target);
         EXPECT_TRUE(c.converged);
         EXPECT_NEAR(c.value, 0.008, 0.008*1e-6);
         EXPECT_NEAR(c.maxDepth, target, 1e-10);
@@ -201,7 +201,7 @@ TEST(BedLevelModel, calibrationReproducesTheMaximumDepthItWasGeneratedFrom)
         const double target = predictBedLevel(truth, s).maxErosionDepth;
         ASSERT_GT(target, 0.0);
         Bernard2014 law(dict(""), d43);
-        const Calibration c = calibrateToMaxDepth(law, s, "entrainmentDistance", target);
+        const ErosionCalibration c = calibrateToMaxDepth(law, s, "entrainmentDistance", target);
         EXPECT_TRUE(c.converged);
         EXPECT_NEAR(c.value, 3e-4, 1e-9);
         EXPECT_NEAR(c.maxDepth, target, 1e-10);
@@ -209,7 +209,7 @@ TEST(BedLevelModel, calibrationReproducesTheMaximumDepthItWasGeneratedFrom)
     // a depth out of reach: not converged, the closest value kept
     {
         Bernard2014 law(dict(""), d43);
-        const Calibration c = calibrateToMaxDepth(law, s, "entrainmentDistance", 10.0);
+        const ErosionCalibration c = calibrateToMaxDepth(law, s, "entrainmentDistance", 10.0);
         EXPECT_FALSE(c.converged);
         EXPECT_NEAR(c.value, 0.999*d43, 1e-12);
     }

@@ -86,21 +86,4 @@ VelocityProfile DemColumn::sample(const Frame& frame) const
     return p;
 }
 
-
-double DemColumn::bedTop(const Frame& frame) const
-{
-    const Bins b = bin(frame);
-    std::vector<double> occupied;
-    for (double v : b.volume) if (v > 0.0) occupied.push_back(v);
-    if (occupied.empty()) throw Error("boundary: no particle in the DEM column of frame "
-                                      + std::to_string(frame.index));
-    std::nth_element(occupied.begin(), occupied.begin() + occupied.size()/2, occupied.end());
-    const double median = occupied[occupied.size()/2];
-    for (std::size_t k = b.volume.size(); k-- > 0;)
-    {
-        if (b.volume[k] >= 0.5*median) return (k + 1)*binHeight_;
-    }
-    return 0.0;
-}
-
 } // namespace gf

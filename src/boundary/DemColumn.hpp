@@ -12,7 +12,6 @@ Description
 Usage
     gf::DemColumn column(23*d43, std::nullopt, 0.5*d43);
     gf::VelocityProfile p = column.sample(gf::readFrame(path));
-    double bed = column.bedTop(frame);  // top of the packing
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -30,10 +29,6 @@ public:
     DemColumn(double width, std::optional<double> centre, double binHeight);
 
     VelocityProfile sample(const Frame& frame) const;
-
-    //- Top of the packed bed: the top of the highest bin whose solid volume is
-    //  at least half the median solid volume of the occupied bins below it
-    double bedTop(const Frame& frame) const;
 
 private:
     struct Bins

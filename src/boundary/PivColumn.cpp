@@ -177,19 +177,4 @@ VelocityProfile PivColumn::sample(const std::filesystem::path& vti) const
     return p;
 }
 
-
-double PivColumn::topOfData(const std::filesystem::path& vti) const
-{
-    const PivField f = readField(vti);
-    const std::vector<int> columns = columnIndices(f, width_, centre_, vti);
-    for (int j = f.nz - 1; j >= 0; --j)
-    {
-        for (int i : columns)
-        {
-            if (valid(f, std::size_t(j)*f.nx + i)) return f.z0 + j*f.dz;
-        }
-    }
-    throw Error("PIV field holds no valid vector in the column").at(vti.string());
-}
-
 } // namespace gf

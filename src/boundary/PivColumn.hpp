@@ -15,7 +15,6 @@ Description
 Usage
     gf::PivColumn column(23*d43, std::nullopt, pixelSize*frameRate);
     gf::VelocityProfile p = column.sample(tree.piv("SV1") / "000010.vti");
-    double bed = column.topOfData(path);   // highest row with valid vectors
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -33,10 +32,6 @@ public:
     PivColumn(double width, std::optional<double> centre, double velocityScale);
 
     VelocityProfile sample(const std::filesystem::path& vti) const;
-
-    //- Height of the highest row holding a valid vector in the column (the
-    //  bed surface of a field taken before the flow arrives)
-    double topOfData(const std::filesystem::path& vti) const;
 
 private:
     double width_;

@@ -181,12 +181,7 @@ BoundaryTracker TrackBoundary::run(const std::function<void()>& tick) const
     const PivColumn pivColumn(columnWidth_, columnCentre_, velocityScale_);
     const DemColumn demColumn(columnWidth_, columnCentre_, source_ == "dem" ? binHeight_ : 1.0);
 
-    double bed = 0.0;
-    if (initialBedLevel_) bed = *initialBedLevel_;
-    else if (source_ == "piv") bed = pivColumn.topOfData(inputs_.front().path);
-    else bed = demColumn.bedTop(readFrame(inputs_.front().path));
-
-    BoundaryTracker tracker(bed);
+    std::vector<std::pair<double, ZoneProfile>> frames;
     std::ostringstream map;
     map << std::setprecision(7)
         << "# trackBoundary: velocity and granular temperature of the column, one block per frame\n"
@@ -200,7 +195,7 @@ BoundaryTracker TrackBoundary::run(const std::function<void()>& tick) const
         if (!weightBySigma_) fitted.sigma.clear();
         try
         {
-            tracker.add(in.time, classify(fitted));
+            frames.emplace_back(in.time, classify(fitted));
         }
         catch (Error& e)
         {
@@ -217,6 +212,12 @@ BoundaryTracker TrackBoundary::run(const std::function<void()>& tick) const
         map << '\n';
         if (tick) tick();
     }
+
+    // The erosion datum: given, or the substrate top of the first frame (the
+    // top of a resting bed, or the boundary under a flow already running)
+    const double bed = initialBedLevel_ ? *initialBedLevel_ : frames.front().second.substrateTop;
+    BoundaryTracker tracker(bed);
+    for (const auto& [time, zones] : frames) tracker.add(time, zones);
 
     const fs::path out = outputDir();
     DatTable zones = tracker.table();

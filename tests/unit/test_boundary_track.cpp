@@ -149,7 +149,7 @@ TEST(TrackBoundary, pivCaseZonesFollowTheKnownBoundary)
     EXPECT_NEAR(stage.threshold(), 0.025*scale, 1e-15);
     const BoundaryTracker tracker = stage.run();
 
-    // initial bed level from the masked quiescent field: top row of data
+    // initial bed level: the substrate top of the quiescent first field, the top row of data
     EXPECT_NEAR(tracker.initialBedLevel(), bedLevel, 0.5*d43);
     const DatTable zones = DatTable::read(dir / "postProcessing" / "trackBoundary" / "zones.dat");
     ASSERT_EQ(zones.rows(), history.size());
@@ -215,7 +215,6 @@ TEST(TrackBoundary, pivColumnProfileAveragesTheValidVectorsOfTheColumn)
     EXPECT_NEAR(p.u[3], 50.0*scale, 1e-9);       // only the valid vector
     EXPECT_TRUE(std::isnan(p.sigma[3]));
     EXPECT_NEAR(p.T[0], 0.5*11.0*scale*scale, 1e-9);   // var of 45..55 = 11
-    EXPECT_NEAR(column.topOfData(dir / "f.vti"), p.z.back(), 1e-12);
 }
 
 TEST(TrackBoundary, columnWiderThanTheImageIsAnError)

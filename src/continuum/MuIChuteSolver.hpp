@@ -25,7 +25,7 @@ Description
     κ μ_r (rollingDilation κ). Rolling resistance raises the macroscopic
     friction and lowers the solid fraction of sheared assemblies (Estrada,
     Azéma, Radjai & Taboada 2011, Phys. Rev. E 84, 011306); κ is a model
-    choice (default 0.5), not a measured constant.
+    choice (default 1), not a measured constant.
 
     Granular-temperature proxy: the local production–dissipation balance of
     dense kinetic theory (σγ̇ ∝ ρ d √T γ̇ against (1 - e²) ρ T^{3/2}/d,

@@ -15,7 +15,7 @@ Description
     flowHeight             | height at φ = solidFraction (fixes the holdup) | yes |      | m or d43
     muS, mu2, I0           | μ(I) law                                       | yes |      |
     rollingResistance      | μ_r: proxy for rolling resistance              | no  | 0    |
-    rollingDilation        | κ: dφ = -κ μ_r                                 | no  | 0.5  |
+    rollingDilation        | κ: dφ = -κ μ_r                                 | no  | 1    |
     wallFriction           | μ_w of the side walls (Jop et al. 2005)        | no  | 0    |
     channelWidth           | W, distance between the side walls             | if wallFriction > 0 | | m or d43
     temperatureCoefficient | k_T in T = k_T (γ̇ d)^2/(1 - e^2)              | no  | 0.1  |
@@ -68,7 +68,7 @@ public:
     double mu2 = 0.64;
     double I0 = 0.279;
     double rollingResistance = 0.0;
-    double rollingDilation = 0.5;
+    double rollingDilation = 1.0;
     double wallFriction = 0.0;
     double channelWidth = 0.0;           //!< m
     double temperatureCoefficient = 0.1;

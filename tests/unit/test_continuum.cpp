@@ -160,7 +160,7 @@ TEST(MuIChuteSolver, RollingResistanceAndDilatancy)
     const MuIChuteSolution rolling = MuIChuteSolver().solve(p);
     EXPECT_LT(rolling.surfaceVelocity, 0.9*base.surfaceVelocity);
     // looser packing, same holdup: h grows by φ/(φ - κ μ_r)
-    EXPECT_NEAR(rolling.flowHeight, p.flowHeight*0.6/(0.6 - 0.5*0.02), 1e-9);
+    EXPECT_NEAR(rolling.flowHeight, p.flowHeight*0.6/(0.6 - 1.0*0.02), 1e-9);
 
     p.rollingResistance = 0.0;
     p.dilatancy = 0.3;

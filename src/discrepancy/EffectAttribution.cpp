@@ -1,0 +1,177 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::EffectAttribution (see the header).
+\*---------------------------------------------------------------------------*/
+#include "discrepancy/EffectAttribution.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace gf
+{
+
+namespace
+{
+std::string percent(double share)
+{
+    std::ostringstream s;
+    s << int(std::lround(100.0*share)) << " %";
+    return s.str();
+}
+} // namespace
+
+
+Verdict EffectAttribution::decide
+(
+    const GapStatistics& stats, const NullCalibration& null,
+    const std::vector<const Effect*>& candidates, const std::vector<std::string>& keys,
+    const ObservableLayout& layout, std::vector<CandidateScore>& scores
+) const
+{
+    Verdict v;
+    const double alpha = settings_.significance;
+    v.omnibusP = null.omnibus.survival(stats.omnibus);
+    v.structureP = null.structure.survival(stats.structure);
+    v.detected = v.omnibusP < 0.5*alpha || v.structureP < 0.5*alpha;
+
+    const std::size_t K = candidates.size();
+    const double perCandidate = K > 0 ? alpha/double(K) : alpha;
+    const double zCritical = normalQuantile(1.0 - 0.5*perCandidate);
+    scores.clear();
+    for (std::size_t c = 0; c < K; ++c)
+    {
+        const Effect& e = *candidates[c];
+        CandidateScore s;
+        s.name = e.name();
+        s.key = keys[c];
+        s.expressible = true;
+        s.probeStep = e.probeStep();
+        s.size = stats.size[c];
+        s.deltaChi2 = stats.deltaChi2[c];
+        s.pValue = null.candidates[c].survival(s.deltaChi2);
+        // share of the structured gap in excess of its noise (the candidate's own
+        // noise expectation stays in the denominator)
+        const double excess = stats.structuredGap - null.structuredGapMean + null.candidates[c].mean();
+        s.share = s.deltaChi2 > 0.0 ? s.deltaChi2/std::max(excess, s.deltaChi2) : 0.0;
+        s.significant = s.pValue < perCandidate;
+        s.signOk = e.oneSided() ? s.size > 0.0 : (s.size >= e.minimumSize() && s.size <= e.maximumSize());
+        s.eligible = s.significant && s.signOk && s.share >= settings_.shareThreshold;
+        const double norm = stats.signatureNorm[c];
+        s.detectableSize = norm > 0.0
+            ? (zCritical + settings_.detectionMargin)*std::sqrt(null.candidates[c].scale)/norm
+            : HUGE_VAL;
+        if (norm <= 0.0) s.note = "no signature left after re-tuning the baseline";
+        else if (!s.signOk) s.note = "fitted size has the wrong sign";
+        scores.push_back(s);
+    }
+
+    // candidates by Δχ², valid sign first
+    std::vector<std::size_t> order(K);
+    for (std::size_t c = 0; c < K; ++c) order[c] = c;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b)
+    {
+        if (scores[a].signOk != scores[b].signOk) return scores[a].signOk;
+        return scores[a].deltaChi2 > scores[b].deltaChi2;
+    });
+
+    int best = -1;
+    for (std::size_t c : order)
+    {
+        if (scores[c].eligible) { best = int(c); break; }
+    }
+
+    if (best < 0)
+    {
+        std::ostringstream m;
+        if (v.detected)
+        {
+            v.kind = "unexplained";
+            m << "the gap is larger than the noise (omnibus p = " << v.omnibusP
+              << ", structure p = " << v.structureP << ") but no candidate explains it";
+            if (!order.empty())
+            {
+                const CandidateScore& top = scores[order.front()];
+                m << "; the best, " << top.name << ", explains " << percent(top.share)
+                  << " of the structured gap (p = " << top.pValue << ")";
+            }
+        }
+        else
+        {
+            v.kind = "none";
+            m << "no missing effect detectable (omnibus p = " << v.omnibusP
+              << ", structure p = " << v.structureP << ")";
+        }
+        v.message = m.str();
+        return v;
+    }
+
+    int runner = -1;
+    for (std::size_t c : order)
+    {
+        if (int(c) != best && scores[c].signOk) { runner = int(c); break; }
+    }
+
+    const CandidateScore& b = scores[std::size_t(best)];
+    bool ambiguous = false;
+    double cosine = 0.0;
+    if (runner >= 0)
+    {
+        const Eigen::VectorXd gb = stats.projectedSignatures.col(best);
+        const Eigen::VectorXd gr = stats.projectedSignatures.col(runner);
+        cosine = std::abs(gb.dot(gr))/(gb.norm()*gr.norm() + 1e-300);
+        ambiguous = cosine >= settings_.ambiguityCosine
+                 || b.deltaChi2 - scores[std::size_t(runner)].deltaChi2 < settings_.beatMargin;
+    }
+
+    std::ostringstream m;
+    if (!ambiguous)
+    {
+        v.kind = "named";
+        v.effect = b.name;
+        m << b.name << " explains " << percent(b.share) << " of the structured gap (p = "
+          << b.pValue << ", linear size " << b.size << ")";
+        if (runner >= 0)
+        {
+            m << "; runner-up " << scores[std::size_t(runner)].name << " Δχ² "
+              << scores[std::size_t(runner)].deltaChi2 << " against " << b.deltaChi2;
+        }
+        v.message = m.str();
+        return v;
+    }
+
+    const CandidateScore& r = scores[std::size_t(runner)];
+    v.kind = "ambiguous";
+    v.effect = b.name;
+    v.alternative = r.name;
+    // where do the two fitted signatures differ most?
+    const Eigen::VectorXd diff = b.size*stats.projectedSignatures.col(best)
+                               - r.size*stats.projectedSignatures.col(runner);
+    double largest = 0.0;
+    for (const ObservableBlock& block : layout.blocks())
+    {
+        const double d2 = diff.segment(Eigen::Index(block.begin), Eigen::Index(block.size)).squaredNorm();
+        if (d2 > largest) { largest = d2; v.separatingObservable = block.name; }
+    }
+    m << "ambiguous: " << b.name << " or " << r.name << " (signature cosine " << cosine
+      << ", Δχ² " << b.deltaChi2 << " and " << r.deltaChi2 << "); ";
+    if (largest >= 1.0)
+    {
+        m << "they differ most in " << v.separatingObservable << " (Δχ² " << largest
+          << " between the two fits): measure it more precisely";
+    }
+    else
+    {
+        v.separatingObservable.clear();
+        m << "no compared observable separates them (difference Δχ² " << largest
+          << " below the noise)";
+    }
+    const Effect* eb = candidates[std::size_t(best)];
+    const Effect* er = candidates[std::size_t(runner)];
+    m << "; " << eb->name() << ": " << eb->separationHint()
+      << "; " << er->name() << ": " << er->separationHint();
+    v.message = m.str();
+    return v;
+}
+
+} // namespace gf

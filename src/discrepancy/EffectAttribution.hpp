@@ -1,0 +1,95 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::EffectAttribution: detection and naming from the gap statistics and
+    their null distributions.
+
+    Detection: the omnibus χ² of the whitened gap (after re-tuning) and the
+    structure statistic (its smooth part along depth), each at significance
+    α/2 (Bonferroni over the two tests).
+
+    Naming, over the K candidates the model can express: candidate c
+        - is significant when p_c < α/K (Bonferroni),
+        - has a valid sign when its fitted size lies on the allowed side
+          (positive for one-sided effects),
+        - explains share_c = Δχ²_c / (structured gap - its null mean
+          + the null mean of Δχ²_c), at most 1: the share of the structured
+          gap in excess of the noise,
+    and is eligible when all three hold with share_c >= shareThreshold. The
+    best eligible candidate is named when it beats the runner-up (the next
+    best candidate with a valid sign) by at least beatMargin in Δχ² and
+    their signatures are not nearly parallel (|cos| < ambiguityCosine);
+    otherwise the verdict is "ambiguous: A or B" with the observable in
+    which their fitted signatures differ most. No eligible candidate: a
+    detected gap is "unexplained", an undetected one "none" (no missing
+    effect detectable).
+
+    Detectable size of c: the size whose signal √(Δχ²) reaches
+    z_{1-α/(2K)} + detectionMargin null standard deviations.
+
+Usage
+    gf::Verdict v = gf::EffectAttribution(settings).decide(stats, null, candidates, layout, scores);
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "discrepancy/Effect.hpp"
+#include "discrepancy/GapStatistics.hpp"
+#include "discrepancy/NullCalibration.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace gf
+{
+
+struct AttributionSettings
+{
+    double significance = 0.01;       //!< α, family-wise
+    double shareThreshold = 0.5;
+    double beatMargin = 4.0;          //!< Δχ² lead over the runner-up
+    double ambiguityCosine = 0.95;
+    double detectionMargin = 2.5;     //!< z above the critical value for "detectable"
+};
+
+struct CandidateScore
+{
+    std::string name, key, note;
+    bool expressible = false;
+    double probeStep = 0.0;
+    double size = 0.0;                //!< linear fit
+    double deltaChi2 = 0.0;
+    double pValue = 1.0;
+    double share = 0.0;
+    double detectableSize = 0.0;
+    bool significant = false, signOk = false, eligible = false;
+};
+
+struct Verdict
+{
+    std::string kind;                 //!< named, ambiguous, unexplained, none
+    std::string effect, alternative;  //!< named effect; the other of an ambiguous pair
+    std::string separatingObservable;
+    std::string message;
+    double omnibusP = 1.0, structureP = 1.0;
+    bool detected = false;
+};
+
+class EffectAttribution
+{
+public:
+    explicit EffectAttribution(AttributionSettings settings) : settings_(settings) {}
+
+    //- `candidates` and the columns of the statistics' signatures correspond;
+    //  fills `scores` (one per candidate, in order)
+    Verdict decide
+    (
+        const GapStatistics& stats, const NullCalibration& null,
+        const std::vector<const Effect*>& candidates, const std::vector<std::string>& keys,
+        const ObservableLayout& layout, std::vector<CandidateScore>& scores
+    ) const;
+
+private:
+    AttributionSettings settings_;
+};
+
+} // namespace gf

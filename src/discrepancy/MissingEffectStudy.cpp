@@ -1,0 +1,328 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::MissingEffectStudy (see the header).
+\*---------------------------------------------------------------------------*/
+#include "discrepancy/MissingEffectStudy.hpp"
+
+#include "caseDict/Error.hpp"
+#include "discrepancy/EffectRegistry.hpp"
+#include "discrepancy/GapStatistics.hpp"
+#include "discrepancy/NullCalibration.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gf
+{
+
+MissingEffectStudy::MissingEffectStudy
+(
+    Model& model, const ObservableLayout& layout, const ChuteObservables& measured,
+    const NoiseModel& noise, std::vector<RetuneParameter> retune,
+    const std::vector<std::string>& candidates, StudySettings settings
+)
+:
+    model_(model), layout_(layout), measured_(layout.stack(measured)), noise_(noise),
+    retune_(std::move(retune)), settings_(settings)
+{
+    for (const std::string& name : candidates)
+    {
+        effects_.push_back(EffectRegistry::instance().create(name));
+        const Effect* e = effects_.back().get();
+        if (e->expressibleBy(model_.kind()))
+        {
+            expressible_.push_back(e);
+            keys_.push_back(e->key(model_.kind()));
+        }
+    }
+    if (!candidates.empty() && expressible_.empty())
+    {
+        throw Error("none of the candidate effects can be expressed by a "
+                    + model_.kind() + " model");
+    }
+    for (const RetuneParameter& p : retune_)
+    {
+        if (!(p.step != 0.0))
+        {
+            throw Error("re-tuned parameter '" + p.key + "' needs a non-zero step");
+        }
+    }
+    covariance_ = noise_.estimate();
+    const Eigen::LLT<Eigen::MatrixXd> llt(covariance_.matrix);
+    if (llt.info() != Eigen::Success)
+    {
+        throw Error("the noise covariance is not positive definite");
+    }
+    choleskyL_ = llt.matrixL();
+    checkBudget();
+}
+
+
+int MissingEffectStudy::minimumRuns() const
+{
+    const int p = int(retune_.size());
+    return 1 + (1 + p) + int(expressible_.size())
+         + settings_.calibrationEvaluations*settings_.calibrationRetuneRuns + 1;
+}
+
+
+void MissingEffectStudy::checkBudget() const
+{
+    if (settings_.runBudget < minimumRuns())
+    {
+        throw Error("run budget " + std::to_string(settings_.runBudget) + " is too small for "
+                    + std::to_string(expressible_.size()) + " candidate(s) and "
+                    + std::to_string(retune_.size()) + " re-tuned parameter(s): at least "
+                    + std::to_string(minimumRuns()) + " runs are needed");
+    }
+}
+
+
+ParameterValues MissingEffectStudy::values(const Eigen::VectorXd& theta) const
+{
+    ParameterValues v;
+    for (std::size_t i = 0; i < retune_.size(); ++i) v[retune_[i].key] = theta(Eigen::Index(i));
+    return v;
+}
+
+
+Eigen::VectorXd MissingEffectStudy::clamp(const Eigen::VectorXd& theta) const
+{
+    Eigen::VectorXd t = theta;
+    for (std::size_t i = 0; i < retune_.size(); ++i)
+    {
+        t(Eigen::Index(i)) = std::clamp(t(Eigen::Index(i)), retune_[i].minimum, retune_[i].maximum);
+    }
+    return t;
+}
+
+
+Eigen::VectorXd MissingEffectStudy::evaluate(const ParameterValues& values)
+{
+    try
+    {
+        return layout_.stack(model_.run(values));
+    }
+    catch (const Error&)
+    {
+        return Eigen::VectorXd();   // no solution there (e.g. no steady flow)
+    }
+}
+
+
+double MissingEffectStudy::chi2(const Eigen::VectorXd& m) const
+{
+    if (m.size() == 0) return HUGE_VAL;
+    return choleskyL_.triangularView<Eigen::Lower>().solve(measured_ - m).squaredNorm();
+}
+
+
+MissingEffectStudy::Retuned MissingEffectStudy::retune
+(
+    const Eigen::VectorXd& start, const Eigen::VectorXd& startModel
+)
+{
+    Retuned r{start, startModel, Eigen::MatrixXd(measured_.size(), Eigen::Index(retune_.size()))};
+    const Eigen::Index p = Eigen::Index(retune_.size());
+    if (r.model.size() == 0)
+    {
+        throw Error("the model case has no solution at its baseline parameters");
+    }
+    auto jacobian = [&]()
+    {
+        for (Eigen::Index i = 0; i < p; ++i)
+        {
+            Eigen::VectorXd t = r.theta;
+            double step = retune_[std::size_t(i)].step;
+            if (t(i) + step > retune_[std::size_t(i)].maximum) step = -step;
+            t(i) += step;
+            Eigen::VectorXd m = evaluate(values(t));
+            if (m.size() == 0)
+            {
+                t(i) -= 2.0*step;
+                step = -step;
+                m = evaluate(values(t));
+                if (m.size() == 0)
+                {
+                    throw Error("no model solution near the baseline for '"
+                                + retune_[std::size_t(i)].key + "'");
+                }
+            }
+            r.J.col(i) = (m - r.model)/step;
+        }
+    };
+    if (p == 0) return r;
+    jacobian();
+    double current = chi2(r.model);
+    for (int it = 0; it < settings_.maxRetuneIterations; ++it)
+    {
+        const Eigen::MatrixXd Jw = choleskyL_.triangularView<Eigen::Lower>().solve(r.J);
+        const Eigen::VectorXd rw = choleskyL_.triangularView<Eigen::Lower>().solve(measured_ - r.model);
+        Eigen::VectorXd delta = Jw.colPivHouseholderQr().solve(rw);
+        bool improved = false;
+        for (int halving = 0; halving < 5 && !improved; ++halving, delta *= 0.5)
+        {
+            const Eigen::VectorXd t = clamp(r.theta + delta);
+            const Eigen::VectorXd m = evaluate(values(t));
+            const double value = chi2(m);
+            if (value < current)
+            {
+                r.theta = t;
+                r.model = m;
+                current = value;
+                improved = true;
+            }
+        }
+        bool small = true;
+        for (Eigen::Index i = 0; i < p; ++i)
+        {
+            small &= std::abs(delta(i)) < 0.02*std::abs(retune_[std::size_t(i)].step);
+        }
+        if (!improved || small) break;
+        jacobian();
+    }
+    return r;
+}
+
+
+StudyReport MissingEffectStudy::run()
+{
+    StudyReport report;
+    report.noise = covariance_;
+    const int runsAtStart = model_.runs();
+    const Eigen::Index n = measured_.size();
+    const Eigen::Index p = Eigen::Index(retune_.size());
+    const auto L = choleskyL_.triangularView<Eigen::Lower>();
+
+    // 1. baseline and re-tuning
+    Eigen::VectorXd theta0(p);
+    for (Eigen::Index i = 0; i < p; ++i) theta0(i) = model_.baseline(retune_[std::size_t(i)].key);
+    const Eigen::VectorXd original = evaluate(values(theta0));
+    const Retuned base = retune(theta0, original);
+    report.retuned = values(base.theta);
+
+    // 2.-3. probes, statistics, null distributions, decision
+    const std::size_t K = expressible_.size();
+    Eigen::MatrixXd G(n, Eigen::Index(K));
+    for (std::size_t c = 0; c < K; ++c)
+    {
+        ParameterValues v = report.retuned;
+        const double step = expressible_[c]->probeStep();
+        v[keys_[c]] = model_.baseline(keys_[c]) + step;
+        const Eigen::VectorXd m = evaluate(v);
+        G.col(Eigen::Index(c)) = m.size() ? Eigen::VectorXd((m - base.model)/step)
+                                          : Eigen::VectorXd::Zero(n);
+    }
+    const Eigen::MatrixXd S = structureBasis(layout_, settings_.structureDegree);
+    const GapStatistics stats = GapStatistics::compute
+    (
+        L.solve(measured_ - base.model), L.solve(base.J), L.solve(S), L.solve(G)
+    );
+    const NullCalibration null(noise_, base.J, S, G, settings_.nullSamples, settings_.seed);
+    report.verdict = EffectAttribution(settings_.attribution)
+        .decide(stats, null, expressible_, keys_, layout_, report.candidates);
+    report.omnibus = stats.omnibus;
+    report.omnibusDof = stats.omnibusDof;
+    report.structure = stats.structure;
+    report.structureDof = stats.structureDof;
+    report.structuredGap = stats.structuredGap;
+    for (const auto& e : effects_)
+    {
+        if (!e->expressibleBy(model_.kind()))
+        {
+            report.notExpressible.push_back(e->name());
+            CandidateScore s;
+            s.name = e->name();
+            s.note = "not expressible by this model (" + model_.kind() + ")";
+            report.candidates.push_back(s);
+        }
+    }
+
+    // 4. calibration of the named effect, the baseline re-tuned at each trial size
+    Eigen::VectorXd after = base.model;
+    report.calibratedBaseline = report.retuned;
+    if (report.verdict.kind == "named")
+    {
+        std::size_t c = 0;
+        while (expressible_[c]->name() != report.verdict.effect) ++c;
+        const Effect& effect = *expressible_[c];
+        const std::string key = keys_[c];
+        report.fittedKey = key;
+        const double baseValue = model_.baseline(key);
+        const Eigen::MatrixXd Jw = L.solve(base.J);
+        const auto solver = Jw.colPivHouseholderQr();
+        Eigen::VectorXd warm = base.theta;
+        struct Trial { double size; Eigen::VectorXd theta, model; double chi2; };
+        std::vector<Trial> trials;
+
+        auto objective = [&](double size) -> double
+        {
+            Eigen::VectorXd t = warm, m;
+            double best = HUGE_VAL;
+            for (int k = 0; k < settings_.calibrationRetuneRuns; ++k)
+            {
+                ParameterValues v = values(t);
+                v[key] = baseValue + size;
+                m = evaluate(v);
+                const double value = chi2(m);
+                if (!std::isfinite(value)) break;
+                if (value < best)
+                {
+                    best = value;
+                    trials.push_back({size, t, m, value});
+                }
+                if (k + 1 < settings_.calibrationRetuneRuns && p > 0)
+                {
+                    t = clamp(t + solver.solve(L.solve(measured_ - m)));
+                }
+            }
+            if (std::isfinite(best)) warm = trials.back().theta;
+            return best;
+        };
+
+        const double linear = report.candidates[c].size;
+        double lo = std::min(0.2*linear, 3.0*linear), hi = std::max(0.2*linear, 3.0*linear);
+        lo = std::max(lo, effect.minimumSize());
+        hi = std::min(hi, effect.maximumSize());
+        if (!(hi > lo)) { lo = effect.minimumSize(); hi = effect.maximumSize(); }
+        report.fit = SizeSearch(settings_.calibrationEvaluations)
+            .minimise(objective, lo, hi, null.omnibus.scale);
+        const auto bestTrial = std::min_element(trials.begin(), trials.end(),
+            [](const Trial& a, const Trial& b) { return a.chi2 < b.chi2; });
+        if (bestTrial != trials.end())
+        {
+            after = bestTrial->model;
+            report.calibratedBaseline = values(bestTrial->theta);
+            report.calibratedBaseline[key] = baseValue + bestTrial->size;
+            report.fit.size = bestTrial->size;
+            report.fit.chi2 = bestTrial->chi2;
+        }
+    }
+
+    // 5. confirmation: the gap per observable before and after
+    const Eigen::VectorXd wOriginal = original.size() ? Eigen::VectorXd(L.solve(measured_ - original))
+                                                      : Eigen::VectorXd::Constant(n, HUGE_VAL);
+    const Eigen::VectorXd wBefore = L.solve(measured_ - base.model);
+    const Eigen::VectorXd wAfter = L.solve(measured_ - after);
+    for (const ObservableBlock& b : layout_.blocks())
+    {
+        ObservableGap g;
+        g.name = b.name;
+        g.entries = int(b.size);
+        const Eigen::Index i0 = Eigen::Index(b.begin), m = Eigen::Index(b.size);
+        g.original = wOriginal.segment(i0, m).squaredNorm();
+        g.before = wBefore.segment(i0, m).squaredNorm();
+        g.after = wAfter.segment(i0, m).squaredNorm();
+        report.gaps.push_back(g);
+    }
+    report.chi2Before = wBefore.squaredNorm();
+    report.chi2After = wAfter.squaredNorm();
+    const Eigen::MatrixXd Jw = L.solve(base.J), Sw = L.solve(S);
+    const Eigen::MatrixXd none(n, 0);
+    report.structureBefore = GapStatistics::compute(wBefore, Jw, Sw, none).structure;
+    report.structureAfter = GapStatistics::compute(wAfter, Jw, Sw, none).structure;
+    report.runs = model_.runs() - runsAtStart;
+    return report;
+}
+
+} // namespace gf

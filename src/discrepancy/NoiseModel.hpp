@@ -1,0 +1,91 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::NoiseModel: the measurement noise of the compared observables,
+    estimated from the data themselves, and gf::NoiseCovariance, its result.
+
+    The covariance is block diagonal (observables independent of each
+    other). Within a profile the noise is correlated along depth as an AR(1)
+    process, Σ_jk = σ_j σ_k ρ^|j-k|, with ρ estimated per profile; scalars
+    have a variance only. A profile's σ is never below a floor (a fraction of
+    its RMS), so that an accidentally small replicate difference cannot give
+    a bin infinite weight. A scalar has only a few samples (one difference
+    for two views), so its variance is shrunk towards the stated resolution
+    r (relative to the value): σ² = (v + ν_0 r²)/(1 + ν_0), the conjugate
+    (scaled inverse-χ²) estimate with ν_0 = resolutionWeight pseudo-samples.
+
+    simulate() supports the calibration of the tests: it draws the noise of
+    the mean from the estimated covariance, together with the covariance the
+    same estimator would have produced from that draw's raw data. Null
+    distributions so include the uncertainty of the noise estimate itself.
+
+Usage
+    gf::NoiseCovariance cov = noise.estimate();
+    Eigen::VectorXd e;
+    gf::NoiseCovariance again = noise.simulate(rng, e);
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "discrepancy/ObservableLayout.hpp"
+
+#include <Eigen/Dense>
+
+#include <map>
+#include <random>
+#include <string>
+
+namespace gf
+{
+
+struct NoiseSettings
+{
+    int halfWindow = 3;                 //!< bins each side pooled for a profile σ
+    double profileFloor = 0.01;         //!< σ >= this × RMS of the profile
+    std::map<std::string, double> scalarResolution =  //!< r: relative σ of the mean
+        {{"flowHeight", 0.005}, {"surfaceVelocity", 0.005}};
+    double resolutionWeight = 4.0;      //!< ν_0
+    double maxCorrelation = 0.9;
+};
+
+struct NoiseCovariance
+{
+    Eigen::VectorXd sigma;                       //!< per entry, of the measured mean
+    std::map<std::string, double> correlation;   //!< ρ per profile block
+    Eigen::MatrixXd matrix;                      //!< Σ
+
+    //- Σ from sigma and correlation
+    static NoiseCovariance build
+    (
+        const ObservableLayout& layout, const Eigen::VectorXd& sigma,
+        const std::map<std::string, double>& correlation
+    );
+};
+
+class NoiseModel
+{
+public:
+    explicit NoiseModel(const ObservableLayout& layout, NoiseSettings settings)
+    : layout_(layout), settings_(settings) {}
+    virtual ~NoiseModel() = default;
+
+    virtual std::string type() const = 0;
+    virtual NoiseCovariance estimate() const = 0;
+    virtual NoiseCovariance simulate(std::mt19937_64& rng, Eigen::VectorXd& noiseOfMean) const = 0;
+
+    const ObservableLayout& layout() const { return layout_; }
+    const NoiseSettings& settings() const { return settings_; }
+
+protected:
+    //- σ and ρ from per-entry squared deviations `spread2` (variance estimates of
+    //  the mean, unpooled) and standardisable deviations `deviations` (for ρ);
+    //  `magnitude` sets the floors
+    NoiseCovariance pooled
+    (
+        const Eigen::VectorXd& variance, const std::vector<Eigen::VectorXd>& deviations,
+        const Eigen::VectorXd& magnitude
+    ) const;
+
+    ObservableLayout layout_;
+    NoiseSettings settings_;
+};
+
+} // namespace gf

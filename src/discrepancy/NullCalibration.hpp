@@ -1,0 +1,44 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::NullCalibration: the distributions of the detection and naming
+    statistics when nothing is missing, including the uncertainty of the
+    noise estimate. Each sample draws the noise of the measurement and the
+    noise estimate it would have produced (NoiseModel::simulate), whitens the
+    noise, the baseline sensitivities, the structure basis and the candidate
+    signatures with that estimate, and computes gf::GapStatistics. Each
+    statistic's samples are matched by a scaled χ² (Satterthwaite), whose
+    survival function gives the p-values. With an exactly known noise this
+    reduces to the plain χ² tests.
+
+Usage
+    gf::NullCalibration null(noise, Jraw, Sraw, Graw, 300, seed);
+    double p = null.omnibus.survival(stats.omnibus);
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "discrepancy/ChiSquared.hpp"
+#include "discrepancy/NoiseModel.hpp"
+
+#include <vector>
+
+namespace gf
+{
+
+class NullCalibration
+{
+public:
+    NullCalibration
+    (
+        const NoiseModel& noise, const Eigen::MatrixXd& Jraw, const Eigen::MatrixXd& Sraw,
+        const Eigen::MatrixXd& Graw, int samples, unsigned seed
+    );
+
+    ScaledChiSquared omnibus, structure;
+    double structuredGapMean = 0.0;     //!< E[structured gap] under the null
+    std::vector<ScaledChiSquared> candidates;
+};
+
+//- W Σ^{-1/2}: the Cholesky factor's inverse applied to the columns of A
+Eigen::MatrixXd whiten(const Eigen::MatrixXd& covariance, const Eigen::MatrixXd& A);
+
+} // namespace gf

@@ -1,0 +1,170 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::ObservableLayout (see the header).
+\*---------------------------------------------------------------------------*/
+#include "discrepancy/ObservableLayout.hpp"
+
+#include "caseDict/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gf
+{
+
+namespace
+{
+
+double interpolate(const std::vector<double>& z, const std::vector<double>& f, double zq)
+{
+    // skip non-finite entries: interpolate between the nearest finite neighbours
+    std::vector<double> zs, fs;
+    for (std::size_t i = 0; i < z.size(); ++i)
+    {
+        if (std::isfinite(f[i])) { zs.push_back(z[i]); fs.push_back(f[i]); }
+    }
+    if (zs.empty())
+    {
+        throw Error("a model profile has no finite value");
+    }
+    if (zq <= zs.front()) return fs.front();
+    if (zq >= zs.back()) return fs.back();
+    const std::size_t i = std::upper_bound(zs.begin(), zs.end(), zq) - zs.begin();
+    const double w = (zq - zs[i - 1])/(zs[i] - zs[i - 1]);
+    return (1.0 - w)*fs[i - 1] + w*fs[i];
+}
+
+//- Linear interpolation in a finite, increasing point profile
+double pointValue(const std::vector<double>& z, const std::vector<double>& f, double zq)
+{
+    if (zq <= z.front()) return f.front();
+    if (zq >= z.back()) return f.back();
+    const std::size_t i = std::upper_bound(z.begin(), z.end(), zq) - z.begin();
+    const double w = (zq - z[i - 1])/(z[i] - z[i - 1]);
+    return (1.0 - w)*f[i - 1] + w*f[i];
+}
+
+//- Mean of the point profile f over [a, b] cut at the top of the profile
+double binMean(const std::vector<double>& z, const std::vector<double>& f, double a, double b)
+{
+    const double top = z.back();
+    if (a >= top) return f.back();
+    b = std::min(b, top);
+    a = std::max(a, z.front());
+    constexpr int samples = 32;
+    double sum = 0.0;
+    for (int k = 0; k < samples; ++k) sum += pointValue(z, f, a + (k + 0.5)*(b - a)/samples);
+    return sum/samples;
+}
+
+} // namespace
+
+
+const std::vector<std::string>& ObservableLayout::validObservables()
+{
+    static const std::vector<std::string> names =
+        {"flowHeight", "surfaceVelocity", "temperature", "velocity"};
+    return names;
+}
+
+
+ObservableLayout::ObservableLayout(const std::vector<std::string>& observables, std::vector<double> binZ)
+:
+    binZ_(std::move(binZ))
+{
+    if (observables.empty())
+    {
+        throw Error("no observables to compare");
+    }
+    for (const std::string& name : observables)
+    {
+        const auto& valid = validObservables();
+        if (std::find(valid.begin(), valid.end(), name) == valid.end())
+        {
+            std::string list;
+            for (const std::string& v : valid) list += (list.empty() ? "" : " ") + v;
+            throw Error("unknown observable '" + name + "'; valid observables: " + list);
+        }
+        if (has(name))
+        {
+            throw Error("observable '" + name + "' is listed twice");
+        }
+        ObservableBlock b;
+        b.name = name;
+        b.begin = size_;
+        b.profile = name == "velocity" || name == "temperature";
+        b.size = b.profile ? binZ_.size() : 1;
+        if (b.profile && b.size < 4)
+        {
+            throw Error("profile '" + name + "' needs at least 4 bins with data, has "
+                        + std::to_string(b.size));
+        }
+        size_ += b.size;
+        blocks_.push_back(b);
+    }
+}
+
+
+ObservableLayout ObservableLayout::forMeasured
+(
+    const std::vector<std::string>& observables, const ChuteObservables& measured
+)
+{
+    std::vector<double> z;
+    for (std::size_t k = 0; k < measured.z.size(); ++k)
+    {
+        if (std::isfinite(measured.u[k]) && std::isfinite(measured.T[k]))
+        {
+            z.push_back(measured.z[k]);
+        }
+    }
+    return ObservableLayout(observables, z);
+}
+
+
+bool ObservableLayout::has(const std::string& name) const
+{
+    return std::any_of(blocks_.begin(), blocks_.end(),
+                       [&](const ObservableBlock& b) { return b.name == name; });
+}
+
+
+const ObservableBlock& ObservableLayout::block(const std::string& name) const
+{
+    for (const ObservableBlock& b : blocks_)
+    {
+        if (b.name == name) return b;
+    }
+    throw Error("observable '" + name + "' is not compared");
+}
+
+
+Eigen::VectorXd ObservableLayout::stack(const ChuteObservables& o) const
+{
+    Eigen::VectorXd v(size_);
+    for (const ObservableBlock& b : blocks_)
+    {
+        if (b.name == "flowHeight") v(b.begin) = o.flowHeight;
+        else if (b.name == "surfaceVelocity") v(b.begin) = o.surfaceVelocity;
+        else
+        {
+            const bool points = !o.pointZ.empty();
+            const std::vector<double>& f = b.name == "velocity" ? (points ? o.pointU : o.u)
+                                                                : (points ? o.pointT : o.T);
+            const double binHeight = binZ_.size() > 1 ? binZ_[1] - binZ_[0] : 2.0*binZ_[0];
+            for (std::size_t k = 0; k < b.size; ++k)
+            {
+                v(b.begin + k) = points
+                    ? binMean(o.pointZ, f, binZ_[k] - 0.5*binHeight, binZ_[k] + 0.5*binHeight)
+                    : interpolate(o.z, f, binZ_[k]);
+            }
+        }
+    }
+    if (!v.allFinite())
+    {
+        throw Error("observables contain a non-finite value");
+    }
+    return v;
+}
+
+} // namespace gf

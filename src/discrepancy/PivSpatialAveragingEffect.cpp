@@ -1,0 +1,28 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::PivSpatialAveragingEffect (see the header).
+\*---------------------------------------------------------------------------*/
+#include "discrepancy/PivSpatialAveragingEffect.hpp"
+
+namespace gf
+{
+
+PivSpatialAveragingEffect::PivSpatialAveragingEffect()
+{
+    name_ = "pivSpatialAveraging";
+    description_ = "share of T hidden by PIV spatial averaging";
+    minimumSize_ = 0.0;
+    maximumSize_ = 0.6;
+    probeStep_ = 0.05;
+    separationHint_ = "it depends on the PIV window size: rerun pivFoam with other"
+                      " windowSizes, or compare DEM-truth T with PIV T of the same flow";
+}
+
+
+std::string PivSpatialAveragingEffect::key(const std::string& modelKind) const
+{
+    if (modelKind == "muIChuteFoam") return "constant/muIProperties/pivTemperatureLoss";
+    return "";
+}
+
+} // namespace gf

@@ -1,0 +1,57 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::ReplicateNoiseModel (see the header).
+\*---------------------------------------------------------------------------*/
+#include "discrepancy/ReplicateNoiseModel.hpp"
+
+#include "caseDict/Error.hpp"
+
+namespace gf
+{
+
+ReplicateNoiseModel::ReplicateNoiseModel
+(
+    const ObservableLayout& layout, const ChuteObservables& a, const ChuteObservables& b,
+    NoiseSettings settings
+)
+:
+    NoiseModel(layout, settings)
+{
+    const Eigen::VectorXd va = layout_.stack(a), vb = layout_.stack(b);
+    mean_ = 0.5*(va + vb);
+    difference_ = va - vb;
+    const Eigen::LLT<Eigen::MatrixXd> llt(estimate().matrix);
+    if (llt.info() != Eigen::Success)
+    {
+        throw Error("replicate noise covariance is not positive definite");
+    }
+    choleskyL_ = llt.matrixL();
+}
+
+
+NoiseCovariance ReplicateNoiseModel::fromDifference(const Eigen::VectorXd& difference) const
+{
+    return pooled(difference.array().square().matrix()/4.0, {difference}, mean_);
+}
+
+
+NoiseCovariance ReplicateNoiseModel::estimate() const
+{
+    return fromDifference(difference_);
+}
+
+
+NoiseCovariance ReplicateNoiseModel::simulate(std::mt19937_64& rng, Eigen::VectorXd& noiseOfMean) const
+{
+    static thread_local std::normal_distribution<double> normal;
+    const Eigen::Index n = Eigen::Index(layout_.size());
+    Eigen::VectorXd za(n), zb(n);
+    for (Eigen::Index i = 0; i < n; ++i) { za(i) = normal(rng); zb(i) = normal(rng); }
+    // each view has twice the variance of the mean
+    const Eigen::VectorXd ea = std::sqrt(2.0)*(choleskyL_*za);
+    const Eigen::VectorXd eb = std::sqrt(2.0)*(choleskyL_*zb);
+    noiseOfMean = 0.5*(ea + eb);
+    return fromDifference(ea - eb);
+}
+
+} // namespace gf

@@ -1,0 +1,29 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::RestitutionEffect (see the header).
+\*---------------------------------------------------------------------------*/
+#include "discrepancy/RestitutionEffect.hpp"
+
+namespace gf
+{
+
+RestitutionEffect::RestitutionEffect()
+{
+    name_ = "restitution";
+    description_ = "change of the coefficient of restitution e";
+    minimumSize_ = -0.5;
+    maximumSize_ = 0.35;
+    probeStep_ = -0.05;
+    separationHint_ = "it does not depend on the PIV window size (PIV averaging does):"
+                      " vary windowSizes in system/pivDict";
+}
+
+
+std::string RestitutionEffect::key(const std::string& modelKind) const
+{
+    if (modelKind == "muIChuteFoam") return "constant/muIProperties/restitution";
+    if (modelKind == "demChuteFoam") return "constant/granularProperties/restitution";
+    return "";
+}
+
+} // namespace gf

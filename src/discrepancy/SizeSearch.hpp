@@ -1,0 +1,43 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::SizeSearch: the 1-D calibration of an effect's size: golden-section
+    search of the gap χ²(s) over [lower, upper], each evaluation a real model
+    run (with the baseline re-tuned inside the objective). The interval is
+    where a parabola through the three best evaluated points rises by
+    `deltaChi2` (1 for a 68 % interval with known noise) above its minimum.
+
+Usage
+    gf::SizeFit fit = gf::SizeSearch(14).minimise(chi2, 0.0, 0.1, 1.0);
+    // fit.size, fit.lower, fit.upper, fit.chi2, fit.evaluations
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include <functional>
+#include <vector>
+
+namespace gf
+{
+
+struct SizeFit
+{
+    double size = 0.0, lower = 0.0, upper = 0.0, chi2 = 0.0;
+    int evaluations = 0;
+    std::vector<std::pair<double, double>> trace;   //!< (size, χ²) evaluated
+};
+
+class SizeSearch
+{
+public:
+    explicit SizeSearch(int evaluations = 14) : evaluations_(evaluations) {}
+
+    //- `chi2` may return +inf where the model has no solution
+    SizeFit minimise
+    (
+        const std::function<double(double)>& chi2, double lower, double upper, double deltaChi2
+    ) const;
+
+private:
+    int evaluations_;
+};
+
+} // namespace gf

@@ -82,18 +82,67 @@ Workspace& workspaceFor(int planeSize)
     return *it->second;
 }
 
-void loadWindow(Workspace& ws, const float* window, int W)
+//- Copy a window (rows `stride` apart) into the transform input, zero-padded
+//  to P; with `subtract` the window mean is removed first (linear mode)
+void loadWindow(Workspace& ws, const float* window, int W, int stride, bool subtract = false)
 {
     const int P = ws.P;
-    if (P == W)
-    {
-        std::memcpy(ws.real, window, sizeof(float) * W * W);
-        return;
-    }
-    std::fill(ws.real, ws.real + static_cast<std::size_t>(P) * P, 0.0f);
+    if (P != W) std::fill(ws.real, ws.real + static_cast<std::size_t>(P) * P, 0.0f);
     for (int y = 0; y < W; ++y)
     {
-        std::memcpy(ws.real + static_cast<std::size_t>(y) * P, window + y * W, sizeof(float) * W);
+        std::memcpy(ws.real + static_cast<std::size_t>(y) * P, window + static_cast<std::size_t>(y) * stride, sizeof(float) * W);
+    }
+    if (subtract)
+    {
+        double sum = 0.0;
+        for (int y = 0; y < W; ++y)
+            for (int x = 0; x < W; ++x) sum += ws.real[y * P + x];
+        const float mean = static_cast<float>(sum / (static_cast<double>(W) * W));
+        for (int y = 0; y < W; ++y)
+            for (int x = 0; x < W; ++x) ws.real[y * P + x] -= mean;
+    }
+}
+
+//- Sum of |F|^2 over a half spectrum (columns 0 and P/2 once, others twice)
+double spectrumEnergy(const fftwf_complex* spec, int P, int nc)
+{
+    double total = 0.0;
+    for (int y = 0; y < P; ++y)
+    {
+        const fftwf_complex* row = spec + static_cast<std::size_t>(y) * nc;
+        double inner = 0.0;
+        for (int x = 1; x < nc - 1; ++x) inner += row[x][0] * row[x][0] + row[x][1] * row[x][1];
+        const double edge = row[0][0] * row[0][0] + row[0][1] * row[0][1]
+                          + row[nc - 1][0] * row[nc - 1][0] + row[nc - 1][1] * row[nc - 1][1];
+        total += 2.0 * inner + edge;
+    }
+    return total;
+}
+
+//- conj(A) B into A, inverse transform, fftshift into the plane
+void crossCorrelate(Workspace& ws, float* plane)
+{
+    const int P = ws.P;
+    const std::size_t nSpec = static_cast<std::size_t>(P) * ws.nc;
+    for (std::size_t k = 0; k < nSpec; ++k)
+    {
+        const float ar = ws.specA[k][0], ai = ws.specA[k][1];
+        const float br = ws.specB[k][0], bi = ws.specB[k][1];
+        ws.specA[k][0] = ar * br + ai * bi;
+        ws.specA[k][1] = ar * bi - ai * br;
+    }
+    fftwf_execute_dft_c2r(ws.inverse, ws.specA, ws.real);
+
+    // fftshift, undoing FFTW's factor P^2
+    const float scale = 1.0f / (static_cast<float>(P) * P);
+    const int h = P / 2;
+    for (int y = 0; y < P; ++y)
+    {
+        const int sy = (y + h) % P;
+        const float* src = ws.real + static_cast<std::size_t>(y) * P;
+        float* dst = plane + static_cast<std::size_t>(sy) * P;
+        for (int x = 0; x < h; ++x) dst[x + h] = src[x] * scale;
+        for (int x = h; x < P; ++x) dst[x - h] = src[x] * scale;
     }
 }
 
@@ -123,36 +172,55 @@ void FftCorrelator::prepare() const
 void FftCorrelator::correlate(const float* a, const float* b, float* plane) const
 {
     Workspace& ws = workspaceFor(planeSize_);
-    const int P = ws.P;
-    const int nc = ws.nc;
-    const std::size_t nSpec = static_cast<std::size_t>(P) * nc;
-
-    loadWindow(ws, a, windowSize_);
+    loadWindow(ws, a, windowSize_, windowSize_);
     fftwf_execute_dft_r2c(ws.forward, ws.real, ws.specA);
-    loadWindow(ws, b, windowSize_);
+    loadWindow(ws, b, windowSize_, windowSize_);
     fftwf_execute_dft_r2c(ws.forward, ws.real, ws.specB);
+    crossCorrelate(ws, plane);
+}
 
-    // conj(A) * B
-    for (std::size_t k = 0; k < nSpec; ++k)
-    {
-        const float ar = ws.specA[k][0], ai = ws.specA[k][1];
-        const float br = ws.specB[k][0], bi = ws.specB[k][1];
-        ws.specA[k][0] = ar * br + ai * bi;
-        ws.specA[k][1] = ar * bi - ai * br;
-    }
-    fftwf_execute_dft_c2r(ws.inverse, ws.specA, ws.real);
+FftCorrelator::Energies FftCorrelator::correlateRaw
+(
+    const float* a, int strideA, const float* b, int strideB, float* plane
+) const
+{
+    Workspace& ws = workspaceFor(planeSize_);
+    const int W = windowSize_;
+    const int P = ws.P;
+    const double n = static_cast<double>(W) * W;
+    const double norm = 1.0 / (static_cast<double>(P) * P);
+    const bool linear = mode_ == Mode::linear;
+    Energies e;
 
-    // fftshift into the plane, undoing FFTW's factor P^2
-    const float scale = 1.0f / (static_cast<float>(P) * P);
-    const int h = P / 2;
-    for (int y = 0; y < P; ++y)
+    auto transform = [&](const float* w, int stride, fftwf_complex* spec, double& mean, double& energy)
     {
-        const int sy = (y + h) % P;
-        const float* src = ws.real + static_cast<std::size_t>(y) * P;
-        float* dst = plane + static_cast<std::size_t>(sy) * P;
-        for (int x = 0; x < h; ++x) dst[x + h] = src[x] * scale;
-        for (int x = h; x < P; ++x) dst[x - h] = src[x] * scale;
+        loadWindow(ws, w, W, stride, linear);
+        fftwf_execute_dft_r2c(ws.forward, ws.real, spec);
+        if (!linear)
+        {
+            mean = spec[0][0] / n;
+            spec[0][0] = 0.0f;
+            spec[0][1] = 0.0f;
+        }
+        energy = spectrumEnergy(spec, P, ws.nc) * norm;
+    };
+    transform(a, strideA, ws.specA, e.meanA, e.energyA);
+    transform(b, strideB, ws.specB, e.meanB, e.energyB);
+    if (linear)
+    {
+        // the means were removed before the transform; report them for the flat test
+        double sa = 0.0, sb = 0.0;
+        for (int y = 0; y < W; ++y)
+            for (int x = 0; x < W; ++x)
+            {
+                sa += a[static_cast<std::size_t>(y) * strideA + x];
+                sb += b[static_cast<std::size_t>(y) * strideB + x];
+            }
+        e.meanA = sa / n;
+        e.meanB = sb / n;
     }
+    crossCorrelate(ws, plane);
+    return e;
 }
 
 FftCorrelator::Mode FftCorrelator::modeFromName(const std::string& name)

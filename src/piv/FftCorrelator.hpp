@@ -40,6 +40,18 @@ public:
     //- a, b: windowSize^2 floats (mean already removed); plane: planeSize^2 floats
     void correlate(const float* a, const float* b, float* plane) const;
 
+    //- Means and energies (sum of squares about the mean) of the two windows
+    struct Energies { double meanA = 0, meanB = 0, energyA = 0, energyB = 0; };
+
+    //- Raw windows read in place (row `stride` floats apart); the means are
+    //  removed in the transform (the zero-frequency bins; explicitly for the
+    //  linear mode) and the energies come from Parseval's theorem, so that no
+    //  copy or pass over the pixels is needed besides the transform's input
+    Energies correlateRaw
+    (
+        const float* a, int strideA, const float* b, int strideB, float* plane
+    ) const;
+
     static Mode modeFromName(const std::string& name);
     static std::vector<std::string> modeNames();   //!< sorted
 

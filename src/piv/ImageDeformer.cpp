@@ -44,42 +44,85 @@ inline void cubicWeights(float t, float w[4])
 }
 
 //- Cubic B-spline coefficients of an image (Unser 1999: pole sqrt(3) - 2,
-//  mirror boundaries), so that the spline interpolates the pixels exactly
+//  mirror boundaries), so that the spline interpolates the pixels exactly.
+//  Rows are filtered one by one; columns all at once, row after row, so
+//  that memory is read in order.
 PivImage splineCoefficients(const PivImage& in)
 {
-    PivImage c = in;
     const double z = std::sqrt(3.0) - 2.0;
-    auto filterLine = [z](float* line, int n, int stride)
+    const double lambda = (1.0 - z) * (1.0 - 1.0 / z);
+    const int w = in.width(), h = in.height();
+    PivImage c(w, h);
+    // rows
+    #pragma omp parallel
     {
-        if (n < 2) return;
-        const double lambda = (1.0 - z) * (1.0 - 1.0 / z);
-        std::vector<double> s(n);
-        for (int k = 0; k < n; ++k) s[k] = line[k * stride] * lambda;
-        // causal initialisation, truncated sum (|z|^k below float precision)
-        const int horizon = std::min(n, 30);
-        double sum = s[0], zk = z;
-        for (int k = 1; k < horizon; ++k) { sum += zk * s[k]; zk *= z; }
-        s[0] = sum;
-        for (int k = 1; k < n; ++k) s[k] += z * s[k - 1];
-        s[n - 1] = (z / (z * z - 1.0)) * (s[n - 1] + z * s[n - 2]);
-        for (int k = n - 2; k >= 0; --k) s[k] = z * (s[k + 1] - s[k]);
-        for (int k = 0; k < n; ++k) line[k * stride] = static_cast<float>(s[k]);
-    };
-    const int w = c.width(), h = c.height();
-    #pragma omp parallel for schedule(static)
-    for (int y = 0; y < h; ++y) filterLine(c.row(y), w, 1);
-    #pragma omp parallel for schedule(static)
-    for (int x = 0; x < w; ++x) filterLine(c.data() + x, h, w);
+        std::vector<double> s(w);
+        #pragma omp for schedule(static)
+        for (int y = 0; y < h; ++y)
+        {
+            const float* src = in.row(y);
+            for (int k = 0; k < w; ++k) s[k] = src[k] * lambda;
+            if (w > 1)
+            {
+                const int horizon = std::min(w, 30);
+                double sum = s[0], zk = z;
+                for (int k = 1; k < horizon; ++k) { sum += zk * s[k]; zk *= z; }
+                s[0] = sum;
+                for (int k = 1; k < w; ++k) s[k] += z * s[k - 1];
+                s[w - 1] = (z / (z * z - 1.0)) * (s[w - 1] + z * s[w - 2]);
+                for (int k = w - 2; k >= 0; --k) s[k] = z * (s[k + 1] - s[k]);
+            }
+            float* dst = c.row(y);
+            for (int k = 0; k < w; ++k) dst[k] = static_cast<float>(s[k]);
+        }
+    }
+    if (h < 2) return c;
+    // columns: the same recursions with whole rows as the running state, in
+    // column strips so that each thread owns its columns
+    #pragma omp parallel
+    {
+        std::vector<double> buffer(static_cast<std::size_t>(h) * 64);
+        #pragma omp for schedule(static)
+        for (int x0 = 0; x0 < w; x0 += 64)
+        {
+            const int nx = std::min(64, w - x0);
+            auto at = [&](int y, int i) -> double& { return buffer[static_cast<std::size_t>(y) * 64 + i]; };
+            for (int y = 0; y < h; ++y)
+            {
+                const float* r = c.row(y) + x0;
+                for (int i = 0; i < nx; ++i) at(y, i) = r[i] * lambda;
+            }
+            const int horizon = std::min(h, 30);
+            double zk = z;
+            for (int k = 1; k < horizon; ++k)
+            {
+                for (int i = 0; i < nx; ++i) at(0, i) += zk * at(k, i);
+                zk *= z;
+            }
+            for (int y = 1; y < h; ++y)
+                for (int i = 0; i < nx; ++i) at(y, i) += z * at(y - 1, i);
+            for (int i = 0; i < nx; ++i)
+                at(h - 1, i) = (z / (z * z - 1.0)) * (at(h - 1, i) + z * at(h - 2, i));
+            for (int y = h - 2; y >= 0; --y)
+                for (int i = 0; i < nx; ++i) at(y, i) = z * (at(y + 1, i) - at(y, i));
+            for (int y = 0; y < h; ++y)
+            {
+                float* r = c.row(y) + x0;
+                for (int i = 0; i < nx; ++i) r[i] = static_cast<float>(at(y, i));
+            }
+        }
+    }
     return c;
 }
 
 inline void splineWeights(float t, float w[4])
 {
+    constexpr float sixth = 1.0f / 6.0f;
     const float t2 = t * t, t3 = t2 * t, u = 1.0f - t;
-    w[0] = u * u * u / 6.0f;
-    w[1] = (3.0f * t3 - 6.0f * t2 + 4.0f) / 6.0f;
-    w[2] = (-3.0f * t3 + 3.0f * t2 + 3.0f * t + 1.0f) / 6.0f;
-    w[3] = t3 / 6.0f;
+    w[0] = u * u * u * sixth;
+    w[1] = (3.0f * t3 - 6.0f * t2 + 4.0f) * sixth;
+    w[2] = (-3.0f * t3 + 3.0f * t2 + 3.0f * t + 1.0f) * sixth;
+    w[3] = t3 * sixth;
 }
 
 inline int mirror(int k, int n)
@@ -104,6 +147,16 @@ inline float spline(const PivImage& c, float x, float y)
     float wx[4], wy[4];
     splineWeights(x - x0, wx);
     splineWeights(y - y0, wy);
+    if (x0 >= 1 && y0 >= 1 && x0 + 2 < w && y0 + 2 < h)
+    {
+        const float* r = c.row(y0 - 1) + (x0 - 1);
+        float sum = 0.0f;
+        for (int m = 0; m < 4; ++m, r += w)
+        {
+            sum += wy[m] * (wx[0] * r[0] + wx[1] * r[1] + wx[2] * r[2] + wx[3] * r[3]);
+        }
+        return sum;
+    }
     int xs[4];
     for (int k = 0; k < 4; ++k) xs[k] = mirror(x0 - 1 + k, w);
     float sum = 0.0f;
@@ -157,21 +210,31 @@ PivImage ImageDeformer::deform
     const int w = in.width(), h = in.height();
     PivImage out(w, h);
     const float f = static_cast<float>(fraction);
-    const bool cubic = method_ == Interpolation::bicubic;
-    const bool useSpline = method_ == Interpolation::spline;
-    const PivImage coefficients = useSpline ? splineCoefficients(in) : PivImage();
-    #pragma omp parallel for schedule(static)
-    for (int y = 0; y < h; ++y)
+    auto resample = [&](const PivImage& source, auto kernel)
     {
-        const float* ru = du.row(y);
-        const float* rv = dv.row(y);
-        float* ro = out.row(y);
-        for (int x = 0; x < w; ++x)
+        #pragma omp parallel for schedule(static)
+        for (int y = 0; y < h; ++y)
         {
-            const float sx = x + f * ru[x], sy = y + f * rv[x];
-            ro[x] = useSpline ? spline(coefficients, sx, sy)
-                  : cubic ? bicubic(in, sx, sy) : bilinear(in, sx, sy);
+            const float* ru = du.row(y);
+            const float* rv = dv.row(y);
+            float* ro = out.row(y);
+            for (int x = 0; x < w; ++x)
+            {
+                ro[x] = kernel(source, x + f * ru[x], y + f * rv[x]);
+            }
         }
+    };
+    switch (method_)
+    {
+        case Interpolation::spline:
+            resample(splineCoefficients(in), [](const PivImage& c, float x, float y) { return spline(c, x, y); });
+            break;
+        case Interpolation::bicubic:
+            resample(in, [](const PivImage& c, float x, float y) { return bicubic(c, x, y); });
+            break;
+        case Interpolation::bilinear:
+            resample(in, [](const PivImage& c, float x, float y) { return bilinear(c, x, y); });
+            break;
     }
     return out;
 }

@@ -59,32 +59,48 @@ VectorField MultiPassPiv::correlatePass
             double pu = 0.0, pv = 0.0;
             predictor.at(grid.centreX(i), grid.centreY(j), pu, pv);
 
-            if
-            (
-                !mask.empty()
-             && maskedFraction(mask, a.width(), x0, y0, W) > settings_.maskedFractionLimit
-            )
+            const double fraction = mask.empty() ? 0.0 : maskedFraction(mask, a.width(), x0, y0, W);
+            if (fraction > settings_.maskedFractionLimit)
             {
                 field.u[k] = field.v[k] = nan;
                 field.flag[k] = VectorFlag::masked;
                 continue;
             }
-            const WindowStats sa = extractWindow(a, x0, y0, W, mask, wa.data());
-            const WindowStats sb = extractWindow(b, x0, y0, W, mask, wb.data());
             // texture-free: no fluctuation above float round-off of the mean
-            auto flat = [W](const WindowStats& s)
+            auto flat = [W](double mean, double energy)
             {
-                const double scale = std::max(1e-30, s.mean * s.mean);
-                return !(s.sumSquares > 1e-10 * scale * W * W);
+                const double scale = std::max(1e-30, mean * mean);
+                return !(energy > 1e-10 * scale * W * W);
             };
             field.u[k] = pu;
             field.v[k] = pv;
-            if (flat(sa) || flat(sb))
+            double energyA = 0.0, energyB = 0.0;
+            bool textureFree = false;
+            if (fraction > 0.0)
+            {
+                // masked pixels must add nothing: explicit mean over the rest, zeros
+                const WindowStats sa = extractWindow(a, x0, y0, W, mask, wa.data());
+                const WindowStats sb = extractWindow(b, x0, y0, W, mask, wb.data());
+                textureFree = flat(sa.mean, sa.sumSquares) || flat(sb.mean, sb.sumSquares);
+                if (!textureFree) correlator.correlate(wa.data(), wb.data(), plane.data());
+                energyA = sa.sumSquares;
+                energyB = sb.sumSquares;
+            }
+            else
+            {
+                const FftCorrelator::Energies e = correlator.correlateRaw
+                (
+                    a.row(y0) + x0, a.width(), b.row(y0) + x0, b.width(), plane.data()
+                );
+                textureFree = flat(e.meanA, e.energyA) || flat(e.meanB, e.energyB);
+                energyA = e.energyA;
+                energyB = e.energyB;
+            }
+            if (textureFree)
             {
                 field.flag[k] = VectorFlag::rejected;
                 continue;
             }
-            correlator.correlate(wa.data(), wb.data(), plane.data());
             if (settings_.disableAutocorrelation)
             {
                 float lowest = plane[0];
@@ -95,7 +111,7 @@ VectorField MultiPassPiv::correlatePass
             }
             const CorrelationPeak peak = CorrelationPeak::find(plane.data(), P);
             field.peakRatio[k] = peak.peakRatio();
-            field.correlation[k] = peak.value / std::sqrt(sa.sumSquares * sb.sumSquares);
+            field.correlation[k] = peak.value / std::sqrt(energyA * energyB);
             if (peak.onBorder)
             {
                 field.flag[k] = VectorFlag::rejected;

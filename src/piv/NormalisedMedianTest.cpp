@@ -17,15 +17,18 @@ namespace gf
 namespace
 {
 
+//- Median of at most 24 values: insertion sort beats nth_element at this size
 double median(double* begin, double* end)
 {
     const std::ptrdiff_t n = end - begin;
-    double* mid = begin + n / 2;
-    std::nth_element(begin, mid, end);
-    if (n % 2 == 1) return *mid;
-    const double upper = *mid;
-    const double lower = *std::max_element(begin, mid);
-    return 0.5 * (lower + upper);
+    for (std::ptrdiff_t i = 1; i < n; ++i)
+    {
+        const double v = begin[i];
+        std::ptrdiff_t j = i - 1;
+        while (j >= 0 && begin[j] > v) { begin[j + 1] = begin[j]; --j; }
+        begin[j + 1] = v;
+    }
+    return n % 2 == 1 ? begin[n / 2] : 0.5 * (begin[n / 2 - 1] + begin[n / 2]);
 }
 
 } // namespace

@@ -7,7 +7,7 @@ Description
         overlap     0.5;
         correlation circular;              // circular | linear
         subPixel    gauss2x3;              // gauss2x3 | gauss2D | centroid
-        deformation { interpolation spline; images symmetric; }
+        deformation { interpolation spline; images second; }
         disableAutocorrelation no;
         validation
         {
@@ -108,7 +108,7 @@ PivSettings PivSettings::read(const Dictionary& dict, double pixelSize, double d
         )
     );
     s.symmetricDeformation =
-        deformation.lookupChoiceOrDefault("images", {"second", "symmetric"}, "symmetric")
+        deformation.lookupChoiceOrDefault("images", {"second", "symmetric"}, "second")
      == "symmetric";
     s.disableAutocorrelation = dict.lookupOrDefault<bool>("disableAutocorrelation", false);
 

@@ -12,7 +12,9 @@ Description
     interpolation         | image deformation: spline|bicubic|bilinear | spline
                             (bilinear/bicubic leave a 0.02-0.03 px bias on
                             3 px particles: measured, test_piv_multipass)
-    deformation           | symmetric (A and B by half) | second (B)   | symmetric
+    deformation           | second (B only) | symmetric (A, B by half)   | second
+                            (second: lower bias and RMS on our synthetic
+                            tests, and half the interpolation work)
     disableAutocorrelation| suppress the zero-displacement peak        | no
     median{threshold, epsilon [px], neighbourhood 3|5}                 | 2, 0.1, 3
     stdThreshold          | global std filter, <= 0 disables           | 7
@@ -45,7 +47,7 @@ struct PivSettings
     FftCorrelator::Mode correlation = FftCorrelator::Mode::circular;
     SubPixelFit::Method subPixel = SubPixelFit::Method::gauss2x3;
     ImageDeformer::Interpolation interpolation = ImageDeformer::Interpolation::spline;
-    bool symmetricDeformation = true;
+    bool symmetricDeformation = false;
     bool disableAutocorrelation = false;
 
     bool medianTest = true;

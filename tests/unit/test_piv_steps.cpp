@@ -110,6 +110,39 @@ TEST(PivCorrelator, IntegerCircularShiftIsExact)
     }
 }
 
+TEST(PivCorrelator, RawWindowsInPlaceMatchMeanRemovedWindows)
+{
+    // correlateRaw removes the means in the spectrum and takes the energies
+    // from Parseval: the same plane and sums of squares as explicit removal
+    const int W = 16, stride = 40;
+    std::mt19937 rng(2);
+    std::uniform_real_distribution<float> u(0.2f, 1.0f);
+    std::vector<float> imgA(stride * W), imgB(stride * W);
+    for (auto& v : imgA) v = u(rng);
+    for (auto& v : imgB) v = u(rng);
+    for (auto mode : {FftCorrelator::Mode::circular, FftCorrelator::Mode::linear})
+    {
+        FftCorrelator corr(W, mode);
+        const int P = corr.planeSize();
+        std::vector<float> a(W * W), b(W * W);
+        double ma = 0, mb = 0;
+        for (int y = 0; y < W; ++y)
+            for (int x = 0; x < W; ++x) { a[y * W + x] = imgA[y * stride + 5 + x]; b[y * W + x] = imgB[y * stride + 5 + x]; }
+        for (int k = 0; k < W * W; ++k) { ma += a[k]; mb += b[k]; }
+        ma /= W * W; mb /= W * W;
+        double ea = 0, eb = 0;
+        for (int k = 0; k < W * W; ++k) { a[k] -= ma; b[k] -= mb; ea += a[k] * a[k]; eb += b[k] * b[k]; }
+        std::vector<float> p1(P * P), p2(P * P);
+        corr.correlate(a.data(), b.data(), p1.data());
+        const FftCorrelator::Energies e = corr.correlateRaw(imgA.data() + 5, stride, imgB.data() + 5, stride, p2.data());
+        EXPECT_NEAR(e.meanA, ma, 1e-6);
+        EXPECT_NEAR(e.meanB, mb, 1e-6);
+        EXPECT_NEAR(e.energyA, ea, 1e-4 * ea);
+        EXPECT_NEAR(e.energyB, eb, 1e-4 * eb);
+        for (int k = 0; k < P * P; ++k) ASSERT_NEAR(p1[k], p2[k], 1e-4) << "cell " << k;
+    }
+}
+
 TEST(PivCorrelator, LinearModeIsZeroPaddedAndFindsShift)
 {
     const int W = 16;

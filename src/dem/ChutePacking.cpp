@@ -101,34 +101,30 @@ ChutePacking ChutePacking::generate
     const double largest = std::max(material.psd.maxDiameter(), chute.basePsd.maxDiameter());
     OverlapGrid grid(chute.length, largest);
 
-    // Base: one layer resting on the floor; stop after many consecutive rejections
-    constexpr int baseRejectionsToStop = 20000;
-    int rejections = 0;
+    // Base: one layer resting on the floor. Sizes are drawn in random order and each is
+    // tried at many positions; the layer ends at the first grain that finds no room, so
+    // the grains placed are an unbiased sample of the base distribution.
+    constexpr int baseAttempts = 20000;
     double topSum = 0;
     std::size_t nBase = 0;
-    while (rejections < baseRejectionsToStop)
+    for (bool room = true; room;)
     {
         const double d = chute.basePsd.sample(rng);
         const double r = 0.5*d;
-        if (2*r >= chute.width)
+        room = false;
+        for (int attempt = 0; attempt < baseAttempts && !room; ++attempt)
         {
-            ++rejections;
-            continue;
-        }
-        const double x = uniform01(rng)*chute.length;
-        const double y = r + uniform01(rng)*(chute.width - 2*r);
-        const double z = r;
-        if (grid.free(x, y, z, r))
-        {
-            grid.add(x, y, z, r);
-            p.particles.push_back({2, d, x, y, z});
-            topSum += d;
-            ++nBase;
-            rejections = 0;
-        }
-        else
-        {
-            ++rejections;
+            const double x = uniform01(rng)*chute.length;
+            const double y = r + uniform01(rng)*(chute.width - 2*r);
+            const double z = r;
+            if (grid.free(x, y, z, r))
+            {
+                grid.add(x, y, z, r);
+                p.particles.push_back({2, d, x, y, z});
+                topSum += d;
+                ++nBase;
+                room = true;
+            }
         }
     }
     if (nBase == 0)

@@ -268,13 +268,9 @@ int ChuteRun::execute(bool parallel)
         m.info("resuming from " + tree.display(resume->first) + " at t = "
                + fmt(state.frameCount*framePeriod) + " s after the tilt");
         lmp->commands(input.restartSystemCommands(resume->first.string()));
-        for (const auto& cmd : input.modelCommands())
-        {
-            if (cmd.rfind("pair_", 0) != 0)   // pair style, coefficients and history are in the restart
-            {
-                lmp->command(cmd);
-            }
-        }
+        // pair granular must be redefined after read_restart in this LAMMPS (it crashes
+        // otherwise); contact history starts afresh at the restart
+        lmp->commands(input.modelCommands());
         auto tilt = input.tiltCommands(false);
         lmp->command(tilt[1]);
     }

@@ -74,7 +74,7 @@ LammpsSession::LammpsSession(const std::string& logFile, bool parallel)
         }
         MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
         MPI_Comm_size(MPI_COMM_WORLD, &ranks_);
-        lammps_open(static_cast<int>(argv.size()), argv.data(), MPI_COMM_WORLD, &handle_);
+        handle_ = lammps_open(static_cast<int>(argv.size()), argv.data(), MPI_COMM_WORLD, nullptr);
 #else
         inside() = false;
         throw Error("-parallel needs a build with GF_WITH_MPI=ON");
@@ -82,7 +82,7 @@ LammpsSession::LammpsSession(const std::string& logFile, bool parallel)
     }
     else
     {
-        lammps_open_no_mpi(static_cast<int>(argv.size()), argv.data(), &handle_);
+        handle_ = lammps_open_no_mpi(static_cast<int>(argv.size()), argv.data(), nullptr);
     }
     inside() = false;
     current().clear();

@@ -178,6 +178,9 @@ TEST(ChutePacking, baseLayerAndFlowGrainsWithoutOverlap)
     const auto d = p.diameters(1);
     EXPECT_NEAR(gf::ParticleSizeDistribution::sampleD43(d)/s.material.psd.d43(), 1.0, 0.02);
     EXPECT_NEAR(gf::ParticleSizeDistribution::sampleD32(d)/s.material.psd.d32(), 1.0, 0.02);
+    // the base layer is an unbiased sample of its distribution (about 150 grains: 8 %)
+    const auto db = p.diameters(2);
+    EXPECT_NEAR(gf::ParticleSizeDistribution::sampleD43(db)/s.chute.basePsd.d43(), 1.0, 0.08);
     double topSum = 0;
     for (const auto& q : p.particles)
     {

@@ -1,0 +1,40 @@
+# The calibration chain on a kinematic stand-in for a DEM flow (grains with known mean motion and
+# uncorrelated fluctuations): frames -> renderSideViews -> pivFoam -> granularProfiles (dem, piv
+# SV1 and SV2) -> calibratePIV, then the issue's numbers: a in [0.95, 1.05] with R2 >= 0.98,
+# k > 1 with R2 >= 0.9. Needs the render and PIV stages; skipped when they are not in the tree.
+if(TARGET renderSideViews AND TARGET pivFoam)
+  add_executable(makeKinematicCase makeKinematicCase.cpp)
+  target_link_libraries(makeKinematicCase PRIVATE gf_caseTree gf_dem)
+  target_compile_options(makeKinematicCase PRIVATE ${GF_WARNINGS})
+
+  set(chainCase ${CMAKE_BINARY_DIR}/testTmp/profilesChain)
+  set(chainLabels "validation;piv;profiles")
+  set(steps
+    "make|$<TARGET_FILE:makeKinematicCase> make ${chainCase} 120"
+    "render|$<TARGET_FILE:renderSideViews> -case ${chainCase}"
+    "piv|$<TARGET_FILE:pivFoam> -case ${chainCase}"
+    "dem|$<TARGET_FILE:granularProfiles> -case ${chainCase} -source dem"
+    "pivSV1|$<TARGET_FILE:granularProfiles> -case ${chainCase} -source piv -view SV1"
+    "pivSV2|$<TARGET_FILE:granularProfiles> -case ${chainCase} -source piv -view SV2"
+    "calibrate|$<TARGET_FILE:calibratePIV> -case ${chainCase}"
+    "check|$<TARGET_FILE:makeKinematicCase> check ${chainCase}")
+  set(previous "")
+  foreach(step ${steps})
+    string(REPLACE "|" ";" parts "${step}")
+    list(GET parts 0 name)
+    list(GET parts 1 command)
+    separate_arguments(command UNIX_COMMAND "${command}")
+    if(name STREQUAL "make")
+      add_test(NAME profilesChain.${name}
+        COMMAND sh -c "rm -rf '${chainCase}' && \"$@\"" sh ${command})
+    else()
+      add_test(NAME profilesChain.${name} COMMAND ${command})
+    endif()
+    set_tests_properties(profilesChain.${name} PROPERTIES LABELS "${chainLabels}" TIMEOUT 900
+      FIXTURES_SETUP profilesChain_${name})
+    if(previous)
+      set_tests_properties(profilesChain.${name} PROPERTIES FIXTURES_REQUIRED profilesChain_${previous})
+    endif()
+    set(previous ${name})
+  endforeach()
+endif()

@@ -25,6 +25,7 @@ namespace
 
 constexpr double defaultColumnWidth = 23.0;   // d43, the paper's spatio-temporal column (§3.3.2)
 constexpr double defaultBinHeight = 0.5;      // d43, as fine as the last PIV window
+constexpr long minProfilePoints = 4;          // what ZoneClassifier needs
 
 // piv/<view>/piv.pvd: <DataSet timestep="t" ... file="NNNNNN.vti"/>
 std::vector<std::pair<double, std::string>> readPvd(const fs::path& pvd)
@@ -175,7 +176,7 @@ TrackBoundary::TrackBoundary(const CaseTree& tree, const TrackBoundaryOptions& o
 }
 
 
-BoundaryTracker TrackBoundary::run(const std::function<void()>& tick) const
+BoundaryTracker TrackBoundary::run(const std::function<void()>& tick, std::vector<fs::path>* skipped) const
 {
     const ZoneClassifier classify(threshold(), persistence_, minBufferPoints_);
     const PivColumn pivColumn(columnWidth_, columnCentre_, velocityScale_);
@@ -193,6 +194,14 @@ BoundaryTracker TrackBoundary::run(const std::function<void()>& tick) const
                                                    : demColumn.sample(readFrame(in.path));
         VelocityProfile fitted = p;
         if (!weightBySigma_) fitted.sigma.clear();
+        const auto validPoints = std::count_if(p.u.begin(), p.u.end(), [](double u) { return std::isfinite(u); });
+        if (validPoints < minProfilePoints)
+        {
+            // A frame whose column holds (almost) no data cannot end a long series
+            if (skipped) skipped->push_back(in.path);
+            if (tick) tick();
+            continue;
+        }
         try
         {
             frames.emplace_back(in.time, classify(fitted));
@@ -213,6 +222,11 @@ BoundaryTracker TrackBoundary::run(const std::function<void()>& tick) const
         if (tick) tick();
     }
 
+    if (frames.empty())
+    {
+        throw Error("trackBoundary: no frame has a column profile of at least "
+                    + std::to_string(minProfilePoints) + " heights with data");
+    }
     // The erosion datum: given, or the substrate top of the first frame (the
     // top of a resting bed, or the boundary under a flow already running)
     const double bed = initialBedLevel_ ? *initialBedLevel_ : frames.front().second.substrateTop;

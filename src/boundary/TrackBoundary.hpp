@@ -68,8 +68,11 @@ public:
     std::size_t frames() const { return inputs_.size(); }
     fs::path outputDir() const { return tree_.postProcessing("trackBoundary"); }
 
-    //- Classify every frame and write the outputs; `tick` after each frame
-    BoundaryTracker run(const std::function<void()>& tick = {}) const;
+    //- Classify every frame and write the outputs; `tick` after each frame.
+    //  Frames whose column has fewer than 4 heights with data are left out
+    //  and listed in `skipped`.
+    BoundaryTracker run(const std::function<void()>& tick = {},
+                        std::vector<fs::path>* skipped = nullptr) const;
 
 private:
     struct Input

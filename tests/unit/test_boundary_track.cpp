@@ -231,6 +231,23 @@ TEST(TrackBoundary, columnWiderThanTheImageIsAnError)
     {
         EXPECT_NE(std::string(e.what()).find("wider than the PIV field"), std::string::npos) << e.what();
     }
+    // a field whose column holds no data is left out, and named
+    const fs::path empty = dir / "piv" / "SV1" / "000900.vti";
+    {
+        std::vector<float> u(nx*nz, 0.0f), flag(nx*nz, 2.0f);
+        VtiImage image(nx, nz, {0.5*spacing, 0.5*spacing}, {spacing, spacing});
+        image.addField("u", u);
+        image.addField("flag", flag);
+        image.write(empty);
+    }
+    writePvd(dir / "piv" / "SV1" / "piv.pvd", {{0.0, "000000.vti"}, {0.05, "000090.vti"}, {0.3, "000900.vti"}});
+    atomicWriteText(dir / "system" / "postProcessDict", "boundary { }\n");
+    std::vector<fs::path> skipped;
+    const BoundaryTracker tracker = TrackBoundary(CaseTree(dir)).run({}, &skipped);
+    EXPECT_EQ(tracker.frames(), 2u);
+    ASSERT_EQ(skipped.size(), 1u);
+    EXPECT_EQ(skipped[0], empty);
+
     // and a column that leaves the field
     EXPECT_THROW(PivColumn(23*d43, 1.0*d43, scale).sample(dir / "piv" / "SV1" / "000000.vti"), Error);
 }

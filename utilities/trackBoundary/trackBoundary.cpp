@@ -53,13 +53,22 @@ int main(int argc, char** argv)
              << stage.thresholdPxPerFrame() << " px/frame (" << stage.threshold() << " m/s)";
         log.info(what.str());
         Progress progress("trackBoundary", stage.frames(), log.progressSink());
-        const BoundaryTracker tracker = stage.run([&] { progress.advance(); });
+        std::vector<fs::path> skipped;
+        const BoundaryTracker tracker = stage.run([&] { progress.advance(); }, &skipped);
         progress.finish();
+        if (!skipped.empty())
+        {
+            log.warning(std::to_string(skipped.size()) + " frames left out: fewer than 4 heights with data"
+                        " in the column (first: " + tree.display(skipped.front()) + ")");
+        }
+        std::size_t noBuffer = 0;
+        for (const ZoneProfile& z : tracker.zones()) noBuffer += z.hasFlow && !z.hasBuffer;
 
         std::ostringstream summary;
         summary << "initial bed level " << tracker.initialBedLevel() << " m, maximum erosion depth "
                 << tracker.maxErosionDepth() << " m; buffer zone with R^2 >= 0.9 in "
-                << 100.0*tracker.bufferFraction(0.9) << " % of the frames with flow";
+                << 100.0*tracker.bufferFraction(0.9) << " % of the frames with flow; no buffer zone in "
+                << noBuffer << " frames";
         log.info(summary.str());
         const fs::path out = stage.outputDir();
         log.info("wrote " + tree.display(out / "zones.dat"));

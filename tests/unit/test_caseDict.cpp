@@ -1193,3 +1193,85 @@ TEST(DictionaryEdit, EditingACopiedDictionaryDoesNotChangeTheSource)
     {
     }
 }
+
+// LIBRARY BUG (kept failing on purpose, see the report): with repeated sub-dictionaries
+// merging, the usual "defaults, then override" layout cannot be edited: every path
+// under 'passes' is refused because the merged 'passes' entry is the included one, even
+// where the entry (or the block to add to) is written in the file being edited.
+TEST(DictionaryEdit, OverrideBlockAfterAnIncludeCanBeEdited)
+{
+    const fs::path dir = testDir();
+    const std::string main = (dir / "pivDict").string();
+    const std::string inc = (dir / "defaults").string();
+    const std::string mainText = "#include \"defaults\"\npasses\n{\n    windowSize 32;\n}\n";
+    writeFile(main, mainText);
+    writeFile(inc, "passes { windowSize 64; overlap 0.5; }\n");
+    ASSERT_EQ(gf::Dictionary::read(main).subDict("passes").lookup<int>("windowSize"), 32);
+    ASSERT_DOUBLE_EQ(gf::Dictionary::read(main).subDict("passes").lookup<double>("overlap"), 0.5);
+
+    std::string edited, added;
+    EXPECT_NO_THROW(edited = gf::setEntryInText(mainText, main, "passes/windowSize", "16"));
+    EXPECT_EQ(edited, "#include \"defaults\"\npasses\n{\n    windowSize 16;\n}\n");
+    EXPECT_NO_THROW(added = gf::setEntryInText(mainText, main, "passes/deformation", "yes"));
+    EXPECT_EQ(added, "#include \"defaults\"\npasses\n{\n    windowSize 32;\n    deformation yes;\n}\n");
+    // an entry that exists only in the included file is still refused
+    EXPECT_GF_ERROR(gf::setEntryInText(mainText, main, "passes/overlap", "0.75"),
+                    HasSubstr("entry 'passes/overlap' comes from the included file " + inc));
+}
+
+// LIBRARY BUG (kept failing on purpose, see the report): a block written in the file
+// that merges into a $variable copy is refused as a whole, although its own entries
+// have their spans in this text.
+TEST(DictionaryEdit, EntryWrittenInTheFileInsideACopiedDictionaryCanBeEdited)
+{
+    const std::string text = "defaults { validation { threshold 2; } }\n"
+                             "pass { $defaults; validation { epsilon 0.1; } }\n";
+    std::string edited;
+    EXPECT_NO_THROW(edited = gf::setEntryInText(text, "pivDict", "pass/validation/epsilon", "0.2"));
+    EXPECT_EQ(edited, "defaults { validation { threshold 2; } }\n"
+                      "pass { $defaults; validation { epsilon 0.2; } }\n");
+    // the copied entry itself stays refused
+    EXPECT_GF_ERROR(gf::setEntryInText(text, "pivDict", "pass/validation/threshold", "3"),
+                    HasSubstr("is a copy made by a $variable"));
+}
+
+TEST(DictionaryEdit, CopiedEntriesAreRefusedWithAClearMessage)
+{
+    const std::string text = "a { x 1; }\nb $a;\nc { $a; y 2; }\n";
+    EXPECT_GF_ERROR(gf::setEntryInText(text, "pivDict", "b/x", "2"),
+                    Eq("file: pivDict at line 1: entry 'b/x' is a copy made by a $variable; edit the"
+                       " original or set the whole dictionary"));
+    EXPECT_GF_ERROR(gf::setEntryInText(text, "pivDict", "b/z", "2"),
+                    HasSubstr("dictionary 'pivDict/b' is written as a $variable copy"));
+    EXPECT_GF_ERROR(gf::removeEntryInText(text, "pivDict", "c/x"),
+                    HasSubstr("entry 'c/x' is a copy made by a $variable; edit the original"));
+    // entries written in the block itself, and the whole copy, can be edited
+    EXPECT_EQ(gf::setEntryInText(text, "pivDict", "c/y", "3"), "a { x 1; }\nb $a;\nc { $a; y 3; }\n");
+    EXPECT_EQ(gf::setEntryInText(text, "pivDict", "b", "{ x 5; }"), "a { x 1; }\nb\n{ x 5; }\nc { $a; y 2; }\n");
+    const gf::Dictionary added = parse(gf::setEntryInText(text, "pivDict", "c/z", "4"));
+    EXPECT_EQ(added.subDict("c").lookup<int>("z"), 4);
+    EXPECT_EQ(added.subDict("a").keywords(), std::vector<std::string>{"x"});
+}
+
+TEST(DictionarySyntax, RepeatedSubDictionariesMergeRecursively)
+{
+    const gf::Dictionary d = parse("a { b { x 1; y 2; } c 1; }\na { b { y 3; z 4; } c 5; }\n");
+    const gf::Dictionary& b = d.subDict("a").subDict("b");
+    EXPECT_EQ(b.keywords(), (std::vector<std::string>{"x", "y", "z"}));
+    EXPECT_EQ(b.lookup<int>("y"), 3);
+    EXPECT_EQ(b.path(), "pivDict/a/b");
+    EXPECT_EQ(d.subDict("a").lookup<int>("c"), 5);
+    // a value replaces a dictionary and the other way round
+    const gf::Dictionary e = parse("a { x 1; }\na 3;\nb 2;\nb { y 1; }\n");
+    EXPECT_EQ(e.lookup<int>("a"), 3);
+    EXPECT_TRUE(e.isDict("b"));
+}
+
+TEST(Units, IntegerLookupsThroughUnits)
+{
+    const gf::Dictionary d = parse("a 0.04 [m];\nb 32.5 [px];\nc 2 [d43];\n");
+    EXPECT_EQ(d.lookup<int>("a", "mm"), 40);
+    EXPECT_GF_ERROR(d.lookup<int>("b", "px"), HasSubstr("at line 2: keyword 'b' expects an integer"));
+    EXPECT_GF_ERROR(d.lookup<int>("c", "px"), HasSubstr("at line 3: keyword 'c': [d43] (m) cannot be converted to [px] (px)"));
+    EXPECT_GF_ERROR(d.lookup<int>("a"), HasSubstr("keyword 'a'"));
+}

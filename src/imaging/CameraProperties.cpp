@@ -123,7 +123,7 @@ CameraProperties CameraProperties::read(const std::filesystem::path& path, const
             spec.hasResolution = true;
         }
         for (const std::string& w : view.unknownKeywords(
-                 {"depthOfField", "origin", "pixelSize", "resolution", "surfaceMargin", "wall"}))
+                 {"depthOfField", "footage", "origin", "pixelSize", "resolution", "surfaceMargin", "wall"}))
         {
             cam.warnings_.push_back(w);
         }

@@ -311,3 +311,21 @@ TEST(SideViewSequence, ImagesDoNotDependOnTheThreadCount)
         }
     }
 }
+
+
+TEST(SideViewSequence, MissingCameraPropertiesMeansThePapersDefaults)
+{
+    const fs::path dir = makeCase("defaults", 2, 1800.0);
+    fs::remove(dir / "constant" / "cameraProperties");
+    const SideViewSequence::Summary s = SideViewSequence{CaseTree(dir)}.run(silent());
+    ASSERT_EQ(s.views.size(), 2u);
+    EXPECT_EQ(s.views[0].name, "SV1");
+    EXPECT_EQ(s.views[0].wall, CameraView::Wall::yLow);
+    EXPECT_EQ(s.views[1].name, "SV2");
+    EXPECT_EQ(s.views[1].wall, CameraView::Wall::yHigh);
+    EXPECT_NEAR(s.views[1].wallY, width, 1e-15);
+    EXPECT_NEAR(s.views[0].pixelSize, 4e-5, 1e-15);       // paper 2.3: 0.04 mm/px
+    EXPECT_NEAR(s.views[0].depthOfField, 2*d43, 1e-15);   // paper 2.4: 2 d43
+    EXPECT_EQ(s.views[0].nz, s.views[1].nz);
+    EXPECT_TRUE(fs::is_regular_file(dir / "images" / "SV2" / "img_000001.png"));
+}

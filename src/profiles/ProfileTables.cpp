@@ -168,6 +168,9 @@ std::string ProfileTables::demPlot
     };
     for (const Panel& panel : panels)
     {
+        // small numbers have long tick labels: slant them so they do not run together
+        s << (panel.column == std::string("vx") ? "set xtics norotate\n"
+                                                : "set xtics rotate by 30 right\n");
         s << "set xlabel '" << panel.label << "'\nplot ";
         for (std::size_t k = 0; k < files.size(); ++k)
         {
@@ -210,6 +213,7 @@ std::string ProfileTables::pivPlot
     };
     s << "set xlabel 'mean velocity [m/s]'\nplot " << quoted(pivFile) << " using "
       << indexIn(piv, "u") << ":" << z << " with points pt 7 title 'PIV u'" << demLine("vx") << "\n";
+    s << "set xtics rotate by 30 right\n";
     s << "set xlabel 'T [m^2/s^2]'\nplot " << quoted(pivFile) << " using " << indexIn(piv, "T")
       << ":" << z << " with points pt 7 title 'T_{PIV}'";
     if (corrected)

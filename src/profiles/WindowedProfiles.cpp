@@ -103,7 +103,8 @@ WindowedProfiles::Result WindowedProfiles::finish() const
         std::ostringstream msg;
         msg << "no steady window in " << r.firstTime << " to " << r.lastTime << " s: "
             << r.window.reason << " (give one as steadyWindow (t0 t1) [s] in "
-            << "system/postProcessDict, or use -transient)";
+            << "system/postProcessDict; steadyWindow all or -allFrames when every frame is "
+            << "steady, as demChuteFoam records them; or use -transient)";
         throw Error(msg.str());
     }
     for (int i = r.window.firstInterval; i <= r.window.lastInterval; ++i)

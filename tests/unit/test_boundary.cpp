@@ -150,6 +150,38 @@ TEST(ZoneClassifier, zoneTopsWithinHalfD43UnderPivNoiseOverManySeeds)
     EXPECT_EQ(seeds, 40);
 }
 
+TEST(ZoneClassifier, accuracyStatisticsOver500Seeds)
+{
+    // The threshold definition lags the construction's kinks by the height the
+    // profile needs to depart by 0.025 px/frame: ~0.2 d43 here. Noise ends a
+    // buffer early now and then; the rate must stay rare.
+    const ZoneClassifier classify(pivErrorFloor);
+    constexpr int seeds = 500;
+    int within[3] = {0, 0, 0};
+    double lag[3] = {0, 0, 0};
+    for (unsigned seed = 1000; seed < 1000 + seeds; ++seed)
+    {
+        std::mt19937 rng(seed);
+        std::uniform_real_distribution<double> jitter(-0.5, 0.5);
+        const SyntheticProfile s{(5.5 + jitter(rng))*d43, (10.0 + jitter(rng))*d43, (18.0 + jitter(rng))*d43};
+        const ZoneProfile zones = classify(makeProfile(s, rng, true));
+        const double error[3] = {(zones.substrateTop - s.substrateTop)/d43, (zones.bufferTop - s.bufferTop)/d43,
+                                 (zones.flowTop - s.flowTop)/d43};
+        for (int k = 0; k < 3; ++k)
+        {
+            within[k] += std::abs(error[k]) <= 0.5;
+            lag[k] += error[k]/seeds;
+        }
+    }
+    EXPECT_EQ(within[0], seeds);                 // substrate top: every profile
+    EXPECT_GE(within[1], int(0.98*seeds));       // buffer top: measured 499/500
+    EXPECT_EQ(within[2], seeds);                 // flow top: every profile
+    EXPECT_GT(lag[0], 0.1);  EXPECT_LT(lag[0], 0.3);
+    EXPECT_GT(lag[1], 0.1);  EXPECT_LT(lag[1], 0.3);
+    EXPECT_LT(std::abs(lag[2]), 0.2);
+    RecordProperty("bufferWithinHalfD43", within[1]);
+}
+
 TEST(ZoneClassifier, sigmaWeightsDoNotMoveTheTops)
 {
     const SyntheticProfile s{6*d43, 10*d43, 18*d43};

@@ -153,14 +153,16 @@ void SideViewRenderer::collect
     {
         const double y = frame.y[i] + timeShift*frame.vy[i];
         const double distance = view.distanceFromWall(y);
-        if (distance > view.depthOfField)
+        // (written so that a NaN position or diameter is skipped, never drawn)
+        if (!(distance <= view.depthOfField) || !std::isfinite(frame.x[i]) || !std::isfinite(frame.z[i])
+            || !std::isfinite(frame.vx[i]) || !std::isfinite(frame.vz[i]))
         {
             continue;
         }
         Disc disc;
         disc.radiusMetres = 0.5*frame.d[i];
         disc.radius = disc.radiusMetres/p;
-        if (!(disc.radius > 0.0))
+        if (!(disc.radius > 0.0) || !std::isfinite(disc.radius))
         {
             continue;
         }

@@ -250,9 +250,10 @@ SideViewSequence::Summary SideViewSequence::run(const Progress::Sink& sink) cons
             std::vector<double> tops;
             for (std::size_t i = 0; i < f.size(); ++i)
             {
-                if (v.distanceFromWall(f.y[i]) <= v.depthOfField)
+                const double top = f.z[i] + 0.5*f.d[i];
+                if (v.distanceFromWall(f.y[i]) <= v.depthOfField && std::isfinite(top))
                 {
-                    tops.push_back(f.z[i] + 0.5*f.d[i]);
+                    tops.push_back(top);
                 }
             }
             if (!tops.empty())

@@ -15,6 +15,7 @@ Description
 
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <random>
 
 using namespace gf;
@@ -269,6 +270,25 @@ TEST(SideViewRenderer, TruthIsNanOutsideGrains)
     const std::size_t centre = 20*40 + 20;
     EXPECT_FLOAT_EQ(image.truthVx[centre], 0.3f);
     EXPECT_FLOAT_EQ(image.truthVz[centre], -0.1f);
+}
+
+
+TEST(SideViewRenderer, NonFiniteGrainsAreSkipped)
+{
+    const CameraView view = makeView(CameraView::Wall::yLow, 40, 40);
+    const SideViewRenderer renderer{RenderOptions()};
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    Frame f;
+    addGrain(f, 1, nan, 0.5*d43, view.zOfRow(20.0), d43);
+    addGrain(f, 2, view.xOfColumn(20.0), nan, view.zOfRow(20.0), d43);
+    addGrain(f, 3, view.xOfColumn(20.0), 0.5*d43, nan, d43);
+    addGrain(f, 4, view.xOfColumn(20.0), 0.5*d43, view.zOfRow(20.0), nan);
+    addGrain(f, 5, view.xOfColumn(20.0), 0.5*d43, view.zOfRow(20.0), d43, nan, 0.0);
+    const SideViewImage image = renderer.render(f, view, 40*pixel, 0, true);
+    EXPECT_EQ(image.drawn, 0);
+    double maxValue = 0.0;
+    cv::minMaxLoc(image.intensity, nullptr, &maxValue);
+    EXPECT_NEAR(maxValue, RenderOptions().background, 1e-6);
 }
 
 

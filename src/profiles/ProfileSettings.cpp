@@ -180,6 +180,29 @@ std::string ProfileSettings::wallOf(const std::string& view) const
 }
 
 
+std::vector<std::string> ProfileSettings::viewNames() const
+{
+    std::vector<std::string> names;
+    if (tree_ && tree_->has("constant/cameraProperties"))
+    {
+        const Dictionary camera = Dictionary::read
+        (
+            tree_->display(tree_->root()/"constant/cameraProperties")
+        );
+        const Dictionary views = camera.subOrEmptyDict("views");
+        for (const std::string& name : views.keywords())
+        {
+            if (views.isDict(name)) names.push_back(name);
+        }
+    }
+    if (names.empty())
+    {
+        names = {"SV1", "SV2"};
+    }
+    return names;
+}
+
+
 ProfileSettings::Slice ProfileSettings::viewSlice(const std::string& view) const
 {
     wholeDomain();

@@ -33,6 +33,7 @@ Usage
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace gf
 {
@@ -82,6 +83,8 @@ public:
     Slice viewSlice(const std::string& view) const;
     //- "yLow" or "yHigh"
     std::string wallOf(const std::string& view) const;
+    //- The views of constant/cameraProperties (sub-dictionaries of `views`), else SV1 SV2
+    std::vector<std::string> viewNames() const;
 
     //- From images/<view>/viewInfo, else constant/cameraProperties; gf::Error when neither has it
     double pixelSize(const std::string& view) const;

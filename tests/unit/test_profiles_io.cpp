@@ -116,6 +116,7 @@ TEST(ProfileSettings, unitsDefaultsAndSlices)
     EXPECT_FALSE(s.steadyWindow.has_value());
     const auto sv2 = s.viewSlice("SV2");
     EXPECT_EQ(sv2.name, "demSV2");
+    EXPECT_EQ(s.viewNames(), (std::vector<std::string>{"SV1", "SV2"}));   // no cameraProperties
     EXPECT_NEAR(sv2.yMin, 8.75e-3 - 2*8.754e-4, 1e-12);
 
     atomicWriteText(dir/"system"/"postProcessDict",
@@ -136,6 +137,7 @@ TEST(ProfileSettings, unitsDefaultsAndSlices)
     EXPECT_NEAR(s.frameRate("SV1"), 1800, 1e-9);
     ASSERT_TRUE(s.temperatureFactor.has_value());
     EXPECT_DOUBLE_EQ(*s.temperatureFactor, 1.3);
+    EXPECT_EQ(s.viewNames(), std::vector<std::string>{"SV1"});   // the views of cameraProperties
     const auto sv1 = s.viewSlice("SV1");                  // wall moved to yHigh
     EXPECT_NEAR(sv1.yMax, 8.75e-3, 1e-15);
     EXPECT_NEAR(sv1.yMin, 8.75e-3 - 3*8.754e-4, 1e-12);

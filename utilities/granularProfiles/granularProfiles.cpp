@@ -160,10 +160,8 @@ int runDem(const CaseTree& tree, const ProfileSettings& s, bool transient, Log& 
         for (float z : f.z) zTop = std::max(zTop, 2.0*double(z));
     }
     const HeightBins bins = s.bins(zTop);
-    const std::vector<ProfileSettings::Slice> slices
-    {
-        s.wholeDomain(), s.viewSlice("SV1"), s.viewSlice("SV2")
-    };
+    std::vector<ProfileSettings::Slice> slices{s.wholeDomain()};
+    for (const std::string& view : s.viewNames()) slices.push_back(s.viewSlice(view));
     std::vector<DemProfile> dem;
     for (const auto& slice : slices) dem.emplace_back(bins, slice.yMin, slice.yMax, s.xLength);
 

@@ -121,8 +121,8 @@ void commitFolder(const fs::path& staging, const fs::path& target)
     fs::path old;
     if (fs::exists(target))
     {
-        old = target;
-        old += ".old.tmp";
+        // hidden, like caseTree's temporary names, so listings of images/ never show it
+        old = target.parent_path() / ("." + target.filename().string() + ".old.tmp");
         fs::remove_all(old, ec);
         fs::rename(target, old, ec);
         if (ec)

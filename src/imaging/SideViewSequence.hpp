@@ -15,10 +15,10 @@ Description
         images/<view>/viewInfo              pixel grid, wall, frame rate
         images/<view>/truth/NNNNNN.vti      (truth yes) vx, vz of the grain seen
 
-    Output is complete or absent: a view is rendered into
-    images/<view>.tmp.<pid>/ and renamed onto images/<view>/ only when every
-    image of every view has been written; on any error the temporary folders
-    are removed and an older images/<view>/ is left untouched.
+    Output is complete or absent: a view is rendered into a temporary folder
+    beside it (caseTree temporaryPathFor) and renamed onto images/<view>/ only
+    when every image of every view has been written; on any error the
+    temporary folders are removed and an older images/<view>/ is left untouched.
 
 Usage
     gf::SideViewSequence sequence(gf::CaseTree(caseDir));

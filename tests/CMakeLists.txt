@@ -17,7 +17,12 @@ foreach(source ${unitTests})
   target_compile_definitions(${testName} PRIVATE
     GF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GF_TEST_TMP="${CMAKE_BINARY_DIR}/testTmp")
   set_target_properties(${testName} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  gtest_discover_tests(${testName} PROPERTIES LABELS "quick;unit;${lib}" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${testName} DISCOVERY_TIMEOUT 60)
+  # gtest_discover_tests applies only the first of several labels (CMake issue 17812):
+  # label the discovered tests from an include file that ctest reads after discovery
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${testName}_labels.cmake
+       "set_tests_properties(\${${testName}_TESTS} PROPERTIES LABELS \"quick;unit;${lib}\")\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${testName}_labels.cmake)
 endforeach()
 
 add_subdirectory(cli)

@@ -93,18 +93,20 @@ std::string setEntryInText(const std::string& text, const std::string& fileName,
         const std::string& key = parts[level];
         const bool last = level + 1 == parts.size();
         const Entry* e = dict->findEntry(key);
-        if (e && e->file != fileName)
-        {
-            throw Error("entry '" + path + "' comes from the included file " + e->file
-                        + "; edit that file instead").at(e->file, e->line);
-        }
-        if (e && e->copied)
-        {
-            throw Error("entry '" + path + "' is a copy made by a $variable; edit the original"
-                        " or set the whole dictionary").at(fileName, e->line);
-        }
         if (e && last)
         {
+            // only the entry itself must be written in this file; its parents may merge
+            // blocks from #include files or $variables with blocks written here
+            if (e->file != fileName)
+            {
+                throw Error("entry '" + path + "' comes from the included file " + e->file
+                            + "; edit that file instead").at(e->file, e->line);
+            }
+            if (e->copied)
+            {
+                throw Error("entry '" + path + "' is a copy made by a $variable; edit the original"
+                            " or set the whole dictionary").at(fileName, e->line);
+            }
             if (e->isDict() || dictValue)
             {
                 const std::string replacement = key + (dictValue ? "\n" + valueText : " " + valueText + ";");
@@ -141,8 +143,9 @@ std::string setEntryInText(const std::string& text, const std::string& fileName,
             }
             if (insertAt == std::string::npos)
             {
-                throw Error("dictionary '" + dict->path() + "' is written as a $variable copy;"
-                            " set the whole dictionary instead").at(fileName, dict->line());
+                throw Error("dictionary '" + dict->path() + "' has no block in this file (it comes"
+                            " from an #include or a $variable); set the whole dictionary or edit"
+                            " the file it comes from").at(fileName, dict->line());
             }
             return insertBeforeClosing(text, insertAt, block);
         }

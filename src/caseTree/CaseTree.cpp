@@ -56,9 +56,10 @@ Dictionary CaseTree::readDict(const fs::path& relative) const
 
 fs::path temporaryPathFor(const fs::path& target)
 {
-    // keep the extension last so that writers which choose a format by it still work
+    // hidden (a leading '.') so that listings of finished outputs skip it, and the extension
+    // kept last so that writers which choose a format by it still work
     std::ostringstream name;
-    name << target.stem().string() << ".tmp." << ::getpid() << target.extension().string();
+    name << '.' << target.stem().string() << ".tmp." << ::getpid() << target.extension().string();
     return target.parent_path() / name.str();
 }
 

@@ -209,7 +209,9 @@ std::vector<std::filesystem::path> listFrames(const std::filesystem::path& dir)
     std::vector<std::filesystem::path> files;
     for (const auto& entry : std::filesystem::directory_iterator(dir))
     {
-        if (entry.is_regular_file() && entry.path().extension() == ".gfr")
+        // a leading '.' marks a frame still being written (caseTree temporaryPathFor)
+        if (entry.is_regular_file() && entry.path().extension() == ".gfr"
+         && entry.path().filename().string().front() != '.')
         {
             files.push_back(entry.path());
         }

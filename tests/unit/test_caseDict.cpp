@@ -1242,7 +1242,8 @@ TEST(DictionaryEdit, CopiedEntriesAreRefusedWithAClearMessage)
                     Eq("file: pivDict at line 1: entry 'b/x' is a copy made by a $variable; edit the"
                        " original or set the whole dictionary"));
     EXPECT_GF_ERROR(gf::setEntryInText(text, "pivDict", "b/z", "2"),
-                    HasSubstr("dictionary 'pivDict/b' is written as a $variable copy"));
+                    HasSubstr("dictionary 'pivDict/b' has no block in this file (it comes from an"
+                              " #include or a $variable)"));
     EXPECT_GF_ERROR(gf::removeEntryInText(text, "pivDict", "c/x"),
                     HasSubstr("entry 'c/x' is a copy made by a $variable; edit the original"));
     // entries written in the block itself, and the whole copy, can be edited

@@ -184,14 +184,15 @@ TEST(CaseTree, MissingCaseDirectory)
 
 // * * * * * * * * * * * * * * * Atomic writes * * * * * * * * * * * * * * * //
 
-TEST(AtomicWrite, TemporaryNameKeepsTheExtensionBesideTheTarget)
+TEST(AtomicWrite, TemporaryNameIsHiddenAndKeepsTheExtensionBesideTheTarget)
 {
     const fs::path target = fs::path("a") / "piv" / "000001.vti";
     const fs::path temp = gf::temporaryPathFor(target);
     EXPECT_EQ(temp.parent_path(), target.parent_path());
     EXPECT_EQ(temp.extension(), ".vti");
     EXPECT_NE(temp, target);
-    EXPECT_TEXT(temp.filename().string(), MatchesRegex("000001\\.tmp\\.[0-9]+\\.vti"));
+    // hidden, so that listings of finished outputs by extension skip it
+    EXPECT_TEXT(temp.filename().string(), MatchesRegex("\\.000001\\.tmp\\.[0-9]+\\.vti"));
 }
 
 TEST(AtomicWrite, UncommittedFileLeavesNothingAndTargetUntouched)

@@ -16,6 +16,7 @@ Description
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -336,6 +337,7 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             vs.height = a.height();
 
             const auto pivStart = Clock::now();
+            const std::clock_t cpuStart = std::clock();
             VectorField f;
             try
             {
@@ -346,6 +348,7 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
                 throw Error(e.message()).at(seq.label(static_cast<std::size_t>(ia)));
             }
             vs.pivSeconds += since(pivStart);
+            vs.pivCpuSeconds += static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
 
             // x-z output: row j = 0 is the lowest z = the last image row of windows
             const int nx = f.nx(), nz = f.ny();

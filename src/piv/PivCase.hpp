@@ -55,6 +55,7 @@ public:
         double pixelSize = 0.0, dt = 0.0, d43 = 0.0;
         double seconds = 0.0;                   //!< wall time of computed pairs
         double pivSeconds = 0.0;                //!< of which the correlation chain
+        double pivCpuSeconds = 0.0;             //!< CPU time of the chain (all threads)
         double validFraction = 0.0;             //!< mean over computed pairs
     };
 

@@ -81,7 +81,8 @@ int main(int argc, char** argv)
             {
                 log.info("view " + v.name + ": " + fixed(v.seconds / v.computed, 3)
                          + " s per pair (" + fixed(v.pivSeconds / v.computed, 3)
-                         + " s correlation chain) on " + std::to_string(v.width) + " x "
+                         + " s correlation chain, " + fixed(v.pivCpuSeconds / v.computed, 3)
+                         + " s CPU) on " + std::to_string(v.width) + " x "
                          + std::to_string(v.height) + " px");
             }
         }

@@ -1,0 +1,201 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::ImageSequence: folders sorted by the number in the name, 8/16-bit
+    scaling to [0, 1], multi-page TIFF, video, times.dat, and the errors
+    (unreadable/truncated file, a frame of another size) naming the file.
+    gf::LensCalibration: a synthetic distorted chessboard is recovered.
+\*---------------------------------------------------------------------------*/
+#include "imaging/ImageSequence.hpp"
+#include "imaging/LensCalibration.hpp"
+#include "caseDict/Error.hpp"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+namespace fs = std::filesystem;
+using namespace gf;
+
+namespace
+{
+
+fs::path freshDir(const std::string& name)
+{
+    const fs::path d = fs::path(GF_TEST_TMP) / "imagingSequence" / name;
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+cv::Mat ramp(int w, int h, int depth, int offset)
+{
+    cv::Mat m(h, w, depth);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+        {
+            if (depth == CV_8U) m.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>((x + y + offset) % 256);
+            else m.at<std::uint16_t>(y, x) = static_cast<std::uint16_t>(((x + y + offset) * 257) % 65536);
+        }
+    return m;
+}
+
+void expectErrorMatching(const std::function<void()>& f, const std::string& pattern)
+{
+    try { f(); FAIL() << "no error, expected /" << pattern << "/"; }
+    catch (const Error& e) { EXPECT_TRUE(std::regex_search(e.what(), std::regex(pattern))) << e.what(); }
+}
+
+} // namespace
+
+TEST(ImagingSequence, FolderSortedByNumberAndScaled)
+{
+    const fs::path d = freshDir("folder");
+    // written out of order, numbers of different widths
+    cv::imwrite((d / "img_10.png").string(), ramp(16, 8, CV_8U, 10));
+    cv::imwrite((d / "img_2.png").string(), ramp(16, 8, CV_8U, 2));
+    cv::imwrite((d / "img_000001.tif").string(), ramp(16, 8, CV_16U, 1));
+    std::ofstream(d / "notes.txt") << "ignored";
+    ImageSequence seq = ImageSequence::open(d);
+    ASSERT_EQ(seq.size(), 3u);
+    EXPECT_EQ(seq.index(0), 1);
+    EXPECT_EQ(seq.index(1), 2);
+    EXPECT_EQ(seq.index(2), 10);
+    const cv::Mat a = seq.read(0);
+    EXPECT_EQ(a.type(), CV_32FC1);
+    EXPECT_EQ(seq.bits(), 16);
+    EXPECT_NEAR(a.at<float>(0, 3), 4 * 257 / 65535.0, 1e-6);
+    const cv::Mat c = seq.read(2);
+    EXPECT_NEAR(c.at<float>(1, 2), 13 / 255.0, 1e-6);
+
+    std::ofstream(d / "times.dat") << "# index time [s]\n1 0.5\n2 0.75\n10 2.75\n";
+    const auto t = seq.times();
+    ASSERT_EQ(t.size(), 3u);
+    EXPECT_DOUBLE_EQ(t[2], 2.75);
+    fs::remove(d / "times.dat");
+    EXPECT_DOUBLE_EQ(seq.times(4.0)[1], 0.5);
+    EXPECT_TRUE(seq.times().empty());
+}
+
+TEST(ImagingSequence, BadFilesAreErrorsNamingTheFile)
+{
+    const fs::path d = freshDir("bad");
+    cv::imwrite((d / "img_000000.png").string(), ramp(16, 8, CV_8U, 0));
+    cv::imwrite((d / "img_000001.png").string(), ramp(20, 8, CV_8U, 0));
+    {
+        std::ifstream in(d / "img_000000.png", std::ios::binary);
+        std::string bytes((std::istreambuf_iterator<char>(in)), {});
+        std::ofstream(d / "img_000002.png", std::ios::binary) << bytes.substr(0, bytes.size() / 3);
+    }
+    ImageSequence seq = ImageSequence::open(d);
+    seq.read(0);
+    expectErrorMatching([&] { seq.read(1); }, "img_000001.png.*20x8 px in a sequence of 16x8 px");
+    expectErrorMatching([&] { seq.read(2); }, "img_000002.png.*unreadable or truncated");
+    expectErrorMatching([&] { ImageSequence::open(d / "missing"); }, "does not exist");
+    const fs::path empty = freshDir("empty");
+    expectErrorMatching([&] { ImageSequence::open(empty); }, "no images");
+}
+
+TEST(ImagingSequence, MultiPageTiffAndVideo)
+{
+    const fs::path d = freshDir("multi");
+    std::vector<cv::Mat> pages{ramp(16, 8, CV_16U, 0), ramp(16, 8, CV_16U, 5), ramp(16, 8, CV_16U, 9)};
+    ASSERT_TRUE(cv::imwritemulti((d / "stack.tif").string(), pages));
+    ImageSequence seq = ImageSequence::open(d);   // a folder with one TIFF: its pages
+    EXPECT_EQ(seq.kind(), ImageSequence::Kind::multiPage);
+    ASSERT_EQ(seq.size(), 3u);
+    EXPECT_NEAR(seq.read(2).at<float>(0, 0), 9 * 257 / 65535.0, 1e-6);
+
+    const fs::path v = freshDir("video") / "clip.avi";
+    cv::VideoWriter writer(v.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0, cv::Size(32, 16), false);
+    if (!writer.isOpened()) GTEST_SKIP() << "no MJPG encoder in this OpenCV";
+    for (int k = 0; k < 4; ++k) writer.write(cv::Mat(16, 32, CV_8U, cv::Scalar(40 * k + 20)));
+    writer.release();
+    ImageSequence video = ImageSequence::open(v);
+    EXPECT_EQ(video.kind(), ImageSequence::Kind::video);
+    ASSERT_EQ(video.size(), 4u);
+    EXPECT_NEAR(video.read(3).at<float>(8, 16), 140 / 255.0, 4 / 255.0);   // lossy codec
+    EXPECT_NEAR(video.read(1).at<float>(8, 16), 60 / 255.0, 4 / 255.0);    // random access back
+}
+
+TEST(ImagingLens, RecoversASyntheticDistortedChessboard)
+{
+    // A chessboard of 10x7 inner corners (11x8 squares) seen by a camera with known barrel
+    // distortion, from several poses; calibration must recover k1 and the scale.
+    const cv::Size size(640, 480);
+    const double fx = 600, k1 = -0.25;
+    const cv::Mat K = (cv::Mat_<double>(3, 3) << fx, 0, 320, 0, fx, 240, 0, 0, 1);
+    const cv::Mat D = (cv::Mat_<double>(1, 5) << k1, 0.05, 0, 0, 0);
+    const double square = 0.02;   // m
+    // ideal board image: 11x8 squares of 40 px
+    cv::Mat board(8 * 40 + 80, 11 * 40 + 80, CV_8U, cv::Scalar(255));
+    for (int r = 0; r < 8; ++r)
+        for (int c = 0; c < 11; ++c)
+            if ((r + c) % 2 == 0)
+                cv::rectangle(board, cv::Rect(40 + c * 40, 40 + r * 40, 40, 40), cv::Scalar(0), cv::FILLED);
+    std::vector<cv::Mat> images;
+    const std::vector<cv::Vec3d> rotations{{0, 0, 0}, {0.3, 0, 0}, {0, 0.3, 0}, {-0.25, 0.2, 0.1}, {0.2, -0.3, -0.1}};
+    for (const cv::Vec3d& rv : rotations)
+    {
+        // board plane point (X, Y, 0) [m] from the first square corner = board pixel 40 + X/square*40
+        const cv::Vec3d t(-0.11, -0.08, 0.36);
+        cv::Mat mapX(size, CV_32F), mapY(size, CV_32F);
+        // inverse map: for each distorted camera pixel, find the board point by undistorting
+        std::vector<cv::Point2f> pixels, ideal;
+        for (int y = 0; y < size.height; ++y)
+            for (int x = 0; x < size.width; ++x) pixels.emplace_back(static_cast<float>(x), static_cast<float>(y));
+        cv::undistortPoints(pixels, ideal, K, D);   // normalised coordinates
+        cv::Mat R;
+        cv::Rodrigues(rv, R);
+        // ray (xn, yn, 1) meets the plane R*(X,Y,0) + t: solve for X, Y
+        const cv::Matx33d Rm(R);
+        for (int y = 0; y < size.height; ++y)
+            for (int x = 0; x < size.width; ++x)
+            {
+                const cv::Point2f n = ideal[static_cast<std::size_t>(y) * size.width + x];
+                const cv::Matx33d A(Rm(0, 0), Rm(0, 1), -n.x, Rm(1, 0), Rm(1, 1), -n.y, Rm(2, 0), Rm(2, 1), -1.0);
+                const cv::Vec3d s = A.solve(-t, cv::DECOMP_LU);
+                mapX.at<float>(y, x) = static_cast<float>(s[0] / square * 40 + 40);
+                mapY.at<float>(y, x) = static_cast<float>(s[1] / square * 40 + 40);
+            }
+        cv::Mat img;
+        cv::remap(board, img, mapX, mapY, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(255));
+        images.push_back(img);
+    }
+    const LensCalibration::Result r = LensCalibration::fromChessboards(images, cv::Size(10, 7), square);
+    EXPECT_EQ(r.imagesUsed, 5) << r.rejected.size() << " rejected";
+    // k1, k2, k3 trade off against each other (and against fx), so the test is what
+    // the model is for: undistorted images have straight lines (below)
+    EXPECT_LT(r.lens.distortion[0], -0.1);   // barrel, clearly
+    EXPECT_NEAR(r.lens.camera[0], fx, 15.0);
+    EXPECT_LT(r.lens.rms, 0.5);
+    // scale on the (tilted, 0.36 m away) board: about 0.36/fx m per px
+    EXPECT_NEAR(r.pixelSize, 0.36 / fx, 0.15 * 0.36 / fx);
+
+    // undistorting a frame straightens the board: the corners of each row lie on a line
+    auto bow = [](const cv::Mat& img)
+    {
+        std::vector<cv::Point2f> corners;
+        if (!cv::findChessboardCorners(img, cv::Size(10, 7), corners)) return 1e9;
+        double worst = 0.0;
+        for (int row = 0; row < 7; ++row)
+        {
+            const cv::Point2f p = corners[row * 10], q = corners[row * 10 + 9];
+            for (int c = 1; c < 9; ++c)
+            {
+                const cv::Point2f m = corners[row * 10 + c];
+                worst = std::max(worst, std::abs((q - p).cross(m - p)) / cv::norm(q - p));
+            }
+        }
+        return worst;
+    };
+    const double before = bow(images[0]), after = bow(r.lens.undistort(images[0]));
+    EXPECT_GT(before, 1.0) << "px: the distorted board is bowed";
+    EXPECT_LT(after, 0.3 * before) << "px from straight after undistortion (before: " << before << ")";
+}

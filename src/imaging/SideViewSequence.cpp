@@ -234,10 +234,11 @@ SideViewSequence::Summary SideViewSequence::run(const Progress::Sink& sink) cons
             surfaceFrames.push_back(readFrame(allFiles[selected[pick]]));
         }
     }
-    // Views without a resolution share one top (the highest over them), so that SV1 and
-    // SV2 images of a case have the same height
+    // Views without a resolution share one top (the highest over every view of the
+    // dictionary, selected or not), so that SV1 and SV2 images of a case have the same
+    // height however they are rendered
     double commonTop = 0.0;
-    for (const auto& spec : specs)
+    for (const auto& spec : cam.views())
     {
         if (spec.hasResolution)
         {

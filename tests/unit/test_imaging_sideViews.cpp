@@ -328,4 +328,11 @@ TEST(SideViewSequence, MissingCameraPropertiesMeansThePapersDefaults)
     EXPECT_NEAR(s.views[0].depthOfField, 2*d43, 1e-15);   // paper 2.4: 2 d43
     EXPECT_EQ(s.views[0].nz, s.views[1].nz);
     EXPECT_TRUE(fs::is_regular_file(dir / "images" / "SV2" / "img_000001.png"));
+
+    // one view alone gets the same height as when rendered with the others
+    SideViewSequence alone{CaseTree(dir)};
+    alone.selectViews({"SV2"});
+    const SideViewSequence::Summary a = alone.run(silent());
+    ASSERT_EQ(a.views.size(), 1u);
+    EXPECT_EQ(a.views[0].nz, s.views[1].nz);
 }

@@ -1,0 +1,169 @@
+/*---------------------------------------------------------------------------*\
+Description
+    pivDict reading (window sizes in px and d43, choices, validation), image
+    pre-processing (CLAHE, high-pass, capping, background) and masks (static
+    image, dynamic intensity threshold).
+\*---------------------------------------------------------------------------*/
+#include "piv/ImagePreprocessor.hpp"
+#include "piv/PivMaskBuilder.hpp"
+#include "piv/PivSettings.hpp"
+#include "caseDict/Dictionary.hpp"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+#include <regex>
+
+using namespace gf;
+
+namespace
+{
+
+Dictionary parse(const std::string& text)
+{
+    return Dictionary::parse("FoamFile { object pivDict; }\n" + text, "system/pivDict");
+}
+
+void expectErrorMatching(const std::function<void()>& f, const std::string& pattern)
+{
+    try { f(); FAIL() << "no error, expected /" << pattern << "/"; }
+    catch (const Error& e) { EXPECT_TRUE(std::regex_search(e.what(), std::regex(pattern))) << e.what(); }
+}
+
+} // namespace
+
+TEST(PivSettingsRead, WindowSizesInPixelsAndD43)
+{
+    const PivSettings px = PivSettings::read(parse("windowSizes (64 32 16) [px];"), 4e-5, 0.0);
+    EXPECT_EQ(px.windowSizes, (std::vector<int>{64, 32, 16}));
+    EXPECT_DOUBLE_EQ(px.overlap, 0.5);
+    EXPECT_EQ(px.interpolation, ImageDeformer::Interpolation::spline);
+    EXPECT_FALSE(px.symmetricDeformation);
+    // the paper: 4/2/1/0.5 d43 with d43 = 0.8754 mm at 0.04 mm/px = 21.885 px per d43
+    const PivSettings d43 = PivSettings::read(parse("windowSizes (4 2 1 0.5) [d43];"), 4e-5, 0.8754e-3);
+    EXPECT_EQ(d43.windowSizes, (std::vector<int>{88, 44, 22, 10}));
+    const PivSettings mm = PivSettings::read(parse("windowSizes (2.56 1.28) [mm];"), 4e-5, 0.0);
+    EXPECT_EQ(mm.windowSizes, (std::vector<int>{64, 32}));
+}
+
+TEST(PivSettingsRead, ChoicesAndValidation)
+{
+    const PivSettings s = PivSettings::read(parse(
+        "windowSizes (32 16) [px]; overlap 0.75; correlation linear; subPixel gauss2D;\n"
+        "deformation { interpolation bicubic; images symmetric; }\n"
+        "disableAutocorrelation yes;\n"
+        "validation { normalisedMedian { threshold 3; epsilon 0.2 [px]; neighbourhood 5; }\n"
+        "             stdThreshold 5; peakRatioThreshold 1.2; }\n"
+        "mask { maskedFraction 0.3; }\n"), 4e-5, 0.0);
+    EXPECT_DOUBLE_EQ(s.overlap, 0.75);
+    EXPECT_EQ(s.correlation, FftCorrelator::Mode::linear);
+    EXPECT_EQ(s.subPixel, SubPixelFit::Method::gauss2D);
+    EXPECT_EQ(s.interpolation, ImageDeformer::Interpolation::bicubic);
+    EXPECT_TRUE(s.symmetricDeformation);
+    EXPECT_TRUE(s.disableAutocorrelation);
+    EXPECT_DOUBLE_EQ(s.medianThreshold, 3.0);
+    EXPECT_DOUBLE_EQ(s.medianEpsilon, 0.2);
+    EXPECT_EQ(s.medianNeighbourhood, 5);
+    EXPECT_DOUBLE_EQ(s.stdThreshold, 5.0);
+    EXPECT_DOUBLE_EQ(s.peakRatioThreshold, 1.2);
+    EXPECT_DOUBLE_EQ(s.maskedFractionLimit, 0.3);
+    const PivSettings off = PivSettings::read(parse("windowSizes (32) [px]; validation { normalisedMedian no; }"), 4e-5, 0.0);
+    EXPECT_FALSE(off.medianTest);
+}
+
+TEST(PivSettingsRead, ErrorsNameTheDictionary)
+{
+    expectErrorMatching([] { PivSettings::read(parse("windowSizes (64 32);"), 4e-5, 0.0); },
+                        "system/pivDict.*needs a unit");
+    expectErrorMatching([] { PivSettings::read(parse("windowSizes (4 2) [d43];"), 4e-5, 0.0); },
+                        "system/pivDict.*need d43");
+    expectErrorMatching([] { PivSettings::read(parse("windowSizes (32 64) [px];"), 4e-5, 0.0); },
+                        "system/pivDict.*pass list grows");
+    expectErrorMatching([] { PivSettings::read(parse("windowSizes (64 32 16 8 8) [px];"), 4e-5, 0.0); },
+                        "at most 4");
+    expectErrorMatching([] { PivSettings::read(parse("windowSizes (32) [px]; subPixel parabola;"), 4e-5, 0.0); },
+                        "centroid.*gauss2D.*gauss2x3");
+}
+
+TEST(PivPreprocessing, ClaheHighPassCapAndBackground)
+{
+    // a dim, low-contrast image with a strong left-right gradient
+    cv::Mat img(128, 128, CV_32F);
+    for (int y = 0; y < 128; ++y)
+        for (int x = 0; x < 128; ++x)
+            img.at<float>(y, x) = 0.1f + 0.3f * x / 127.0f + 0.02f * ((x / 4 + y / 4) % 2);
+    ImagePreprocessor::Settings s;
+    s.highPass = true;
+    s.highPassSize = 4.0;
+    const cv::Mat hp = ImagePreprocessor(s).apply(img);
+    // the gradient is gone: left and right halves have the same mean
+    EXPECT_NEAR(cv::mean(hp(cv::Rect(16, 16, 32, 96)))[0], cv::mean(hp(cv::Rect(80, 16, 32, 96)))[0], 2e-3);
+
+    ImagePreprocessor::Settings c;
+    c.clahe = true;
+    c.claheTile = 32;
+    const cv::Mat eq = ImagePreprocessor(c).apply(img);
+    cv::Scalar m0, s0, m1, s1;
+    cv::meanStdDev(img(cv::Rect(40, 40, 32, 32)), m0, s0);
+    cv::meanStdDev(eq(cv::Rect(40, 40, 32, 32)), m1, s1);
+    EXPECT_GT(s1[0], 3.0 * s0[0]);   // local contrast stretched
+
+    cv::Mat spikes = img.clone();
+    spikes.at<float>(10, 10) = 50.0f;
+    ImagePreprocessor::Settings k;
+    k.intensityCap = true;
+    double lo, hi;
+    cv::minMaxLoc(ImagePreprocessor(k).apply(spikes), &lo, &hi);
+    EXPECT_LT(hi, 1.5);   // median + 2 std (the spike itself inflates the std)
+    EXPECT_GT(hi, 0.42);  // the ordinary pixels are untouched
+
+    ImagePreprocessor::Settings b;
+    b.background = true;
+    ImagePreprocessor bg(b);
+    bg.setBackground(img);
+    cv::minMaxLoc(bg.apply(img), &lo, &hi);
+    EXPECT_EQ(hi, 0.0);
+
+    const Dictionary d = parse("clahe { tileSize 1 [d43]; clipLimit 3; } highPass yes; intensityCap { enabled no; }");
+    const ImagePreprocessor r = ImagePreprocessor::read(d, 4e-5, 0.8e-3);
+    EXPECT_TRUE(r.settings().clahe);
+    EXPECT_EQ(r.settings().claheTile, 20);
+    EXPECT_DOUBLE_EQ(r.settings().claheClipLimit, 3.0);
+    EXPECT_TRUE(r.settings().highPass);
+    EXPECT_FALSE(r.settings().intensityCap);
+}
+
+TEST(PivMasks, DynamicThresholdAndStaticImage)
+{
+    // bright grains below row 40, black above (free surface)
+    cv::Mat a(96, 64, CV_32F, cv::Scalar(0.0f));
+    for (int y = 40; y < 96; ++y)
+        for (int x = 0; x < 64; ++x) a.at<float>(y, x) = ((x / 3 + y / 3) % 2) ? 0.8f : 0.2f;
+    PivMaskBuilder::Settings s;
+    s.dynamic = true;
+    s.threshold = 0.1;
+    s.kernel = 5;
+    const PivMask m = PivMaskBuilder(s).build(a, a);
+    ASSERT_EQ(m.size(), 96u * 64u);
+    EXPECT_EQ(m[10 * 64 + 20], 1);      // above the surface
+    EXPECT_EQ(m[70 * 64 + 20], 0);      // in the grains, dark gaps included
+    EXPECT_EQ(m[70 * 64 + 21], 0);
+    EXPECT_TRUE(PivMaskBuilder().build(a, a).empty());
+
+    const auto dir = std::filesystem::path(GF_TEST_TMP) / "pivMasks";
+    std::filesystem::create_directories(dir);
+    cv::Mat roi(96, 64, CV_8U, cv::Scalar(255));
+    roi(cv::Rect(0, 0, 10, 96)).setTo(0);
+    cv::imwrite((dir / "roi.png").string(), roi);
+    const PivMaskBuilder st = PivMaskBuilder::read(
+        parse("static \"roi.png\";"), dir, 4e-5, 0.0);
+    const PivMask sm = st.build(a, a);
+    EXPECT_EQ(sm[50 * 64 + 5], 1);
+    EXPECT_EQ(sm[50 * 64 + 30], 0);
+    cv::Mat small(48, 64, CV_32F, cv::Scalar(0.5f));
+    expectErrorMatching([&] { st.build(small, small); }, "roi.png.*static mask is 64x96 px");
+    expectErrorMatching([&] { PivMaskBuilder::read(parse("static \"none.png\";"), dir, 4e-5, 0.0); },
+                        "none.png.*cannot read");
+}

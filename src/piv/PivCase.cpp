@@ -19,7 +19,9 @@ Description
 #include <ctime>
 #include <limits>
 #include <optional>
+#include <cstdlib>
 #include <sstream>
+#include <thread>
 
 namespace gf
 {
@@ -92,7 +94,26 @@ std::optional<T> cameraValue
 PivCase::PivCase(const CaseTree& tree, const Options& options)
 :
     tree_(tree), options_(options)
-{}
+{
+    if (options_.ranks < 1 || options_.rank < 0 || options_.rank >= options_.ranks)
+    {
+        throw Error("rank " + std::to_string(options_.rank) + " of " + std::to_string(options_.ranks));
+    }
+}
+
+std::pair<int, int> PivCase::launcherRank()
+{
+    const char* pairs[][2] = {
+        {"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE"}, {"PMI_RANK", "PMI_SIZE"},
+        {"MV2_COMM_WORLD_RANK", "MV2_COMM_WORLD_SIZE"}, {"SLURM_PROCID", "SLURM_NTASKS"}};
+    for (const auto& p : pairs)
+    {
+        const char* r = std::getenv(p[0]);
+        const char* n = std::getenv(p[1]);
+        if (r && n) return {std::atoi(r), std::max(1, std::atoi(n))};
+    }
+    return {0, 1};
+}
 
 PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& warn) const
 {
@@ -254,13 +275,27 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
         // Pairs over the selected frame range (positions in the sequence)
         const long n = static_cast<long>(seq.size());
         const long last = endOpt < 0 ? n - 1 : std::min(endOpt, n - 1);
-        std::vector<std::pair<long, long>> pairs;
+        std::vector<std::pair<long, long>> pairs, allPairs;
         const long step = pairing == "pairwise" ? 2 * stride : stride;
         for (long i = start; i + 1 <= last; i += step) pairs.emplace_back(i, i + 1);
         if (pairs.empty())
         {
             warn("view " + view + ": no image pairs in frames " + std::to_string(start) + ".."
                  + std::to_string(last) + " of " + std::to_string(n));
+        }
+        if (options_.ranks > 1)
+        {
+            std::vector<std::pair<long, long>> mine;
+            for (std::size_t p = 0; p < pairs.size(); ++p)
+            {
+                if (static_cast<int>(p % options_.ranks) == options_.rank) mine.push_back(pairs[p]);
+            }
+            allPairs = pairs;
+            pairs.swap(mine);
+        }
+        else
+        {
+            allPairs = pairs;
         }
         vs.pairs = static_cast<long>(pairs.size());
 
@@ -303,7 +338,6 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             const std::string name = vtiName(firstIndex);
             const fs::path target = outDir / name;
             const double t0 = times[static_cast<std::size_t>(ia)];
-            collection.emplace_back(t0, name);
             if (!options_.overwrite && fs::exists(target))
             {
                 ++vs.skipped;
@@ -415,7 +449,35 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
         vs.seconds = since(viewStart);
         vs.validFraction = vs.computed ? validSum / vs.computed : 0.0;
 
-        // The collection lists every pair whose output exists
+        // The collection lists every pair whose output exists; with several
+        // ranks, wait for the others' pairs first
+        for (const auto& [ia, ib] : allPairs)
+        {
+            collection.emplace_back
+            (
+                times[static_cast<std::size_t>(ia)], vtiName(seq.index(static_cast<std::size_t>(ia)))
+            );
+        }
+        auto missing = [&]()
+        {
+            long n = 0;
+            for (const auto& entry : collection) n += !fs::exists(outDir / entry.second);
+            return n;
+        };
+        if (options_.ranks > 1)
+        {
+            const double patience = 2.0 * since(viewStart) + 60.0;
+            const auto waitStart = Clock::now();
+            while (missing() > 0 && since(waitStart) < patience)
+            {
+                std::this_thread::sleep_for(std::chrono::milliseconds(200));
+            }
+            if (const long n = missing())
+            {
+                warn("view " + view + ": " + std::to_string(n) + " pairs of other ranks are missing; "
+                     "piv.pvd lists the pairs present (rerun pivFoam to complete it)");
+            }
+        }
         std::vector<std::pair<double, std::string>> present;
         for (const auto& entry : collection)
         {

@@ -5,7 +5,9 @@ Description
     constant/cameraProperties), forms the pairs, runs MultiPassPiv on each and
     writes piv/<view>/NNNNNN.vti (NNNNNN = index of the first image) and
     piv/<view>/piv.pvd. A pair whose .vti exists is skipped (resume) unless
-    `overwrite`; every file is written atomically.
+    `overwrite`; every file is written atomically. With several ranks each
+    process takes every ranks-th pair; each then waits for the others' files
+    (up to twice its own time + 60 s) and writes the same piv.pvd.
 
     Reads: system/pivDict (docs/dictionaries.md), constant/cameraProperties
     (pixelSize, frameRate, views/<v>/{pixelSize frameRate footage}, lens),
@@ -43,6 +45,9 @@ public:
         bool overwrite = false;
         long start = -1, end = -1, stride = 0;  //!< override pivDict frames (-1/0: keep)
         std::string pairing;                    //!< override: timeResolved | pairwise
+        //- Frame-range split between processes (pivFoam -parallel under mpirun):
+        //  this process computes the pairs p with p % ranks == rank
+        int rank = 0, ranks = 1;
     };
 
     struct ViewSummary
@@ -67,6 +72,10 @@ public:
     using Warn = std::function<void(const std::string&)>;
 
     PivCase(const CaseTree& tree, const Options& options);
+
+    //- rank and size from the launcher's environment (Open MPI, MPICH/PMI,
+    //  MVAPICH, Slurm); (0, 1) when not launched by one
+    static std::pair<int, int> launcherRank();
 
     Summary run(const Progress::Sink& progress, const Warn& warn) const;
 

@@ -13,17 +13,20 @@ Description
             dem/chuteGeometry (flowD43, for windows in [d43])
     Writes  piv/<view>/NNNNNN.vti per pair (NNNNNN = first image) and
             piv/<view>/piv.pvd. Pairs whose output exists are skipped.
-    Threads: OMP_NUM_THREADS over the windows. See docs/pivFoam.md.
+    Threads: OMP_NUM_THREADS over the windows; with -parallel under mpirun the
+    ranks split the pairs (no MPI library needed). See docs/pivFoam.md.
 
 Usage
     pivFoam -case cases/chuteFixed38
     pivFoam -case cases/chuteFixed38 -view SV1 -start 100 -end 400 -stride 2
     pivFoam -case cases/experiment -pairing pairwise -overwrite
+    mpirun -np 4 pivFoam -case cases/chuteFixed38 -parallel    (ranks split the pairs)
 \*---------------------------------------------------------------------------*/
 #include "caseTree/Application.hpp"
 #include "piv/PivCase.hpp"
 
 #include <cstdio>
+#include <tuple>
 
 using namespace gf;
 
@@ -48,6 +51,7 @@ int main(int argc, char** argv)
     spec.addOption("stride", "N", "use every N-th pair");
     spec.addOption("pairing", "MODE", "timeResolved (i, i+1) or pairwise (1-2, 3-4)");
     spec.addBoolOption("overwrite", "recompute pairs whose output exists");
+    spec.allowParallel();
     spec.addDictionary("system/pivDict");
     spec.addDictionary("constant/cameraProperties");
     spec.addExample("pivFoam -case cases/chuteFixed38");
@@ -62,6 +66,13 @@ int main(int argc, char** argv)
         if (args.found("stride")) options.stride = args.optionInt("stride");
         if (args.found("pairing")) options.pairing = args.option("pairing");
         options.overwrite = args.found("overwrite");
+        if (args.parallel())
+        {
+            std::tie(options.rank, options.ranks) = PivCase::launcherRank();
+            log.info("rank " + std::to_string(options.rank) + " of " + std::to_string(options.ranks)
+                     + ": pairs p with p mod " + std::to_string(options.ranks) + " = "
+                     + std::to_string(options.rank));
+        }
 
         const PivCase pivCase(CaseTree(args.caseDir()), options);
         const PivCase::Summary s = pivCase.run

@@ -38,6 +38,17 @@ add_test(NAME pivSynthetic.resume COMMAND pivFoam -case ${root}/uniform)
 set_tests_properties(pivSynthetic.resume PROPERTIES LABELS "${labels}" TIMEOUT 60
   FIXTURES_REQUIRED pivSynthetic.uniform.output PASS_REGULAR_EXPRESSION "0 computed, 2 already done")
 
+# two ranks split the pairs (launcher environment as mpirun sets it; no MPI needed), and each
+# writes the complete piv.pvd once the other's pairs exist
+set(ranksDir ${root}/ranks)
+add_test(NAME pivSynthetic.ranks
+  COMMAND sh -c "rm -rf '${ranksDir}' && '$<TARGET_FILE:makePivCase>' make '${ranksDir}' -flow uniform -u 1.5 -v 0.5 -windows '32 16' -images 5 -width 128 -height 96 >/dev/null && \
+(OMPI_COMM_WORLD_RANK=1 OMPI_COMM_WORLD_SIZE=2 '$<TARGET_FILE:pivFoam>' -case '${ranksDir}' -parallel > '${ranksDir}/log.rank1' 2>&1 &) && \
+OMPI_COMM_WORLD_RANK=0 OMPI_COMM_WORLD_SIZE=2 '$<TARGET_FILE:pivFoam>' -case '${ranksDir}' -parallel && sleep 1 && \
+grep -q '2 pairs (2 computed' '${ranksDir}/log.rank1' && [ $(grep -c DataSet '${ranksDir}/piv/SV1/piv.pvd') -eq 4 ] && \
+'$<TARGET_FILE:makePivCase>' check '${ranksDir}' 0.05 0.02")
+set_tests_properties(pivSynthetic.ranks PROPERTIES LABELS "${labels}" TIMEOUT 120)
+
 # Bad input: exit non-zero with a message that says why (and names the file).
 function(gf_piv_expect_error name setup regex)
   set(dir ${root}/bad_${name})

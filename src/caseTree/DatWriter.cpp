@@ -110,7 +110,7 @@ std::string DatTable::str() const
         out << ' ' << c.name << " [" << c.units << "]";
     }
     out << "\n";
-    out << std::setprecision(8);
+    out << std::setprecision(12);   // times of ~10 s at 18 kHz need more than 8 digits
     for (const auto& row : rows_)
     {
         for (std::size_t k = 0; k < row.size(); ++k)

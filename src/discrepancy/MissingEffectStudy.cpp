@@ -61,8 +61,8 @@ MissingEffectStudy::MissingEffectStudy
 int MissingEffectStudy::minimumRuns() const
 {
     const int p = int(retune_.size());
-    return 1 + (1 + p) + int(expressible_.size())
-         + settings_.calibrationEvaluations*settings_.calibrationRetuneRuns + 1;
+    return 1 + (1 + p) + int(expressible_.size())*(settings_.secantProbes ? 5 : 1)
+         + settings_.calibrationEvaluations*(2 + p) + 1;
 }
 
 
@@ -119,14 +119,25 @@ double MissingEffectStudy::chi2(const Eigen::VectorXd& m) const
 
 MissingEffectStudy::Retuned MissingEffectStudy::retune
 (
-    const Eigen::VectorXd& start, const Eigen::VectorXd& startModel
+    const Eigen::VectorXd& start, const Eigen::VectorXd& startModel, const ParameterValues& fixed,
+    int maxIterations
 )
 {
+    auto values = [this, &fixed](const Eigen::VectorXd& theta)
+    {
+        ParameterValues v = this->values(theta);
+        for (const auto& [k, x] : fixed) v[k] = x;
+        return v;
+    };
     Retuned r{start, startModel, Eigen::MatrixXd(measured_.size(), Eigen::Index(retune_.size()))};
     const Eigen::Index p = Eigen::Index(retune_.size());
     if (r.model.size() == 0)
     {
-        throw Error("the model case has no solution at its baseline parameters");
+        if (fixed.empty())
+        {
+            throw Error("the model case has no solution at its baseline parameters");
+        }
+        return r;
     }
     auto jacobian = [&]()
     {
@@ -154,7 +165,7 @@ MissingEffectStudy::Retuned MissingEffectStudy::retune
     if (p == 0) return r;
     jacobian();
     double current = chi2(r.model);
-    for (int it = 0; it < settings_.maxRetuneIterations; ++it)
+    for (int it = 0; it < maxIterations; ++it)
     {
         const Eigen::MatrixXd Jw = choleskyL_.triangularView<Eigen::Lower>().solve(r.J);
         const Eigen::VectorXd rw = choleskyL_.triangularView<Eigen::Lower>().solve(measured_ - r.model);
@@ -185,6 +196,59 @@ MissingEffectStudy::Retuned MissingEffectStudy::retune
 }
 
 
+SizeFit MissingEffectStudy::fitEffect
+(
+    std::size_t c, const Retuned& base, const Eigen::VectorXd& firstProbe, double linearSize,
+    int evaluations, double deltaChi2, Trial* best
+)
+{
+    const Effect& effect = *expressible_[c];
+    const std::string key = keys_[c];
+    const double baseValue = model_.baseline(key);
+    const Eigen::Index p = Eigen::Index(retune_.size());
+    const auto L = choleskyL_.triangularView<Eigen::Lower>();
+    std::vector<Trial> trials;
+    // the re-tuned baseline absorbed part of the effect: switching it on, start the
+    // re-tuning from θ_b - s J⁺g (the linear response of the baseline to the effect)
+    const Eigen::VectorXd thetaPerSize = p > 0
+        ? Eigen::VectorXd(L.solve(base.J).colPivHouseholderQr().solve(L.solve(firstProbe)))
+        : Eigen::VectorXd();
+
+    // χ²(size) with the baseline re-tuned by Gauss-Newton
+    auto objective = [&](double size) -> double
+    {
+        const ParameterValues on = {{key, baseValue + size}};
+        const Eigen::VectorXd start = p > 0 ? clamp(base.theta - size*thetaPerSize) : base.theta;
+        ParameterValues v = values(start);
+        v[key] = baseValue + size;
+        const Retuned r = retune(start, evaluate(v), on, settings_.calibrationRetuneIterations);
+        const double value = chi2(r.model);
+        if (!std::isfinite(value)) return HUGE_VAL;
+        trials.push_back({size, r.theta, r.model, value});
+        return value;
+    };
+
+    double lo = std::min(0.2*linearSize, 3.0*linearSize), hi = std::max(0.2*linearSize, 3.0*linearSize);
+    lo = std::max(lo, effect.minimumSize());
+    hi = std::min(hi, effect.maximumSize());
+    if (!(hi > lo)) { lo = effect.minimumSize(); hi = effect.maximumSize(); }
+    SizeFit fit = SizeSearch(evaluations).minimise(objective, lo, hi, deltaChi2);
+    const auto bestTrial = std::min_element(trials.begin(), trials.end(),
+        [](const Trial& x, const Trial& y) { return x.chi2 < y.chi2; });
+    if (bestTrial != trials.end())
+    {
+        fit.size = bestTrial->size;
+        fit.chi2 = bestTrial->chi2;
+        if (best) *best = *bestTrial;
+    }
+    else
+    {
+        fit.chi2 = HUGE_VAL;
+    }
+    return fit;
+}
+
+
 StudyReport MissingEffectStudy::run()
 {
     StudyReport report;
@@ -198,7 +262,7 @@ StudyReport MissingEffectStudy::run()
     Eigen::VectorXd theta0(p);
     for (Eigen::Index i = 0; i < p; ++i) theta0(i) = model_.baseline(retune_[std::size_t(i)].key);
     const Eigen::VectorXd original = evaluate(values(theta0));
-    const Retuned base = retune(theta0, original);
+    const Retuned base = retune(theta0, original, {}, settings_.maxRetuneIterations);
     report.retuned = values(base.theta);
 
     // 2.-3. probes, statistics, null distributions, decision
@@ -214,11 +278,69 @@ StudyReport MissingEffectStudy::run()
                                           : Eigen::VectorXd::Zero(n);
     }
     const Eigen::MatrixXd S = structureBasis(layout_, settings_.structureDegree);
-    const GapStatistics stats = GapStatistics::compute
-    (
-        L.solve(measured_ - base.model), L.solve(base.J), L.solve(S), L.solve(G)
-    );
+    const Eigen::VectorXd rw = L.solve(measured_ - base.model);
+    const Eigen::MatrixXd Jw0 = L.solve(base.J), Sw0 = L.solve(S);
+
+    // secant signatures: a second probe at the size the first one fits (with the
+    // baseline re-tuned by one chord step), when that is far from the probe step, so
+    // that an effect far beyond the probe is scored by what it does at its own size;
+    // a second pass when the fit moves again
+    const Eigen::MatrixXd firstProbes = G;
+    std::vector<double> secantSize(K, 0.0);
+    for (int pass = 0; settings_.secantProbes && pass < 2; ++pass)
+    {
+        const GapStatistics current = GapStatistics::compute(rw, Jw0, Sw0, L.solve(G));
+        for (std::size_t c = 0; c < K; ++c)
+        {
+            const Effect& e = *expressible_[c];
+            const double size = std::clamp(current.size[c], e.minimumSize(), e.maximumSize());
+            const double used = pass == 0 ? e.probeStep() : secantSize[c];
+            const bool sameSide = size*e.probeStep() > 0.0;
+            // a secant where the fit lies well away from the size the signature came from
+            if (!sameSide || std::abs(size) <= 0.25*std::abs(e.probeStep())
+             || std::abs(size - used) <= 0.3*std::abs(used)) continue;
+            ParameterValues v = report.retuned;
+            v[keys_[c]] = model_.baseline(keys_[c]) + size;
+            Eigen::VectorXd m = evaluate(v);
+            if (m.size() == 0) continue;
+            if (p > 0)
+            {
+                // one chord step of re-tuning with the effect on: the secant then
+                // holds only what re-tuning cannot absorb, also beyond linear order
+                const Eigen::VectorXd theta =
+                    clamp(base.theta + Jw0.colPivHouseholderQr().solve(L.solve(measured_ - m)));
+                v = values(theta);
+                v[keys_[c]] = model_.baseline(keys_[c]) + size;
+                const Eigen::VectorXd retunedModel = evaluate(v);
+                if (retunedModel.size()) m = retunedModel;
+            }
+            G.col(Eigen::Index(c)) = (m - base.model)/size;
+            secantSize[c] = size;
+        }
+    }
+    GapStatistics stats = GapStatistics::compute(rw, Jw0, Sw0, L.solve(G));
     const NullCalibration null(noise_, base.J, S, G, settings_.nullSamples, settings_.seed);
+
+    // candidates that pass the significance test with a valid sign are refined by a
+    // short nonlinear fit (re-tuned): Δχ² becomes the likelihood-ratio statistic
+    // χ²(baseline) - χ²(fitted), which a strongly nonlinear effect needs
+    const double chi2Base = chi2(base.model);
+    const double perCandidate = settings_.attribution.significance/double(std::max<std::size_t>(K, 1));
+    for (std::size_t c = 0; c < K && settings_.refineEvaluations > 0; ++c)
+    {
+        const Effect& e = *expressible_[c];
+        const double a = stats.size[c];
+        const bool signOk = e.oneSided() ? a > 0.0 : (a >= e.minimumSize() && a <= e.maximumSize());
+        if (!signOk || null.candidates[c].survival(stats.deltaChi2[c]) >= perCandidate) continue;
+        const SizeFit fit = fitEffect(c, base, firstProbes.col(Eigen::Index(c)), a,
+                                      settings_.refineEvaluations, 1.0, nullptr);
+        const double reduction = chi2Base - fit.chi2;
+        if (std::isfinite(reduction) && reduction > stats.deltaChi2[c])
+        {
+            stats.deltaChi2[c] = reduction;
+            stats.size[c] = fit.size;
+        }
+    }
     report.verdict = EffectAttribution(settings_.attribution)
         .decide(stats, null, expressible_, keys_, layout_, report.candidates);
     report.omnibus = stats.omnibus;
@@ -245,57 +367,15 @@ StudyReport MissingEffectStudy::run()
     {
         std::size_t c = 0;
         while (expressible_[c]->name() != report.verdict.effect) ++c;
-        const Effect& effect = *expressible_[c];
-        const std::string key = keys_[c];
-        report.fittedKey = key;
-        const double baseValue = model_.baseline(key);
-        const Eigen::MatrixXd Jw = L.solve(base.J);
-        const auto solver = Jw.colPivHouseholderQr();
-        Eigen::VectorXd warm = base.theta;
-        struct Trial { double size; Eigen::VectorXd theta, model; double chi2; };
-        std::vector<Trial> trials;
-
-        auto objective = [&](double size) -> double
+        report.fittedKey = keys_[c];
+        Trial best;
+        report.fit = fitEffect(c, base, firstProbes.col(Eigen::Index(c)), report.candidates[c].size,
+                               settings_.calibrationEvaluations, null.omnibus.scale, &best);
+        if (best.model.size())
         {
-            Eigen::VectorXd t = warm, m;
-            double best = HUGE_VAL;
-            for (int k = 0; k < settings_.calibrationRetuneRuns; ++k)
-            {
-                ParameterValues v = values(t);
-                v[key] = baseValue + size;
-                m = evaluate(v);
-                const double value = chi2(m);
-                if (!std::isfinite(value)) break;
-                if (value < best)
-                {
-                    best = value;
-                    trials.push_back({size, t, m, value});
-                }
-                if (k + 1 < settings_.calibrationRetuneRuns && p > 0)
-                {
-                    t = clamp(t + solver.solve(L.solve(measured_ - m)));
-                }
-            }
-            if (std::isfinite(best)) warm = trials.back().theta;
-            return best;
-        };
-
-        const double linear = report.candidates[c].size;
-        double lo = std::min(0.2*linear, 3.0*linear), hi = std::max(0.2*linear, 3.0*linear);
-        lo = std::max(lo, effect.minimumSize());
-        hi = std::min(hi, effect.maximumSize());
-        if (!(hi > lo)) { lo = effect.minimumSize(); hi = effect.maximumSize(); }
-        report.fit = SizeSearch(settings_.calibrationEvaluations)
-            .minimise(objective, lo, hi, null.omnibus.scale);
-        const auto bestTrial = std::min_element(trials.begin(), trials.end(),
-            [](const Trial& a, const Trial& b) { return a.chi2 < b.chi2; });
-        if (bestTrial != trials.end())
-        {
-            after = bestTrial->model;
-            report.calibratedBaseline = values(bestTrial->theta);
-            report.calibratedBaseline[key] = baseValue + bestTrial->size;
-            report.fit.size = bestTrial->size;
-            report.fit.chi2 = bestTrial->chi2;
+            after = best.model;
+            report.calibratedBaseline = values(best.theta);
+            report.calibratedBaseline[keys_[c]] = model_.baseline(keys_[c]) + best.size;
         }
     }
 

@@ -8,8 +8,11 @@ Description
     2. Gap: r = W (y - m), whitened by the noise model's covariance, per
        observable and overall.
     3. Detection and naming: one probe run per candidate the model can
-       express gives its signature; the re-tuning directions are projected
-       out; gf::EffectAttribution decides, with p-values from
+       express gives its signature (when the fitted size is beyond the probe,
+       a secant from a second probe at that size, re-tuned by one chord
+       step); the re-tuning directions are projected out; a candidate that
+       is significant with a valid sign is refined by a short nonlinear fit
+       (its Δχ² becomes the drop of the gap χ² when it is fitted); gf::EffectAttribution decides, with p-values from
        gf::NullCalibration.
     4. Calibration: for a named effect, a 1-D search of its size with real
        runs (gf::SizeSearch), the baseline re-tuned at each trial size.
@@ -32,6 +35,7 @@ Usage
 #include "discrepancy/NoiseModel.hpp"
 #include "discrepancy/SizeSearch.hpp"
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -55,7 +59,9 @@ struct StudySettings
     int runBudget = 200;
     int maxRetuneIterations = 5;
     int calibrationEvaluations = 14;
-    int calibrationRetuneRuns = 3;    //!< runs per trial size (chord re-tuning)
+    int calibrationRetuneIterations = 2;   //!< Gauss-Newton steps per trial size
+    bool secantProbes = true;         //!< second probe at the fitted size, re-tuned
+    int refineEvaluations = 6;        //!< nonlinear refinement of significant candidates
 };
 
 struct ObservableGap
@@ -103,13 +109,20 @@ public:
 
 private:
     struct Retuned { Eigen::VectorXd theta; Eigen::VectorXd model; Eigen::MatrixXd J; };
+    struct Trial { double size = 0.0; Eigen::VectorXd theta, model; double chi2 = HUGE_VAL; };
+
+    //- 1-D fit of candidate c's size with the baseline re-tuned at each trial
+    SizeFit fitEffect(std::size_t c, const Retuned& base, const Eigen::VectorXd& firstProbe,
+                      double linearSize, int evaluations, double deltaChi2, Trial* best);
 
     ParameterValues values(const Eigen::VectorXd& theta) const;
     Eigen::VectorXd clamp(const Eigen::VectorXd& theta) const;
     //- Stacked observables, or an empty vector when the model has no solution
     Eigen::VectorXd evaluate(const ParameterValues& values);
     double chi2(const Eigen::VectorXd& m) const;
-    Retuned retune(const Eigen::VectorXd& start, const Eigen::VectorXd& startModel);
+    //- Gauss-Newton on the re-tuned parameters, `fixed` values (an effect) held
+    Retuned retune(const Eigen::VectorXd& start, const Eigen::VectorXd& startModel,
+                   const ParameterValues& fixed, int maxIterations);
     void checkBudget() const;
 
     Model& model_;

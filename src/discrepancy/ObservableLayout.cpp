@@ -107,13 +107,15 @@ ObservableLayout::ObservableLayout(const std::vector<std::string>& observables, 
 
 ObservableLayout ObservableLayout::forMeasured
 (
-    const std::vector<std::string>& observables, const ChuteObservables& measured
+    const std::vector<std::string>& observables, const ChuteObservables& measured,
+    double surfaceMargin
 )
 {
     std::vector<double> z;
     for (std::size_t k = 0; k < measured.z.size(); ++k)
     {
-        if (std::isfinite(measured.u[k]) && std::isfinite(measured.T[k]))
+        if (std::isfinite(measured.u[k]) && std::isfinite(measured.T[k])
+         && measured.z[k] <= measured.flowHeight - surfaceMargin)
         {
             z.push_back(measured.z[k]);
         }

@@ -39,10 +39,13 @@ public:
     //- Throws gf::Error for an unknown or repeated name (the message lists the valid ones)
     ObservableLayout(const std::vector<std::string>& observables, std::vector<double> binZ);
 
-    //- The bins where the measurement has finite u and T
+    //- The bins where the measurement has finite u and T and whose centre is
+    //  at least `surfaceMargin` below the measured flow height (the sparse
+    //  surface layer is represented by flowHeight and surfaceVelocity)
     static ObservableLayout forMeasured
     (
-        const std::vector<std::string>& observables, const ChuteObservables& measured
+        const std::vector<std::string>& observables, const ChuteObservables& measured,
+        double surfaceMargin = 0.0
     );
 
     //- flowHeight, surfaceVelocity, temperature, velocity

@@ -12,7 +12,7 @@ PivSpatialAveragingEffect::PivSpatialAveragingEffect()
     name_ = "pivSpatialAveraging";
     description_ = "share of T hidden by PIV spatial averaging";
     minimumSize_ = 0.0;
-    maximumSize_ = 0.6;
+    maximumSize_ = 0.8;
     probeStep_ = 0.05;
     separationHint_ = "it depends on the PIV window size: rerun pivFoam with other"
                       " windowSizes, or compare DEM-truth T with PIV T of the same flow";

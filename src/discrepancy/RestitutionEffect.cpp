@@ -11,7 +11,7 @@ RestitutionEffect::RestitutionEffect()
 {
     name_ = "restitution";
     description_ = "change of the coefficient of restitution e";
-    minimumSize_ = -0.5;
+    minimumSize_ = -0.6;   // e down to 0 from the default 0.6
     maximumSize_ = 0.35;
     probeStep_ = -0.05;
     separationHint_ = "it does not depend on the PIV window size (PIV averaging does):"

@@ -1,0 +1,328 @@
+/*---------------------------------------------------------------------------*\
+Description
+    Known-answer tests of the parts of src/discrepancy: χ² and normal
+    distribution functions, observable stacking and bin averaging, the
+    replicate and block-bootstrap noise estimates against a known noise, the
+    gap statistics (projection of the re-tuning directions, fitted sizes),
+    the effect registry (sorted names, unknown names, registration of a new
+    class, expressibility), the 1-D size search, and the set-up errors of a
+    study that must come before any model run.
+\*---------------------------------------------------------------------------*/
+#include "caseDict/Error.hpp"
+#include "discrepancy/BlockBootstrapNoiseModel.hpp"
+#include "discrepancy/ChiSquared.hpp"
+#include "discrepancy/ContinuumModel.hpp"
+#include "discrepancy/EffectRegistry.hpp"
+#include "discrepancy/GapStatistics.hpp"
+#include "discrepancy/MissingEffectStudy.hpp"
+#include "discrepancy/ReplicateNoiseModel.hpp"
+#include "discrepancy/SizeSearch.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace gf;
+
+namespace
+{
+constexpr double pi = 3.14159265358979323846;
+constexpr double d = 8.754e-4;
+
+MuIProperties chute()
+{
+    MuIProperties p;
+    p.slope = 25*pi/180;
+    p.particleDiameter = d;
+    p.flowHeight = 20*d;
+    p.dilatancy = 0.2;
+    p.channelWidth = 10*d;
+    return p;
+}
+
+std::string errorOf(const std::function<void()>& f)
+{
+    try { f(); }
+    catch (const Error& e) { return e.what(); }
+    return "";
+}
+
+ChuteObservables synthetic(int bins, double offset)
+{
+    ChuteObservables o;
+    for (int k = 0; k < bins; ++k)
+    {
+        o.z.push_back((k + 0.5)*d);
+        o.u.push_back(0.1 + 0.02*k + offset);
+        o.T.push_back(1e-4*(bins - k) + 1e-6 + offset*1e-3);
+    }
+    o.flowHeight = bins*d + offset*1e-3;
+    o.surfaceVelocity = o.u.back() + offset;
+    return o;
+}
+} // namespace
+
+
+TEST(ChiSquared, KnownValues)
+{
+    EXPECT_NEAR(chiSquaredSurvival(3.841458821, 1), 0.05, 1e-8);
+    EXPECT_NEAR(chiSquaredSurvival(18.30703805, 10), 0.05, 1e-8);
+    EXPECT_NEAR(chiSquaredSurvival(2.0, 2), std::exp(-1.0), 1e-12);
+    // Q(5, 50) = e^-50 (1 + 50 + 50²/2 + 50³/6 + 50⁴/24)
+    EXPECT_NEAR(chiSquaredSurvival(100.0, 10), std::exp(-50.0)*282551.0, 1e-21);
+    EXPECT_NEAR(normalQuantile(0.975), 1.959963985, 1e-8);
+    EXPECT_NEAR(normalQuantile(0.5), 0.0, 1e-12);
+
+    // a scaled χ² recovered from its samples
+    std::mt19937_64 rng(3);
+    std::chi_squared_distribution<double> chi2(6.0);
+    std::vector<double> samples;
+    for (int i = 0; i < 20000; ++i) samples.push_back(2.5*chi2(rng));
+    const ScaledChiSquared fit = ScaledChiSquared::match(samples);
+    EXPECT_NEAR(fit.scale, 2.5, 0.1);
+    EXPECT_NEAR(fit.dof, 6.0, 0.3);
+    EXPECT_NEAR(fit.survival(2.5*12.59158724), 0.05, 0.005);
+}
+
+
+TEST(ObservableLayout, StackingOrderAndNames)
+{
+    const ChuteObservables o = synthetic(8, 0.0);
+    const ObservableLayout layout = ObservableLayout::forMeasured(
+        {"flowHeight", "velocity", "temperature", "surfaceVelocity"}, o);
+    ASSERT_EQ(layout.size(), 18u);
+    const Eigen::VectorXd v = layout.stack(o);
+    EXPECT_DOUBLE_EQ(v(0), o.flowHeight);
+    EXPECT_DOUBLE_EQ(v(1), o.u[0]);
+    EXPECT_DOUBLE_EQ(v(9), o.T[0]);
+    EXPECT_DOUBLE_EQ(v(17), o.surfaceVelocity);
+    EXPECT_EQ(layout.block("temperature").begin, 9u);
+
+    const std::string e = errorOf([&] { ObservableLayout({"velocity", "boundaryTrace"}, o.z); });
+    EXPECT_NE(e.find("unknown observable 'boundaryTrace'; valid observables: flowHeight "
+                     "surfaceVelocity temperature velocity"), std::string::npos) << e;
+    // bins whose centre is within 1.5 d of the surface (7.5 d) are left out
+    EXPECT_EQ(ObservableLayout::forMeasured({"velocity"}, o, 1.5*d).size(), 7u);
+}
+
+
+TEST(ObservableLayout, PointProfilesAreBinAveraged)
+{
+    // u = z on a fine grid up to h = 4.5 d: full bins average to their centre,
+    // the half bin [4d, 4.5d] to 4.25 d, a bin above h takes u(h)
+    ChuteObservables o;
+    for (int i = 0; i <= 900; ++i) { o.pointZ.push_back(i*4.5*d/900); o.pointU.push_back(o.pointZ.back()); }
+    o.pointT = o.pointU;
+    o.z = {0.5*d};
+    o.u = {0.0};
+    o.T = {0.0};
+    const ObservableLayout layout({"velocity"}, {0.5*d, 1.5*d, 2.5*d, 3.5*d, 4.5*d, 5.5*d});
+    const Eigen::VectorXd v = layout.stack(o);
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(v(k), (k + 0.5)*d, 1e-9*d);
+    EXPECT_NEAR(v(4), 4.25*d, 1e-9*d);
+    EXPECT_NEAR(v(5), 4.5*d, 1e-12);
+}
+
+
+TEST(NoiseModel, ReplicatesRecoverAKnownCorrelatedNoise)
+{
+    const ChuteObservables truth = synthetic(24, 0.0);
+    const ObservableLayout layout = ObservableLayout::forMeasured({"velocity", "flowHeight"}, truth);
+    const Eigen::VectorXd y = layout.stack(truth);
+    Eigen::VectorXd sigmaView(y.size());
+    for (Eigen::Index i = 0; i < 24; ++i) sigmaView(i) = 0.01 + 0.0005*i;
+    sigmaView(24) = 0.2*d;
+    const NoiseCovariance view = NoiseCovariance::build(layout, sigmaView, {{"velocity", 0.5}});
+    const Eigen::MatrixXd L = Eigen::LLT<Eigen::MatrixXd>(view.matrix).matrixL();
+
+    NoiseSettings settings;
+    settings.scalarResolution = {{"flowHeight", 0.2*d/std::sqrt(2.0)/truth.flowHeight}};
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> normal;
+    double meanRatio = 0.0, meanRho = 0.0, meanHeight = 0.0;
+    const int pairs = 300;
+    for (int r = 0; r < pairs; ++r)
+    {
+        auto draw = [&]
+        {
+            Eigen::VectorXd z(y.size());
+            for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = normal(rng);
+            const Eigen::VectorXd v = y + L*z;
+            ChuteObservables o = truth;
+            for (int k = 0; k < 24; ++k) o.u[k] = v(k);
+            o.flowHeight = v(24);
+            return o;
+        };
+        const ReplicateNoiseModel noise(layout, draw(), draw(), settings);
+        const NoiseCovariance c = noise.estimate();
+        for (Eigen::Index i = 4; i < 20; ++i)
+        {
+            meanRatio += c.sigma(i)*c.sigma(i)/(0.5*sigmaView(i)*sigmaView(i))/(16.0*pairs);
+        }
+        meanRho += c.correlation.at("velocity")/pairs;
+        meanHeight += c.sigma(24)/(sigmaView(24)/std::sqrt(2.0))/pairs;
+    }
+    // var(mean) = σ_view²/2, unbiased; ρ is biased low by the pooled σ (documented)
+    EXPECT_NEAR(meanRatio, 1.0, 0.1);
+    EXPECT_GT(meanRho, 0.3);
+    EXPECT_LT(meanRho, 0.6);
+    EXPECT_NEAR(meanHeight, 1.0, 0.2);
+}
+
+
+TEST(NoiseModel, BlockBootstrapOfIndependentWindows)
+{
+    const ChuteObservables truth = synthetic(12, 0.0);
+    const ObservableLayout layout = ObservableLayout::forMeasured({"velocity"}, truth);
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> normal;
+    std::vector<ChuteObservables> windows;
+    const double sigmaWindow = 0.02;
+    for (int w = 0; w < 40; ++w)
+    {
+        ChuteObservables o = truth;
+        for (double& u : o.u) u += sigmaWindow*normal(rng);
+        windows.push_back(o);
+    }
+    const BlockBootstrapNoiseModel noise(layout, windows, 2, 400, 5);
+    const NoiseCovariance c = noise.estimate();
+    const double expected = sigmaWindow/std::sqrt(40.0);
+    EXPECT_NEAR(c.sigma.mean(), expected, 0.15*expected);
+    EXPECT_LT(c.correlation.at("velocity"), 0.3);
+    EXPECT_THROW(BlockBootstrapNoiseModel(layout, {windows[0], windows[1]}), Error);
+}
+
+
+TEST(GapStatistics, ProjectionAndFittedSizes)
+{
+    const int n = 30;
+    Eigen::MatrixXd J(n, 1), G(n, 2);
+    Eigen::VectorXd r(n);
+    for (int i = 0; i < n; ++i)
+    {
+        const double x = -1.0 + 2.0*i/(n - 1);
+        J(i, 0) = 1.0;                 // re-tuning absorbs a uniform offset
+        G(i, 0) = x;                   // candidate 0: a linear trend
+        G(i, 1) = 1.0 + 0.1*x;         // candidate 1: mostly an offset
+        r(i) = 5.0 + 0.7*x;            // offset (absorbed) + 0.7 × candidate 0
+    }
+    const Eigen::MatrixXd S(n, 0);
+    const GapStatistics s = GapStatistics::compute(r, J, S, G);
+    EXPECT_NEAR(s.omnibus, 0.49*G.col(0).squaredNorm(), 1e-9);
+    EXPECT_EQ(s.omnibusDof, n - 1);
+    EXPECT_NEAR(s.size[0], 0.7, 1e-12);
+    EXPECT_NEAR(s.deltaChi2[0], s.omnibus, 1e-9);
+    // what is left of candidate 1 after the offset is projected out is 0.1 x
+    EXPECT_NEAR(s.size[1], 7.0, 1e-9);
+    EXPECT_NEAR(s.signatureNorm[1], 0.1*G.col(0).norm(), 1e-9);
+    EXPECT_NEAR(s.structuredGap, s.omnibus, 1e-9);
+
+    // Legendre structure basis: orthogonal columns (up to the discrete grid)
+    const ChuteObservables o = synthetic(40, 0.0);
+    const ObservableLayout layout = ObservableLayout::forMeasured({"velocity", "flowHeight"}, o);
+    const Eigen::MatrixXd B = structureBasis(layout, 3);
+    ASSERT_EQ(B.cols(), 5);
+    const Eigen::MatrixXd gram = B.transpose()*B;
+    EXPECT_LT(std::abs(gram(0, 2))/std::sqrt(gram(0, 0)*gram(2, 2)), 0.06);
+    EXPECT_NEAR(gram(0, 1), 0.0, 1e-9);
+    EXPECT_DOUBLE_EQ(B(40, 4), 1.0);
+}
+
+
+namespace
+{
+class SlipEffect : public Effect
+{
+public:
+    SlipEffect() { name_ = "basalSlip"; probeStep_ = 0.01; separationHint_ = "look at the base"; }
+    std::string key(const std::string& kind) const override
+    {
+        return kind == "muIChuteFoam" ? "constant/muIProperties/slip" : "";
+    }
+};
+} // namespace
+
+
+TEST(EffectRegistry, CatalogueAndRegistration)
+{
+    EffectRegistry& registry = EffectRegistry::instance();
+    const std::vector<std::string> builtIn =
+        {"basalRoughness", "cohesion", "debulking", "pivSpatialAveraging", "restitution",
+         "rollingResistance", "sidewallFriction"};
+    for (const std::string& name : builtIn) EXPECT_TRUE(registry.found(name)) << name;
+
+    const std::string e = errorOf([&] { registry.create("rollingFriction"); });
+    EXPECT_NE(e.find("unknown effect 'rollingFriction'; valid effects: basalRoughness cohesion"
+                     " debulking pivSpatialAveraging restitution rollingResistance"),
+              std::string::npos) << e;
+
+    for (std::string name : {"cohesion", "basalRoughness", "debulking"})
+    {
+        EXPECT_FALSE(registry.create(name)->expressibleBy("muIChuteFoam")) << name;
+    }
+    const auto wall = registry.create("sidewallFriction");
+    EXPECT_EQ(wall->key("muIChuteFoam"), "constant/muIProperties/wallFriction");
+    EXPECT_EQ(wall->key("demChuteFoam"), "constant/granularProperties/wallFriction");
+    EXPECT_TRUE(wall->oneSided());
+    EXPECT_FALSE(registry.create("restitution")->oneSided());
+    // every muIChuteFoam key is a keyword of constant/muIProperties
+    for (const std::string& name : registry.names())
+    {
+        const auto effect = registry.create(name);
+        if (!effect->expressibleBy("muIChuteFoam")) continue;
+        EXPECT_NO_THROW(chute().get(ContinuumModel::keyword(effect->key("muIChuteFoam")))) << name;
+    }
+
+    if (!registry.found("basalSlip"))
+    {
+        registry.add("basalSlip", [] { return std::unique_ptr<Effect>(new SlipEffect()); });
+    }
+    EXPECT_EQ(registry.create("basalSlip")->separationHint(), "look at the base");
+    EXPECT_THROW(registry.add("basalSlip", [] { return std::unique_ptr<Effect>(new SlipEffect()); }),
+                 Error);
+}
+
+
+TEST(SizeSearch, ParabolaMinimumAndInterval)
+{
+    const SizeFit fit = SizeSearch(30).minimise(
+        [](double s) { return 5.0 + (s - 0.3)*(s - 0.3)/(0.01*0.01); }, 0.0, 1.0, 1.0);
+    EXPECT_NEAR(fit.size, 0.3, 1e-4);
+    EXPECT_NEAR(fit.chi2, 5.0, 1e-3);
+    EXPECT_NEAR(fit.lower, 0.29, 1e-3);
+    EXPECT_NEAR(fit.upper, 0.31, 1e-3);
+    EXPECT_EQ(fit.evaluations, 30);
+}
+
+
+TEST(MissingEffectStudy, SetUpErrorsComeBeforeAnyRun)
+{
+    ContinuumModel model(chute());
+    const ChuteObservables measured = model.run({});
+    const ObservableLayout layout =
+        ObservableLayout::forMeasured({"velocity", "temperature", "flowHeight"}, measured);
+    ChuteObservables other = measured;
+    for (double& u : other.u) u *= 1.01;
+    for (double& u : other.pointU) u *= 1.01;
+    other.flowHeight *= 1.002;
+    const ReplicateNoiseModel noise(layout, measured, other);
+    const std::vector<RetuneParameter> retune = {{"constant/muIProperties/muS", 0.002, 0.2, 0.46}};
+    const int before = model.runs();
+
+    std::string e = errorOf([&]
+        { MissingEffectStudy(model, layout, measured, noise, retune, {"rollingFriction"}); });
+    EXPECT_NE(e.find("valid effects: basalRoughness"), std::string::npos) << e;
+
+    StudySettings tight;
+    tight.runBudget = 10;
+    e = errorOf([&] { MissingEffectStudy(model, layout, measured, noise, retune,
+                                         {"rollingResistance", "sidewallFriction"}, tight); });
+    EXPECT_NE(e.find("run budget 10 is too small for 2 candidate(s)"), std::string::npos) << e;
+
+    e = errorOf([&] { MissingEffectStudy(model, layout, measured, noise, retune,
+                                         {"cohesion", "debulking"}); });
+    EXPECT_NE(e.find("none of the candidate effects can be expressed by a muIChuteFoam model"),
+              std::string::npos) << e;
+    EXPECT_EQ(model.runs(), before);
+}

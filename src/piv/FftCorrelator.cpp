@@ -88,9 +88,12 @@ void loadWindow(Workspace& ws, const float* window, int W, int stride, bool subt
 {
     const int P = ws.P;
     if (P != W) std::fill(ws.real, ws.real + static_cast<std::size_t>(P) * P, 0.0f);
+    // a plain loop: for 8-32 floats a memcpy call per row costs more than the copy
     for (int y = 0; y < W; ++y)
     {
-        std::memcpy(ws.real + static_cast<std::size_t>(y) * P, window + static_cast<std::size_t>(y) * stride, sizeof(float) * W);
+        const float* src = window + static_cast<std::size_t>(y) * stride;
+        float* dst = ws.real + static_cast<std::size_t>(y) * P;
+        for (int x = 0; x < W; ++x) dst[x] = src[x];
     }
     if (subtract)
     {

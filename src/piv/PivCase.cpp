@@ -134,7 +134,8 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
         {
             for (const auto& e : fs::directory_iterator(images))
             {
-                if (e.is_directory()) views.push_back(e.path().filename().string());
+                const std::string name = e.path().filename().string();
+                if (e.is_directory() && !name.empty() && name[0] != '.') views.push_back(name);
             }
         }
         if (cam && cam->isDict("views"))

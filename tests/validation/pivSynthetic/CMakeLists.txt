@@ -49,6 +49,19 @@ grep -q '2 pairs (2 computed' '${ranksDir}/log.rank1' && [ $(grep -c DataSet '${
 '$<TARGET_FILE:makePivCase>' check '${ranksDir}' 0.05 0.02")
 set_tests_properties(pivSynthetic.ranks PROPERTIES LABELS "${labels}" TIMEOUT 120)
 
+# warnings of paper section 2.4: first window below 4 d43, and below 4x the largest displacement
+add_test(NAME pivSynthetic.warnD43
+  COMMAND sh -c "rm -rf '${root}/warnD43' && cp -r '${root}/uniform' '${root}/warnD43' && rm -rf '${root}/warnD43/piv' && \
+echo 'd43 1 [mm];' >> '${root}/warnD43/system/pivDict' && '$<TARGET_FILE:pivFoam>' -case '${root}/warnD43' 2>&1")
+set_tests_properties(pivSynthetic.warnD43 PROPERTIES LABELS "${labels}" TIMEOUT 60
+  FIXTURES_REQUIRED pivSynthetic.uniform.case
+  PASS_REGULAR_EXPRESSION "first window 64 px = 2.56 d43 is below the 4 d43")
+add_test(NAME pivSynthetic.warnDisplacement
+  COMMAND sh -c "rm -rf '${root}/warnDisp' && '$<TARGET_FILE:makePivCase>' make '${root}/warnDisp' -flow uniform -u 6 -v 0 -windows 16 -images 2 -width 96 -height 96 >/dev/null && \
+'$<TARGET_FILE:pivFoam>' -case '${root}/warnDisp' 2>&1")
+set_tests_properties(pivSynthetic.warnDisplacement PROPERTIES LABELS "${labels}" TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "first window 16 px is below 4x the largest displacement")
+
 # Bad input: exit non-zero with a message that says why (and names the file).
 function(gf_piv_expect_error name setup regex)
   set(dir ${root}/bad_${name})

@@ -395,6 +395,10 @@ StudyReport MissingEffectStudy::run()
         g.after = wAfter.segment(i0, m).squaredNorm();
         report.gaps.push_back(g);
     }
+    report.measured = measured_;
+    report.modelOriginal = original;
+    report.modelBefore = base.model;
+    report.modelAfter = after;
     report.chi2Before = wBefore.squaredNorm();
     report.chi2After = wAfter.squaredNorm();
     const Eigen::MatrixXd Jw = L.solve(base.J), Sw = L.solve(S);

@@ -89,6 +89,7 @@ struct StudyReport
     double chi2Before = 0.0, chi2After = 0.0;
     int runs = 0;
     NoiseCovariance noise;
+    Eigen::VectorXd measured, modelOriginal, modelBefore, modelAfter;   //!< stacked
 };
 
 class MissingEffectStudy

@@ -1,0 +1,165 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::CaseModel (see the header).
+\*---------------------------------------------------------------------------*/
+#include "CaseModel.hpp"
+
+#include "caseDict/Error.hpp"
+#include "caseTree/DatWriter.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <iomanip>
+#include <sstream>
+
+namespace gf
+{
+
+namespace
+{
+
+//- "constant/muIProperties/wallFriction" -> ("constant/muIProperties", "wallFriction")
+std::pair<std::string, std::string> splitKey(const std::string& key)
+{
+    const auto first = key.find('/');
+    const auto second = first == std::string::npos ? first : key.find('/', first + 1);
+    if (second == std::string::npos)
+    {
+        throw Error("parameter '" + key + "' is not a dictionary path such as"
+                    " constant/muIProperties/muS");
+    }
+    return {key.substr(0, second), key.substr(second + 1)};
+}
+
+std::string changesText(const ParameterValues& values)
+{
+    std::ostringstream s;
+    s << "// findMissingEffect: entries changed from the model case\n";
+    s << std::setprecision(17);
+    for (const auto& [key, value] : values) s << "\"" << key << "\" " << value << ";\n";
+    return s.str();
+}
+
+std::string formatted(double value)
+{
+    std::ostringstream s;
+    s << std::setprecision(17) << value;
+    return s.str();
+}
+
+fs::path projectDirAbove(const fs::path& start)
+{
+    for (fs::path p = fs::absolute(start); !p.empty(); p = p.parent_path())
+    {
+        if (fs::exists(p / "bin" / "RunFunctions")) return p;
+        if (p == p.parent_path()) break;
+    }
+    return {};
+}
+
+} // namespace
+
+
+CaseModel::CaseModel
+(
+    const fs::path& modelCase, std::string kind, std::string profiles,
+    std::string velocityColumn, std::string temperatureColumn
+)
+:
+    modelCase_(modelCase), kind_(std::move(kind)), profiles_(std::move(profiles)),
+    velocityColumn_(std::move(velocityColumn)), temperatureColumn_(std::move(temperatureColumn)),
+    runs_(modelCase / "findMissingEffect" / "runs")
+{
+    if (!fs::exists(modelCase_ / "Allrun"))
+    {
+        throw Error("model case " + modelCase_.string() + " has no Allrun");
+    }
+}
+
+
+double CaseModel::baseline(const std::string& key) const
+{
+    const auto [file, entry] = splitKey(key);
+    const Dictionary dict = Dictionary::read((modelCase_ / file).string());
+    const Entry* e = dict.findPath(entry);
+    if (!e || e->isDict() || e->tokens.empty() || e->tokens.front().kind != Token::Kind::number)
+    {
+        throw Error("model case: no number at '" + entry + "'").at((modelCase_ / file).string());
+    }
+    return e->tokens.front().number();
+}
+
+
+void CaseModel::copyCase(const fs::path& source, const fs::path& target, const ParameterValues& values)
+{
+    fs::create_directories(target);
+    for (const auto& item : fs::directory_iterator(source))
+    {
+        // the inputs of a case: constant/, system/ and the top-level files but its logs
+        const std::string name = item.path().filename().string();
+        const bool inputs = item.is_directory() ? (name == "constant" || name == "system")
+                                                : name.rfind("log.", 0) != 0;
+        if (!inputs) continue;
+        fs::copy(item.path(), target / name,
+                 fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    }
+    for (const auto& [key, value] : values)
+    {
+        const auto [file, entry] = splitKey(key);
+        const fs::path path = target / file;
+        const std::string edited = setEntryInText(readTextFile(path), path.string(), entry, formatted(value));
+        Dictionary::parse(edited, path.string());
+        atomicWriteText(path, edited);
+    }
+}
+
+
+ChuteObservables CaseModel::evaluate(const ParameterValues& values)
+{
+    const std::string changes = changesText(values);
+    int next = 0;
+    if (fs::exists(runs_))
+    {
+        for (const auto& item : fs::directory_iterator(runs_))
+        {
+            const fs::path dir = item.path();
+            next = std::max(next, std::atoi(dir.filename().string().c_str()) + 1);
+            if (fs::exists(dir / "changes") && fs::exists(dir / profiles_)
+             && readTextFile(dir / "changes") == changes)
+            {
+                ++reused_;
+                if (log) log("run " + dir.filename().string() + " reused");
+                return ChuteObservables::fromTable(DatTable::read(dir / profiles_),
+                                                   velocityColumn_, temperatureColumn_);
+            }
+        }
+    }
+    std::ostringstream name;
+    name << std::setw(3) << std::setfill('0') << next;
+    const fs::path dir = runs_ / name.str();
+    fs::remove_all(dir);
+    copyCase(modelCase_, dir, values);
+    atomicWriteText(dir / "changes", changes);
+
+    std::string env;
+    if (!std::getenv("GF_PROJECT_DIR"))
+    {
+        const fs::path project = projectDirAbove(modelCase_);
+        if (!project.empty()) env = "GF_PROJECT_DIR='" + project.string() + "' ";
+    }
+    const std::string command = "cd '" + dir.string() + "' && " + env + "./Allrun > log.Allrun 2>&1";
+    const int status = std::system(command.c_str());
+    if (status != 0 || !fs::exists(dir / profiles_))
+    {
+        throw Error("model run " + dir.string() + " failed (see its log.Allrun and log.*)");
+    }
+    if (log) log("run " + name.str() + ": " + (values.empty() ? std::string("baseline") : [&]
+    {
+        std::string list;
+        for (const auto& [k, v] : values) list += (list.empty() ? "" : ", ") + k + " " + formatted(v);
+        return list;
+    }()));
+    return ChuteObservables::fromTable(DatTable::read(dir / profiles_), velocityColumn_, temperatureColumn_);
+}
+
+} // namespace gf

@@ -1,0 +1,59 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::CaseModel: a gf::Model that works on case directories (DESIGN.md §7).
+    Each run is a copy of the model case under
+    <modelCase>/findMissingEffect/runs/NNN with the changed dictionary
+    entries written into it (source-preserving edits) and listed in its file
+    `changes`, run by its own Allrun; the observables are read back from its
+    profiles table. A run whose `changes` match and whose table exists is
+    reused, so nothing is rerun needlessly and an interrupted study resumes.
+
+    Allrun scripts find bin/RunFunctions through GF_PROJECT_DIR, which is
+    set for the child from the first folder above the model case that holds
+    bin/RunFunctions when it is not set already.
+
+Usage
+    gf::CaseModel model("cases/muIChute", "muIChuteFoam", "postProcessing/muIChuteFoam/profiles.dat");
+    gf::ChuteObservables o = model.run({{"constant/muIProperties/wallFriction", 0.02}});
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "caseTree/CaseTree.hpp"
+#include "discrepancy/Model.hpp"
+
+#include <functional>
+#include <string>
+
+namespace gf
+{
+
+class CaseModel : public Model
+{
+public:
+    CaseModel
+    (
+        const fs::path& modelCase, std::string kind, std::string profiles,
+        std::string velocityColumn = "u", std::string temperatureColumn = "T"
+    );
+
+    std::string kind() const override { return kind_; }
+    double baseline(const std::string& key) const override;
+
+    //- Copy the inputs of `source` (constant/, system/, top-level files but logs) to
+    //  `target` and set `values` there
+    static void copyCase(const fs::path& source, const fs::path& target, const ParameterValues& values);
+
+    int reused() const { return reused_; }
+    std::function<void(const std::string&)> log;   //!< one line per run, when set
+
+protected:
+    ChuteObservables evaluate(const ParameterValues& values) override;
+
+private:
+    fs::path modelCase_;
+    std::string kind_, profiles_, velocityColumn_, temperatureColumn_;
+    fs::path runs_;
+    int reused_ = 0;
+};
+
+} // namespace gf

@@ -1,0 +1,210 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::StudyReportWriter (see the header).
+\*---------------------------------------------------------------------------*/
+#include "StudyReportWriter.hpp"
+
+#include "caseTree/DatWriter.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace gf
+{
+
+namespace
+{
+
+std::string quoted(const std::string& s)
+{
+    std::string out = "\"";
+    for (char c : s)
+    {
+        if (c == '"' || c == '\\') out += '\\';
+        if (c == '\n') { out += "\\n"; continue; }
+        out += c;
+    }
+    return out + "\"";
+}
+
+std::string number(double x)
+{
+    if (!std::isfinite(x)) return "null";
+    std::ostringstream s;
+    s << std::setprecision(8) << x;
+    return s.str();
+}
+
+} // namespace
+
+
+StudyReportWriter::StudyReportWriter
+(
+    const ObservableLayout& layout, const StudyReport& report, ReportContext context
+)
+:
+    layout_(layout), report_(report), context_(std::move(context))
+{}
+
+
+std::string StudyReportWriter::markdown() const
+{
+    const StudyReport& r = report_;
+    std::ostringstream m;
+    m << std::setprecision(4);
+    m << "# findMissingEffect report\n\n";
+    m << "- measured case: `" << context_.measuredCase << "`\n";
+    m << "- model case: `" << context_.modelCase << "`\n";
+    m << "- command: `" << context_.command << "`\n\n";
+    m << "## Verdict\n\n**" << r.verdict.kind;
+    if (r.verdict.kind == "named") m << ": " << r.verdict.effect;
+    if (r.verdict.kind == "ambiguous") m << ": " << r.verdict.effect << " or " << r.verdict.alternative;
+    m << "**\n\n" << r.verdict.message << "\n\n";
+
+    m << "## Detection\n\n| test | statistic | dof | p |\n| --- | --- | --- | --- |\n";
+    m << "| omnibus χ² (after re-tuning) | " << r.omnibus << " | " << r.omnibusDof << " | "
+      << r.verdict.omnibusP << " |\n";
+    m << "| structure along depth | " << r.structure << " | " << r.structureDof << " | "
+      << r.verdict.structureP << " |\n\n";
+    m << "Significance α = " << context_.significance << " (α/2 per detection test, α/K per candidate).\n\n";
+
+    m << "## Candidates\n\n| effect | Δχ² | p | share of structured gap | fitted size | detectable size | eligible | note |\n"
+      << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+    for (const CandidateScore& c : r.candidates)
+    {
+        if (!c.expressible)
+        {
+            m << "| " << c.name << " | | | | | | | " << c.note << " |\n";
+            continue;
+        }
+        m << "| " << c.name << " | " << c.deltaChi2 << " | " << c.pValue << " | "
+          << 100.0*c.share << " % | " << c.size << " | " << c.detectableSize << " | "
+          << (c.eligible ? "yes" : "no") << " | " << c.note << " |\n";
+    }
+    m << "\n## Re-tuned baseline\n\n";
+    for (const auto& [k, v] : r.retuned) m << "- `" << k << "` = " << v << "\n";
+    if (r.verdict.kind == "named")
+    {
+        m << "\n## Calibration\n\n`" << r.fittedKey << "`: fitted size " << r.fit.size
+          << " (interval " << r.fit.lower << " to " << r.fit.upper << ", "
+          << r.fit.evaluations << " trial sizes)\n\n";
+        m << "Calibrated model case: `" << context_.calibratedCase << "` with\n\n";
+        for (const auto& [k, v] : r.calibratedBaseline) m << "- `" << k << "` = " << v << "\n";
+    }
+    m << "\n## Gap per observable (whitened χ²)\n\n| observable | entries | model case | re-tuned | with effect |\n"
+      << "| --- | --- | --- | --- | --- |\n";
+    for (const ObservableGap& g : r.gaps)
+    {
+        m << "| " << g.name << " | " << g.entries << " | " << g.original << " | " << g.before
+          << " | " << g.after << " |\n";
+    }
+    m << "| all | | | " << r.chi2Before << " | " << r.chi2After << " |\n\n";
+    m << "Structured gap (smooth part along depth): " << r.structureBefore << " before, "
+      << r.structureAfter << " after.\n\n";
+    m << "## Runs\n\n" << r.runs << " model runs (" << context_.reusedRuns
+      << " reused from earlier studies), budget " << context_.runBudget << ".\n";
+    return m.str();
+}
+
+
+std::string StudyReportWriter::json() const
+{
+    const StudyReport& r = report_;
+    std::ostringstream j;
+    j << "{\n  \"verdict\": {\"kind\": " << quoted(r.verdict.kind)
+      << ", \"effect\": " << quoted(r.verdict.effect)
+      << ", \"alternative\": " << quoted(r.verdict.alternative)
+      << ", \"separatingObservable\": " << quoted(r.verdict.separatingObservable)
+      << ", \"message\": " << quoted(r.verdict.message) << "},\n";
+    j << "  \"detection\": {\"omnibus\": " << number(r.omnibus) << ", \"omnibusDof\": " << r.omnibusDof
+      << ", \"omnibusP\": " << number(r.verdict.omnibusP) << ", \"structure\": " << number(r.structure)
+      << ", \"structureDof\": " << r.structureDof << ", \"structureP\": " << number(r.verdict.structureP)
+      << ", \"detected\": " << (r.verdict.detected ? "true" : "false") << "},\n";
+    j << "  \"candidates\": [";
+    for (std::size_t i = 0; i < r.candidates.size(); ++i)
+    {
+        const CandidateScore& c = r.candidates[i];
+        j << (i ? ",\n    " : "\n    ") << "{\"name\": " << quoted(c.name)
+          << ", \"expressible\": " << (c.expressible ? "true" : "false");
+        if (c.expressible)
+        {
+            j << ", \"key\": " << quoted(c.key) << ", \"deltaChi2\": " << number(c.deltaChi2)
+              << ", \"p\": " << number(c.pValue) << ", \"share\": " << number(c.share)
+              << ", \"size\": " << number(c.size) << ", \"detectableSize\": " << number(c.detectableSize)
+              << ", \"eligible\": " << (c.eligible ? "true" : "false");
+        }
+        j << ", \"note\": " << quoted(c.note) << "}";
+    }
+    j << "\n  ],\n  \"retuned\": {";
+    bool first = true;
+    for (const auto& [k, v] : r.retuned) { j << (first ? "" : ", ") << quoted(k) << ": " << number(v); first = false; }
+    j << "},\n  \"fit\": ";
+    if (r.verdict.kind == "named")
+    {
+        j << "{\"key\": " << quoted(r.fittedKey) << ", \"size\": " << number(r.fit.size)
+          << ", \"lower\": " << number(r.fit.lower) << ", \"upper\": " << number(r.fit.upper)
+          << ", \"calibratedCase\": " << quoted(context_.calibratedCase) << "}";
+    }
+    else
+    {
+        j << "null";
+    }
+    j << ",\n  \"gaps\": [";
+    for (std::size_t i = 0; i < r.gaps.size(); ++i)
+    {
+        const ObservableGap& g = r.gaps[i];
+        j << (i ? ", " : "") << "{\"observable\": " << quoted(g.name) << ", \"entries\": " << g.entries
+          << ", \"original\": " << number(g.original) << ", \"before\": " << number(g.before)
+          << ", \"after\": " << number(g.after) << "}";
+    }
+    j << "],\n  \"structuredGap\": {\"before\": " << number(r.structureBefore) << ", \"after\": "
+      << number(r.structureAfter) << "},\n";
+    j << "  \"runs\": " << r.runs << ", \"reusedRuns\": " << context_.reusedRuns
+      << ", \"runBudget\": " << context_.runBudget << "\n}\n";
+    return j.str();
+}
+
+
+void StudyReportWriter::write(const fs::path& folder) const
+{
+    fs::create_directories(folder);
+    atomicWriteText(folder / "report.md", markdown());
+    atomicWriteText(folder / "report.json", json());
+
+    // measured against the model, per profile bin, for plots
+    const StudyReport& r = report_;
+    if (r.measured.size() == 0) return;
+    std::vector<DatColumn> columns = {{"z", "m"}};
+    std::vector<const ObservableBlock*> profiles;
+    for (const ObservableBlock& b : layout_.blocks())
+    {
+        if (!b.profile) continue;
+        profiles.push_back(&b);
+        const std::string units = b.name == "velocity" ? "m/s" : "m^2/s^2";
+        for (const char* what : {"Measured", "ModelCase", "Retuned", "WithEffect", "Sigma"})
+        {
+            columns.push_back({b.name + what, units});
+        }
+    }
+    if (profiles.empty()) return;
+    DatTable table(columns);
+    table.addComment("findMissingEffect: measured and model profiles (Sigma: noise of the measurement)");
+    for (std::size_t k = 0; k < layout_.binZ().size(); ++k)
+    {
+        std::vector<double> row = {layout_.binZ()[k]};
+        for (const ObservableBlock* b : profiles)
+        {
+            const Eigen::Index i = Eigen::Index(b->begin + k);
+            row.push_back(r.measured(i));
+            row.push_back(r.modelOriginal.size() ? r.modelOriginal(i) : std::nan(""));
+            row.push_back(r.modelBefore(i));
+            row.push_back(r.modelAfter(i));
+            row.push_back(r.noise.sigma(i));
+        }
+        table.addRow(row);
+    }
+    table.write(folder / "profiles.dat");
+}
+
+} // namespace gf

@@ -226,9 +226,10 @@ int ChuteRun::execute(bool parallel)
     const std::string logFile = appendLog ? "dem/log.lammps.resumed" : "dem/log.lammps";
     lmp = std::make_unique<LammpsSession>(logFile, parallel);
     const bool root = lmp->rank() == 0;
-    if (!root && m.msg.setQuiet)
+    if (!root)
     {
-        m.msg.setQuiet(true);
+        if (m.msg.setQuiet) m.msg.setQuiet(true);
+        m.msg.progress = [](const std::string&, bool) {};
     }
 
     m.info("chute: slope " + fmt(chute.slope*180/3.14159265358979323846) + " deg, "
@@ -346,6 +347,7 @@ int ChuteRun::execute(bool parallel)
     double outputSeconds = 0, frameSeconds = 0;
     long framesWritten = 0;
     long k = state.frameCount;
+    const long firstK = k;
     bool first = true;
     int status = notSteady;
     auto progress = std::make_unique<Progress>(
@@ -476,7 +478,8 @@ int ChuteRun::execute(bool parallel)
     writeInput(k*c.stepsPerFrame, "flow run: " + fmt(k*framePeriod) + " s as run by demChuteFoam"
                + std::string(resume ? " (over a resumed run)" : ""));
 
-    m.info("flow run: " + fmt(k*framePeriod) + " s simulated in " + fmt(runSeconds) + " s wall; "
+    m.info("flow run: t = " + fmt(k*framePeriod) + " s after the tilt; "
+           + fmt((k - firstK)*framePeriod) + " s simulated in this run in " + fmt(runSeconds) + " s wall; "
            "output (gather, statistics, frames, VTK, restarts) " + fmt(outputSeconds) + " s = "
            + fmt(100*outputSeconds/std::max(runSeconds, 1e-9), 3) + " %; frame files "
            + std::to_string(framesWritten) + " in " + fmt(frameSeconds) + " s = "

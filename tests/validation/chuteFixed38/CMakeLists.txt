@@ -9,11 +9,11 @@ set(caseDir ${CMAKE_BINARY_DIR}/testTmp/validation/chuteFixed38)
 add_test(NAME chuteFixed38.run
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runCase.sh ${PROJECT_SOURCE_DIR}/cases/chuteFixed38
           ${caseDir} $<TARGET_FILE_DIR:demChuteFoam> ${PROJECT_SOURCE_DIR}
-          system/controlDict endTime "2.5 [s]"
+          system/controlDict endTime "3 [s]"
           system/controlDict sampleDuration "0.25 [s]"
           system/controlDict writeInterval "0 [s]"
           system/controlDict restartInterval "0 [s]")
-set_tests_properties(chuteFixed38.run PROPERTIES LABELS "validation;dem" TIMEOUT 420
+set_tests_properties(chuteFixed38.run PROPERTIES LABELS "validation;dem" TIMEOUT 600
   FIXTURES_SETUP chuteFixed38Run)
 
 add_test(NAME chuteFixed38.profile COMMAND checkChuteFlow ${caseDir})

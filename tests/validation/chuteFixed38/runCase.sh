@@ -8,6 +8,8 @@ rm -rf "$dest"; mkdir -p "$(dirname "$dest")"; cp -r "$src" "$dest"
 # this build's executables first; listing the project's build/bin stops etc/bashrc prepending it
 export PATH="$bin:$top/build/bin:$PATH"
 cd "$dest" || exit 1
+# the copy lives outside cases/: point its scripts at the project's RunFunctions
+sed -i "s|\.\./\.\./bin/RunFunctions|$top/bin/RunFunctions|" Allrun Allclean
 ./Allclean > /dev/null 2>&1
 while [ $# -ge 3 ]; do
     gfDictionary "$1" -entry "$2" -set "$3" || exit 1

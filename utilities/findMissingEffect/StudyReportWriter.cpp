@@ -186,6 +186,8 @@ void StudyReportWriter::write(const fs::path& folder) const
         {
             columns.push_back({b.name + what, units});
         }
+        columns.push_back({b.name + "ResidualBefore", ""});
+        columns.push_back({b.name + "ResidualAfter", ""});
     }
     if (profiles.empty()) return;
     DatTable table(columns);
@@ -201,10 +203,55 @@ void StudyReportWriter::write(const fs::path& folder) const
             row.push_back(r.modelBefore(i));
             row.push_back(r.modelAfter(i));
             row.push_back(r.noise.sigma(i));
+            row.push_back((r.measured(i) - r.modelBefore(i))/r.noise.sigma(i));
+            row.push_back((r.measured(i) - r.modelAfter(i))/r.noise.sigma(i));
         }
         table.addRow(row);
     }
     table.write(folder / "profiles.dat");
+
+    DatTable scores({{"index", ""}, {"deltaChi2", ""}, {"share", ""}, {"pValue", ""}});
+    scores.addComment("findMissingEffect: candidate scores, in the order of plots.gp's labels");
+    std::ostringstream labels;
+    int index = 0;
+    for (const CandidateScore& c : r.candidates)
+    {
+        if (!c.expressible) continue;
+        scores.addRow({double(index), c.deltaChi2, c.share, c.pValue});
+        labels << (index ? ", " : "") << "\"" << c.name << "\" " << index;
+        ++index;
+    }
+    scores.write(folder / "scores.dat");
+
+    // gnuplot script beside the data (restyle and rerun: gnuplot plots.gp)
+    const int columnsPerProfile = 7;
+    std::ostringstream gp;
+    gp << "# findMissingEffect plots: gnuplot plots.gp\n"
+       << "set terminal pngcairo size 1200,500\nset key top left\nset grid\n";
+    for (std::size_t p = 0; p < profiles.size(); ++p)
+    {
+        const int c0 = 2 + int(p)*columnsPerProfile;
+        const std::string& name = profiles[p]->name;
+        const std::string units = name == "velocity" ? "u [m/s]" : "T [m^2/s^2]";
+        gp << "set output '" << name << ".png'\nset multiplot layout 1,2 title '" << name << "'\n"
+           << "set xlabel '" << units << "'\nset ylabel 'z [m]'\n"
+           << "plot 'profiles.dat' u " << c0 << ":1:" << c0 + 4 << " w xerrorbars t 'measured', "
+           << "'' u " << c0 + 1 << ":1 w l dt 3 t 'model case', "
+           << "'' u " << c0 + 2 << ":1 w l t 're-tuned', "
+           << "'' u " << c0 + 3 << ":1 w l lw 2 t 'with effect'\n"
+           << "set xlabel 'whitened residual (measured - model)/sigma'\n"
+           << "plot 'profiles.dat' u " << c0 + 5 << ":1 w lp t 'before', '' u " << c0 + 6
+           << ":1 w lp t 'after', 0 w l lc 'black' notitle\n"
+           << "unset multiplot\n";
+    }
+    if (index > 0)
+    {
+        gp << "set output 'scores.png'\nset terminal pngcairo size 800,500\nset style fill solid 0.6\n"
+           << "set boxwidth 0.6\nset xtics (" << labels.str() << ")\nset xrange [-0.5:" << index - 0.5 << "]\n"
+           << "set ylabel 'share of the structured gap explained'\nset yrange [0:1.05]\nunset xlabel\n"
+           << "plot 'scores.dat' u 1:3 w boxes t 'share', 0.5 w l dt 2 t 'naming threshold'\n";
+    }
+    atomicWriteText(folder / "plots.gp", gp.str());
 }
 
 } // namespace gf

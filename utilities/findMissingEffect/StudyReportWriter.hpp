@@ -3,8 +3,10 @@ Description
     gf::StudyReportWriter: postProcessing/findMissingEffect/ of the measured
     case: report.md (verdict, scores table, fitted size with its interval,
     gap before/after per observable, runs used), report.json (the same,
-    machine-readable) and profiles.dat (measured against the model before
-    and after, per profile bin, for plots).
+    machine-readable), profiles.dat (measured against the model before
+    and after, σ and whitened residuals per profile bin), scores.dat and a
+    gnuplot script plots.gp for them (profiles and residual along depth,
+    candidates' scores).
 
 Usage
     gf::StudyReportWriter(layout, report, context).write(outputFolder);

@@ -16,8 +16,9 @@ Usage
     findMissingEffect -case cases/hidden/rolling -model cases/muIChute
 
     Reads <modelCase>/system/findMissingEffectDict; writes
-    postProcessing/findMissingEffect/report.md, report.json and profiles.dat
-    in the measured case, and <modelCase>.with<Effect> when an effect is named.
+    postProcessing/findMissingEffect/report.md, report.json, profiles.dat,
+    scores.dat, plots.gp and (with gnuplot) velocity.png, temperature.png,
+    scores.png in the measured case, and <modelCase>.with<Effect> when an effect is named.
 \*---------------------------------------------------------------------------*/
 #include "CaseModel.hpp"
 #include "StudyReportWriter.hpp"
@@ -27,6 +28,7 @@ Usage
 #include "discrepancy/EffectRegistry.hpp"
 #include "discrepancy/ReplicateNoiseModel.hpp"
 
+#include <cstdlib>
 #include <memory>
 
 using namespace gf;
@@ -193,6 +195,14 @@ int main(int argc, char** argv)
         }
         const fs::path out = measuredCase.postProcessing("findMissingEffect");
         StudyReportWriter(layout, report, context).write(out);
+        if (std::system("command -v gnuplot > /dev/null 2>&1") == 0)
+        {
+            const std::string plot = "cd '" + out.string() + "' && gnuplot plots.gp > log.gnuplot 2>&1";
+            if (std::system(plot.c_str()) != 0)
+            {
+                log.warning("gnuplot failed on " + measuredCase.display(out / "plots.gp"));
+            }
+        }
         log.info("verdict: " + report.verdict.message);
         log.info("wrote " + measuredCase.display(out / "report.md") + " and report.json ("
                  + std::to_string(report.runs) + " runs, " + std::to_string(model.reused()) + " reused)");

@@ -1,7 +1,8 @@
 # The calibration chain on a kinematic stand-in for a DEM flow (grains with known mean motion and
 # uncorrelated fluctuations): frames -> renderSideViews -> pivFoam -> granularProfiles (dem, piv
 # SV1 and SV2) -> calibratePIV, then the issue's numbers: a in [0.95, 1.05] with R2 >= 0.98,
-# k > 1 with R2 >= 0.9. Needs the render and PIV stages; skipped when they are not in the tree.
+# k > 1 with R2 >= 0.9. Then (label long) the paper's PIV configuration comparison (Fig 5) on the
+# same footage: pivConfigurations.sh. Needs the render and PIV stages; skipped without them.
 if(TARGET renderSideViews AND TARGET pivFoam)
   add_executable(makeKinematicCase makeKinematicCase.cpp)
   target_link_libraries(makeKinematicCase PRIVATE gf_caseTree gf_dem)
@@ -37,4 +38,10 @@ if(TARGET renderSideViews AND TARGET pivFoam)
     endif()
     set(previous ${name})
   endforeach()
+
+  # Fig 5 of the paper on the same footage: 1-4 passes from 4 d43, and 48/24/12/6 px
+  add_test(NAME profilesChain.pivConfigurations
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/pivConfigurations.sh $<TARGET_FILE_DIR:pivFoam> ${chainCase} 60)
+  set_tests_properties(profilesChain.pivConfigurations PROPERTIES LABELS "${chainLabels};long"
+    TIMEOUT 1800 FIXTURES_REQUIRED profilesChain_calibrate)
 endif()

@@ -99,6 +99,11 @@ Eigen::VectorXd MissingEffectStudy::clamp(const Eigen::VectorXd& theta) const
 
 Eigen::VectorXd MissingEffectStudy::evaluate(const ParameterValues& values)
 {
+    if (model_.runs() - runsAtStart_ >= settings_.runBudget)
+    {
+        throw Error("run budget " + std::to_string(settings_.runBudget) + " exhausted: raise"
+                    " runBudget (finished runs are kept and reused)");
+    }
     try
     {
         return layout_.stack(model_.run(values));
@@ -253,7 +258,8 @@ StudyReport MissingEffectStudy::run()
 {
     StudyReport report;
     report.noise = covariance_;
-    const int runsAtStart = model_.runs();
+    runsAtStart_ = model_.runs();
+    const int runsAtStart = runsAtStart_;
     const Eigen::Index n = measured_.size();
     const Eigen::Index p = Eigen::Index(retune_.size());
     const auto L = choleskyL_.triangularView<Eigen::Lower>();

@@ -20,7 +20,8 @@ Description
 
     Errors in the set-up (unknown effect, budget too small for the
     candidates, no candidate the model can express while candidates were
-    asked for) are thrown before any run.
+    asked for) are thrown before any run. A study that reaches its run
+    budget stops with an error (a case-tree model keeps its finished runs).
 
 Usage
     gf::MissingEffectStudy study(model, layout, measured, noise, retune, {"rollingResistance",
@@ -56,7 +57,7 @@ struct StudySettings
     int structureDegree = 3;
     int nullSamples = 300;
     unsigned seed = 1;
-    int runBudget = 200;
+    int runBudget = 400;              //!< runs allowed; a study that needs more stops
     int maxRetuneIterations = 5;
     int calibrationEvaluations = 14;
     int calibrationRetuneIterations = 2;   //!< Gauss-Newton steps per trial size
@@ -137,6 +138,7 @@ private:
     std::vector<const Effect*> expressible_;
     std::vector<std::string> keys_;
     StudySettings settings_;
+    int runsAtStart_ = 0;
 };
 
 } // namespace gf

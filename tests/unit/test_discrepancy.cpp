@@ -326,3 +326,47 @@ TEST(MissingEffectStudy, SetUpErrorsComeBeforeAnyRun)
               std::string::npos) << e;
     EXPECT_EQ(model.runs(), before);
 }
+
+
+TEST(MissingEffectStudy, StopsAtItsRunBudget)
+{
+    MuIProperties truth = chute();
+    truth.wallFriction = 0.03;
+    ContinuumModel truthModel(truth);
+    const ChuteObservables a = truthModel.run({});
+    ChuteObservables b = a;
+    for (std::size_t k = 0; k < b.u.size(); ++k)
+    {
+        b.u[k] *= 1.0 + 0.01*((k % 2) ? 1 : -1);
+        b.T[k] *= 1.0 + 0.03*((k % 3) ? 1 : -1);
+    }
+    const ObservableLayout layout =
+        ObservableLayout::forMeasured({"velocity", "temperature", "flowHeight"}, a, 1.5*d);
+    const ReplicateNoiseModel noise(layout, a, b);
+    ChuteObservables mean = a;
+    ContinuumModel model(chute());
+    StudySettings settings;
+    settings.nullSamples = 50;
+    MissingEffectStudy probe(model, layout, mean, noise,
+                             {{"constant/muIProperties/muS", 0.002, 0.2, 0.46}},
+                             {"sidewallFriction", "rollingResistance"}, settings);
+    settings.runBudget = probe.minimumRuns();
+    MissingEffectStudy study(model, layout, mean, noise,
+                             {{"constant/muIProperties/muS", 0.002, 0.2, 0.46}},
+                             {"sidewallFriction", "rollingResistance"}, settings);
+    const int before = model.runs();
+    const std::string e = errorOf([&] { study.run(); });
+    EXPECT_NE(e.find("exhausted"), std::string::npos) << e;
+    EXPECT_EQ(model.runs() - before, settings.runBudget);
+
+    // with room, the wall friction is named and calibrated
+    settings.runBudget = 400;
+    MissingEffectStudy roomy(model, layout, mean, noise,
+                             {{"constant/muIProperties/muS", 0.002, 0.2, 0.46}},
+                             {"sidewallFriction", "rollingResistance"}, settings);
+    const StudyReport report = roomy.run();
+    EXPECT_EQ(report.verdict.kind, "named") << report.verdict.message;
+    EXPECT_EQ(report.verdict.effect, "sidewallFriction");
+    EXPECT_NEAR(report.fit.size, 0.03, 0.003);
+    EXPECT_LT(report.chi2After, 0.2*report.chi2Before);
+}

@@ -2,7 +2,8 @@
 # uncorrelated fluctuations): frames -> renderSideViews -> pivFoam -> granularProfiles (dem, piv
 # SV1 and SV2) -> calibratePIV, then the issue's numbers: a in [0.95, 1.05] with R2 >= 0.98,
 # k > 1 with R2 >= 0.9. Then (label long) the paper's PIV configuration comparison (Fig 5) on the
-# same footage: pivConfigurations.sh. Needs the render and PIV stages; skipped without them.
+# same footage: pivConfigurations.sh; and k against texture, resolution and frame rate:
+# pivSensitivity.sh. Needs the render and PIV stages; skipped without them.
 if(TARGET renderSideViews AND TARGET pivFoam)
   add_executable(makeKinematicCase makeKinematicCase.cpp)
   target_link_libraries(makeKinematicCase PRIVATE gf_caseTree gf_dem)
@@ -44,4 +45,12 @@ if(TARGET renderSideViews AND TARGET pivFoam)
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/pivConfigurations.sh $<TARGET_FILE_DIR:pivFoam> ${chainCase} 60)
   set_tests_properties(profilesChain.pivConfigurations PROPERTIES LABELS "${chainLabels};long"
     TIMEOUT 1800 FIXTURES_REQUIRED profilesChain_calibrate)
+
+  # beyond the paper (§4.2): k against texture, pixels per d43 and frame rate
+  if(TARGET gfDictionary)
+    add_test(NAME profilesChain.pivSensitivity
+      COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/pivSensitivity.sh $<TARGET_FILE_DIR:pivFoam> ${chainCase} 60)
+    set_tests_properties(profilesChain.pivSensitivity PROPERTIES LABELS "${chainLabels};long"
+      TIMEOUT 1800 FIXTURES_REQUIRED profilesChain_calibrate)
+  endif()
 endif()

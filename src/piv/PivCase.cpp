@@ -259,6 +259,7 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
         if (cam && cam->isDict("lens"))
         {
             lens = LensCalibration::fromDict(cam->subDict("lens"));
+            vs.undistorted = true;
         }
         vs.windowSizes = settings.windowSizes;
         vs.pixelSize = g.pixelSize;

@@ -62,6 +62,7 @@ public:
         double pivSeconds = 0.0;                //!< of which the correlation chain
         double pivCpuSeconds = 0.0;             //!< CPU time of the chain (all threads)
         double validFraction = 0.0;             //!< mean over computed pairs
+        bool undistorted = false;               //!< frames corrected with cameraProperties lens
     };
 
     struct Summary

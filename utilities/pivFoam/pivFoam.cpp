@@ -88,6 +88,10 @@ int main(int argc, char** argv)
                      + " already done), windows " + windows + " px, " + std::to_string(v.nx)
                      + " x " + std::to_string(v.nz) + " vectors, "
                      + fixed(100.0 * v.validFraction, 1) + " % valid");
+            if (v.undistorted)
+            {
+                log.info("view " + v.name + ": frames undistorted with the lens model of constant/cameraProperties");
+            }
             if (v.computed > 0)
             {
                 log.info("view " + v.name + ": " + fixed(v.seconds / v.computed, 3)

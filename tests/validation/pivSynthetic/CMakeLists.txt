@@ -62,6 +62,22 @@ add_test(NAME pivSynthetic.warnDisplacement
 set_tests_properties(pivSynthetic.warnDisplacement PROPERTIES LABELS "${labels}" TIMEOUT 60
   PASS_REGULAR_EXPRESSION "first window 16 px is below 4x the largest displacement")
 
+# calibrateCamera on synthetic chessboards (k1 = -0.25), then pivFoam undistorts the frames of
+# a 640x480 case with the stored lens model
+set(lensDir ${root}/lens)
+add_test(NAME pivSynthetic.lens.calibrate
+  COMMAND sh -c "rm -rf '${lensDir}' && '$<TARGET_FILE:makePivCase>' make '${lensDir}' -flow uniform -u 2 -v 1 -windows '64 32' -images 2 -width 640 -height 480 >/dev/null && \
+'$<TARGET_FILE:makePivCase>' chessboards '${lensDir}' && \
+out=$('$<TARGET_FILE:calibrateCamera>' -case '${lensDir}' -images calibration -corners 10x7 -pitch 0.02) && echo \"$out\" && \
+echo \"$out\" | grep -Eq '5 of 5 images used; reprojection error 0[.][0-4]' && \
+grep -q 'cameraMatrix' '${lensDir}/constant/cameraProperties' && grep -q 'frameRate' '${lensDir}/constant/cameraProperties'")
+set_tests_properties(pivSynthetic.lens.calibrate PROPERTIES LABELS "${labels}" TIMEOUT 120
+  FIXTURES_SETUP pivSynthetic.lens.case)
+add_test(NAME pivSynthetic.lens.piv
+  COMMAND sh -c "out=$('$<TARGET_FILE:pivFoam>' -case '${lensDir}') && echo \"$out\" && echo \"$out\" | grep -q 'undistorted with the lens model'")
+set_tests_properties(pivSynthetic.lens.piv PROPERTIES LABELS "${labels}" TIMEOUT 120
+  FIXTURES_REQUIRED pivSynthetic.lens.case)
+
 # Bad input: exit non-zero with a message that says why (and names the file).
 function(gf_piv_expect_error name setup regex)
   set(dir ${root}/bad_${name})

@@ -12,6 +12,10 @@ Description
           shear:   u = U * z/H px per step (z up from the bottom row), v = 0.
           -surface ROWS blanks the top ROWS rows (no texture, like the
           space above a free surface) and adds a dynamic mask to pivDict.
+      chessboards DIR
+          DIR/calibration/board_N.png: five 640x480 views of a chessboard of
+          10x7 inner corners, 20 mm squares, through a lens with k1 = -0.25,
+          k2 = 0.05, fx = 600 px (for calibrateCamera)
       check DIR maxRms maxBias
           reads the .vti files of piv/SV1; RMS and bias of the valid vectors against the
           truth must not exceed the limits; vectors in the blank band must be
@@ -27,7 +31,9 @@ Usage
 #include "piv/SyntheticImages.hpp"
 #include "piv/WindowGrid.hpp"
 
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -134,6 +140,47 @@ int make(const fs::path& dir, const std::map<std::string, std::string>& o)
     return 0;
 }
 
+int chessboards(const fs::path& dir)
+{
+    const cv::Size size(640, 480);
+    const double fx = 600, square = 0.02;
+    const cv::Mat K = (cv::Mat_<double>(3, 3) << fx, 0, 320, 0, fx, 240, 0, 0, 1);
+    const cv::Mat D = (cv::Mat_<double>(1, 5) << -0.25, 0.05, 0, 0, 0);
+    cv::Mat board(8 * 40 + 80, 11 * 40 + 80, CV_8U, cv::Scalar(255));
+    for (int r = 0; r < 8; ++r)
+        for (int c = 0; c < 11; ++c)
+            if ((r + c) % 2 == 0)
+                cv::rectangle(board, cv::Rect(40 + c * 40, 40 + r * 40, 40, 40), cv::Scalar(0), cv::FILLED);
+    std::vector<cv::Point2f> pixels, ideal;
+    for (int y = 0; y < size.height; ++y)
+        for (int x = 0; x < size.width; ++x) pixels.emplace_back(static_cast<float>(x), static_cast<float>(y));
+    cv::undistortPoints(pixels, ideal, K, D);
+    const std::vector<cv::Vec3d> rotations{{0, 0, 0}, {0.3, 0, 0}, {0, 0.3, 0}, {-0.25, 0.2, 0.1}, {0.2, -0.3, -0.1}};
+    fs::create_directories(dir / "calibration");
+    for (std::size_t k = 0; k < rotations.size(); ++k)
+    {
+        const cv::Vec3d t(-0.11, -0.08, 0.36);
+        cv::Mat R;
+        cv::Rodrigues(rotations[k], R);
+        const cv::Matx33d Rm(R);
+        cv::Mat mapX(size, CV_32F), mapY(size, CV_32F);
+        for (int y = 0; y < size.height; ++y)
+            for (int x = 0; x < size.width; ++x)
+            {
+                const cv::Point2f n = ideal[static_cast<std::size_t>(y) * size.width + x];
+                const cv::Matx33d A(Rm(0, 0), Rm(0, 1), -n.x, Rm(1, 0), Rm(1, 1), -n.y, Rm(2, 0), Rm(2, 1), -1.0);
+                const cv::Vec3d s = A.solve(-t, cv::DECOMP_LU);
+                mapX.at<float>(y, x) = static_cast<float>(s[0] / square * 40 + 40);
+                mapY.at<float>(y, x) = static_cast<float>(s[1] / square * 40 + 40);
+            }
+        cv::Mat img;
+        cv::remap(board, img, mapX, mapY, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(255));
+        cv::imwrite((dir / "calibration" / ("board_" + std::to_string(k) + ".png")).string(), img);
+    }
+    std::cout << "wrote " << rotations.size() << " chessboard views to " << (dir / "calibration").string() << "\n";
+    return 0;
+}
+
 int check(const fs::path& dir, double maxRms, double maxBias)
 {
     const Dictionary truth = Dictionary::read((dir / "truth").string());
@@ -205,8 +252,9 @@ int main(int argc, char** argv)
     {
         const std::string mode = argc > 1 ? argv[1] : "";
         if (mode == "make" && argc >= 3) return make(argv[2], options(argc, argv, 3));
+        if (mode == "chessboards" && argc == 3) return chessboards(argv[2]);
         if (mode == "check" && argc == 5) return check(argv[2], std::stod(argv[3]), std::stod(argv[4]));
-        std::cerr << "Usage: makePivCase make DIR [-option value]... | check DIR maxRms maxBias\n";
+        std::cerr << "Usage: makePivCase make DIR [-option value]... | chessboards DIR | check DIR maxRms maxBias\n";
         return 2;
     }
     catch (const std::exception& e)

@@ -78,7 +78,7 @@ RunState readState(const fs::path& path)
     s.sampling = d.lookup<bool>("sampling");
     s.sampleStart = d.lookup<long>("sampleStart");
     const auto v = d.lookupOrDefault<std::vector<double>>("intervals", {});
-    for (std::size_t i = 0; i + 4 < v.size() + 0 && i + 5 <= v.size(); i += 5)
+    for (std::size_t i = 0; i + 5 <= v.size(); i += 5)
     {
         s.intervals.push_back({v[i], v[i + 1], v[i + 2], v[i + 3], v[i + 4]});
     }
@@ -308,7 +308,7 @@ int ChuteRun::execute(bool parallel)
 
     SteadyStateDetector detector(c.steady);
     for (const auto& f : state.intervals) detector.add(f);
-    FlowStatistics stats(packing.baseTop, material.density, chute.length, chute.width);
+    FlowStatistics stats(packing.baseTop, material.density);
 
     DatTable table({{"time", "s"}, {"meanVelocity", "m/s"}, {"velocityStd", "m/s"},
                     {"flowHeight", "m"}, {"kineticEnergy", "J"}});

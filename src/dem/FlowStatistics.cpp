@@ -10,9 +10,9 @@ namespace
 constexpr double pi = 3.14159265358979323846;
 }
 
-FlowStatistics::FlowStatistics(double baseTop, double density, double length, double width)
+FlowStatistics::FlowStatistics(double baseTop, double density)
 :
-    baseTop_(baseTop), density_(density), length_(length), width_(width)
+    baseTop_(baseTop), density_(density)
 {}
 
 double FlowStatistics::flowHeight(const ParticleArrays& a, double baseTop)

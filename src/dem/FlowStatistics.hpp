@@ -7,10 +7,9 @@ Description
       flow height     2 × volume-weighted mean height above baseTop (the height of a
                       uniform layer holding the same grains)
       kinetic energy  Σ ½ m |v|², averaged over samples
-    and the bulk solid fraction below 0.8 × flow height.
 
 Usage
-    gf::FlowStatistics stats(baseTop, density, length, width);
+    gf::FlowStatistics stats(baseTop, density);
     stats.addSample(arrays);
     gf::FlowInterval f = stats.finish(t);   // averages and starts a new interval
 \*---------------------------------------------------------------------------*/
@@ -25,17 +24,17 @@ namespace gf
 class FlowStatistics
 {
 public:
-    FlowStatistics(double baseTop, double density, double length, double width);
+    FlowStatistics(double baseTop, double density);
 
     void addSample(const ParticleArrays& a);
     std::size_t samples() const { return samples_; }
     FlowInterval finish(double endTime);
 
-    //- One sample's flow height [m] and mean velocity [m/s]
+    //- One sample's flow height [m]
     static double flowHeight(const ParticleArrays& a, double baseTop);
 
 private:
-    double baseTop_, density_, length_, width_;
+    double baseTop_, density_;
     std::size_t samples_ = 0;
     double sumVelocity_ = 0, sumVariance_ = 0, sumHeight_ = 0, sumEnergy_ = 0;
 };

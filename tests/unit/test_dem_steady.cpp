@@ -79,7 +79,7 @@ TEST(FlowStatistics, meanStdHeightAndEnergyOfFlowingGrains)
     a.radius = {r, r, r};
     a.x = {0, 0, baseTop + 1e-3, 0, 0, baseTop + 3e-3, 0, 0, 0.5e-3};
     a.v = {1.0, 0, 0, 3.0, 0, 0, 100, 0, 0};
-    gf::FlowStatistics s(baseTop, 2650, 1e-2, 1e-2);
+    gf::FlowStatistics s(baseTop, 2650);
     s.addSample(a);
     s.addSample(a);
     const gf::FlowInterval f = s.finish(0.25);

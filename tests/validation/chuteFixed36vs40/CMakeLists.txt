@@ -1,0 +1,20 @@
+# Steeper is faster: chuteFixed36 and chuteFixed40, shortened, both reach a steady state, and
+# at the same height above the base the 40° flow is faster. About 2 x 5 minutes of one core,
+# so labelled long (not in the 30-minute CI); run with `ctest -L long -R chuteFixed36vs40`.
+set(runCase ${PROJECT_SOURCE_DIR}/tests/validation/chuteFixed38/runCase.sh)
+set(tmp ${CMAKE_BINARY_DIR}/testTmp/validation/chuteFixed36vs40)
+foreach(slope 36 40)
+  add_test(NAME chuteFixed36vs40.run${slope}
+    COMMAND ${runCase} ${PROJECT_SOURCE_DIR}/cases/chuteFixed${slope} ${tmp}/chuteFixed${slope}
+            $<TARGET_FILE_DIR:demChuteFoam> ${PROJECT_SOURCE_DIR}
+            system/controlDict endTime "3 [s]"
+            system/controlDict sampleDuration "0.25 [s]"
+            system/controlDict writeInterval "0 [s]"
+            system/controlDict restartInterval "0 [s]")
+  set_tests_properties(chuteFixed36vs40.run${slope} PROPERTIES LABELS "validation;dem;long"
+    TIMEOUT 1200 FIXTURES_SETUP chuteFixed36vs40Run)
+endforeach()
+add_test(NAME chuteFixed36vs40.faster
+  COMMAND checkChuteFlow ${tmp}/chuteFixed36 -faster ${tmp}/chuteFixed40)
+set_tests_properties(chuteFixed36vs40.faster PROPERTIES LABELS "validation;dem;long" TIMEOUT 120
+  FIXTURES_REQUIRED chuteFixed36vs40Run)

@@ -277,3 +277,22 @@ TEST(PivCalibration, pairsSkipNanAndRefuseMismatchedBins)
     EXPECT_NEAR(d.lookup<double>("temperatureFactor"), 2.0, 1e-9);
     EXPECT_EQ(d.lookup<int>("points"), 2);
 }
+
+TEST(ProfileTables, plotScriptsUseTheRightColumns)
+{
+    // z zD43 samples vx ...: vx is column 4, zD43 column 2; T2D column 10
+    const std::string dem = ProfileTables::demPlot({"../dem/profiles.dat"}, {"dem"}, "p.png");
+    EXPECT_NE(dem.find("'../dem/profiles.dat' using 4:2"), std::string::npos) << dem;
+    EXPECT_NE(dem.find("using 10:2"), std::string::npos);
+    EXPECT_NE(dem.find("set output 'p.png'"), std::string::npos);
+    // PIV: u column 4, T column 8, Tcorrected column 14
+    const std::string piv = ProfileTables::pivPlot("profiles.dat", "../demSV1/profiles.dat", true,
+                                                   "p.png", "SV1");
+    EXPECT_NE(piv.find("'profiles.dat' using 4:2"), std::string::npos) << piv;
+    EXPECT_NE(piv.find("'profiles.dat' using 8:2"), std::string::npos);
+    EXPECT_NE(piv.find("'profiles.dat' using 14:2"), std::string::npos);
+    EXPECT_NE(piv.find("'../demSV1/profiles.dat' using 10:2"), std::string::npos);
+    const std::string map = ProfileTables::transientPlot("transient.dat", "t.png", "title");
+    EXPECT_NE(map.find("set logscale cb"), std::string::npos);
+    EXPECT_NE(map.find("using 1:3:($6 > 0 ? $6 : 1/0)"), std::string::npos);
+}

@@ -23,6 +23,15 @@ Description
 namespace gf
 {
 
+namespace
+{
+
+//- Cells around zero suppressed by disableAutocorrelation: the correlation peak
+//  of 3 px particles is still at 20 % of its height 2 cells out
+constexpr int autocorrelationRadius = 2;
+
+} // namespace
+
 MultiPassPiv::MultiPassPiv(const PivSettings& settings)
 :
     settings_(settings)
@@ -101,13 +110,18 @@ VectorField MultiPassPiv::correlatePass
                 field.flag[k] = VectorFlag::rejected;
                 continue;
             }
+            // What does not move correlates at zero displacement in pass 1 and,
+            // once the images are deformed by the predictor d, at -d: suppress there
             if (settings_.disableAutocorrelation)
             {
                 float lowest = plane[0];
                 for (float value : plane) lowest = std::min(lowest, value);
-                for (int dy = -1; dy <= 1; ++dy)
-                    for (int dx = -1; dx <= 1; ++dx)
-                        plane[(P / 2 + dy) * P + (P / 2 + dx)] = lowest;
+                const int r = autocorrelationRadius;
+                const int cx = P / 2 - static_cast<int>(std::lround(pu));
+                const int cy = P / 2 - static_cast<int>(std::lround(pv));
+                for (int y = std::max(0, cy - r); y <= std::min(P - 1, cy + r); ++y)
+                    for (int x = std::max(0, cx - r); x <= std::min(P - 1, cx + r); ++x)
+                        plane[y * P + x] = lowest;
             }
             const CorrelationPeak peak = CorrelationPeak::find(plane.data(), P);
             field.peakRatio[k] = peak.peakRatio();

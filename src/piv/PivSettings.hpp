@@ -15,7 +15,8 @@ Description
     deformation           | second (B only) | symmetric (A, B by half)   | second
                             (second: lower bias and RMS on our synthetic
                             tests, and half the interpolation work)
-    disableAutocorrelation| suppress the zero-displacement peak        | no
+    disableAutocorrelation| suppress the 5x5 cells where a pattern that| no
+                            does not move correlates (0, then -predictor)
     median{threshold, epsilon [px], neighbourhood 3|5}                 | 2, 0.1, 3
     stdThreshold          | global std filter, <= 0 disables           | 7
     peakRatioThreshold    | reject below, <= 1 disables                | 0

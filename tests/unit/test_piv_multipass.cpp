@@ -11,6 +11,7 @@ Description
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <regex>
 
@@ -190,6 +191,34 @@ TEST(PivMultiPass, TextureFreeImageGivesFlaggedVectorsNeverNaNValid)
             if (g.grid.windowX(i) >= 48) { EXPECT_NE(g.flag[k], VectorFlag::valid); }
             if (g.flag[k] == VectorFlag::valid) { EXPECT_TRUE(std::isfinite(g.u[k])); }
         }
+}
+
+TEST(PivMultiPass, DisableAutocorrelationIgnoresAStationaryPattern)
+{
+    // moving particles over a brighter pattern that does not move (a scratched window,
+    // a fixed reflection): the zero-displacement peak wins unless it is suppressed
+    const auto truth = [](double, double) { return std::pair{4.0, 0.0}; };
+    auto [a, b] = SyntheticImages(particles(12)).pair(128, 128, truth);
+    SyntheticImages::Options fixedOptions = particles(13);
+    fixedOptions.intensity = 1.2;
+    auto [fixedA, fixedB] = SyntheticImages(fixedOptions).pair(128, 128, [](double, double) { return std::pair{0.0, 0.0}; });
+    for (std::size_t k = 0; k < a.size(); ++k) { a.data()[k] += fixedA.data()[k]; b.data()[k] += fixedB.data()[k]; }
+    PivSettings s;
+    s.windowSizes = {32, 32};
+    s.medianTest = false;
+    s.stdThreshold = 0;
+    // fraction of the vectors within 0.5 px of the moving particles' displacement
+    auto right = [](const VectorField& f)
+    {
+        int good = 0;
+        for (std::size_t k = 0; k < f.size(); ++k) good += std::hypot(f.u[k] - 4.0, f.v[k]) < 0.5;
+        return static_cast<double>(good) / f.size();
+    };
+    const double plain = right(MultiPassPiv(s).process(a, b));
+    s.disableAutocorrelation = true;
+    const double suppressed = right(MultiPassPiv(s).process(a, b));
+    EXPECT_LT(plain, 0.2) << "the stationary pattern dominates";
+    EXPECT_GT(suppressed, 0.8);
 }
 
 TEST(PivMultiPass, ConfigurationErrorsAreClear)

@@ -79,9 +79,15 @@ void DisplacementPredictor::at(double x, double y, double& u, double& v) const
 
 void DisplacementPredictor::toPixels(int width, int height, PivImage& du, PivImage& dv) const
 {
-    du = PivImage(width, height);
-    dv = PivImage(width, height);
-    if (zero()) return;
+    // reuse the images of an earlier pass (no new pages to fault in)
+    if (du.width() != width || du.height() != height) du = PivImage(width, height);
+    if (dv.width() != width || dv.height() != height) dv = PivImage(width, height);
+    if (zero())
+    {
+        std::fill(du.data(), du.data() + du.size(), 0.0f);
+        std::fill(dv.data(), dv.data() + dv.size(), 0.0f);
+        return;
+    }
     // Column weights are the same for every row: compute them once.
     std::vector<int> i0s(width), i1s(width);
     std::vector<double> fxs(width);

@@ -202,15 +202,28 @@ float ImageDeformer::sample(const PivImage& in, double x, double y) const
     }
 }
 
+PivImage ImageDeformer::prepare(const PivImage& in) const
+{
+    return method_ == Interpolation::spline ? splineCoefficients(in) : in;
+}
+
 PivImage ImageDeformer::deform
 (
     const PivImage& in, const PivImage& du, const PivImage& dv, double fraction
 ) const
 {
-    const int w = in.width(), h = in.height();
+    return deformPrepared(prepare(in), du, dv, fraction);
+}
+
+PivImage ImageDeformer::deformPrepared
+(
+    const PivImage& source, const PivImage& du, const PivImage& dv, double fraction
+) const
+{
+    const int w = source.width(), h = source.height();
     PivImage out(w, h);
     const float f = static_cast<float>(fraction);
-    auto resample = [&](const PivImage& source, auto kernel)
+    auto resample = [&](auto kernel)
     {
         #pragma omp parallel for schedule(static)
         for (int y = 0; y < h; ++y)
@@ -227,13 +240,13 @@ PivImage ImageDeformer::deform
     switch (method_)
     {
         case Interpolation::spline:
-            resample(splineCoefficients(in), [](const PivImage& c, float x, float y) { return spline(c, x, y); });
+            resample([](const PivImage& c, float x, float y) { return spline(c, x, y); });
             break;
         case Interpolation::bicubic:
-            resample(in, [](const PivImage& c, float x, float y) { return bicubic(c, x, y); });
+            resample([](const PivImage& c, float x, float y) { return bicubic(c, x, y); });
             break;
         case Interpolation::bilinear:
-            resample(in, [](const PivImage& c, float x, float y) { return bilinear(c, x, y); });
+            resample([](const PivImage& c, float x, float y) { return bilinear(c, x, y); });
             break;
     }
     return out;

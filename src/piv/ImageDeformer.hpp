@@ -39,6 +39,15 @@ public:
         const PivImage& in, const PivImage& du, const PivImage& dv, double fraction
     ) const;
 
+    //- What the interpolation samples: the B-spline coefficients of `in`
+    //  (spline) or `in` itself. Made once per image, reused by every pass.
+    PivImage prepare(const PivImage& in) const;
+    //- deform() from a prepared image
+    PivImage deformPrepared
+    (
+        const PivImage& prepared, const PivImage& du, const PivImage& dv, double fraction
+    ) const;
+
     //- One sample at a real position (edge pixels repeated outside)
     float sample(const PivImage& in, double x, double y) const;
 

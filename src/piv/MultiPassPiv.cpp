@@ -179,6 +179,11 @@ VectorField MultiPassPiv::process(const PivImage& a, const PivImage& b, const Pi
     passFields_.clear();
 
     const ImageDeformer deformer(settings_.interpolation);
+    const double fa = settings_.symmetricDeformation ? -0.5 : 0.0;
+    const double fb = settings_.symmetricDeformation ? 0.5 : 1.0;
+    // the interpolation's view of A and B (B-spline coefficients), made once per pair
+    PivImage preparedA, preparedB;
+    PivImage du, dv;
     DisplacementPredictor predictor;
     for (std::size_t p = 0; p < settings_.windowSizes.size(); ++p)
     {
@@ -189,14 +194,13 @@ VectorField MultiPassPiv::process(const PivImage& a, const PivImage& b, const Pi
         }
         else
         {
-            PivImage du, dv;
             predictor.toPixels(a.width(), a.height(), du, dv);
-            const double fa = settings_.symmetricDeformation ? -0.5 : 0.0;
-            const double fb = settings_.symmetricDeformation ? 0.5 : 1.0;
-            const PivImage b2 = deformer.deform(b, du, dv, fb);
+            if (preparedB.empty()) preparedB = deformer.prepare(b);
+            const PivImage b2 = deformer.deformPrepared(preparedB, du, dv, fb);
             if (fa != 0.0)
             {
-                const PivImage a2 = deformer.deform(a, du, dv, fa);
+                if (preparedA.empty()) preparedA = deformer.prepare(a);
+                const PivImage a2 = deformer.deformPrepared(preparedA, du, dv, fa);
                 field = correlatePass(a2, b2, mask, settings_.windowSizes[p], predictor);
             }
             else

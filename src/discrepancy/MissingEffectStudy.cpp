@@ -263,6 +263,11 @@ StudyReport MissingEffectStudy::run()
     const Eigen::Index n = measured_.size();
     const Eigen::Index p = Eigen::Index(retune_.size());
     const auto L = choleskyL_.triangularView<Eigen::Lower>();
+    // whitened columns (a matrix without columns stays as it is)
+    auto Ls = [&L](const Eigen::MatrixXd& X) -> Eigen::MatrixXd
+    {
+        return X.cols() ? Eigen::MatrixXd(L.solve(X)) : X;
+    };
 
     // 1. baseline and re-tuning
     Eigen::VectorXd theta0(p);
@@ -285,7 +290,7 @@ StudyReport MissingEffectStudy::run()
     }
     const Eigen::MatrixXd S = structureBasis(layout_, settings_.structureDegree);
     const Eigen::VectorXd rw = L.solve(measured_ - base.model);
-    const Eigen::MatrixXd Jw0 = L.solve(base.J), Sw0 = L.solve(S);
+    const Eigen::MatrixXd Jw0 = Ls(base.J), Sw0 = Ls(S);
 
     // secant signatures: a second probe at the size the first one fits (with the
     // baseline re-tuned by one chord step), when that is far from the probe step, so
@@ -295,7 +300,7 @@ StudyReport MissingEffectStudy::run()
     std::vector<double> secantSize(K, 0.0);
     for (int pass = 0; settings_.secantProbes && pass < 2; ++pass)
     {
-        const GapStatistics current = GapStatistics::compute(rw, Jw0, Sw0, L.solve(G));
+        const GapStatistics current = GapStatistics::compute(rw, Jw0, Sw0, Ls(G));
         for (std::size_t c = 0; c < K; ++c)
         {
             const Effect& e = *expressible_[c];
@@ -324,7 +329,7 @@ StudyReport MissingEffectStudy::run()
             secantSize[c] = size;
         }
     }
-    GapStatistics stats = GapStatistics::compute(rw, Jw0, Sw0, L.solve(G));
+    GapStatistics stats = GapStatistics::compute(rw, Jw0, Sw0, Ls(G));
     const NullCalibration null(noise_, base.J, S, G, settings_.nullSamples, settings_.seed);
 
     // candidates that pass the significance test with a valid sign are refined by a
@@ -407,7 +412,7 @@ StudyReport MissingEffectStudy::run()
     report.modelAfter = after;
     report.chi2Before = wBefore.squaredNorm();
     report.chi2After = wAfter.squaredNorm();
-    const Eigen::MatrixXd Jw = L.solve(base.J), Sw = L.solve(S);
+    const Eigen::MatrixXd Jw = Ls(base.J), Sw = Ls(S);
     const Eigen::MatrixXd none(n, 0);
     report.structureBefore = GapStatistics::compute(wBefore, Jw, Sw, none).structure;
     report.structureAfter = GapStatistics::compute(wAfter, Jw, Sw, none).structure;

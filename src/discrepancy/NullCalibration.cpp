@@ -17,6 +17,7 @@ Eigen::MatrixXd whiten(const Eigen::MatrixXd& covariance, const Eigen::MatrixXd&
     {
         throw Error("noise covariance is not positive definite");
     }
+    if (A.cols() == 0) return A;
     return llt.matrixL().solve(A);
 }
 
@@ -37,7 +38,7 @@ NullCalibration::NullCalibration
         const NoiseCovariance estimate = noise.simulate(rng, e);
         Eigen::MatrixXd all(n, 1 + Jraw.cols() + Sraw.cols() + Graw.cols());
         all << e, Jraw, Sraw, Graw;
-        const Eigen::MatrixXd w = whiten(estimate.matrix, all);
+        const Eigen::MatrixXd w = whiten(estimate.matrix, all);   // never without columns
         const GapStatistics g = GapStatistics::compute
         (
             w.col(0), w.middleCols(1, Jraw.cols()),

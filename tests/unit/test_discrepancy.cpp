@@ -370,3 +370,30 @@ TEST(MissingEffectStudy, StopsAtItsRunBudget)
     EXPECT_NEAR(report.fit.size, 0.03, 0.003);
     EXPECT_LT(report.chi2After, 0.2*report.chi2Before);
 }
+
+
+TEST(MissingEffectStudy, WithoutRetuningOrCandidates)
+{
+    MuIProperties truth = chute();
+    truth.pivTemperatureLoss = 0.3;
+    ContinuumModel truthModel(truth);
+    const ChuteObservables a = truthModel.run({});
+    ChuteObservables b = a;
+    for (std::size_t k = 0; k < b.u.size(); ++k)
+    {
+        b.u[k] *= 1.0 + 0.01*((k % 2) ? 1 : -1);
+        b.T[k] *= 1.0 + 0.03*((k % 3) ? 1 : -1);
+    }
+    const ObservableLayout layout = ObservableLayout::forMeasured({"velocity", "temperature"}, a, 1.5*d);
+    const ReplicateNoiseModel noise(layout, a, b);
+    ContinuumModel model(chute());
+    StudySettings settings;
+    settings.nullSamples = 50;
+    const StudyReport named = MissingEffectStudy(model, layout, a, noise, {},
+                                                 {"pivSpatialAveraging"}, settings).run();
+    EXPECT_EQ(named.verdict.effect, "pivSpatialAveraging") << named.verdict.message;
+    EXPECT_NEAR(named.fit.size, 0.3, 0.01);
+    // no candidates: the gap is detected but nothing can be named
+    const StudyReport none = MissingEffectStudy(model, layout, a, noise, {}, {}, settings).run();
+    EXPECT_EQ(none.verdict.kind, "unexplained") << none.verdict.message;
+}

@@ -49,6 +49,18 @@ grep -q '2 pairs (2 computed' '${ranksDir}/log.rank1' && [ $(grep -c DataSet '${
 '$<TARGET_FILE:makePivCase>' check '${ranksDir}' 0.05 0.02")
 set_tests_properties(pivSynthetic.ranks PROPERTIES LABELS "${labels}" TIMEOUT 120)
 
+# pairing and frame range: 5 images give 4 time-resolved pairs, 2 pairwise (0-1, 2-3), and
+# -start 1 -end 3 gives (1-2, 2-3), written as 000001.vti and 000002.vti
+set(rangeDir ${root}/range)
+add_test(NAME pivSynthetic.range
+  COMMAND sh -c "rm -rf '${rangeDir}' && '$<TARGET_FILE:makePivCase>' make '${rangeDir}' -flow uniform -u 1 -v 0 -windows '32' -images 5 -width 96 -height 64 >/dev/null && \
+'$<TARGET_FILE:pivFoam>' -case '${rangeDir}' -pairing pairwise | grep -q '2 pairs (2 computed' && ls '${rangeDir}/piv/SV1' | tr '\\n' ' ' | grep -q '^000000.vti 000002.vti piv.pvd' && \
+rm -rf '${rangeDir}/piv' && '$<TARGET_FILE:pivFoam>' -case '${rangeDir}' -start 1 -end 3 | grep -q '2 pairs (2 computed' && \
+ls '${rangeDir}/piv/SV1' | tr '\\n' ' ' | grep -q '^000001.vti 000002.vti piv.pvd' && \
+rm -rf '${rangeDir}/piv' && '$<TARGET_FILE:pivFoam>' -case '${rangeDir}' -stride 2 | grep -q '2 pairs (2 computed' && \
+ls '${rangeDir}/piv/SV1' | tr '\\n' ' ' | grep -q '^000000.vti 000002.vti piv.pvd'")
+set_tests_properties(pivSynthetic.range PROPERTIES LABELS "${labels}" TIMEOUT 60)
+
 # warnings of paper section 2.4: first window below 4 d43, and below 4x the largest displacement
 add_test(NAME pivSynthetic.warnD43
   COMMAND sh -c "rm -rf '${root}/warnD43' && cp -r '${root}/uniform' '${root}/warnD43' && rm -rf '${root}/warnD43/piv' && \

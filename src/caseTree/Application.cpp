@@ -2,12 +2,27 @@
 
 #include "caseDict/Error.hpp"
 
+#include <atomic>
 #include <cstdio>
 #include <iostream>
 #include <unistd.h>
 
 namespace gf
 {
+
+namespace
+{
+
+// A progress bar drawn on a terminal without its newline yet: end it before other output
+std::atomic<bool> barPending{false};
+
+void endPendingBar()
+{
+    if (barPending.exchange(false)) std::cout << std::endl;
+}
+
+} // namespace
+
 
 Log::Log(std::string executable)
 :
@@ -16,11 +31,14 @@ Log::Log(std::string executable)
 
 void Log::info(const std::string& line) const
 {
-    if (!quiet) std::cout << line << std::endl;
+    if (quiet) return;
+    endPendingBar();
+    std::cout << line << std::endl;
 }
 
 void Log::warning(const std::string& line) const
 {
+    endPendingBar();
     std::cerr << executable_ << ": warning: " << line << std::endl;
 }
 
@@ -34,6 +52,7 @@ Progress::Sink Log::progressSink() const
         if (terminal)
         {
             std::cout << "\r\033[K" << line << (final ? "\n" : "") << std::flush;
+            barPending = !final;
         }
         else
         {
@@ -68,11 +87,13 @@ int runApplication(const ArgSpec& spec, int argc, char** argv,
     }
     catch (const Error& e)
     {
+        endPendingBar();
         std::cerr << spec.executable() << ": " << e.what() << std::endl;
         return 1;
     }
     catch (const std::exception& e)
     {
+        endPendingBar();
         std::cerr << spec.executable() << ": error: " << e.what() << std::endl;
         return 1;
     }

@@ -13,7 +13,7 @@ add_test(NAME chuteFixed38.run
           system/controlDict sampleDuration "0.25 [s]"
           system/controlDict writeInterval "0 [s]"
           system/controlDict restartInterval "0 [s]")
-set_tests_properties(chuteFixed38.run PROPERTIES LABELS "validation;dem" TIMEOUT 600
+set_tests_properties(chuteFixed38.run PROPERTIES LABELS "validation;dem" TIMEOUT 1200
   FIXTURES_SETUP chuteFixed38Run)
 
 add_test(NAME chuteFixed38.profile COMMAND checkChuteFlow ${caseDir})

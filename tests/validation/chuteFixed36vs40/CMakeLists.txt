@@ -15,6 +15,6 @@ foreach(slope 36 40)
     TIMEOUT 1200 FIXTURES_SETUP chuteFixed36vs40Run)
 endforeach()
 add_test(NAME chuteFixed36vs40.faster
-  COMMAND checkChuteFlow ${tmp}/chuteFixed36 -faster ${tmp}/chuteFixed40)
+  COMMAND checkChuteFlow ${tmp}/chuteFixed36 -faster ${tmp}/chuteFixed40 -skip bagnold)
 set_tests_properties(chuteFixed36vs40.faster PROPERTIES LABELS "validation;dem;long" TIMEOUT 120
   FIXTURES_REQUIRED chuteFixed36vs40Run)

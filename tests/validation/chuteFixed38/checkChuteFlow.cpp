@@ -12,10 +12,12 @@ Description
 
 Usage
     checkChuteFlow CASE [-minR2 0.95] [-solidFraction 0.50 0.62] [-faster CASE2]
+                   [-skip monotonic|bagnold|solidFraction]...
 \*---------------------------------------------------------------------------*/
 #include "caseDict/Dictionary.hpp"
 #include "dem/FrameFile.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -118,12 +120,18 @@ int main(int argc, char** argv)
     }
     double minR2 = 0.95, phiLo = 0.50, phiHi = 0.62;
     std::string faster;
+    std::vector<std::string> skipped;
+    auto checked = [&skipped](const std::string& name)
+    {
+        return std::find(skipped.begin(), skipped.end(), name) == skipped.end();
+    };
     for (int i = 2; i < argc; ++i)
     {
         const std::string a = argv[i];
         if (a == "-minR2" && i + 1 < argc) minR2 = std::atof(argv[++i]);
         else if (a == "-solidFraction" && i + 2 < argc) { phiLo = std::atof(argv[++i]); phiHi = std::atof(argv[++i]); }
         else if (a == "-faster" && i + 1 < argc) faster = argv[++i];
+        else if (a == "-skip" && i + 1 < argc) skipped.push_back(argv[++i]);
         else { std::cerr << "checkChuteFlow: unknown option " << a << "\n"; return 2; }
     }
     try
@@ -147,7 +155,7 @@ int main(int argc, char** argv)
         const double baseRatio = vMax > 0 ? p.v[0]/vMax : 1;
         std::cout << "velocity: max " << vMax << " m/s, lowest bin " << p.v[0] << " m/s ("
                   << 100*baseRatio << " % of max), monotonic " << (monotonic ? "yes" : "no") << '\n';
-        if (!monotonic || !(vMax > 0.05) || !(baseRatio < 0.2)) ok = false;
+        if (checked("monotonic") && (!monotonic || !(vMax > 0.05) || !(baseRatio < 0.2))) ok = false;
         // Bagnold fit, h searched around the flow height
         double bestR2 = -1, bestH = 0, bestA = 0;
         for (double h = 0.6*p.height; h <= 1.4*p.height; h += 0.01*p.height)
@@ -158,7 +166,7 @@ int main(int argc, char** argv)
         }
         std::cout << "Bagnold fit: h " << bestH/p.d43 << " d43, A " << bestA << ", R^2 " << bestR2
                   << " (>= " << minR2 << ")\n";
-        if (!(bestR2 >= minR2)) ok = false;
+        if (checked("bagnold") && !(bestR2 >= minR2)) ok = false;
         double phiSum = 0; int nPhi = 0;
         for (std::size_t b = 0; b < p.z.size(); ++b)
         {
@@ -166,7 +174,7 @@ int main(int argc, char** argv)
         }
         const double phiBulk = nPhi ? phiSum/nPhi : 0;
         std::cout << "bulk solid fraction " << phiBulk << " (in [" << phiLo << ", " << phiHi << "])\n";
-        if (!(phiBulk >= phiLo && phiBulk <= phiHi)) ok = false;
+        if (checked("solidFraction") && !(phiBulk >= phiLo && phiBulk <= phiHi)) ok = false;
         if (!faster.empty())
         {
             const Profile q = profile(faster);

@@ -1,4 +1,5 @@
 #include "imaging/SideViewSequence.hpp"
+#include "caseTree/Format.hpp"
 
 #include "caseDict/Error.hpp"
 #include "caseTree/VtkWriter.hpp"
@@ -52,14 +53,6 @@ std::string truthName(long index)
     char name[40];
     std::snprintf(name, sizeof(name), "%06ld.vti", index);
     return name;
-}
-
-std::string formatNumber(double value)
-{
-    std::ostringstream out;
-    out.precision(10);
-    out << value;
-    return out.str();
 }
 
 //- DEM sampling rate from the frame times; 0 for a single frame

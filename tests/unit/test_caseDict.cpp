@@ -13,6 +13,8 @@ Usage
 #include "caseDict/Error.hpp"
 #include "caseDict/Units.hpp"
 
+#include "TestSupport.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,90 +26,21 @@ Usage
 #include <vector>
 
 namespace fs = std::filesystem;
+using namespace gf::test;
 
 namespace
 {
 
 constexpr double pi = 3.14159265358979323846;
 
-// Text matchers in the spirit of gmock's (gmock is not installed with libgtest-dev)
-struct TextMatcher
-{
-    std::function<bool(const std::string&)> matches;
-    std::string description;
-};
-
-TextMatcher Eq(const std::string& expected)
-{
-    return {[=](const std::string& s) { return s == expected; }, "is \"" + expected + "\""};
-}
-
-TextMatcher HasSubstr(const std::string& part)
-{
-    return {[=](const std::string& s) { return s.find(part) != std::string::npos; },
-            "contains \"" + part + "\""};
-}
-
-TextMatcher ContainsRegex(const std::string& pattern)
-{
-    return {[=](const std::string& s) { return std::regex_search(s, std::regex(pattern)); },
-            "matches /" + pattern + "/"};
-}
-
-TextMatcher AllOf(const TextMatcher& a, const TextMatcher& b)
-{
-    return {[=](const std::string& s) { return a.matches(s) && b.matches(s); },
-            a.description + " and " + b.description};
-}
-
-template<class... More>
-TextMatcher AllOf(const TextMatcher& a, const TextMatcher& b, const More&... more)
-{
-    return AllOf(AllOf(a, b), more...);
-}
-
-#define EXPECT_TEXT(text, matcher)                                                   \
-    do                                                                               \
-    {                                                                                \
-        const std::string text_ = (text);                                            \
-        const TextMatcher matcher_ = (matcher);                                      \
-        EXPECT_TRUE(matcher_.matches(text_))                                         \
-            << "text:     " << text_ << "\nexpected: " << matcher_.description;      \
-    } while (false)
-
-//- Run `statement`, require a gf::Error and match its what() against `matcher`
-#define EXPECT_GF_ERROR(statement, matcher)                                          \
-    do                                                                               \
-    {                                                                                \
-        bool thrown_ = false;                                                        \
-        std::string what_;                                                           \
-        try { statement; }                                                           \
-        catch (const gf::Error& error_) { thrown_ = true; what_ = error_.what(); }   \
-        EXPECT_TRUE(thrown_) << "no gf::Error from: " #statement;                    \
-        if (thrown_) { EXPECT_TEXT(what_, matcher); }                                \
-    } while (false)
-
 gf::Dictionary parse(const std::string& text, const std::string& file = "system/pivDict")
 {
     return gf::Dictionary::parse(text, file);
 }
 
-//- A fresh folder per test under GF_TEST_TMP/caseDict/<test name>
 fs::path testDir()
 {
-    const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path dir = fs::path(GF_TEST_TMP) / "caseDict"
-                       / (std::string(info->test_suite_name()) + "." + info->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
-void writeFile(const fs::path& path, const std::string& text)
-{
-    fs::create_directories(path.parent_path());
-    std::ofstream out(path, std::ios::binary);
-    out << text;
+    return gf::test::testDir("caseDict");
 }
 
 const std::string foamHeader =

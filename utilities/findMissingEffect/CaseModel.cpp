@@ -3,6 +3,7 @@ Description
     gf::CaseModel (see the header).
 \*---------------------------------------------------------------------------*/
 #include "CaseModel.hpp"
+#include "caseTree/Format.hpp"
 
 #include "caseDict/Error.hpp"
 #include "caseTree/DatWriter.hpp"
@@ -37,13 +38,6 @@ std::string changesText(const ParameterValues& values)
     s << "// findMissingEffect: entries changed from the model case\n";
     s << std::setprecision(17);
     for (const auto& [key, value] : values) s << "\"" << key << "\" " << value << ";\n";
-    return s.str();
-}
-
-std::string formatted(double value)
-{
-    std::ostringstream s;
-    s << std::setprecision(17) << value;
     return s.str();
 }
 
@@ -107,7 +101,7 @@ void CaseModel::copyCase(const fs::path& source, const fs::path& target, const P
     {
         const auto [file, entry] = splitKey(key);
         const fs::path path = target / file;
-        const std::string edited = setEntryInText(readTextFile(path), path.string(), entry, formatted(value));
+        const std::string edited = setEntryInText(readTextFile(path), path.string(), entry, formatNumber(value, 17));
         Dictionary::parse(edited, path.string());
         atomicWriteText(path, edited);
     }
@@ -156,7 +150,7 @@ ChuteObservables CaseModel::evaluate(const ParameterValues& values)
     if (log) log("run " + name.str() + ": " + (values.empty() ? std::string("baseline") : [&]
     {
         std::string list;
-        for (const auto& [k, v] : values) list += (list.empty() ? "" : ", ") + k + " " + formatted(v);
+        for (const auto& [k, v] : values) list += (list.empty() ? "" : ", ") + k + " " + formatNumber(v, 17);
         return list;
     }()));
     return ChuteObservables::fromTable(DatTable::read(dir / profiles_), velocityColumn_, temperatureColumn_);

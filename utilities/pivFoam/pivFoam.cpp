@@ -23,24 +23,13 @@ Usage
     mpirun -np 4 pivFoam -case cases/chuteFixed38 -parallel    (ranks split the pairs)
 \*---------------------------------------------------------------------------*/
 #include "caseTree/Application.hpp"
+#include "caseTree/Format.hpp"
 #include "piv/PivCase.hpp"
 
 #include <cstdio>
 #include <tuple>
 
 using namespace gf;
-
-namespace
-{
-
-std::string fixed(double value, int decimals)
-{
-    char text[64];
-    std::snprintf(text, sizeof(text), "%.*f", decimals, value);
-    return text;
-}
-
-} // namespace
 
 int main(int argc, char** argv)
 {
@@ -87,16 +76,16 @@ int main(int argc, char** argv)
                      + std::to_string(v.computed) + " computed, " + std::to_string(v.skipped)
                      + " already done), windows " + windows + " px, " + std::to_string(v.nx)
                      + " x " + std::to_string(v.nz) + " vectors, "
-                     + fixed(100.0 * v.validFraction, 1) + " % valid");
+                     + formatFixed(100.0 * v.validFraction, 1) + " % valid");
             if (v.undistorted)
             {
                 log.info("view " + v.name + ": frames undistorted with the lens model of constant/cameraProperties");
             }
             if (v.computed > 0)
             {
-                log.info("view " + v.name + ": " + fixed(v.seconds / v.computed, 3)
-                         + " s per pair (" + fixed(v.pivSeconds / v.computed, 3)
-                         + " s correlation chain, " + fixed(v.pivCpuSeconds / v.computed, 3)
+                log.info("view " + v.name + ": " + formatFixed(v.seconds / v.computed, 3)
+                         + " s per pair (" + formatFixed(v.pivSeconds / v.computed, 3)
+                         + " s correlation chain, " + formatFixed(v.pivCpuSeconds / v.computed, 3)
                          + " s CPU) on " + std::to_string(v.width) + " x "
                          + std::to_string(v.height) + " px");
             }

@@ -19,23 +19,12 @@ Usage
     renderSideViews -case cases/chuteFixed38 -view SV1 -truth
 \*---------------------------------------------------------------------------*/
 #include "caseTree/Application.hpp"
+#include "caseTree/Format.hpp"
 #include "imaging/SideViewSequence.hpp"
 
 #include <cstdio>
 
 using namespace gf;
-
-namespace
-{
-
-std::string fixed(double value, int decimals)
-{
-    char text[64];
-    std::snprintf(text, sizeof(text), "%.*f", decimals, value);
-    return text;
-}
-
-} // namespace
 
 int main(int argc, char** argv)
 {
@@ -65,19 +54,19 @@ int main(int argc, char** argv)
         for (const CameraView& v : s.views)
         {
             log.info("view " + v.name + ": " + std::to_string(v.nx) + " x " + std::to_string(v.nz)
-                     + " px at " + fixed(v.pixelSize*1e3, 4) + " mm/px, wall "
+                     + " px at " + formatFixed(v.pixelSize*1e3, 4) + " mm/px, wall "
                      + CameraView::wallName(v.wall) + ", depth of field "
-                     + fixed(v.depthOfField*1e3, 4) + " mm, " + fixed(v.frameRate, 3) + " Hz");
+                     + formatFixed(v.depthOfField*1e3, 4) + " mm, " + formatFixed(v.frameRate, 3) + " Hz");
         }
         log.info(std::to_string(s.images) + " images per view from " + std::to_string(s.framesAvailable)
                  + " frames (every " + std::to_string(s.stride) + ", DEM sampling "
-                 + fixed(s.samplingRate, 3) + " Hz), " + fixed(s.meanDrawn, 1) + " grains drawn per image");
+                 + formatFixed(s.samplingRate, 3) + " Hz), " + formatFixed(s.meanDrawn, 1) + " grains drawn per image");
         const double perImage = s.images > 0 ? 1.0/s.images : 0.0;
-        log.info("time " + fixed(s.wallSeconds, 3) + " s on " + std::to_string(s.threads)
-                 + " threads, " + fixed(s.wallSeconds > 0 ? s.images/s.wallSeconds : 0.0, 2)
-                 + " frames/s; per frame (thread time) read " + fixed(1e3*s.readSeconds*perImage, 2)
-                 + " ms, render " + fixed(1e3*s.renderSeconds*perImage, 2)
-                 + " ms, write " + fixed(1e3*s.writeSeconds*perImage, 2) + " ms");
+        log.info("time " + formatFixed(s.wallSeconds, 3) + " s on " + std::to_string(s.threads)
+                 + " threads, " + formatFixed(s.wallSeconds > 0 ? s.images/s.wallSeconds : 0.0, 2)
+                 + " frames/s; per frame (thread time) read " + formatFixed(1e3*s.readSeconds*perImage, 2)
+                 + " ms, render " + formatFixed(1e3*s.renderSeconds*perImage, 2)
+                 + " ms, write " + formatFixed(1e3*s.writeSeconds*perImage, 2) + " ms");
         return 0;
     });
 }

@@ -1,0 +1,24 @@
+/*---------------------------------------------------------------------------*\
+Description
+    Numbers as text, for logs, dictionaries and generated inputs: one place for
+    the formats so that every stage writes numbers the same way.
+
+Usage
+    gf::formatNumber(2.3148e-6)        // "2.3148e-06" (10 significant digits)
+    gf::formatNumber(1.0/3.0, 17)      // round-trip exact
+    gf::formatFixed(84.2, 1)           // "84.2"
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include <string>
+
+namespace gf
+{
+
+//- Shortest of fixed/scientific with `significant` digits (as std::ostream does)
+std::string formatNumber(double value, int significant = 10);
+
+//- Fixed notation with `decimals` digits after the point
+std::string formatFixed(double value, int decimals);
+
+} // namespace gf

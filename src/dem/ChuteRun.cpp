@@ -206,6 +206,10 @@ int ChuteRun::execute(bool parallel)
     const ChuteGeometry& chute = *m.chute;
     const DemControls& c = *m.controls;
     const double framePeriod = 1.0/c.frameRate;
+    if (parallel && !LammpsSession::parallelBuild())
+    {
+        throw Error("-parallel needs a build with GF_WITH_MPI=ON");
+    }
     const auto resume = m.newestRestart();
 
     // LAMMPS paths are relative to the case folder, so that dem/in.lammps replays there

@@ -7,6 +7,7 @@ src=$1; dest=$2; bin=$3; top=$4; shift 4
 rm -rf "$dest"; mkdir -p "$(dirname "$dest")"; cp -r "$src" "$dest"
 # this build's executables first; listing the project's build/bin stops etc/bashrc prepending it
 export PATH="$bin:$top/build/bin:$PATH"
+export GF_PROJECT_DIR="$top"
 cd "$dest" || exit 1
 # the copy lives outside cases/: point its scripts at the project's RunFunctions
 sed -i "s|\.\./\.\./bin/RunFunctions|$top/bin/RunFunctions|" Allrun Allclean

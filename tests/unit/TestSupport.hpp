@@ -110,6 +110,21 @@ inline std::filesystem::path testDir(const std::string& library)
     return dir;
 }
 
+//- Run `f`, require a gf::Error whose one-line message matches the regex `pattern`
+inline void expectErrorMatching(const std::function<void()>& f, const std::string& pattern)
+{
+    try
+    {
+        f();
+        ADD_FAILURE() << "no gf::Error thrown (expected /" << pattern << "/)";
+    }
+    catch (const gf::Error& e)
+    {
+        EXPECT_TRUE(std::regex_search(std::string(e.what()), std::regex(pattern)))
+            << "message:  " << e.what() << "\nexpected: /" << pattern << "/";
+    }
+}
+
 inline void writeFile(const std::filesystem::path& path, const std::string& text)
 {
     std::filesystem::create_directories(path.parent_path());

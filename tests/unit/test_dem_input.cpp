@@ -11,12 +11,16 @@ Description
 #include "granular/ChuteGeometry.hpp"
 #include "granular/Material.hpp"
 
+#include "TestSupport.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <regex>
 #include <set>
 #include <sstream>
+
+using gf::test::expectErrorMatching;
 
 namespace
 {
@@ -75,21 +79,6 @@ std::multiset<std::string> words(const std::string& text)
         for (std::string word; l >> word;) w.insert(word);
     }
     return w;
-}
-
-template<class F>
-void expectError(F f, const std::string& pattern)
-{
-    try
-    {
-        f();
-        ADD_FAILURE() << "no gf::Error thrown (expected /" << pattern << "/)";
-    }
-    catch (const gf::Error& e)
-    {
-        EXPECT_TRUE(std::regex_search(std::string(e.what()), std::regex(pattern)))
-            << "message: " << e.what() << "\nexpected: /" << pattern << "/";
-    }
 }
 
 } // namespace
@@ -153,7 +142,7 @@ TEST(DemControls, timeStepFromRayleighFractionDividesTheFramePeriod)
 
 TEST(DemControls, frameRateNotAMultipleOfTheTimeStepIsAnError)
 {
-    expectError([] { setup("", "timeStep 2.1e-6 [s];"); },
+    expectErrorMatching([] { setup("", "timeStep 2.1e-6 [s];"); },
                 "system/demDict.*timeStep.*not a multiple");
     // 1/1800 s = 250 x 2.2222 µs is accepted
     EXPECT_EQ(setup("", "timeStep 2.222222222222e-6 [s];").controls.stepsPerFrame, 250);
@@ -161,9 +150,9 @@ TEST(DemControls, frameRateNotAMultipleOfTheTimeStepIsAnError)
 
 TEST(DemControls, badRunControlNamesFileAndKeyword)
 {
-    expectError([] { setup("", "", "sampleDuration 5 [s];"); }, "controlDict.*sampleDuration");
-    expectError([] { setup("", "steadyState { tolerance -1; }"); }, "demDict.*tolerance");
-    expectError([] { setup("", "fillFraction 0.6;"); }, "demDict.*fillFraction");
+    expectErrorMatching([] { setup("", "", "sampleDuration 5 [s];"); }, "controlDict.*sampleDuration");
+    expectErrorMatching([] { setup("", "steadyState { tolerance -1; }"); }, "demDict.*tolerance");
+    expectErrorMatching([] { setup("", "fillFraction 0.6;"); }, "demDict.*fillFraction");
 }
 
 TEST(ChutePacking, baseLayerAndFlowGrainsWithoutOverlap)

@@ -8,6 +8,8 @@ Description
 #include "granular/Material.hpp"
 #include "granular/ParticleSizeDistribution.hpp"
 
+#include "TestSupport.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,24 +18,10 @@ Description
 
 using gf::ParticleSizeDistribution;
 
+using gf::test::expectErrorMatching;
+
 namespace
 {
-
-// Run `f`, expect a gf::Error whose text matches `pattern`
-template<class F>
-void expectError(F f, const std::string& pattern)
-{
-    try
-    {
-        f();
-        ADD_FAILURE() << "no gf::Error thrown (expected /" << pattern << "/)";
-    }
-    catch (const gf::Error& e)
-    {
-        EXPECT_TRUE(std::regex_search(std::string(e.what()), std::regex(pattern)))
-            << "message: " << e.what() << "\nexpected: /" << pattern << "/";
-    }
-}
 
 const char* chuteText = R"(
 slope 38 [deg];
@@ -102,9 +90,9 @@ TEST(ParticleSizeDistribution, fractionsNotSummingToOneNameFileAndKeyword)
     const auto dict = gf::Dictionary::parse(
         "psd { type histogram; diameters (0.5 0.8 1.2) [mm]; volumeFractions (0.3 0.5); }",
         "constant/granularProperties");
-    expectError([&] { ParticleSizeDistribution::fromDict(dict.subDict("psd")); },
+    expectErrorMatching([&] { ParticleSizeDistribution::fromDict(dict.subDict("psd")); },
                 "sum to 0.8");
-    expectError([&] { ParticleSizeDistribution::fromDict(dict.subDict("psd")); },
+    expectErrorMatching([&] { ParticleSizeDistribution::fromDict(dict.subDict("psd")); },
                 "constant/granularProperties");
 }
 
@@ -139,10 +127,10 @@ TEST(Material, badValuesNameTheKeyword)
 {
     auto dict = gf::Dictionary::parse(std::string(materialText) + "restitution 1.5;",
                                       "granularProperties");
-    expectError([&] { gf::Material::fromDict(dict); }, "restitution");
+    expectErrorMatching([&] { gf::Material::fromDict(dict); }, "restitution");
     auto dict2 = gf::Dictionary::parse(std::string(materialText) + "contactModel hooky;",
                                        "granularProperties");
-    expectError([&] { gf::Material::fromDict(dict2); }, "hertz.*hooke|hooke.*hertz");
+    expectErrorMatching([&] { gf::Material::fromDict(dict2); }, "hertz.*hooke|hooke.*hertz");
 }
 
 TEST(ChuteGeometry, lengthsInD43AndTheSizeSwitch)
@@ -167,7 +155,7 @@ TEST(ChuteGeometry, slopeOutsideZeroToSixtyIsAnError)
     {
         auto dict = gf::Dictionary::parse(std::string(chuteText) + "slope " + slope + ";",
                                           "constant/chuteProperties");
-        expectError([&] { gf::ChuteGeometry::fromDict(dict, 875.4e-6, 1.5e-3); },
+        expectErrorMatching([&] { gf::ChuteGeometry::fromDict(dict, 875.4e-6, 1.5e-3); },
                     "chuteProperties.*slope.*outside \\(0, 60\\) deg");
     }
 }
@@ -177,6 +165,6 @@ TEST(ChuteGeometry, basePsdLargerThanTheDomainIsAnError)
     auto dict = gf::Dictionary::parse(std::string(chuteText)
         + "substrate { type fixed; psd { type logNormal; d43 5 [mm]; d32 4 [mm]; } }",
         "constant/chuteProperties");
-    expectError([&] { gf::ChuteGeometry::fromDict(dict, 875.4e-6, 1.5e-3); },
+    expectErrorMatching([&] { gf::ChuteGeometry::fromDict(dict, 875.4e-6, 1.5e-3); },
                 "chuteProperties.*base size distribution.*larger than the domain");
 }

@@ -9,6 +9,8 @@ Description
 #include "imaging/LensCalibration.hpp"
 #include "caseDict/Error.hpp"
 
+#include "TestSupport.hpp"
+
 #include <gtest/gtest.h>
 
 #include <opencv2/calib3d.hpp>
@@ -22,6 +24,8 @@ Description
 
 namespace fs = std::filesystem;
 using namespace gf;
+
+using gf::test::expectErrorMatching;
 
 namespace
 {
@@ -44,12 +48,6 @@ cv::Mat ramp(int w, int h, int depth, int offset)
             else m.at<std::uint16_t>(y, x) = static_cast<std::uint16_t>(((x + y + offset) * 257) % 65536);
         }
     return m;
-}
-
-void expectErrorMatching(const std::function<void()>& f, const std::string& pattern)
-{
-    try { f(); FAIL() << "no error, expected /" << pattern << "/"; }
-    catch (const Error& e) { EXPECT_TRUE(std::regex_search(e.what(), std::regex(pattern))) << e.what(); }
 }
 
 } // namespace

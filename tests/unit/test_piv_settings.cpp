@@ -9,6 +9,8 @@ Description
 #include "piv/PivSettings.hpp"
 #include "caseDict/Dictionary.hpp"
 
+#include "TestSupport.hpp"
+
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
@@ -18,18 +20,14 @@ Description
 
 using namespace gf;
 
+using gf::test::expectErrorMatching;
+
 namespace
 {
 
 Dictionary parse(const std::string& text)
 {
     return Dictionary::parse("FoamFile { object pivDict; }\n" + text, "system/pivDict");
-}
-
-void expectErrorMatching(const std::function<void()>& f, const std::string& pattern)
-{
-    try { f(); FAIL() << "no error, expected /" << pattern << "/"; }
-    catch (const Error& e) { EXPECT_TRUE(std::regex_search(e.what(), std::regex(pattern))) << e.what(); }
 }
 
 } // namespace

@@ -1,5 +1,8 @@
-# Validation of demChuteFoam on the tutorial chuteFixed38, shortened: the run reaches a steady
-# state (Allrun exits 0 only then), and the frames show a velocity rising monotonically from ~0
+# Validation of the tutorial chuteFixed38, shortened: its Allrun runs the whole chain (DEM ->
+# render -> PIV SV1 -> profiles -> calibratePIV); the DEM reaches a steady state (Allrun exits 0
+# only then); the calibration of PIV against DEM truth gives a in [0.95, 1.05] with R² >= 0.98 and
+# k > 1 with R² >= 0.9, the 95 % interval of k above 1 (chuteFixed38.calibration, issue 6); and
+# the frames show a velocity rising monotonically from ~0
 # at the base and a bulk solid fraction in [0.50, 0.62] (chuteFixed38.profile). The Bagnold
 # fit (R² >= 0.95) is a separate test, chuteFixed38.bagnold, labelled long because it FAILS
 # with the tutorial's wall-friction-stabilised flow (convex profile, R² 0.940 measured): see
@@ -16,7 +19,7 @@ add_test(NAME chuteFixed38.run
           system/controlDict sampleDuration "0.25 [s]"
           system/controlDict writeInterval "0 [s]"
           system/controlDict restartInterval "0 [s]")
-set_tests_properties(chuteFixed38.run PROPERTIES LABELS "validation;dem" TIMEOUT 1200
+set_tests_properties(chuteFixed38.run PROPERTIES LABELS "validation;dem;piv" TIMEOUT 1500
   FIXTURES_SETUP chuteFixed38Run)
 
 add_test(NAME chuteFixed38.profile COMMAND checkChuteFlow ${caseDir} -skip bagnold)
@@ -25,4 +28,9 @@ set_tests_properties(chuteFixed38.profile PROPERTIES LABELS "validation;dem" TIM
 
 add_test(NAME chuteFixed38.bagnold COMMAND checkChuteFlow ${caseDir} -minR2 0.95)
 set_tests_properties(chuteFixed38.bagnold PROPERTIES LABELS "validation;dem;long" TIMEOUT 60
+  FIXTURES_REQUIRED chuteFixed38Run)
+
+# makeKinematicCase (tests/validation/profilesChain) checks constant/pivCalibration
+add_test(NAME chuteFixed38.calibration COMMAND $<TARGET_FILE:makeKinematicCase> check ${caseDir})
+set_tests_properties(chuteFixed38.calibration PROPERTIES LABELS "validation;piv" TIMEOUT 60
   FIXTURES_REQUIRED chuteFixed38Run)

@@ -1,18 +1,11 @@
 /*---------------------------------------------------------------------------*\
 Description
-    Column profiles of PIV fields. The contract reader gf::readVtiField does
-    not return the origin and spacing of a .vti, so the field is read here with
-    VTK's XML reader directly.
+    Column profiles of PIV fields (read with gf::readVti).
 \*---------------------------------------------------------------------------*/
 #include "boundary/PivColumn.hpp"
 
 #include "caseDict/Error.hpp"
-
-#include <vtkDataArray.h>
-#include <vtkImageData.h>
-#include <vtkNew.h>
-#include <vtkPointData.h>
-#include <vtkXMLImageDataReader.h>
+#include "caseTree/VtkWriter.hpp"
 
 #include <cmath>
 #include <limits>
@@ -31,51 +24,30 @@ struct PivField
     std::vector<double> u, w, flag;
 };
 
-std::vector<double> pointArray(vtkImageData* image, const char* name, const std::filesystem::path& file,
-                               bool required)
+std::vector<double> pointArray(const VtiData& data, const std::string& name, bool required)
 {
-    vtkDataArray* array = image->GetPointData()->GetArray(name);
-    std::vector<double> values;
-    if (!array)
+    if (!data.has(name))
     {
-        if (required)
-        {
-            throw Error(std::string("PIV field has no point array '") + name + "'").at(file.string());
-        }
-        return values;
+        if (required) data.field(name);   // throws, naming the file and the array
+        return {};
     }
-    values.resize(array->GetNumberOfTuples());
-    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i) values[i] = array->GetComponent(i, 0);
-    return values;
+    const std::vector<float>& values = data.field(name);
+    return std::vector<double>(values.begin(), values.end());
 }
 
 PivField readField(const std::filesystem::path& file)
 {
-    if (!std::filesystem::exists(file))
-    {
-        throw Error("PIV field not found").at(file.string());
-    }
-    vtkNew<vtkXMLImageDataReader> reader;
-    reader->SetFileName(file.string().c_str());
-    reader->Update();
-    vtkImageData* image = reader->GetOutput();
-    int dims[3] = {0, 0, 0};
-    if (image) image->GetDimensions(dims);
-    if (!image || dims[0] < 1 || dims[1] < 1)
-    {
-        throw Error("cannot read a VTK ImageData field").at(file.string());
-    }
+    const VtiData data = readVti(file);
     PivField f;
-    f.nx = dims[0];
-    f.nz = dims[1];
-    double origin[3], spacing[3];
-    image->GetOrigin(origin);
-    image->GetSpacing(spacing);
-    f.x0 = origin[0]; f.z0 = origin[1];
-    f.dx = spacing[0]; f.dz = spacing[1];
-    f.u = pointArray(image, "u", file, true);
-    f.w = pointArray(image, "w", file, false);
-    f.flag = pointArray(image, "flag", file, false);
+    f.nx = data.nx;
+    f.nz = data.nz;
+    f.x0 = data.origin[0];
+    f.z0 = data.origin[1];
+    f.dx = data.spacing[0];
+    f.dz = data.spacing[1];
+    f.u = pointArray(data, "u", true);
+    f.w = pointArray(data, "w", false);
+    f.flag = pointArray(data, "flag", false);
     return f;
 }
 

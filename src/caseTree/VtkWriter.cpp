@@ -247,3 +247,69 @@ std::vector<float> readVtiField(const std::filesystem::path& path, const std::st
 }
 
 } // namespace gf
+
+
+namespace gf
+{
+
+const std::vector<float>& VtiData::field(const std::string& name) const
+{
+    const auto it = arrays.find(name);
+    if (it == arrays.end())
+    {
+        throw Error("no point array '" + name + "'").at(file);
+    }
+    return it->second;
+}
+
+VtiData readVti(const std::filesystem::path& path)
+{
+    if (!std::filesystem::exists(path))
+    {
+        throw Error("file does not exist").at(path.string());
+    }
+    vtkNew<vtkXMLImageDataReader> reader;
+    reader->SetFileName(path.string().c_str());
+    reader->Update();
+    vtkImageData* image = reader->GetOutput();
+    int dims[3] = {0, 0, 0};
+    if (image) image->GetDimensions(dims);
+    if (!image || reader->GetErrorCode() != 0 || dims[0] < 1 || dims[1] < 1 || dims[2] < 1)
+    {
+        throw Error("not a readable VTK image data file").at(path.string());
+    }
+    const int zAxis = (dims[1] == 1 && dims[2] > 1) ? 2 : 1;
+    double origin[3], spacing[3];
+    image->GetOrigin(origin);
+    image->GetSpacing(spacing);
+    int extent[6];
+    image->GetExtent(extent);
+    VtiData data;
+    data.file = path.string();
+    data.nx = dims[0];
+    data.nz = dims[zAxis];
+    data.origin = {origin[0] + extent[0]*spacing[0], origin[zAxis] + extent[2*zAxis]*spacing[zAxis]};
+    data.spacing = {spacing[0], spacing[zAxis]};
+    vtkPointData* points = image->GetPointData();
+    for (int a = 0; a < points->GetNumberOfArrays(); ++a)
+    {
+        vtkDataArray* array = points->GetArray(a);
+        if (!array || !array->GetName()) continue;
+        const int components = array->GetNumberOfComponents();
+        const vtkIdType n = array->GetNumberOfTuples();
+        for (int c = 0; c < components; ++c)
+        {
+            std::vector<float> values(static_cast<std::size_t>(n));
+            for (vtkIdType i = 0; i < n; ++i)
+            {
+                values[i] = static_cast<float>(array->GetComponent(i, c));
+            }
+            const std::string name = components == 1 ? std::string(array->GetName())
+                                   : std::string(array->GetName()) + "_" + std::to_string(c);
+            data.arrays[name] = std::move(values);
+        }
+    }
+    return data;
+}
+
+} // namespace gf

@@ -11,12 +11,15 @@ Usage
     img.write(path);
     gf::VtpParticles p; p.setPoints(x, y, z); p.addField("d", d); p.write(path);
     gf::writePvd(dir / "piv.pvd", {{t0, "000001.vti"}, ...});
-    std::vector<float> u = gf::readVtiField(path, "u", &nx, &nz);  // for tests and resume
+    std::vector<float> u = gf::readVtiField(path, "u", &nx, &nz);  // one array
+    gf::VtiData d = gf::readVti(path);           // geometry and every array, one read
+    d.field("u"); d.origin[0]; d.spacing[1];
 \*---------------------------------------------------------------------------*/
 #pragma once
 
 #include <array>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -63,6 +66,25 @@ private:
 //- A ParaView time collection; file names are written relative to the .pvd
 void writePvd(const std::filesystem::path& path,
               const std::vector<std::pair<double, std::string>>& timesAndFiles);
+
+//- A .vti read back: the image in the x-z plane (as VtiImage writes it) and its point arrays
+struct VtiData
+{
+    int nx = 0, nz = 0;
+    std::array<double, 2> origin{{0, 0}};    //!< x and z of the first point [m]
+    std::array<double, 2> spacing{{0, 0}};   //!< point spacing in x and z [m]
+    //- Scalar arrays, and each vector array's components as "<name>_0", "<name>_1", "<name>_2"
+    std::map<std::string, std::vector<float>> arrays;
+    std::string file;
+
+    bool has(const std::string& name) const { return arrays.count(name) > 0; }
+    //- The array; gf::Error naming the file when it is missing
+    const std::vector<float>& field(const std::string& name) const;
+};
+
+//- Read a .vti once: geometry and every point array. A grid written nx x 1 x nz (z on the
+//  third axis) is read the same way as nx x nz x 1.
+VtiData readVti(const std::filesystem::path& path);
 
 //- Read one point-data array of a .vti (scalar, or component `component` of a vector)
 std::vector<float> readVtiField(const std::filesystem::path& path, const std::string& name,

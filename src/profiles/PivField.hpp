@@ -46,10 +46,6 @@ public:
 
     //- Read u, w, flag and the grid of a pivFoam .vti; gf::Error naming the file
     static PivField read(const std::filesystem::path& path);
-
-    //- Origin and spacing from the ImageData element of a .vti (x and the second
-    //  non-degenerate axis); gf::Error when absent
-    static void readGrid(const std::filesystem::path& path, PivField& field);
 };
 
 } // namespace gf

@@ -410,6 +410,28 @@ TEST(VtkWriter, VtiRoundTripValuesDimsAndVectorComponents)
     EXPECT_EQ(text.find("format=\"ascii\""), std::string::npos);
 }
 
+TEST(VtkWriter, ReadVtiGivesGeometryAndEveryArrayInOneRead)
+{
+    const fs::path dir = testDir();
+    gf::VtiImage image(3, 2, {0.5e-3, 1.25e-3}, {2e-4, 3e-4});
+    image.addField("u", {1, 2, 3, 4, 5, 6});
+    image.addVectorField("U", {1, 1, 1, 1, 1, 1}, {-1, -2, -3, -4, -5, -6});
+    image.write(dir / "f.vti");
+    const gf::VtiData data = gf::readVti(dir / "f.vti");
+    EXPECT_EQ(data.nx, 3);
+    EXPECT_EQ(data.nz, 2);
+    EXPECT_DOUBLE_EQ(data.origin[0], 0.5e-3);
+    EXPECT_DOUBLE_EQ(data.origin[1], 1.25e-3);
+    EXPECT_DOUBLE_EQ(data.spacing[0], 2e-4);
+    EXPECT_DOUBLE_EQ(data.spacing[1], 3e-4);
+    EXPECT_EQ(data.field("u"), (std::vector<float>{1, 2, 3, 4, 5, 6}));
+    EXPECT_EQ(data.field("U_2"), (std::vector<float>{-1, -2, -3, -4, -5, -6}));
+    EXPECT_EQ(data.field("U_1"), (std::vector<float>(6, 0.0f)));
+    EXPECT_FALSE(data.has("U"));
+    EXPECT_GF_ERROR(data.field("w"), Eq("file: " + (dir / "f.vti").string() + ": no point array 'w'"));
+    EXPECT_GF_ERROR(gf::readVti(dir / "absent.vti"), HasSubstr("file does not exist"));
+}
+
 TEST(VtkWriter, VtiErrors)
 {
     const fs::path dir = testDir();

@@ -35,6 +35,34 @@ vtkSmartPointer<vtkFloatArray> makeArray(const std::string& name, const std::vec
     return array;
 }
 
+using NamedArrays = std::vector<std::pair<std::string, std::vector<float>>>;
+
+void addArrays(vtkPointData* pointData, const NamedArrays& scalars, const NamedArrays& vectors)
+{
+    for (const auto& [name, values] : scalars)
+    {
+        pointData->AddArray(makeArray(name, values, 1));
+    }
+    for (const auto& [name, values] : vectors)
+    {
+        pointData->AddArray(makeArray(name, values, 3));
+    }
+}
+
+//- (x0 y0 z0 x1 y1 z1 ...); `y` may be empty for vectors in the x-z plane
+std::vector<float> interleave(const std::vector<float>& x, const std::vector<float>& y,
+                              const std::vector<float>& z)
+{
+    std::vector<float> xyz(3*x.size());
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+        xyz[3*i] = x[i];
+        xyz[3*i + 1] = y.empty() ? 0.0f : y[i];
+        xyz[3*i + 2] = z[i];
+    }
+    return xyz;
+}
+
 template<class Writer>
 void writeAtomically(Writer* writer, const std::filesystem::path& path)
 {
@@ -86,14 +114,7 @@ void VtiImage::addVectorField(const std::string& name, const std::vector<float>&
     {
         throw Error("vector field '" + name + "' does not match the image size");
     }
-    std::vector<float> xyz(3*n);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        xyz[3*i] = x[i];
-        xyz[3*i + 1] = 0.0f;
-        xyz[3*i + 2] = z[i];
-    }
-    vectors_.emplace_back(name, std::move(xyz));
+    vectors_.emplace_back(name, interleave(x, {}, z));
 }
 
 void VtiImage::write(const std::filesystem::path& path) const
@@ -103,14 +124,7 @@ void VtiImage::write(const std::filesystem::path& path) const
     image->SetDimensions(nx_, nz_, 1);
     image->SetOrigin(origin_[0], origin_[1], 0.0);
     image->SetSpacing(spacing_[0], spacing_[1], 1.0);
-    for (const auto& [name, values] : scalars_)
-    {
-        image->GetPointData()->AddArray(makeArray(name, values, 1));
-    }
-    for (const auto& [name, values] : vectors_)
-    {
-        image->GetPointData()->AddArray(makeArray(name, values, 3));
-    }
+    addArrays(image->GetPointData(), scalars_, vectors_);
     vtkNew<vtkXMLImageDataWriter> writer;
     writer->SetInputData(image);
     writeAtomically(writer.GetPointer(), path);
@@ -124,13 +138,7 @@ void VtpParticles::setPoints(const std::vector<float>& x, const std::vector<floa
     {
         throw Error("particle coordinates have different lengths");
     }
-    points_.resize(3*x.size());
-    for (std::size_t i = 0; i < x.size(); ++i)
-    {
-        points_[3*i] = x[i];
-        points_[3*i + 1] = y[i];
-        points_[3*i + 2] = z[i];
-    }
+    points_ = interleave(x, y, z);
 }
 
 void VtpParticles::addField(const std::string& name, const std::vector<float>& values)
@@ -149,14 +157,7 @@ void VtpParticles::addVectorField(const std::string& name, const std::vector<flo
     {
         throw Error("particle vector field '" + name + "' does not match the number of particles");
     }
-    std::vector<float> xyz(3*x.size());
-    for (std::size_t i = 0; i < x.size(); ++i)
-    {
-        xyz[3*i] = x[i];
-        xyz[3*i + 1] = y[i];
-        xyz[3*i + 2] = z[i];
-    }
-    vectors_.emplace_back(name, std::move(xyz));
+    vectors_.emplace_back(name, interleave(x, y, z));
 }
 
 void VtpParticles::write(const std::filesystem::path& path) const
@@ -177,14 +178,7 @@ void VtpParticles::write(const std::filesystem::path& path) const
     vtkNew<vtkPolyData> poly;
     poly->SetPoints(points);
     poly->SetVerts(vertices);
-    for (const auto& [name, values] : scalars_)
-    {
-        poly->GetPointData()->AddArray(makeArray(name, values, 1));
-    }
-    for (const auto& [name, values] : vectors_)
-    {
-        poly->GetPointData()->AddArray(makeArray(name, values, 3));
-    }
+    addArrays(poly->GetPointData(), scalars_, vectors_);
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetInputData(poly);
     writeAtomically(writer.GetPointer(), path);

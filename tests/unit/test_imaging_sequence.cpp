@@ -5,6 +5,7 @@ Description
     (unreadable/truncated file, a frame of another size) naming the file.
     gf::LensCalibration: a synthetic distorted chessboard is recovered.
 \*---------------------------------------------------------------------------*/
+#include "imaging/ChessboardViews.hpp"
 #include "imaging/ImageSequence.hpp"
 #include "imaging/LensCalibration.hpp"
 #include "caseDict/Error.hpp"
@@ -128,44 +129,13 @@ TEST(ImagingLens, RecoversASyntheticDistortedChessboard)
     // distortion, from several poses; calibration must recover k1 and the scale.
     const cv::Size size(640, 480);
     const double fx = 600, k1 = -0.25;
-    const cv::Mat K = (cv::Mat_<double>(3, 3) << fx, 0, 320, 0, fx, 240, 0, 0, 1);
-    const cv::Mat D = (cv::Mat_<double>(1, 5) << k1, 0.05, 0, 0, 0);
     const double square = 0.02;   // m
-    // ideal board image: 11x8 squares of 40 px
-    cv::Mat board(8 * 40 + 80, 11 * 40 + 80, CV_8U, cv::Scalar(255));
-    for (int r = 0; r < 8; ++r)
-        for (int c = 0; c < 11; ++c)
-            if ((r + c) % 2 == 0)
-                cv::rectangle(board, cv::Rect(40 + c * 40, 40 + r * 40, 40, 40), cv::Scalar(0), cv::FILLED);
-    std::vector<cv::Mat> images;
+    LensCalibration truth;
+    truth.imageSize = size;
+    truth.camera = {{fx, fx, 320, 240}};
+    truth.distortion = {{k1, 0.05, 0, 0, 0}};
     const std::vector<cv::Vec3d> rotations{{0, 0, 0}, {0.3, 0, 0}, {0, 0.3, 0}, {-0.25, 0.2, 0.1}, {0.2, -0.3, -0.1}};
-    for (const cv::Vec3d& rv : rotations)
-    {
-        // board plane point (X, Y, 0) [m] from the first square corner = board pixel 40 + X/square*40
-        const cv::Vec3d t(-0.11, -0.08, 0.36);
-        cv::Mat mapX(size, CV_32F), mapY(size, CV_32F);
-        // inverse map: for each distorted camera pixel, find the board point by undistorting
-        std::vector<cv::Point2f> pixels, ideal;
-        for (int y = 0; y < size.height; ++y)
-            for (int x = 0; x < size.width; ++x) pixels.emplace_back(static_cast<float>(x), static_cast<float>(y));
-        cv::undistortPoints(pixels, ideal, K, D);   // normalised coordinates
-        cv::Mat R;
-        cv::Rodrigues(rv, R);
-        // ray (xn, yn, 1) meets the plane R*(X,Y,0) + t: solve for X, Y
-        const cv::Matx33d Rm(R);
-        for (int y = 0; y < size.height; ++y)
-            for (int x = 0; x < size.width; ++x)
-            {
-                const cv::Point2f n = ideal[static_cast<std::size_t>(y) * size.width + x];
-                const cv::Matx33d A(Rm(0, 0), Rm(0, 1), -n.x, Rm(1, 0), Rm(1, 1), -n.y, Rm(2, 0), Rm(2, 1), -1.0);
-                const cv::Vec3d s = A.solve(-t, cv::DECOMP_LU);
-                mapX.at<float>(y, x) = static_cast<float>(s[0] / square * 40 + 40);
-                mapY.at<float>(y, x) = static_cast<float>(s[1] / square * 40 + 40);
-            }
-        cv::Mat img;
-        cv::remap(board, img, mapX, mapY, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(255));
-        images.push_back(img);
-    }
+    const std::vector<cv::Mat> images = chessboardViews(truth, cv::Size(10, 7), square, rotations, {-0.11, -0.08, 0.36});
     const LensCalibration::Result r = LensCalibration::fromChessboards(images, cv::Size(10, 7), square);
     EXPECT_EQ(r.imagesUsed, 5) << r.rejected.size() << " rejected";
     // k1, k2, k3 trade off against each other (and against fx), so the test is what

@@ -20,6 +20,11 @@ Description
           reads the .vti files of piv/SV1; RMS and bias of the valid vectors against the
           truth must not exceed the limits; vectors in the blank band must be
           flagged 2; no valid vector may be NaN. Prints the numbers.
+      time DIR [repeats]
+          CPU seconds of MultiPassPiv::process on the first pair of DIR after one
+          warm-up call (FFTW plans made), best of `repeats` (default 5), and the
+          same chain step by step (correlation, validation, predictor and
+          deformation of each pass). For bench/piv/run and profiling.
 
 Usage
     makePivCase make /tmp/c -flow shear -u 8 -windows "64 32 16 8"
@@ -28,6 +33,11 @@ Usage
 #include "caseDict/Dictionary.hpp"
 #include "caseTree/CaseTree.hpp"
 #include "caseTree/VtkWriter.hpp"
+#include "imaging/ChessboardViews.hpp"
+#include "piv/DisplacementPredictor.hpp"
+#include "piv/ImageDeformer.hpp"
+#include "piv/MultiPassPiv.hpp"
+#include "piv/PivSettings.hpp"
 #include "piv/SyntheticImages.hpp"
 #include "piv/WindowGrid.hpp"
 
@@ -37,6 +47,7 @@ Usage
 
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -142,42 +153,18 @@ int make(const fs::path& dir, const std::map<std::string, std::string>& o)
 
 int chessboards(const fs::path& dir)
 {
-    const cv::Size size(640, 480);
-    const double fx = 600, square = 0.02;
-    const cv::Mat K = (cv::Mat_<double>(3, 3) << fx, 0, 320, 0, fx, 240, 0, 0, 1);
-    const cv::Mat D = (cv::Mat_<double>(1, 5) << -0.25, 0.05, 0, 0, 0);
-    cv::Mat board(8 * 40 + 80, 11 * 40 + 80, CV_8U, cv::Scalar(255));
-    for (int r = 0; r < 8; ++r)
-        for (int c = 0; c < 11; ++c)
-            if ((r + c) % 2 == 0)
-                cv::rectangle(board, cv::Rect(40 + c * 40, 40 + r * 40, 40, 40), cv::Scalar(0), cv::FILLED);
-    std::vector<cv::Point2f> pixels, ideal;
-    for (int y = 0; y < size.height; ++y)
-        for (int x = 0; x < size.width; ++x) pixels.emplace_back(static_cast<float>(x), static_cast<float>(y));
-    cv::undistortPoints(pixels, ideal, K, D);
+    gf::LensCalibration lens;
+    lens.imageSize = cv::Size(640, 480);
+    lens.camera = {{600, 600, 320, 240}};
+    lens.distortion = {{-0.25, 0.05, 0, 0, 0}};
     const std::vector<cv::Vec3d> rotations{{0, 0, 0}, {0.3, 0, 0}, {0, 0.3, 0}, {-0.25, 0.2, 0.1}, {0.2, -0.3, -0.1}};
+    const std::vector<cv::Mat> images = gf::chessboardViews(lens, cv::Size(10, 7), 0.02, rotations, {-0.11, -0.08, 0.36});
     fs::create_directories(dir / "calibration");
-    for (std::size_t k = 0; k < rotations.size(); ++k)
+    for (std::size_t k = 0; k < images.size(); ++k)
     {
-        const cv::Vec3d t(-0.11, -0.08, 0.36);
-        cv::Mat R;
-        cv::Rodrigues(rotations[k], R);
-        const cv::Matx33d Rm(R);
-        cv::Mat mapX(size, CV_32F), mapY(size, CV_32F);
-        for (int y = 0; y < size.height; ++y)
-            for (int x = 0; x < size.width; ++x)
-            {
-                const cv::Point2f n = ideal[static_cast<std::size_t>(y) * size.width + x];
-                const cv::Matx33d A(Rm(0, 0), Rm(0, 1), -n.x, Rm(1, 0), Rm(1, 1), -n.y, Rm(2, 0), Rm(2, 1), -1.0);
-                const cv::Vec3d s = A.solve(-t, cv::DECOMP_LU);
-                mapX.at<float>(y, x) = static_cast<float>(s[0] / square * 40 + 40);
-                mapY.at<float>(y, x) = static_cast<float>(s[1] / square * 40 + 40);
-            }
-        cv::Mat img;
-        cv::remap(board, img, mapX, mapY, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(255));
-        cv::imwrite((dir / "calibration" / ("board_" + std::to_string(k) + ".png")).string(), img);
+        cv::imwrite((dir / "calibration" / ("board_" + std::to_string(k) + ".png")).string(), images[k]);
     }
-    std::cout << "wrote " << rotations.size() << " chessboard views to " << (dir / "calibration").string() << "\n";
+    std::cout << "wrote " << images.size() << " chessboard views to " << (dir / "calibration").string() << "\n";
     return 0;
 }
 
@@ -244,6 +231,78 @@ int check(const fs::path& dir, double maxRms, double maxBias)
     return ok ? 0 : 1;
 }
 
+PivImage readPng(const fs::path& file)
+{
+    const cv::Mat m = cv::imread(file.string(), cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE);
+    if (m.empty()) throw Error("cannot read").at(file.string());
+    cv::Mat f;
+    m.convertTo(f, CV_32F, m.depth() == CV_16U ? 1.0 / 65535.0 : 1.0 / 255.0);
+    PivImage img(f.cols, f.rows);
+    for (int y = 0; y < f.rows; ++y) std::copy(f.ptr<float>(y), f.ptr<float>(y) + f.cols, img.row(y));
+    return img;
+}
+
+//- CPU seconds of a call (all threads)
+template<class F>
+double cpuSeconds(F&& f)
+{
+    const std::clock_t t0 = std::clock();
+    f();
+    return static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
+}
+
+int timeStages(const fs::path& dir, int repeats)
+{
+    const PivImage a = readPng(dir / "images/SV1/img_000000.png");
+    const PivImage b = readPng(dir / "images/SV1/img_000001.png");
+    const Dictionary dict = Dictionary::read((dir / "system/pivDict").string());
+    PivSettings s;
+    s.windowSizes.clear();
+    for (double w : dict.lookup<std::vector<double>>("windowSizes", "px")) s.windowSizes.push_back(static_cast<int>(w));
+    MultiPassPiv piv(s);
+    const double first = cpuSeconds([&] { piv.process(a, b); });
+    double best = 1e30;
+    for (int r = 0; r < repeats; ++r) best = std::min(best, cpuSeconds([&] { piv.process(a, b); }));
+
+    // the chain of MultiPassPiv::process step by step (B-only deformation)
+    const std::size_t n = s.windowSizes.size();
+    std::vector<double> tCorrelate(n, 1e30), tValidate(n, 1e30), tPredict(n, 1e30), tDeform(n, 1e30);
+    double tPrepare = 1e30;
+    const ImageDeformer deformer(s.interpolation);
+    for (int r = 0; r < repeats; ++r)
+    {
+        DisplacementPredictor predictor;
+        PivImage prepared, deformed;
+        tPrepare = std::min(tPrepare, cpuSeconds([&] { prepared = deformer.prepare(b); }));
+        for (std::size_t p = 0; p < n; ++p)
+        {
+            VectorField field;
+            if (!predictor.zero())
+            {
+                tDeform[p] = std::min(tDeform[p], cpuSeconds([&] { deformer.deformPrepared(prepared, predictor, 1.0, deformed); }));
+            }
+            const PivImage& second = predictor.zero() ? b : deformed;
+            tCorrelate[p] = std::min(tCorrelate[p], cpuSeconds([&] { field = piv.correlatePass(a, second, {}, s.windowSizes[p], predictor); }));
+            tValidate[p] = std::min(tValidate[p], cpuSeconds([&] { piv.validate(field); }));
+            if (p + 1 < n) tPredict[p] = std::min(tPredict[p], cpuSeconds([&] { predictor = DisplacementPredictor(field); }));
+        }
+    }
+    std::printf("process: first call %.4f s (FFTW planning included), then best of %d %.4f s CPU per pair\n",
+                first, repeats, best);
+    double sum = tPrepare;
+    std::printf("  spline coefficients of B        %.4f s\n", tPrepare);
+    for (std::size_t p = 0; p < n; ++p)
+    {
+        if (p > 0) { std::printf("  pass %zu deformation of B         %.4f s\n", p + 1, tDeform[p]); sum += tDeform[p]; }
+        std::printf("  pass %zu correlation (%2d px)       %.4f s\n", p + 1, s.windowSizes[p], tCorrelate[p]);
+        std::printf("  pass %zu validation + replacement  %.4f s\n", p + 1, tValidate[p]);
+        sum += tCorrelate[p] + tValidate[p];
+        if (p + 1 < n) { std::printf("  pass %zu predictor                %.4f s\n", p + 1, tPredict[p]); sum += tPredict[p]; }
+    }
+    std::printf("  sum of the steps                %.4f s\n", sum);
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -254,7 +313,9 @@ int main(int argc, char** argv)
         if (mode == "make" && argc >= 3) return make(argv[2], options(argc, argv, 3));
         if (mode == "chessboards" && argc == 3) return chessboards(argv[2]);
         if (mode == "check" && argc == 5) return check(argv[2], std::stod(argv[3]), std::stod(argv[4]));
-        std::cerr << "Usage: makePivCase make DIR [-option value]... | chessboards DIR | check DIR maxRms maxBias\n";
+        if (mode == "time" && (argc == 3 || argc == 4)) return timeStages(argv[2], argc == 4 ? std::stoi(argv[3]) : 5);
+        std::cerr << "Usage: makePivCase make DIR [-option value]... | chessboards DIR | check DIR maxRms maxBias"
+                     " | time DIR [repeats]\n";
         return 2;
     }
     catch (const std::exception& e)

@@ -82,10 +82,19 @@ void DisplacementPredictor::toPixels(int width, int height, PivImage& du, PivIma
     // reuse the images of an earlier pass (no new pages to fault in)
     if (du.width() != width || du.height() != height) du = PivImage(width, height);
     if (dv.width() != width || dv.height() != height) dv = PivImage(width, height);
+    forEachPixelRow(width, height, [&](int y, const float* ru, const float* rv)
+    {
+        std::copy(ru, ru + width, du.row(y));
+        std::copy(rv, rv + width, dv.row(y));
+    });
+}
+
+void DisplacementPredictor::forEachPixelRow(int width, int height, const RowFunction& f) const
+{
     if (zero())
     {
-        std::fill(du.data(), du.data() + du.size(), 0.0f);
-        std::fill(dv.data(), dv.data() + dv.size(), 0.0f);
+        const std::vector<float> zeros(static_cast<std::size_t>(width), 0.0f);
+        for (int y = 0; y < height; ++y) f(y, zeros.data(), zeros.data());
         return;
     }
     // Column weights are the same for every row: compute them once.
@@ -99,31 +108,34 @@ void DisplacementPredictor::toPixels(int width, int height, PivImage& du, PivIma
         i1s[x] = std::min(i0 + 1, grid_.nx - 1);
         fxs[x] = gx - i0;
     }
-    #pragma omp parallel for schedule(static)
-    for (int y = 0; y < height; ++y)
+    #pragma omp parallel
     {
-        const double gy = std::clamp((y - grid_.centreY(0)) / grid_.step, 0.0, double(grid_.ny - 1));
-        const int j0 = std::min(static_cast<int>(gy), std::max(0, grid_.ny - 2));
-        const int j1 = std::min(j0 + 1, grid_.ny - 1);
-        const double fy = gy - j0;
-        const double* u0 = u_.data() + static_cast<std::size_t>(j0) * grid_.nx;
-        const double* u1 = u_.data() + static_cast<std::size_t>(j1) * grid_.nx;
-        const double* v0 = v_.data() + static_cast<std::size_t>(j0) * grid_.nx;
-        const double* v1 = v_.data() + static_cast<std::size_t>(j1) * grid_.nx;
-        float* ru = du.row(y);
-        float* rv = dv.row(y);
-        for (int x = 0; x < width; ++x)
+        std::vector<float> ru(static_cast<std::size_t>(width)), rv(ru.size());
+        #pragma omp for schedule(static)
+        for (int y = 0; y < height; ++y)
         {
-            const int i0 = i0s[x], i1 = i1s[x];
-            const double fx = fxs[x];
-            ru[x] = static_cast<float>
-            (
-                (1 - fy) * ((1 - fx) * u0[i0] + fx * u0[i1]) + fy * ((1 - fx) * u1[i0] + fx * u1[i1])
-            );
-            rv[x] = static_cast<float>
-            (
-                (1 - fy) * ((1 - fx) * v0[i0] + fx * v0[i1]) + fy * ((1 - fx) * v1[i0] + fx * v1[i1])
-            );
+            const double gy = std::clamp((y - grid_.centreY(0)) / grid_.step, 0.0, double(grid_.ny - 1));
+            const int j0 = std::min(static_cast<int>(gy), std::max(0, grid_.ny - 2));
+            const int j1 = std::min(j0 + 1, grid_.ny - 1);
+            const double fy = gy - j0;
+            const double* u0 = u_.data() + static_cast<std::size_t>(j0) * grid_.nx;
+            const double* u1 = u_.data() + static_cast<std::size_t>(j1) * grid_.nx;
+            const double* v0 = v_.data() + static_cast<std::size_t>(j0) * grid_.nx;
+            const double* v1 = v_.data() + static_cast<std::size_t>(j1) * grid_.nx;
+            for (int x = 0; x < width; ++x)
+            {
+                const int i0 = i0s[x], i1 = i1s[x];
+                const double fx = fxs[x];
+                ru[x] = static_cast<float>
+                (
+                    (1 - fy) * ((1 - fx) * u0[i0] + fx * u0[i1]) + fy * ((1 - fx) * u1[i0] + fx * u1[i1])
+                );
+                rv[x] = static_cast<float>
+                (
+                    (1 - fy) * ((1 - fx) * v0[i0] + fx * v0[i1]) + fy * ((1 - fx) * v1[i0] + fx * v1[i1])
+                );
+            }
+            f(y, ru.data(), rv.data());
         }
     }
 }

@@ -10,11 +10,14 @@ Usage
     gf::DisplacementPredictor pred(field);
     double u, v; pred.at(x, y, u, v);
     gf::PivImage du, dv; pred.toPixels(width, height, du, dv);
+    pred.forEachPixelRow(width, height, [&](int y, const float* du, const float* dv) { ... });
 \*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "piv/PivImage.hpp"
 #include "piv/VectorField.hpp"
+
+#include <functional>
 
 namespace gf
 {
@@ -30,6 +33,11 @@ public:
     void at(double x, double y, double& u, double& v) const;
     //- Displacement at the centre of every pixel
     void toPixels(int width, int height, PivImage& du, PivImage& dv) const;
+
+    //- The same values as toPixels, one image row at a time (rows threaded
+    //  with OpenMP), without storing the two images
+    using RowFunction = std::function<void(int y, const float* du, const float* dv)>;
+    void forEachPixelRow(int width, int height, const RowFunction& f) const;
 
 private:
     WindowGrid grid_;

@@ -5,10 +5,15 @@ Description
 #include "piv/ImageDeformer.hpp"
 
 #include "caseDict/Error.hpp"
+#include "piv/DisplacementPredictor.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
+
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 namespace gf
 {
@@ -168,6 +173,89 @@ inline float spline(const PivImage& c, float x, float y)
     return sum;
 }
 
+//- A row of spline samples: out[x] = spline(c, x + f du[x], y + f dv[x]).
+//  Four pixels at a time where their 4x4 neighbourhoods are the same rows and
+//  consecutive columns (the predictor is smooth, so that is almost everywhere;
+//  elsewhere and at the image border the scalar spline()): each tap is then
+//  one unaligned 4-float load. Same operations in the same order as spline(),
+//  so the same floats.
+void splineRow
+(
+    const PivImage& c, int y, const float* du, const float* dv, float f, float* out
+)
+{
+    const int w = c.width(), h = c.height();
+    int x = 0;
+#ifdef __SSE2__
+    const __m128 zero = _mm_setzero_ps();
+    const __m128 xMax = _mm_set1_ps(static_cast<float>(w - 1));
+    const __m128 yMax = _mm_set1_ps(static_cast<float>(h - 1));
+    const __m128 vf = _mm_set1_ps(f);
+    const __m128 vy = _mm_set1_ps(static_cast<float>(y));
+    const __m128 sixth = _mm_set1_ps(1.0f / 6.0f);
+    const __m128 one = _mm_set1_ps(1.0f), three = _mm_set1_ps(3.0f);
+    const __m128 four = _mm_set1_ps(4.0f), six = _mm_set1_ps(6.0f);
+    const __m128i lane = _mm_set_epi32(3, 2, 1, 0);
+    // weights of splineWeights(), four pixels at once
+    auto weights = [&](__m128 t, __m128 wt[4])
+    {
+        const __m128 t2 = _mm_mul_ps(t, t), t3 = _mm_mul_ps(t2, t), u = _mm_sub_ps(one, t);
+        wt[0] = _mm_mul_ps(_mm_mul_ps(_mm_mul_ps(u, u), u), sixth);
+        wt[1] = _mm_mul_ps(_mm_add_ps(_mm_sub_ps(_mm_mul_ps(three, t3), _mm_mul_ps(six, t2)), four), sixth);
+        wt[2] = _mm_mul_ps
+        (
+            _mm_add_ps
+            (
+                _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(-3.0f), t3), _mm_mul_ps(three, t2)), _mm_mul_ps(three, t)),
+                one
+            ),
+            sixth
+        );
+        wt[3] = _mm_mul_ps(t3, sixth);
+    };
+    for (; x + 4 <= w; x += 4)
+    {
+        const __m128 xs = _mm_cvtepi32_ps(_mm_add_epi32(_mm_set1_epi32(x), lane));
+        __m128 sx = _mm_add_ps(xs, _mm_mul_ps(vf, _mm_loadu_ps(du + x)));
+        __m128 sy = _mm_add_ps(vy, _mm_mul_ps(vf, _mm_loadu_ps(dv + x)));
+        sx = _mm_min_ps(_mm_max_ps(sx, zero), xMax);
+        sy = _mm_min_ps(_mm_max_ps(sy, zero), yMax);
+        const __m128i ix = _mm_cvttps_epi32(sx), iy = _mm_cvttps_epi32(sy);
+        const int x0 = _mm_cvtsi128_si32(ix), y0 = _mm_cvtsi128_si32(iy);
+        const __m128i sameRun = _mm_and_si128
+        (
+            _mm_cmpeq_epi32(ix, _mm_add_epi32(_mm_set1_epi32(x0), lane)),
+            _mm_cmpeq_epi32(iy, _mm_set1_epi32(y0))
+        );
+        if (_mm_movemask_epi8(sameRun) != 0xFFFF || x0 < 1 || y0 < 1 || x0 + 5 >= w || y0 + 2 >= h)
+        {
+            for (int k = 0; k < 4; ++k) out[x + k] = spline(c, x + k + f * du[x + k], y + f * dv[x + k]);
+            continue;
+        }
+        __m128 wx[4], wy[4];
+        weights(_mm_sub_ps(sx, _mm_cvtepi32_ps(ix)), wx);
+        weights(_mm_sub_ps(sy, _mm_cvtepi32_ps(iy)), wy);
+        const float* r = c.row(y0 - 1) + (x0 - 1);
+        __m128 sum = zero;
+        for (int m = 0; m < 4; ++m, r += w)
+        {
+            const __m128 row = _mm_add_ps
+            (
+                _mm_add_ps
+                (
+                    _mm_add_ps(_mm_mul_ps(wx[0], _mm_loadu_ps(r)), _mm_mul_ps(wx[1], _mm_loadu_ps(r + 1))),
+                    _mm_mul_ps(wx[2], _mm_loadu_ps(r + 2))
+                ),
+                _mm_mul_ps(wx[3], _mm_loadu_ps(r + 3))
+            );
+            sum = _mm_add_ps(sum, _mm_mul_ps(wy[m], row));
+        }
+        _mm_storeu_ps(out + x, sum);
+    }
+#endif
+    for (; x < w; ++x) out[x] = spline(c, x + f * du[x], y + f * dv[x]);
+}
+
 inline float bicubic(const PivImage& in, float x, float y)
 {
     const int w = in.width(), h = in.height();
@@ -193,12 +281,17 @@ inline float bicubic(const PivImage& in, float x, float y)
 
 float ImageDeformer::sample(const PivImage& in, double x, double y) const
 {
+    return samplePrepared(prepare(in), x, y);
+}
+
+float ImageDeformer::samplePrepared(const PivImage& prepared, double x, double y) const
+{
     const float fx = static_cast<float>(x), fy = static_cast<float>(y);
     switch (method_)
     {
-        case Interpolation::bicubic: return bicubic(in, fx, fy);
-        case Interpolation::spline: return spline(splineCoefficients(in), fx, fy);
-        default: return bilinear(in, fx, fy);
+        case Interpolation::bicubic: return bicubic(prepared, fx, fy);
+        case Interpolation::spline: return spline(prepared, fx, fy);
+        default: return bilinear(prepared, fx, fy);
     }
 }
 
@@ -220,22 +313,43 @@ PivImage ImageDeformer::deformPrepared
     const PivImage& source, const PivImage& du, const PivImage& dv, double fraction
 ) const
 {
+    PivImage out(source.width(), source.height());
+    #pragma omp parallel for schedule(static)
+    for (int y = 0; y < source.height(); ++y)
+    {
+        resampleRow(source, y, du.row(y), dv.row(y), fraction, out.row(y));
+    }
+    return out;
+}
+
+void ImageDeformer::deformPrepared
+(
+    const PivImage& source, const DisplacementPredictor& predictor, double fraction, PivImage& out
+) const
+{
     const int w = source.width(), h = source.height();
-    PivImage out(w, h);
+    if (out.width() != w || out.height() != h) out = PivImage(w, h);
+    predictor.forEachPixelRow(w, h, [&](int y, const float* du, const float* dv)
+    {
+        resampleRow(source, y, du, dv, fraction, out.row(y));
+    });
+}
+
+void ImageDeformer::resampleRow
+(
+    const PivImage& source, int y, const float* du, const float* dv, double fraction, float* out
+) const
+{
+    const int w = source.width();
     const float f = static_cast<float>(fraction);
+    if (method_ == Interpolation::spline)
+    {
+        splineRow(source, y, du, dv, f, out);
+        return;
+    }
     auto resample = [&](auto kernel)
     {
-        #pragma omp parallel for schedule(static)
-        for (int y = 0; y < h; ++y)
-        {
-            const float* ru = du.row(y);
-            const float* rv = dv.row(y);
-            float* ro = out.row(y);
-            for (int x = 0; x < w; ++x)
-            {
-                ro[x] = kernel(source, x + f * ru[x], y + f * rv[x]);
-            }
-        }
+        for (int x = 0; x < w; ++x) out[x] = kernel(source, x + f * du[x], y + f * dv[x]);
     };
     switch (method_)
     {
@@ -249,7 +363,6 @@ PivImage ImageDeformer::deformPrepared
             resample([](const PivImage& c, float x, float y) { return bilinear(c, x, y); });
             break;
     }
-    return out;
 }
 
 ImageDeformer::Interpolation ImageDeformer::interpolationFromName(const std::string& name)

@@ -16,6 +16,10 @@ Description
 Usage
     gf::ImageDeformer deformer(gf::ImageDeformer::Interpolation::bilinear);
     gf::PivImage b2 = deformer.deform(b, du, dv, 0.5);
+    // in the chain: the interpolation's view of B once per pair, the predictor
+    // evaluated row by row inside the resampling, the output buffer reused
+    const gf::PivImage prepared = deformer.prepare(b);
+    deformer.deformPrepared(prepared, predictor, 1.0, b2);
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -26,6 +30,8 @@ Usage
 
 namespace gf
 {
+
+class DisplacementPredictor;
 
 class ImageDeformer
 {
@@ -49,12 +55,29 @@ public:
     ) const;
 
     //- One sample at a real position (edge pixels repeated outside)
+    //- Resample `prepared` along the predictor's displacement into `out`
+    //  (resized when needed); the same values as toPixels + deformPrepared
+    void deformPrepared
+    (
+        const PivImage& prepared, const DisplacementPredictor& predictor, double fraction,
+        PivImage& out
+    ) const;
+
     float sample(const PivImage& in, double x, double y) const;
+    //- One sample of an image already through prepare()
+    float samplePrepared(const PivImage& prepared, double x, double y) const;
 
     static Interpolation interpolationFromName(const std::string& name);
     static std::vector<std::string> interpolationNames();   //!< sorted
 
 private:
+    //- One output row from the displacement of that row
+    void resampleRow
+    (
+        const PivImage& prepared, int y, const float* du, const float* dv, double fraction,
+        float* out
+    ) const;
+
     Interpolation method_;
 };
 

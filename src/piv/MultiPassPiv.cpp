@@ -181,9 +181,9 @@ VectorField MultiPassPiv::process(const PivImage& a, const PivImage& b, const Pi
     const ImageDeformer deformer(settings_.interpolation);
     const double fa = settings_.symmetricDeformation ? -0.5 : 0.0;
     const double fb = settings_.symmetricDeformation ? 0.5 : 1.0;
-    // the interpolation's view of A and B (B-spline coefficients), made once per pair
+    // the interpolation's view of A and B (B-spline coefficients), made once per
+    // pair; the deformed images are buffers kept from pair to pair
     PivImage preparedA, preparedB;
-    PivImage du, dv;
     DisplacementPredictor predictor;
     for (std::size_t p = 0; p < settings_.windowSizes.size(); ++p)
     {
@@ -194,18 +194,17 @@ VectorField MultiPassPiv::process(const PivImage& a, const PivImage& b, const Pi
         }
         else
         {
-            predictor.toPixels(a.width(), a.height(), du, dv);
             if (preparedB.empty()) preparedB = deformer.prepare(b);
-            const PivImage b2 = deformer.deformPrepared(preparedB, du, dv, fb);
+            deformer.deformPrepared(preparedB, predictor, fb, deformedB_);
             if (fa != 0.0)
             {
                 if (preparedA.empty()) preparedA = deformer.prepare(a);
-                const PivImage a2 = deformer.deformPrepared(preparedA, du, dv, fa);
-                field = correlatePass(a2, b2, mask, settings_.windowSizes[p], predictor);
+                deformer.deformPrepared(preparedA, predictor, fa, deformedA_);
+                field = correlatePass(deformedA_, deformedB_, mask, settings_.windowSizes[p], predictor);
             }
             else
             {
-                field = correlatePass(a, b2, mask, settings_.windowSizes[p], predictor);
+                field = correlatePass(a, deformedB_, mask, settings_.windowSizes[p], predictor);
             }
         }
         validate(field);

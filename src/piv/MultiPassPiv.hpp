@@ -61,6 +61,7 @@ public:
 private:
     PivSettings settings_;
     std::vector<VectorField> passFields_;
+    PivImage deformedA_, deformedB_;   // reused from pass to pass and pair to pair
 };
 
 } // namespace gf

@@ -31,6 +31,33 @@ double median(double* begin, double* end)
     return n % 2 == 1 ? begin[n / 2] : 0.5 * (begin[n / 2 - 1] + begin[n / 2]);
 }
 
+inline void sortPair(double& a, double& b)
+{
+    const double lo = std::min(a, b), hi = std::max(a, b);
+    a = lo;
+    b = hi;
+}
+
+//- Median of exactly 8 values (a full 3x3 neighbourhood, the common case):
+//  Batcher's odd-even merge network, 19 branch-free compare-exchanges (on
+//  random data the insertion sort above mispredicts a branch per element);
+//  the same value as median()
+double median8(double* v)
+{
+    sortPair(v[0], v[1]); sortPair(v[2], v[3]); sortPair(v[4], v[5]); sortPair(v[6], v[7]);
+    sortPair(v[0], v[2]); sortPair(v[1], v[3]); sortPair(v[4], v[6]); sortPair(v[5], v[7]);
+    sortPair(v[1], v[2]); sortPair(v[5], v[6]);
+    sortPair(v[0], v[4]); sortPair(v[1], v[5]); sortPair(v[2], v[6]); sortPair(v[3], v[7]);
+    sortPair(v[2], v[4]); sortPair(v[3], v[5]);
+    sortPair(v[1], v[2]); sortPair(v[3], v[4]); sortPair(v[5], v[6]);
+    return 0.5 * (v[3] + v[4]);
+}
+
+inline double medianOf(double* v, int n)
+{
+    return n == 8 ? median8(v) : median(v, v + n);
+}
+
 } // namespace
 
 NormalisedMedianTest::NormalisedMedianTest(double threshold, double epsilon, int neighbourhood)
@@ -69,15 +96,15 @@ double NormalisedMedianTest::residual(const VectorField& f, int i, int j) const
     if (n < 3) return std::numeric_limits<double>::quiet_NaN();
     std::copy(us, us + n, du);
     std::copy(vs, vs + n, dv);
-    const double um = median(du, du + n);
-    const double vm = median(dv, dv + n);
+    const double um = medianOf(du, n);
+    const double vm = medianOf(dv, n);
     for (int k = 0; k < n; ++k)
     {
         du[k] = std::abs(us[k] - um);
         dv[k] = std::abs(vs[k] - vm);
     }
-    const double ru = median(du, du + n);
-    const double rv = median(dv, dv + n);
+    const double ru = medianOf(du, n);
+    const double rv = medianOf(dv, n);
     const std::size_t k = f.index(i, j);
     const double nu = std::abs(f.u[k] - um) / (ru + epsilon_);
     const double nv = std::abs(f.v[k] - vm) / (rv + epsilon_);

@@ -337,6 +337,42 @@ TEST(PivDeformer, ShiftsAPlaneAndASmoothImage)
     EXPECT_THROW(ImageDeformer::interpolationFromName("lanczos"), Error);
 }
 
+TEST(PivDeformer, SplineRowsEqualPointSamples)
+{
+    // the four-pixel fast path of the spline resampling must give the same
+    // floats as the point-by-point spline, also where the displacement crosses
+    // a pixel boundary (runs broken), near the border and outside the image
+    const int w = 61, h = 47;
+    PivImage img(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) img(x, y) = static_cast<float>(std::sin(0.7 * x + 0.2 * y * y) + 0.01 * x);
+    PivImage du(w, h), dv(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+        {
+            du(x, y) = static_cast<float>(1.3 + 1.9 * std::sin(0.05 * x + 0.11 * y));
+            dv(x, y) = static_cast<float>(-0.6 + 1.4 * std::cos(0.09 * x - 0.04 * y));
+        }
+    const ImageDeformer spline(ImageDeformer::Interpolation::spline);
+    const PivImage prepared = spline.prepare(img);
+    for (double fraction : {1.0, 0.5, -0.5})
+    {
+        const PivImage out = spline.deformPrepared(prepared, du, dv, fraction);
+        const float f = static_cast<float>(fraction);
+        int mismatches = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+            {
+                const float expected = spline.samplePrepared(prepared, x + f * du(x, y), y + f * dv(x, y));
+                mismatches += (out(x, y) != expected);
+            }
+        EXPECT_EQ(mismatches, 0) << "fraction " << fraction;
+    }
+    // and a uniform shift reproduces the image moved by whole pixels exactly
+    const PivImage shifted = spline.deformPrepared(prepared, PivImage(w, h, 2.0f), PivImage(w, h, 1.0f), 1.0);
+    EXPECT_NEAR(shifted(20, 20), img(22, 21), 1e-5);
+}
+
 TEST(PivWindow, ExtractRemovesMeanAndHonoursMask)
 {
     PivImage img(8, 8, 5.0f);

@@ -23,3 +23,12 @@ add_test(NAME gfDictionary.missingFile COMMAND ${expectError}
   "noSuchDict: file does not exist" $<TARGET_FILE:gfDictionary> ${cliData}/noSuchDict)
 set_tests_properties(gfDictionary.malformed gfDictionary.undefinedKeyword gfDictionary.missingFile
   PROPERTIES LABELS "quick;cli")
+
+# plotCase on a case with nothing drawn yet, or a folder without scripts, says so
+add_test(NAME plotCase.noPostProcessing COMMAND ${expectError}
+  "no folder .*postProcessing: run the stages that write it first"
+  $<TARGET_FILE:plotCase> -case ${cliData})
+add_test(NAME plotCase.noScripts COMMAND ${expectError}
+  "no gnuplot scripts \\(\\*\\.gp\\) below"
+  $<TARGET_FILE:plotCase> -case ${PROJECT_SOURCE_DIR} -dir tests/cli/data)
+set_tests_properties(plotCase.noPostProcessing plotCase.noScripts PROPERTIES LABELS "quick;cli")

@@ -1,0 +1,1 @@
+gf_add_executable(plotCase DEPS gf_caseTree)

@@ -4,8 +4,13 @@ Description
 \*---------------------------------------------------------------------------*/
 #include "piv/CorrelationPeak.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <limits>
+
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 namespace gf
 {
@@ -20,18 +25,87 @@ double CorrelationPeak::peakRatio() const
     return first / second;
 }
 
+namespace
+{
+
+//- Highest and lowest of n floats (n > 0), four lanes at a time
+inline void maxMin(const float* v, int n, float& high, float& low)
+{
+    int k = 0;
+    high = v[0];
+    low = v[0];
+#ifdef __SSE2__
+    if (n >= 4)
+    {
+        __m128 h = _mm_loadu_ps(v), l = h;
+        for (k = 4; k + 4 <= n; k += 4)
+        {
+            const __m128 x = _mm_loadu_ps(v + k);
+            h = _mm_max_ps(h, x);
+            l = _mm_min_ps(l, x);
+        }
+        float hs[4], ls[4];
+        _mm_storeu_ps(hs, h);
+        _mm_storeu_ps(ls, l);
+        high = std::max(std::max(hs[0], hs[1]), std::max(hs[2], hs[3]));
+        low = std::min(std::min(ls[0], ls[1]), std::min(ls[2], ls[3]));
+    }
+#endif
+    for (; k < n; ++k)
+    {
+        high = std::max(high, v[k]);
+        low = std::min(low, v[k]);
+    }
+}
+
+//- Highest of `start` and v[0..n): four lanes for long runs, plain for short
+inline float maxFrom(float start, const float* v, int n)
+{
+    if (n >= 16)
+    {
+        float high, low;
+        maxMin(v, n, high, low);
+        return std::max(high, start);
+    }
+    float high = start;
+    for (int k = 0; k < n; ++k) high = std::max(high, v[k]);
+    return high;
+}
+
+} // namespace
+
 CorrelationPeak CorrelationPeak::find(const float* plane, int P, int exclusionRadius)
 {
     CorrelationPeak p;
-    float best = -std::numeric_limits<float>::infinity();
-    float lowest = std::numeric_limits<float>::infinity();
-    int bestIndex = 0;
     const int n = P * P;
-    for (int k = 0; k < n; ++k)
+    float best, lowest;
+    maxMin(plane, n, best, lowest);
+    // the first cell holding the highest value (as a scan with '>' finds it);
+    // a plane with a NaN has no such cell: scan the plain way
+    int bestIndex = -1;
+    int k = 0;
+#ifdef __SSE2__
+    const __m128 target = _mm_set1_ps(best);
+    for (; k + 4 <= n; k += 4)
     {
-        const float v = plane[k];
-        if (v > best) { best = v; bestIndex = k; }
-        if (v < lowest) lowest = v;
+        const int hit = _mm_movemask_ps(_mm_cmpeq_ps(_mm_loadu_ps(plane + k), target));
+        if (hit) { bestIndex = k + __builtin_ctz(static_cast<unsigned>(hit)); break; }
+    }
+#endif
+    for (; bestIndex < 0 && k < n; ++k)
+    {
+        if (plane[k] == best) bestIndex = k;
+    }
+    if (bestIndex < 0)
+    {
+        best = -std::numeric_limits<float>::infinity();
+        lowest = std::numeric_limits<float>::infinity();
+        bestIndex = 0;
+        for (int k = 0; k < n; ++k)
+        {
+            if (plane[k] > best) { best = plane[k]; bestIndex = k; }
+            if (plane[k] < lowest) lowest = plane[k];
+        }
     }
     p.ix = bestIndex % P;
     p.iy = bestIndex / P;
@@ -39,16 +113,19 @@ CorrelationPeak CorrelationPeak::find(const float* plane, int P, int exclusionRa
     p.minValue = lowest;
     p.onBorder = (p.ix == 0 || p.iy == 0 || p.ix == P - 1 || p.iy == P - 1);
 
+    // second peak: the rows above and below the exclusion band as two blocks,
+    // the two sides of the band row by row
+    const int r = exclusionRadius;
+    const int top = std::max(0, p.iy - r), bottom = std::min(P, p.iy + r + 1);
+    const int left = std::max(0, p.ix - r), right = std::min(P, p.ix + r + 1);
     float second = lowest;
-    for (int y = 0; y < P; ++y)
+    second = maxFrom(second, plane, top * P);
+    second = maxFrom(second, plane + bottom * P, (P - bottom) * P);
+    for (int y = top; y < bottom; ++y)
     {
-        const bool nearY = std::abs(y - p.iy) <= exclusionRadius;
         const float* row = plane + y * P;
-        for (int x = 0; x < P; ++x)
-        {
-            if (nearY && std::abs(x - p.ix) <= exclusionRadius) continue;
-            if (row[x] > second) second = row[x];
-        }
+        second = maxFrom(second, row, left);
+        second = maxFrom(second, row + right, P - right);
     }
     p.secondValue = second;
     return p;

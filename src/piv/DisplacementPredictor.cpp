@@ -111,6 +111,7 @@ void DisplacementPredictor::forEachPixelRow(int width, int height, const RowFunc
     #pragma omp parallel
     {
         std::vector<float> ru(static_cast<std::size_t>(width)), rv(ru.size());
+        std::vector<double> bu(static_cast<std::size_t>(grid_.nx)), bv(bu.size());
         #pragma omp for schedule(static)
         for (int y = 0; y < height; ++y)
         {
@@ -122,18 +123,18 @@ void DisplacementPredictor::forEachPixelRow(int width, int height, const RowFunc
             const double* u1 = u_.data() + static_cast<std::size_t>(j1) * grid_.nx;
             const double* v0 = v_.data() + static_cast<std::size_t>(j0) * grid_.nx;
             const double* v1 = v_.data() + static_cast<std::size_t>(j1) * grid_.nx;
+            // the two grid rows blended for this pixel row, then along x
+            for (int i = 0; i < grid_.nx; ++i)
+            {
+                bu[i] = (1 - fy) * u0[i] + fy * u1[i];
+                bv[i] = (1 - fy) * v0[i] + fy * v1[i];
+            }
             for (int x = 0; x < width; ++x)
             {
                 const int i0 = i0s[x], i1 = i1s[x];
                 const double fx = fxs[x];
-                ru[x] = static_cast<float>
-                (
-                    (1 - fy) * ((1 - fx) * u0[i0] + fx * u0[i1]) + fy * ((1 - fx) * u1[i0] + fx * u1[i1])
-                );
-                rv[x] = static_cast<float>
-                (
-                    (1 - fy) * ((1 - fx) * v0[i0] + fx * v0[i1]) + fy * ((1 - fx) * v1[i0] + fx * v1[i1])
-                );
+                ru[x] = static_cast<float>((1 - fx) * bu[i0] + fx * bu[i1]);
+                rv[x] = static_cast<float>((1 - fx) * bv[i0] + fx * bv[i1]);
             }
             f(y, ru.data(), rv.data());
         }

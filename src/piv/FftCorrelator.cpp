@@ -15,6 +15,10 @@ Description
 #include <memory>
 #include <mutex>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 namespace gf
 {
 
@@ -73,13 +77,46 @@ struct Workspace
 
 Workspace& workspaceFor(int planeSize)
 {
+    // the last size used on this thread first: one lookup per window otherwise
+    thread_local int lastSize = 0;
+    thread_local Workspace* last = nullptr;
+    if (planeSize == lastSize) return *last;
     thread_local std::map<int, std::unique_ptr<Workspace>> cache;
     auto it = cache.find(planeSize);
     if (it == cache.end())
     {
         it = cache.emplace(planeSize, std::make_unique<Workspace>(planeSize)).first;
     }
-    return *it->second;
+    lastSize = planeSize;
+    last = it->second.get();
+    return *last;
+}
+
+//- W x W floats, rows `stride` apart, into rows P apart; W known at compile
+//  time for the usual sizes, so that the copy of a row is a few vector moves
+template<int W>
+void copyWindow(const float* src, int stride, float* dst, int P)
+{
+    for (int y = 0; y < W; ++y)
+        for (int x = 0; x < W; ++x) dst[y * P + x] = src[static_cast<std::size_t>(y) * stride + x];
+}
+
+void copyWindow(const float* src, int W, int stride, float* dst, int P)
+{
+    switch (W)
+    {
+        case 8: copyWindow<8>(src, stride, dst, P); return;
+        case 16: copyWindow<16>(src, stride, dst, P); return;
+        case 32: copyWindow<32>(src, stride, dst, P); return;
+        case 64: copyWindow<64>(src, stride, dst, P); return;
+        default: break;
+    }
+    for (int y = 0; y < W; ++y)
+    {
+        const float* s = src + static_cast<std::size_t>(y) * stride;
+        float* d = dst + static_cast<std::size_t>(y) * P;
+        for (int x = 0; x < W; ++x) d[x] = s[x];
+    }
 }
 
 //- Copy a window (rows `stride` apart) into the transform input, zero-padded
@@ -88,13 +125,7 @@ void loadWindow(Workspace& ws, const float* window, int W, int stride, bool subt
 {
     const int P = ws.P;
     if (P != W) std::fill(ws.real, ws.real + static_cast<std::size_t>(P) * P, 0.0f);
-    // a plain loop: for 8-32 floats a memcpy call per row costs more than the copy
-    for (int y = 0; y < W; ++y)
-    {
-        const float* src = window + static_cast<std::size_t>(y) * stride;
-        float* dst = ws.real + static_cast<std::size_t>(y) * P;
-        for (int x = 0; x < W; ++x) dst[x] = src[x];
-    }
+    copyWindow(window, W, stride, ws.real, P);
     if (subtract)
     {
         double sum = 0.0;
@@ -106,34 +137,68 @@ void loadWindow(Workspace& ws, const float* window, int W, int stride, bool subt
     }
 }
 
-//- Sum of |F|^2 over a half spectrum (columns 0 and P/2 once, others twice)
-double spectrumEnergy(const fftwf_complex* spec, int P, int nc)
+//- conj(A) B into A, with the energies of both half spectra (Parseval: sum
+//  of |F|^2, columns 0 and P/2 once, the others twice) in the same pass;
+//  inverse transform, fftshift into the plane. `Size` is the plane size when
+//  known at compile time (the usual ones, so that the short loops of small
+//  planes unroll), 0 otherwise.
+template<int Size>
+void crossCorrelate(Workspace& ws, float* plane, double& sumA, double& sumB)
 {
-    double total = 0.0;
+    const int P = Size ? Size : ws.P;
+    const int nc = P / 2 + 1;
+    const int n = P * nc;                     // complex values of a half spectrum
+    float* fa = ws.specA[0];
+    const float* fb = ws.specB[0];
+    // The product does not care about columns: one pass over the whole
+    // spectrum, two complex values at a time, with the sums of |A|^2 and |B|^2
+    // of every bin; the columns counted once are taken off afterwards
+    // columns 0 and P/2 (the real-valued ones) count once, the others twice
+    double edgeA = 0.0, edgeB = 0.0;
     for (int y = 0; y < P; ++y)
     {
-        const fftwf_complex* row = spec + static_cast<std::size_t>(y) * nc;
-        double inner = 0.0;
-        for (int x = 1; x < nc - 1; ++x) inner += row[x][0] * row[x][0] + row[x][1] * row[x][1];
-        const double edge = row[0][0] * row[0][0] + row[0][1] * row[0][1]
-                          + row[nc - 1][0] * row[nc - 1][0] + row[nc - 1][1] * row[nc - 1][1];
-        total += 2.0 * inner + edge;
+        for (int x : {0, nc - 1})
+        {
+            const std::size_t i = 2 * (static_cast<std::size_t>(y) * nc + x);
+            edgeA += fa[i] * fa[i] + fa[i + 1] * fa[i + 1];
+            edgeB += fb[i] * fb[i] + fb[i + 1] * fb[i + 1];
+        }
     }
-    return total;
-}
-
-//- conj(A) B into A, inverse transform, fftshift into the plane
-void crossCorrelate(Workspace& ws, float* plane)
-{
-    const int P = ws.P;
-    const std::size_t nSpec = static_cast<std::size_t>(P) * ws.nc;
-    for (std::size_t k = 0; k < nSpec; ++k)
+    int k = 0;
+    double allA = 0.0, allB = 0.0;
+#ifdef __SSE2__
+    __m128 ea = _mm_setzero_ps(), eb = _mm_setzero_ps();
+    const __m128 sign = _mm_set_ps(-1.0f, -1.0f, 1.0f, 1.0f);
+    for (; k + 2 <= n; k += 2)
     {
-        const float ar = ws.specA[k][0], ai = ws.specA[k][1];
-        const float br = ws.specB[k][0], bi = ws.specB[k][1];
-        ws.specA[k][0] = ar * br + ai * bi;
-        ws.specA[k][1] = ar * bi - ai * br;
+        const __m128 va = _mm_loadu_ps(fa + 2 * k);           // ar0 ai0 ar1 ai1
+        const __m128 vb = _mm_loadu_ps(fb + 2 * k);           // br0 bi0 br1 bi1
+        ea = _mm_add_ps(ea, _mm_mul_ps(va, va));
+        eb = _mm_add_ps(eb, _mm_mul_ps(vb, vb));
+        const __m128 p = _mm_mul_ps(va, vb);                  // ar br, ai bi
+        const __m128 q = _mm_mul_ps(va, _mm_shuffle_ps(vb, vb, _MM_SHUFFLE(2, 3, 0, 1)));   // ar bi, ai br
+        const __m128 lo = _mm_shuffle_ps(p, q, _MM_SHUFFLE(2, 0, 2, 0));   // p0 p2 q0 q2
+        const __m128 hi = _mm_shuffle_ps(p, q, _MM_SHUFFLE(3, 1, 3, 1));   // p1 p3 q1 q3
+        const __m128 r = _mm_add_ps(lo, _mm_mul_ps(hi, sign));           // re0 re1 im0 im1
+        _mm_storeu_ps(fa + 2 * k, _mm_shuffle_ps(r, r, _MM_SHUFFLE(3, 1, 2, 0)));
     }
+    float la[4], lb[4];
+    _mm_storeu_ps(la, ea);
+    _mm_storeu_ps(lb, eb);
+    allA = (static_cast<double>(la[0]) + la[1]) + (static_cast<double>(la[2]) + la[3]);
+    allB = (static_cast<double>(lb[0]) + lb[1]) + (static_cast<double>(lb[2]) + lb[3]);
+#endif
+    for (; k < n; ++k)
+    {
+        const float ar = fa[2 * k], ai = fa[2 * k + 1];
+        const float br = fb[2 * k], bi = fb[2 * k + 1];
+        allA += ar * ar + ai * ai;
+        allB += br * br + bi * bi;
+        fa[2 * k] = ar * br + ai * bi;
+        fa[2 * k + 1] = ar * bi - ai * br;
+    }
+    sumA = 2.0 * allA - edgeA;
+    sumB = 2.0 * allB - edgeB;
     fftwf_execute_dft_c2r(ws.inverse, ws.specA, ws.real);
 
     // fftshift, undoing FFTW's factor P^2
@@ -141,11 +206,23 @@ void crossCorrelate(Workspace& ws, float* plane)
     const int h = P / 2;
     for (int y = 0; y < P; ++y)
     {
-        const int sy = (y + h) % P;
+        const int sy = y < h ? y + h : y - h;
         const float* src = ws.real + static_cast<std::size_t>(y) * P;
         float* dst = plane + static_cast<std::size_t>(sy) * P;
         for (int x = 0; x < h; ++x) dst[x + h] = src[x] * scale;
-        for (int x = h; x < P; ++x) dst[x - h] = src[x] * scale;
+        for (int x = 0; x < h; ++x) dst[x] = src[x + h] * scale;
+    }
+}
+
+void crossCorrelate(Workspace& ws, float* plane, double& sumA, double& sumB)
+{
+    switch (ws.P)
+    {
+        case 8: crossCorrelate<8>(ws, plane, sumA, sumB); return;
+        case 16: crossCorrelate<16>(ws, plane, sumA, sumB); return;
+        case 32: crossCorrelate<32>(ws, plane, sumA, sumB); return;
+        case 64: crossCorrelate<64>(ws, plane, sumA, sumB); return;
+        default: crossCorrelate<0>(ws, plane, sumA, sumB); return;
     }
 }
 
@@ -179,7 +256,8 @@ void FftCorrelator::correlate(const float* a, const float* b, float* plane) cons
     fftwf_execute_dft_r2c(ws.forward, ws.real, ws.specA);
     loadWindow(ws, b, windowSize_, windowSize_);
     fftwf_execute_dft_r2c(ws.forward, ws.real, ws.specB);
-    crossCorrelate(ws, plane);
+    double energyA, energyB;
+    crossCorrelate(ws, plane, energyA, energyB);
 }
 
 FftCorrelator::Energies FftCorrelator::correlateRaw
@@ -195,7 +273,7 @@ FftCorrelator::Energies FftCorrelator::correlateRaw
     const bool linear = mode_ == Mode::linear;
     Energies e;
 
-    auto transform = [&](const float* w, int stride, fftwf_complex* spec, double& mean, double& energy)
+    auto transform = [&](const float* w, int stride, fftwf_complex* spec, double& mean)
     {
         loadWindow(ws, w, W, stride, linear);
         fftwf_execute_dft_r2c(ws.forward, ws.real, spec);
@@ -205,10 +283,9 @@ FftCorrelator::Energies FftCorrelator::correlateRaw
             spec[0][0] = 0.0f;
             spec[0][1] = 0.0f;
         }
-        energy = spectrumEnergy(spec, P, ws.nc) * norm;
     };
-    transform(a, strideA, ws.specA, e.meanA, e.energyA);
-    transform(b, strideB, ws.specB, e.meanB, e.energyB);
+    transform(a, strideA, ws.specA, e.meanA);
+    transform(b, strideB, ws.specB, e.meanB);
     if (linear)
     {
         // the means were removed before the transform; report them for the flat test
@@ -222,7 +299,9 @@ FftCorrelator::Energies FftCorrelator::correlateRaw
         e.meanA = sa / n;
         e.meanB = sb / n;
     }
-    crossCorrelate(ws, plane);
+    crossCorrelate(ws, plane, e.energyA, e.energyB);
+    e.energyA *= norm;
+    e.energyB *= norm;
     return e;
 }
 

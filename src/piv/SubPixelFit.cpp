@@ -23,14 +23,15 @@ double centroid3(double minus, double centre, double plus)
     return (plus - minus) / sum;
 }
 
-//- 3-point Gaussian; false when a logarithm is undefined or there is no maximum
+//- 3-point Gaussian; false when a logarithm is undefined or there is no maximum.
+//  offset = (ln m - ln p) / (2 ln m - 4 ln c + 2 ln p), written with two
+//  logarithms of ratios instead of three of values
 bool gauss3(double minus, double centre, double plus, double& offset)
 {
     if (!(minus > 0.0 && centre > 0.0 && plus > 0.0)) return false;
-    const double lm = std::log(minus), lc = std::log(centre), lp = std::log(plus);
-    const double denominator = 2.0 * lm - 4.0 * lc + 2.0 * lp;
-    if (!(denominator < 0.0)) return false;
-    offset = (lm - lp) / denominator;
+    const double curvature = (minus / centre) * (plus / centre);   // < 1 at a maximum
+    if (!(curvature < 1.0)) return false;
+    offset = std::log(minus / plus) / (2.0 * std::log(curvature));
     return std::abs(offset) < 1.0;
 }
 

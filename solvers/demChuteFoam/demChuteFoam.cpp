@@ -1,6 +1,8 @@
 /*---------------------------------------------------------------------------*\
 Description
-    demChuteFoam: DEM of steady granular chute flow over a fixed rough bed,
+    demChuteFoam: DEM of steady granular chute flow over a fixed rough bed
+    (or, with substrate { type erodible; }, of a transient release over an
+    erodible bed held by a lip: src/dem/ErodibleRun.hpp),
     LAMMPS driven in process through its C library API. Fill, settle, tilt,
     flow until the paper's steady-state criterion holds, then record frames.
     See docs/demChuteFoam.md and src/dem/ChuteRun.hpp.
@@ -16,6 +18,8 @@ Usage
 #include "caseTree/Application.hpp"
 #include "caseTree/CaseTree.hpp"
 #include "dem/ChuteRun.hpp"
+#include "dem/ErodibleChute.hpp"
+#include "dem/ErodibleRun.hpp"
 #include "dem/LammpsSession.hpp"
 
 #include <cstdio>
@@ -71,14 +75,25 @@ int main(int argc, char** argv)
         messages.progress = log.progressSink();
         messages.setQuiet = [&log](bool q) { log.quiet = q; };
 
-        gf::ChuteRun run(gf::CaseTree(args.caseDir()), messages);
-        run.prepare();
-        if (args.found("dryRun"))
+        // substrate { type erodible; }: the finite chute of gf::ErodibleRun
+        const gf::CaseTree tree(args.caseDir());
+        auto drive = [&](auto& run)
         {
-            log.info("dictionaries are valid (dry run: nothing written)");
-            return 0;
+            run.prepare();
+            if (args.found("dryRun"))
+            {
+                log.info("dictionaries are valid (dry run: nothing written)");
+                return 0;
+            }
+            std::atexit(explainLammpsExit);
+            return run.execute(args.parallel());
+        };
+        if (gf::ErodibleChute::requested(tree.readDict("constant/chuteProperties")))
+        {
+            gf::ErodibleRun run(tree, messages);
+            return drive(run);
         }
-        std::atexit(explainLammpsExit);
-        return run.execute(args.parallel());
+        gf::ChuteRun run(tree, messages);
+        return drive(run);
     });
 }

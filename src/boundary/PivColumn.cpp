@@ -108,9 +108,11 @@ std::vector<int> columnIndices(const PivField& f, double width, const std::optio
     return indices;
 }
 
+// Only measured vectors (flag 0), as granularProfiles: a replaced vector (flag 1) is an
+// interpolation of its neighbours, not data
 bool valid(const PivField& f, std::size_t k)
 {
-    return std::isfinite(f.u[k]) && (f.flag.empty() || f.flag[k] < 1.5);
+    return std::isfinite(f.u[k]) && (f.flag.empty() || f.flag[k] < 0.5);
 }
 
 } // namespace

@@ -3,7 +3,8 @@ Description
     The velocity profile of a vertical column of one PIV field
     (piv/<view>/NNNNNN.vti, docs/formats.md): for each row of vectors j (z from
     the image origin upward), the mean downslope velocity u of the valid
-    vectors (flag 0 or 1; flag 2 = no data) whose x lies in the column, its
+    vectors (flag 0 only, as granularProfiles: flag 1 = replaced by
+    interpolation, flag 2 = no data) whose x lies in the column, its
     standard error, and the instantaneous granular temperature of the row
     T = (var u + var w)/2 over the column (paper eq 3 evaluated in space, as
     §2.5 does for transient flows). Velocities are converted from px/frame to

@@ -78,7 +78,11 @@ TrackBoundary::TrackBoundary(const CaseTree& tree, const TrackBoundaryOptions& o
     // d43 for [d43] values: the DEM's sampled flow d43, else the dictionary
     if (tree.has("dem/chuteGeometry"))
     {
-        d43_ = Dictionary::read((tree.dem() / "chuteGeometry").string()).lookup<double>("flowD43", "m");
+        const Dictionary geometry = Dictionary::read((tree.dem() / "chuteGeometry").string());
+        d43_ = geometry.lookup<double>("flowD43", "m");
+        // an erodible-bed run measures the settled bed top before the gate opens
+        if (geometry.found("bedTop")) demBedTop_ = geometry.lookup<double>("bedTop", "m");
+        if (geometry.found("windowCentre")) windowCentre_ = geometry.lookup<double>("windowCentre", "m");
     }
     if (boundary.found("d43")) d43_ = boundary.lookup<double>("d43", "m");
     if (d43_ > 0.0) boundary.setD43(d43_);
@@ -180,7 +184,9 @@ BoundaryTracker TrackBoundary::run(const std::function<void()>& tick, std::vecto
 {
     const ZoneClassifier classify(threshold(), persistence_, minBufferPoints_);
     const PivColumn pivColumn(columnWidth_, columnCentre_, velocityScale_);
-    const DemColumn demColumn(columnWidth_, columnCentre_, source_ == "dem" ? binHeight_ : 1.0);
+    // DEM frames span the whole chute: by default the column sits in the camera window
+    const DemColumn demColumn(columnWidth_, columnCentre_ ? columnCentre_ : windowCentre_,
+                              source_ == "dem" ? binHeight_ : 1.0);
 
     std::vector<std::pair<double, ZoneProfile>> frames;
     std::ostringstream map;
@@ -229,7 +235,11 @@ BoundaryTracker TrackBoundary::run(const std::function<void()>& tick, std::vecto
     }
     // The erosion datum: given, or the substrate top of the first frame (the
     // top of a resting bed, or the boundary under a flow already running)
-    const double bed = initialBedLevel_ ? *initialBedLevel_ : frames.front().second.substrateTop;
+    // top of a resting bed, or the boundary under a flow already running), else, when the
+    // first frame already flows, the bed top demChuteFoam measured (dem/chuteGeometry bedTop)
+    const ZoneProfile& firstFrame = frames.front().second;
+    const double bed = initialBedLevel_ ? *initialBedLevel_
+                     : (firstFrame.hasFlow && demBedTop_) ? *demBedTop_ : firstFrame.substrateTop;
     BoundaryTracker tracker(bed);
     for (const auto& [time, zones] : frames) tracker.add(time, zones);
 
@@ -239,6 +249,13 @@ BoundaryTracker TrackBoundary::run(const std::function<void()>& tick, std::vecto
     settings << "source " << source_ << (source_ == "piv" ? " view " + view_ : "")
              << " threshold " << thresholdPx_ << " [px/frame] columnWidth " << columnWidth_ << " [m]";
     zones.addComment(settings.str());
+    if (demBedTop_)
+    {
+        std::ostringstream dem;
+        dem << std::setprecision(9) << "demBedTop " << *demBedTop_
+            << " [m] (dem/chuteGeometry: the settled bed top before the gate opened)";
+        zones.addComment(dem.str());
+    }
     zones.write(out / "zones.dat");
     atomicWriteText(out / "velocityMap.dat", map.str());
     atomicWriteText(out / "trackBoundary.gp", trackBoundaryPlotScript(bed, threshold()));

@@ -21,9 +21,9 @@ Description
     minBufferPoints | points a buffer zone needs above substrate  | 3                  |
     weightBySigma   | weight the fits by 1/sigma^2 of each height | no                 | switch
     columnWidth     | width of the sampled column                 | 23 [d43]           | m or d43
-    columnCentre    | x of the column centre                      | centre of the field| m
+    columnCentre    | x of the column centre                      | centre of the field (DEM: chuteGeometry windowCentre, else the domain centre) | m
     binHeight       | height bins of DEM-truth profiles           | 0.5 [d43]          | m or d43
-    initialBedLevel | bed level before the flow (erosion datum)   | substrate top of the 1st frame | m
+    initialBedLevel | bed level before the flow (erosion datum)   | substrate top of the 1st frame (chuteGeometry bedTop if that frame flows) | m
     d43             | particle size for [d43] values              | dem/chuteGeometry flowD43 | m
 
     pixelSize and frameRate (to convert px/frame) come from images/<view>/viewInfo,
@@ -86,7 +86,7 @@ private:
     double thresholdPx_ = 0.0, velocityScale_ = 0.0, columnWidth_ = 0.0, binHeight_ = 0.0, d43_ = 0.0;
     int persistence_ = 2, minBufferPoints_ = 3;
     bool weightBySigma_ = false;
-    std::optional<double> columnCentre_, initialBedLevel_;
+    std::optional<double> columnCentre_, initialBedLevel_, demBedTop_, windowCentre_;
     std::vector<Input> inputs_;
 };
 

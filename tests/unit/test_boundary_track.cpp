@@ -217,6 +217,28 @@ TEST(TrackBoundary, pivColumnProfileAveragesTheValidVectorsOfTheColumn)
     EXPECT_NEAR(p.T[0], 0.5*11.0*scale*scale, 1e-9);   // var of 45..55 = 11
 }
 
+TEST(TrackBoundary, pivColumnUsesOnlyMeasuredVectors)
+{
+    // flag 1 (replaced by interpolation) is not data: granularProfiles uses flag 0 only
+    const fs::path dir = fs::path(GF_TEST_TMP) / "pivColumnReplaced";
+    fs::create_directories(dir);
+    std::vector<float> u(nx*nz, 1.0f), flag(nx*nz, 0.0f);
+    for (int i = 45; i <= 49; ++i)
+    {
+        u[2*nx + i] = 9.0f;       // row 2: five replaced vectors far from the measured ones
+        flag[2*nx + i] = 1.0f;
+    }
+    for (int i = 45; i <= 55; ++i) flag[4*nx + i] = 1.0f;   // row 4: only replaced vectors
+    VtiImage image(nx, nz, {0.5*spacing, 0.5*spacing}, {spacing, spacing});
+    image.addField("u", u);
+    image.addField("flag", flag);
+    image.write(dir / "f.vti");
+    const VelocityProfile p = PivColumn(10.5*spacing, 50.5*spacing, scale).sample(dir / "f.vti");
+    EXPECT_NEAR(p.u[2], 1.0*scale, 1e-9);      // 6 measured vectors of 1 px/frame, not (5*9 + 6)/11
+    EXPECT_NEAR(p.T[2], 0.0, 1e-12);
+    EXPECT_TRUE(std::isnan(p.u[4]));           // no measured vector: no data
+}
+
 TEST(TrackBoundary, columnWiderThanTheImageIsAnError)
 {
     const fs::path dir = makeCase("trackBoundaryWide", "boundary { columnWidth 30 [d43]; }\n");

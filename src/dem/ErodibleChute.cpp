@@ -1,0 +1,384 @@
+/*---------------------------------------------------------------------------*\
+Description
+    The finite chute with an erodible bed (ErodibleChute.hpp).
+\*---------------------------------------------------------------------------*/
+#include "dem/ErodibleChute.hpp"
+
+#include "caseDict/Dictionary.hpp"
+#include "caseDict/Error.hpp"
+#include "caseTree/Format.hpp"
+#include "dem/FrameFile.hpp"
+#include "dem/LammpsInput.hpp"
+#include "dem/LammpsSession.hpp"
+#include "granular/Material.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+namespace gf
+{
+
+namespace
+{
+
+constexpr double gateThicknessD43 = 1.0;      // plate thickness of the gate [d43]
+constexpr double lipThicknessD43 = 2.0;       // thickness of the lip block [d43]
+constexpr double defaultOutletD43 = 10.0;     // chute beyond the lip [d43]
+constexpr double bedCellD43 = 1.5;            // cells of the bed-top measurement [d43]
+
+double positiveLength(const Dictionary& d, const std::string& key)
+{
+    const double v = d.lookup<double>(key, "m");
+    if (!(v > 0) || !std::isfinite(v))
+    {
+        throw d.error("'" + key + "' must be > 0 (" + formatNumber(v) + " m given)", key);
+    }
+    return v;
+}
+
+// Shift every grain of `p` by (dx, 0, dz)
+void shift(ChutePacking& p, double dx, double dz)
+{
+    for (auto& q : p.particles)
+    {
+        q.x += dx;
+        q.z += dz;
+    }
+}
+
+} // namespace
+
+
+bool ErodibleChute::requested(const Dictionary& chuteDict)
+{
+    if (!chuteDict.isDict("substrate"))
+    {
+        return false;
+    }
+    const Dictionary& sub = chuteDict.subDict("substrate");
+    return sub.found("type") && sub.lookup<std::string>("type") == "erodible";
+}
+
+
+ErodibleChute ErodibleChute::fromDict(Dictionary& dict, const Material& material)
+{
+    constexpr double pi = 3.14159265358979323846;
+    const double d43 = material.psd.d43();
+    dict.setD43(d43);
+    ErodibleChute e;
+    e.d43 = d43;
+    ChuteGeometry& g = e.chute;
+    g.slope = dict.lookup<double>("slope", "rad");
+    if (!(g.slope > 0) || !(g.slope < 60.0*pi/180.0))
+    {
+        throw dict.error("slope " + formatNumber(g.slope*180.0/pi) + " deg is outside (0, 60) deg",
+                         "slope");
+    }
+    g.periodic = dict.lookupOrDefault<bool>("periodic", false);
+    if (g.periodic)
+    {
+        throw dict.error("an erodible bed needs a finite chute: set 'periodic no' (the bed is "
+                         "held by a lip and fed from a release box)", "periodic");
+    }
+    g.size = dict.lookupChoiceOrDefault("size", {"paper", "small"}, "small");
+    if (!dict.isDict("sizes"))
+    {
+        throw dict.error("sub-dictionary 'sizes' (small and paper domains) is missing", "sizes");
+    }
+    const Dictionary& sizes = dict.subDict("sizes");
+    if (!sizes.isDict(g.size))
+    {
+        throw sizes.error("no sub-dictionary '" + g.size + "' for size " + g.size, g.size);
+    }
+    const Dictionary& s = sizes.subDict(g.size);
+    e.chuteLength = positiveLength(s, "length");
+    g.width = positiveLength(s, "width");
+    g.packingFraction = dict.lookupOrDefault<double>("packingFraction", 0.58);
+    if (!(g.packingFraction > 0.1) || !(g.packingFraction < 0.74))
+    {
+        throw dict.error("packingFraction must lie in (0.1, 0.74)", "packingFraction");
+    }
+
+    const Dictionary& sub = dict.subDict("substrate");
+    g.substrateType = sub.lookupChoice("type", {"erodible", "fixed"});
+    e.depth = positiveLength(sub, "depth");
+    e.gateOpening = positiveLength(sub, "gateOpening");
+    e.lipHeight = positiveLength(sub, "lipHeight");
+    e.releaseLength = positiveLength(sub, "releaseLength");
+    e.releaseHeight = positiveLength(sub, "releaseHeight");
+    e.outletLength = sub.found("outletLength") ? positiveLength(sub, "outletLength")
+                                               : defaultOutletD43*d43;
+    if (!sub.isDict("psd"))
+    {
+        throw sub.error("sub-dictionary 'psd' (base size distribution) is missing", "psd");
+    }
+    g.basePsd = ParticleSizeDistribution::fromDict(sub.subDict("psd"));
+    e.gateThickness = gateThicknessD43*d43;
+    e.lipThickness = lipThicknessD43*d43;
+    e.largest = std::max(material.psd.maxDiameter(), g.basePsd.maxDiameter());
+
+    const double dMax = material.psd.maxDiameter();
+    if (!(g.width >= 2*dMax))
+    {
+        throw s.error("width must be at least two of the largest flow grains ("
+                      + formatNumber(2*dMax) + " m)", "width");
+    }
+    if (!(g.basePsd.maxDiameter() < g.width))
+    {
+        throw sub.subDict("psd").error("the base size distribution reaches "
+            + formatNumber(g.basePsd.maxDiameter()) + " m, wider than the chute ("
+            + formatNumber(g.width) + " m)", "d43");
+    }
+    for (const char* key : {"depth", "releaseHeight"})
+    {
+        if (!(sub.lookup<double>(key, "m") >= 2*dMax))
+        {
+            throw sub.error(std::string(key) + " must be at least two of the largest flow grains ("
+                            + formatNumber(2*dMax) + " m)", key);
+        }
+    }
+    if (!(e.releaseLength >= 2*dMax))
+    {
+        throw sub.error("releaseLength must be at least two of the largest flow grains ("
+                        + formatNumber(2*dMax) + " m)", "releaseLength");
+    }
+    if (e.gateOpening > e.releaseHeight)
+    {
+        throw sub.error("gateOpening " + formatNumber(e.gateOpening) + " m is larger than the "
+                        "release box (releaseHeight " + formatNumber(e.releaseHeight) + " m)",
+                        "gateOpening");
+    }
+    const double domainHeight = e.depth + e.releaseHeight;
+    if (e.lipHeight > domainHeight)
+    {
+        throw sub.error("lipHeight " + formatNumber(e.lipHeight) + " m is higher than the domain "
+                        "(bed depth + releaseHeight = " + formatNumber(domainHeight)
+                        + " m, the top of the material at rest)", "lipHeight");
+    }
+    const double bedLength = e.chuteLength - e.releaseLength - e.gateThickness;
+    if (!(bedLength >= 4*dMax))
+    {
+        throw s.error("length " + formatNumber(e.chuteLength) + " m leaves no bed downstream of "
+                      "the release box (releaseLength " + formatNumber(e.releaseLength)
+                      + " m + the gate)", "length");
+    }
+    g.length = e.xLength();
+    g.depth = e.depth;
+    return e;
+}
+
+
+ChutePacking ErodibleChute::pack
+(
+    const Material& material, double fillFraction, std::uint64_t seed,
+    std::size_t* releaseGrains
+) const
+{
+    // Bed (and the base under it) from the upstream wall to the lip, kept half a largest
+    // grain away from both; ChutePacking wraps x, which only forbids overlaps across the
+    // ends (harmless here)
+    ChuteGeometry bedGeometry = chute;
+    bedGeometry.length = chuteLength - largest;
+    bedGeometry.depth = depth;
+    ChutePacking bed = ChutePacking::generate(bedGeometry, material, fillFraction, seed);
+    shift(bed, 0.5*largest, 0.0);
+
+    // Release material above the inserted bed, inside the box
+    ChuteGeometry boxGeometry = chute;
+    boxGeometry.length = releaseLength - largest;
+    boxGeometry.depth = releaseHeight;
+    ChutePacking box = ChutePacking::generate(boxGeometry, material, fillFraction, seed + 1);
+    double lowest = box.fillTop;
+    for (const auto& q : box.particles)
+    {
+        if (q.type == 1) lowest = std::min(lowest, q.z - 0.5*q.d);
+    }
+    const double dz = bed.fillTop + 0.05*d43 - lowest;
+    shift(box, 0.5*largest, dz);
+
+    ChutePacking p;
+    p.length = xLength();
+    p.width = chute.width;
+    p.density = material.density;
+    p.baseTop = bed.baseTop;
+    p.fillTop = box.fillTop + dz;
+    p.particles = bed.particles;
+    for (const auto& q : box.particles)
+    {
+        if (q.type == 1) p.particles.push_back(q);
+    }
+    if (releaseGrains) *releaseGrains = box.count(1);
+    return p;
+}
+
+
+std::vector<std::string> ErodibleChute::systemCommands(const std::string& dataFile) const
+{
+    return
+    {
+        "units si",
+        "atom_style sphere",
+        "atom_modify map array",
+        "dimension 3",
+        // finite in x: grains leave through the outlet (fix evaporate) before the boundary
+        "boundary f f fm",
+        "newton off",
+        "comm_modify vel yes",
+        "read_data " + dataFile
+    };
+}
+
+
+std::vector<std::string> ErodibleChute::regionCommands(double base) const
+{
+    const double g0 = gateX(), g1 = gateX() + gateThickness;
+    const double closedBottom = base + std::max(0.5*depth, depth - d43);
+    return
+    {
+        // the closed gate: a plate from one d43 below the nominal bed top upward
+        "region gateClosed block " + formatNumber(g0) + ' ' + formatNumber(g1) + " INF INF " + formatNumber(closedBottom)
+            + " INF side out units box",
+        // grains inserted where the closed plate stands (removed before the first run)
+        "region gateSlab block " + formatNumber(g0 - 0.5*largest) + ' ' + formatNumber(g1 + 0.5*largest)
+            + " INF INF " + formatNumber(closedBottom - 0.5*largest) + " INF units box",
+        "region lip block " + formatNumber(lipX()) + ' ' + formatNumber(lipX() + lipThickness) + " INF INF INF "
+            + formatNumber(base + lipHeight) + " side out units box",
+        "region outlet block " + formatNumber(outletStart()) + " INF INF INF INF INF units box"
+    };
+}
+
+
+std::vector<std::string> ErodibleChute::clearGateCommands() const
+{
+    return {"delete_atoms region gateSlab compress no"};
+}
+
+
+std::vector<std::string> ErodibleChute::fixCommands
+(
+    const LammpsInput& input, const Material& m, bool gateOpen, long everySteps,
+    std::uint64_t seed
+) const
+{
+    const std::string wall = input.contactArguments(m.wallFriction, m.wallFriction > 0);
+    std::vector<std::string> c =
+    {
+        "fix upstreamWall flow wall/gran granular " + wall + " xplane 0 NULL",
+        "fix lip flow wall/gran/region granular " + wall + " region lip",
+    };
+    if (gateOpen)
+    {
+        c.push_back("region gateOpen block " + formatNumber(gateX()) + ' ' + formatNumber(gateX() + gateThickness)
+                    + " INF INF " + formatNumber(bedTop + gateOpening) + " INF side out units box");
+        c.push_back("fix gate flow wall/gran/region granular " + wall + " region gateOpen");
+    }
+    else
+    {
+        c.push_back("fix gate flow wall/gran/region granular " + wall + " region gateClosed");
+    }
+    c.push_back("fix outlet flow evaporate " + std::to_string(everySteps) + " 1000000 outlet "
+                + std::to_string(seed % 900000000 + 1));
+    return c;
+}
+
+
+std::vector<std::string> ErodibleChute::openGateCommands
+(
+    const LammpsInput& input, const Material& m
+) const
+{
+    const std::string wall = input.contactArguments(m.wallFriction, m.wallFriction > 0);
+    return
+    {
+        "unfix gate",
+        "region gateOpen block " + formatNumber(gateX()) + ' ' + formatNumber(gateX() + gateThickness) + " INF INF "
+            + formatNumber(bedTop + gateOpening) + " INF side out units box",
+        "fix gate flow wall/gran/region granular " + wall + " region gateOpen"
+    };
+}
+
+
+double ErodibleChute::measureBedTop(const ParticleArrays& a) const
+{
+    const double bedStart = gateX() + gateThickness, bedEnd = lipX();
+    const double x0 = bedStart + 0.25*(bedEnd - bedStart), x1 = bedEnd - 0.25*(bedEnd - bedStart);
+    const double cell = bedCellD43*d43;
+    std::map<std::pair<long, long>, double> highest;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        const double x = a.x[3*i];
+        if (a.type[i] != 1 || x < x0 || x > x1) continue;
+        const std::pair<long, long> key(std::lround(std::floor((x - x0)/cell)),
+                                        std::lround(std::floor(a.x[3*i + 1]/cell)));
+        const double top = a.x[3*i + 2] + a.radius[i];
+        auto it = highest.find(key);
+        if (it == highest.end()) highest[key] = top;
+        else it->second = std::max(it->second, top);
+    }
+    if (highest.empty())
+    {
+        throw Error("erodible bed: no grain in the middle of the bed (x " + formatNumber(x0)
+                    + " .. " + formatNumber(x1) + " m) after settling");
+    }
+    double sum = 0;
+    for (const auto& h : highest) sum += h.second;
+    return sum/highest.size();
+}
+
+
+std::string ErodibleChute::dictionaryText
+(
+    double base, double bed, double flowD43, double flowD32, double density
+) const
+{
+    std::ostringstream os;
+    os << chute.dictionaryText(base, flowD43, flowD32, density) << std::setprecision(9)
+       << "\n// erodible bed (substrate erodible): heights from the floor z = 0, x from the"
+          " upstream wall\n"
+       << "substrate erodible;\n"
+       << "bedTop " << bed << " [m];          // measured top of the settled bed (erosion datum)\n"
+       << "bedDepth " << bed - base << " [m];\n"
+       << "gateX " << gateX() << " [m];\n"
+       << "gateOpening " << gateOpening << " [m];\n"
+       << "gateBottom " << bed + gateOpening << " [m];\n"
+       << "lipX " << lipX() << " [m];\n"
+       << "lipTop " << base + lipHeight << " [m];\n"
+       << "outletX " << outletStart() << " [m];\n"
+       << "bedStart " << gateX() + gateThickness << " [m];\n"
+       << "bedEnd " << lipX() << " [m];\n"
+       << "windowCentre " << windowCentre() << " [m];   // middle of the bed: camera window\n";
+    return os.str();
+}
+
+
+Frame frameFromParticles
+(
+    const ParticleArrays& a, std::uint64_t index, double time, double xLength, double width
+)
+{
+    Frame frame;
+    frame.index = index;
+    frame.time = time;
+    frame.box = {0, xLength, 0, width, 0, 0};
+    const std::size_t n = a.size();
+    frame.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        frame.id[i] = static_cast<float>(a.id[i]);
+        frame.type[i] = static_cast<float>(a.type[i]);
+        frame.d[i] = static_cast<float>(2*a.radius[i]);
+        frame.x[i] = static_cast<float>(a.x[3*i]);
+        frame.y[i] = static_cast<float>(a.x[3*i + 1]);
+        frame.z[i] = static_cast<float>(a.x[3*i + 2]);
+        frame.vx[i] = static_cast<float>(a.v[3*i]);
+        frame.vy[i] = static_cast<float>(a.v[3*i + 1]);
+        frame.vz[i] = static_cast<float>(a.v[3*i + 2]);
+        frame.box[5] = std::max(frame.box[5], a.x[3*i + 2] + a.radius[i]);
+    }
+    return frame;
+}
+
+} // namespace gf

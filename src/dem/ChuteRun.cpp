@@ -267,17 +267,23 @@ int ChuteRun::execute(bool parallel)
         }
     };
 
+    // The flow from a restart file, as a resumed run and (at every restart) the running one
+    // do it: read_restart restores the atoms and the contact history of the pairs and of the
+    // walls (per-atom restart data of fix NEIGH_HISTORY and of the two wall/gran fixes);
+    // pair granular must be redefined (this LAMMPS crashes otherwise), the fixes defined
+    // afresh (they are not in the file), gravity tilted
+    auto loadRestart = [&](const std::string& file)
+    {
+        lmp->commands(input.restartSystemCommands(file));
+        lmp->commands(input.modelCommands());
+        lmp->command(input.tiltCommands(false)[1]);
+    };
     if (resume)
     {
         state = readState(resume->second);
         m.info("resuming from " + tree.display(resume->first) + " at t = "
                + fmt(state.frameCount*framePeriod) + " s after the tilt");
-        lmp->commands(input.restartSystemCommands(resume->first.string()));
-        // pair granular must be redefined after read_restart in this LAMMPS (it crashes
-        // otherwise); contact history starts afresh at the restart
-        lmp->commands(input.modelCommands());
-        auto tilt = input.tiltCommands(false);
-        lmp->command(tilt[1]);
+        loadRestart(resume->first.string());
     }
     else
     {
@@ -301,6 +307,7 @@ int ChuteRun::execute(bool parallel)
                + " steps)");
         lmp->command("run " + std::to_string(input.settleSteps()));
         lmp->commands(input.tiltCommands(true));
+        lmp->commands(input.wallCommands());   // walls afresh for the flow (LammpsInput.hpp)
         lmp->command("reset_timestep 0");
     }
     if (root)
@@ -460,6 +467,14 @@ int ChuteRun::execute(bool parallel)
             const auto rs0 = Clock::now();
             const std::string key = std::to_string(k);
             lmp->command("write_restart dem/restart/writing.lammps");
+            // Continue from the file just written, exactly as a rerun resumed from it does:
+            // the next run's setup (needed after write_restart, which re-inits LAMMPS and
+            // remaps atoms) recomputes forces from full-step velocities, and every init
+            // changes the walls' damping (LammpsInput::wallCommands), so an uninterrupted run
+            // matches a resumed one bit for bit only if it reloads too
+            lmp->command("clear");
+            loadRestart("dem/restart/writing.lammps");
+            first = true;
             state.frameCount = k;
             if (root)
             {

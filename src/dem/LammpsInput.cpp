@@ -105,13 +105,11 @@ std::vector<std::string> LammpsInput::modelCommands() const
         "timestep " + num(controls_.timeStep),
         "pair_style granular",
         "pair_coeff * * " + contactArguments(m.friction, true),
-        // the flat floor under the base catches flow grains that reach it through gaps
-        "fix floor flow wall/gran granular " + contactArguments(m.floorFriction, true)
-            + " zplane 0 NULL",
-        // a frictionless wall has no use for rolling resistance
-        "fix sideWalls flow wall/gran granular "
-            + contactArguments(m.wallFriction, m.wallFriction > 0)
-            + " yplane 0 " + num(chute_.width),
+    };
+    const std::vector<std::string> walls = wallCommands();
+    c.insert(c.end(), walls.begin(), walls.end());
+    const std::vector<std::string> rest =
+    {
         "fix integrate flow nve/sphere",
         "velocity base set 0 0 0",
         "compute flowKE flow ke",
@@ -119,7 +117,23 @@ std::vector<std::string> LammpsInput::modelCommands() const
         "thermo_modify lost error norm no",
         "thermo " + std::to_string(std::max(1L, std::lround(0.05/controls_.timeStep)))
     };
+    c.insert(c.end(), rest.begin(), rest.end());
     return c;
+}
+
+std::vector<std::string> LammpsInput::wallCommands() const
+{
+    const Material& m = material_;
+    return
+    {
+        // the flat floor under the base catches flow grains that reach it through gaps
+        "fix floor flow wall/gran granular " + contactArguments(m.floorFriction, true)
+            + " zplane 0 NULL",
+        // a frictionless wall has no use for rolling resistance
+        "fix sideWalls flow wall/gran granular "
+            + contactArguments(m.wallFriction, m.wallFriction > 0)
+            + " yplane 0 " + num(chute_.width)
+    };
 }
 
 long LammpsInput::settleSteps() const
@@ -169,6 +183,8 @@ std::string LammpsInput::script(const std::string& dataFile, long flowSteps,
     for (const auto& c : settleCommands()) os << c << '\n';
     os << "run " << settleSteps() << "\n\n# tilt to the slope and flow\n";
     for (const auto& c : tiltCommands(true)) os << c << '\n';
+    os << "# the walls afresh: FixWallGran::init() re-converts its Tsuji damping on every init\n";
+    for (const auto& c : wallCommands()) os << c << '\n';
     os << "reset_timestep 0\n";
     os << "run " << flowSteps << '\n';
     return os.str();

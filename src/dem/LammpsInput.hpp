@@ -45,6 +45,12 @@ public:
     std::vector<std::string> settleCommands() const;
     //- Tilt gravity to the slope; with startShear the start-up velocity ramp
     std::vector<std::string> tiltCommands(bool startShear) const;
+    //- The floor and side walls (fix wall/gran floor, sideWalls). Issued again, the same IDs
+    //  replace the fixes in place: this LAMMPS's FixWallGran::init() applies the Tsuji
+    //  restitution-to-damping conversion to its stored coefficient on every init (every run
+    //  with setup, every write_restart), so a wall is only right for the first run after
+    //  its definition. The driver redefines them before every run that has a setup.
+    std::vector<std::string> wallCommands() const;
 
     //- The normal/tangential/damping/rolling arguments of pair_coeff or wall/gran
     std::string contactArguments(double friction, bool rolling) const;

@@ -87,9 +87,9 @@ TEST(LammpsInput, defaultsAreHertzMindlinTsujiWithoutOptionalEffects)
 {
     const std::string text = script(setup(""));
     const auto w = words(text);
-    EXPECT_EQ(w.count("hertz/material"), 3u);      // pair, floor, side walls
-    EXPECT_EQ(w.count("mindlin"), 3u);
-    EXPECT_EQ(w.count("tsuji"), 3u);
+    EXPECT_EQ(w.count("hertz/material"), 5u);      // pair, floor, side walls; walls again at the tilt
+    EXPECT_EQ(w.count("mindlin"), 5u);
+    EXPECT_EQ(w.count("tsuji"), 5u);
     EXPECT_EQ(w.count("rolling"), 0u);
     EXPECT_EQ(w.count("jkr") + w.count("dmt") + w.count("hooke"), 0u);
     EXPECT_EQ(w.count("nve/sphere"), 1u);
@@ -101,6 +101,12 @@ TEST(LammpsInput, defaultsAreHertzMindlinTsujiWithoutOptionalEffects)
     EXPECT_NE(text.find("fix gravity flow gravity 9.81 chute 38"), std::string::npos);
     EXPECT_NE(text.find("read_data dem/initial.data"), std::string::npos);
     EXPECT_NE(text.find("run 1000"), std::string::npos);
+    // the walls are defined afresh after the settle (FixWallGran re-converts its damping on
+    // every init): the flow run is the first init of the fixes it uses
+    const std::size_t tilt = text.find("fix gravity flow gravity 9.81 chute 38");
+    EXPECT_NE(text.find("fix floor flow wall/gran", tilt), std::string::npos) << text;
+    EXPECT_NE(text.find("fix sideWalls flow wall/gran", tilt), std::string::npos) << text;
+    EXPECT_LT(text.find("fix sideWalls flow wall/gran", tilt), text.find("run 1000")) << text;
 }
 
 TEST(LammpsInput, optionalEffectsAppearOnlyWhenAsked)
@@ -108,9 +114,9 @@ TEST(LammpsInput, optionalEffectsAppearOnlyWhenAsked)
     const std::string text = script(setup("rollingFriction 0.3; wallFriction 0.4; "
                                           "cohesion { model jkr; surfaceEnergy 0.05 [J/m^2]; }"));
     const auto w = words(text);
-    EXPECT_EQ(w.count("rolling"), 3u);
-    EXPECT_EQ(w.count("sds"), 3u);
-    EXPECT_EQ(w.count("jkr"), 3u);
+    EXPECT_EQ(w.count("rolling"), 5u);
+    EXPECT_EQ(w.count("sds"), 5u);
+    EXPECT_EQ(w.count("jkr"), 5u);
     EXPECT_EQ(w.count("hertz/material"), 0u);
     EXPECT_NE(text.find("pair_coeff * * jkr 15000000 0.6 0.3 0.05 tangential mindlin NULL 1.0 0.5 "
                         "damping tsuji rolling sds 200 0.0001 0.3"), std::string::npos) << text;
@@ -121,9 +127,9 @@ TEST(LammpsInput, optionalEffectsAppearOnlyWhenAsked)
 TEST(LammpsInput, hookeUsesLinearHistoryAndMassVelocityDamping)
 {
     const auto w = words(script(setup("contactModel hooke; normalStiffness 2000 [N/m];")));
-    EXPECT_EQ(w.count("hooke"), 3u);
-    EXPECT_EQ(w.count("linear_history"), 3u);
-    EXPECT_EQ(w.count("mass_velocity"), 3u);
+    EXPECT_EQ(w.count("hooke"), 5u);
+    EXPECT_EQ(w.count("linear_history"), 5u);
+    EXPECT_EQ(w.count("mass_velocity"), 5u);
     EXPECT_EQ(w.count("tsuji") + w.count("hertz/material"), 0u);
 }
 

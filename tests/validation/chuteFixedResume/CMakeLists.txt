@@ -1,0 +1,12 @@
+# Restart and resume (issue 3, item 6): a tiny chute (~270 grains, restarts every 0.05 s) run
+# uninterrupted, and run again killed (SIGKILL) after a restart written during sampling, then
+# rerun; the rerun must resume from the newest restart and the two runs' frames must be
+# identical, particle by particle, bit for bit (compareFrames).
+add_executable(compareFrames compareFrames.cpp)
+target_link_libraries(compareFrames PRIVATE gf_dem)
+target_compile_options(compareFrames PRIVATE ${GF_WARNINGS})
+
+add_test(NAME chuteFixedResume
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resumeCase.sh ${PROJECT_SOURCE_DIR}/cases/chuteFixed38
+          ${CMAKE_BINARY_DIR}/testTmp/validation/chuteFixedResume $<TARGET_FILE_DIR:demChuteFoam>)
+set_tests_properties(chuteFixedResume PROPERTIES LABELS "validation;dem" TIMEOUT 900)

@@ -88,17 +88,24 @@ NoiseCovariance BlockBootstrapNoiseModel::simulate(std::mt19937_64& rng, Eigen::
         throw Error("bootstrap noise covariance is not positive definite");
     }
     const Eigen::MatrixXd L = llt.matrixL();
-    // independent windows with K times the variance of the mean
+    // independent windows with K times the variance of the mean (L is the gap's
+    // noise, 1 + m times the mean's); the model adds m times the mean's
     const double K = double(windows_.size());
+    const double m = settings_.modelNoise;
     const Eigen::Index n = Eigen::Index(layout_.size());
     std::vector<Eigen::VectorXd> windows;
     noiseOfMean = Eigen::VectorXd::Zero(n);
+    Eigen::VectorXd z(n);
     for (std::size_t w = 0; w < windows_.size(); ++w)
     {
-        Eigen::VectorXd z(n);
         for (Eigen::Index i = 0; i < n; ++i) z(i) = normal(rng);
-        windows.push_back(std::sqrt(K)*(L*z));
+        windows.push_back(std::sqrt(K/(1.0 + m))*(L*z));
         noiseOfMean += windows.back()/K;
+    }
+    if (m > 0.0)
+    {
+        for (Eigen::Index i = 0; i < n; ++i) z(i) = normal(rng);
+        noiseOfMean += std::sqrt(m/(1.0 + m))*(L*z);
     }
     return fromWindows(windows, unsigned(rng()));
 }

@@ -6,6 +6,7 @@ Description
 
 #include "caseDict/Error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -41,27 +42,121 @@ ChuteObservables ChuteObservables::fromTable
 {
     ChuteObservables o;
     o.z = table.column("z");
+    // granularProfiles tables: heights above the top of their own rough base, so that
+    // cases with another particle draw (another baseTop) are compared bin by bin
+    const double d43 = commentNumber(table, "d43");
+    if (table.hasColumn("zD43") && std::isfinite(d43))
+    {
+        o.z = table.column("zD43");
+        for (double& z : o.z) z *= d43;
+    }
     o.u = table.column(velocityColumn);
     o.T = table.column(temperatureColumn);
     o.flowHeight = commentNumber(table, "flowHeight");
     o.surfaceVelocity = commentNumber(table, "surfaceVelocity");
+    if (!std::isnan(o.flowHeight) && !std::isnan(o.surfaceVelocity)) return o;
 
-    if (std::isnan(o.flowHeight) || std::isnan(o.surfaceVelocity))
+    int top = -1;
+    for (std::size_t k = 0; k < o.z.size(); ++k)
     {
-        int top = -1;
-        for (std::size_t k = 0; k < o.z.size(); ++k)
-        {
-            if (std::isfinite(o.u[k])) top = int(k);
-        }
-        if (top < 0)
-        {
-            throw Error("profile table has no bin with a velocity");
-        }
-        const double binHeight = o.z.size() > 1 ? o.z[1] - o.z[0] : 2.0*o.z[0];
-        if (std::isnan(o.flowHeight)) o.flowHeight = o.z[top] + 0.5*binHeight;
-        if (std::isnan(o.surfaceVelocity)) o.surfaceVelocity = o.u[top];
+        if (std::isfinite(o.u[k])) top = int(k);
+    }
+    if (top < 0)
+    {
+        throw Error("profile table has no bin with a velocity");
+    }
+    const double binHeight = o.z.size() > 1 ? o.z[1] - o.z[0] : 2.0*o.z[0];
+    double height = o.z[top] + 0.5*binHeight;
+    if (table.hasColumn("samples"))
+    {
+        height = occupancyHeight(o.z, table.column("samples"), binHeight);
+    }
+    if (std::isnan(o.flowHeight)) o.flowHeight = height;
+    if (std::isnan(o.surfaceVelocity))
+    {
+        o.surfaceVelocity = table.hasColumn("samples")
+            ? valueAt(o.z, o.u, o.flowHeight - 0.5*binHeight) : o.u[top];
     }
     return o;
+}
+
+
+double ChuteObservables::occupancyHeight
+(
+    const std::vector<double>& z, const std::vector<double>& samples, double binHeight
+)
+{
+    // the bulk level: the median of the lower half of the bins with samples
+    std::vector<double> lower;
+    std::size_t last = 0;
+    for (std::size_t k = 0; k < z.size(); ++k)
+    {
+        if (samples[k] > 0.0) last = k;
+    }
+    for (std::size_t k = 0; k <= last/2; ++k) lower.push_back(samples[k]);
+    std::nth_element(lower.begin(), lower.begin() + lower.size()/2, lower.end());
+    const double half = 0.5*lower[lower.size()/2];
+    if (!(half > 0.0))
+    {
+        throw Error("profile table has no samples to find the flow height from");
+    }
+    // the highest crossing of half the bulk level, between bin centres
+    for (std::size_t k = last + 1; k-- > 1;)
+    {
+        if (samples[k - 1] >= half && samples[k] < half)
+        {
+            return z[k - 1] + (samples[k - 1] - half)/(samples[k - 1] - samples[k])*(z[k] - z[k - 1]);
+        }
+    }
+    return z[last] + 0.5*binHeight;
+}
+
+
+double ChuteObservables::valueAt(const std::vector<double>& z, const std::vector<double>& f, double zq)
+{
+    std::size_t lo = z.size(), hi = z.size();
+    for (std::size_t k = 0; k < z.size(); ++k)
+    {
+        if (!std::isfinite(f[k])) continue;
+        if (z[k] <= zq) lo = k;
+        else if (hi == z.size()) hi = k;
+    }
+    if (lo == z.size() && hi == z.size()) return std::nan("");
+    if (lo == z.size()) return f[hi];
+    if (hi == z.size()) return f[lo];
+    const double w = (zq - z[lo])/(z[hi] - z[lo]);
+    return (1.0 - w)*f[lo] + w*f[hi];
+}
+
+
+ChuteObservables ChuteObservables::mean(const std::vector<ChuteObservables>& views)
+{
+    if (views.empty())
+    {
+        throw Error("no profiles to average");
+    }
+    ChuteObservables m = views.front();
+    for (std::size_t v = 1; v < views.size(); ++v)
+    {
+        if (views[v].z.size() != m.z.size())
+        {
+            throw Error("profiles of different views have different numbers of bins ("
+                        + std::to_string(m.z.size()) + " and " + std::to_string(views[v].z.size()) + ")");
+        }
+        for (std::size_t k = 0; k < m.z.size(); ++k)
+        {
+            m.z[k] += views[v].z[k];
+            m.u[k] += views[v].u[k];
+            m.T[k] += views[v].T[k];
+        }
+        m.flowHeight += views[v].flowHeight;
+        m.surfaceVelocity += views[v].surfaceVelocity;
+    }
+    const double n = double(views.size());
+    for (std::size_t k = 0; k < m.z.size(); ++k) { m.z[k] /= n; m.u[k] /= n; m.T[k] /= n; }
+    m.flowHeight /= n;
+    m.surfaceVelocity /= n;
+    return m;
 }
 
 } // namespace gf

@@ -12,9 +12,14 @@ Description
 
     From a case: a profiles.dat table (gf::DatTable) with columns `z [m]`,
     `u [m/s]`, `T [m^2/s^2]` (another name can be given for each) and the
-    comment lines `# flowHeight H [m]` and `# surfaceVelocity U [m/s]`; when
-    a comment is absent, the flow height is taken as the top of the highest
-    bin with data and the surface velocity as that bin's u.
+    comment lines `# flowHeight H [m]` and `# surfaceVelocity U [m/s]`. When
+    a comment is absent: with a `samples` column (granularProfiles), the flow
+    height is where the samples per bin fall to half their bulk level (the
+    median of the lower half of the bins), interpolated between bin centres,
+    and the surface velocity is u half a bin below it; otherwise the top of
+    the highest bin with data and that bin's u. A table with a `zD43` column
+    and a `# d43` comment (granularProfiles) gives heights above its own base
+    top, z = zD43·d43.
 
 Usage
     gf::ChuteObservables m = gf::ChuteObservables::fromTable(
@@ -48,6 +53,18 @@ struct ChuteObservables
         const std::string& velocityColumn = "u",
         const std::string& temperatureColumn = "T"
     );
+
+    //- Bin-by-bin mean of views with the same bins (z included)
+    static ChuteObservables mean(const std::vector<ChuteObservables>& views);
+
+    //- Height where `samples` falls to half its bulk level (see above)
+    static double occupancyHeight
+    (
+        const std::vector<double>& z, const std::vector<double>& samples, double binHeight
+    );
+
+    //- Linear interpolation of the finite entries of f at zq (the end values beyond)
+    static double valueAt(const std::vector<double>& z, const std::vector<double>& f, double zq);
 };
 
 } // namespace gf

@@ -81,6 +81,18 @@ Verdict EffectAttribution::decide
         if (scores[c].eligible) { best = int(c); break; }
     }
 
+    // a look-alike of the wrong sign that fits clearly better: the gap has the shape of
+    // an effect run backwards (e.g. T raised where PIV averaging can only lower it),
+    // which no candidate of the catalogue can be; naming the valid one would be wrong
+    int backwards = -1;
+    for (std::size_t c : order)
+    {
+        if (!scores[c].signOk && scores[c].significant
+         && (backwards < 0 || scores[c].deltaChi2 > scores[std::size_t(backwards)].deltaChi2))
+        {
+            backwards = int(c);
+        }
+    }
     if (best < 0)
     {
         std::ostringstream m;
@@ -102,6 +114,21 @@ Verdict EffectAttribution::decide
             m << "no missing effect detectable (omnibus p = " << v.omnibusP
               << ", structure p = " << v.structureP << ")";
         }
+        v.message = m.str();
+        return v;
+    }
+
+    if (backwards >= 0
+     && scores[std::size_t(backwards)].deltaChi2 >= scores[std::size_t(best)].deltaChi2 + settings_.beatMargin)
+    {
+        const CandidateScore& w = scores[std::size_t(backwards)];
+        const CandidateScore& b = scores[std::size_t(best)];
+        std::ostringstream m;
+        v.kind = "unexplained";
+        m << "the gap is larger than the noise but its shape is that of " << w.name
+          << " with a size of the wrong sign (" << w.size << ", Δχ² " << w.deltaChi2 << "), which"
+          << " fits better than the best valid candidate, " << b.name << " (Δχ² " << b.deltaChi2
+          << "): an effect outside the catalogue";
         v.message = m.str();
         return v;
     }

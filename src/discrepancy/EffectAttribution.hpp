@@ -21,7 +21,9 @@ Description
     otherwise the verdict is "ambiguous: A or B" with the observable in
     which their fitted signatures differ most. No eligible candidate: a
     detected gap is "unexplained", an undetected one "none" (no missing
-    effect detectable).
+    effect detectable). When a significant candidate of the wrong sign beats
+    the best eligible one by beatMargin, the gap has the shape of an effect
+    run backwards, which the catalogue cannot hold: "unexplained".
 
     Detectable size of c: the size whose signal √(Δχ²) reaches
     z_{1-α/(2K)} + detectionMargin null standard deviations.

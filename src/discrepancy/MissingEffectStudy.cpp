@@ -40,6 +40,18 @@ MissingEffectStudy::MissingEffectStudy
         throw Error("none of the candidate effects can be expressed by a "
                     + model_.kind() + " model");
     }
+    for (const auto& [name, step] : settings_.probeSteps)
+    {
+        if (std::none_of(effects_.begin(), effects_.end(),
+                         [&name](const auto& e) { return e->name() == name; }))
+        {
+            throw Error("probeSteps: '" + name + "' is not a candidate");
+        }
+        if (!(step != 0.0))
+        {
+            throw Error("probeSteps: the probe of '" + name + "' must not be zero");
+        }
+    }
     for (const RetuneParameter& p : retune_)
     {
         if (!(p.step != 0.0))
@@ -60,9 +72,17 @@ MissingEffectStudy::MissingEffectStudy
 
 int MissingEffectStudy::minimumRuns() const
 {
+    // without re-tuned parameters the baseline and every calibration trial are one run each
     const int p = int(retune_.size());
-    return 1 + (1 + p) + int(expressible_.size())*(settings_.secantProbes ? 5 : 1)
-         + settings_.calibrationEvaluations*(2 + p) + 1;
+    return 1 + (p > 0 ? 1 + p : 0) + int(expressible_.size())*(settings_.secantProbes ? 5 : 1)
+         + settings_.calibrationEvaluations*(p > 0 ? 2 + p : 1) + 1;
+}
+
+
+double MissingEffectStudy::probeStep(std::size_t c) const
+{
+    const auto it = settings_.probeSteps.find(expressible_[c]->name());
+    return it == settings_.probeSteps.end() ? expressible_[c]->probeStep() : it->second;
 }
 
 
@@ -282,7 +302,7 @@ StudyReport MissingEffectStudy::run()
     for (std::size_t c = 0; c < K; ++c)
     {
         ParameterValues v = report.retuned;
-        const double step = expressible_[c]->probeStep();
+        const double step = probeStep(c);
         v[keys_[c]] = model_.baseline(keys_[c]) + step;
         const Eigen::VectorXd m = evaluate(v);
         G.col(Eigen::Index(c)) = m.size() ? Eigen::VectorXd((m - base.model)/step)
@@ -305,10 +325,10 @@ StudyReport MissingEffectStudy::run()
         {
             const Effect& e = *expressible_[c];
             const double size = std::clamp(current.size[c], e.minimumSize(), e.maximumSize());
-            const double used = pass == 0 ? e.probeStep() : secantSize[c];
-            const bool sameSide = size*e.probeStep() > 0.0;
+            const double used = pass == 0 ? probeStep(c) : secantSize[c];
+            const bool sameSide = size*probeStep(c) > 0.0;
             // a secant where the fit lies well away from the size the signature came from
-            if (!sameSide || std::abs(size) <= 0.25*std::abs(e.probeStep())
+            if (!sameSide || std::abs(size) <= 0.25*std::abs(probeStep(c))
              || std::abs(size - used) <= 0.3*std::abs(used)) continue;
             ParameterValues v = report.retuned;
             v[keys_[c]] = model_.baseline(keys_[c]) + size;
@@ -354,6 +374,7 @@ StudyReport MissingEffectStudy::run()
     }
     report.verdict = EffectAttribution(settings_.attribution)
         .decide(stats, null, expressible_, keys_, layout_, report.candidates);
+    for (std::size_t c = 0; c < K; ++c) report.candidates[c].probeStep = probeStep(c);
     report.omnibus = stats.omnibus;
     report.omnibusDof = stats.omnibusDof;
     report.structure = stats.structure;

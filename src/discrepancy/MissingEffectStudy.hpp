@@ -37,6 +37,7 @@ Usage
 #include "discrepancy/SizeSearch.hpp"
 
 #include <cmath>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -63,6 +64,9 @@ struct StudySettings
     int calibrationRetuneIterations = 2;   //!< Gauss-Newton steps per trial size
     bool secantProbes = true;         //!< second probe at the fitted size, re-tuned
     int refineEvaluations = 6;        //!< nonlinear refinement of significant candidates
+    //- Probe sizes instead of the effects' own (by effect name): a model with
+    //  sampling noise of its own needs probes well above that noise
+    std::map<std::string, double> probeSteps;
 };
 
 struct ObservableGap
@@ -126,6 +130,7 @@ private:
     Retuned retune(const Eigen::VectorXd& start, const Eigen::VectorXd& startModel,
                    const ParameterValues& fixed, int maxIterations);
     void checkBudget() const;
+    double probeStep(std::size_t c) const;
 
     Model& model_;
     ObservableLayout layout_;

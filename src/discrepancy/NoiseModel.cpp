@@ -89,7 +89,7 @@ NoiseCovariance NoiseModel::pooled
         const double rho = lag0 > 0.0 ? lag1/lag0*double(size)/double(size - 1) : 0.0;
         correlation[b.name] = std::clamp(rho, 0.0, settings_.maxCorrelation);
     }
-    return NoiseCovariance::build(layout_, sigma, correlation);
+    return NoiseCovariance::build(layout_, std::sqrt(1.0 + settings_.modelNoise)*sigma, correlation);
 }
 
 } // namespace gf

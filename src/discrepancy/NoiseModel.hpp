@@ -13,6 +13,11 @@ Description
     r (relative to the value): σ² = (v + ν_0 r²)/(1 + ν_0), the conjugate
     (scaled inverse-χ²) estimate with ν_0 = resolutionWeight pseudo-samples.
 
+    A model with sampling noise of its own (the DEM chain: each run is a
+    finite sample of a chaotic flow) adds its variance to the gap's:
+    Σ_gap = (1 + m) Σ, m = modelNoise, the model's variance as a multiple of
+    the measured mean's (about 1 when model and data are measured alike).
+
     simulate() supports the calibration of the tests: it draws the noise of
     the mean from the estimated covariance, together with the covariance the
     same estimator would have produced from that draw's raw data. Null
@@ -44,6 +49,7 @@ struct NoiseSettings
         {{"flowHeight", 0.005}, {"surfaceVelocity", 0.005}};
     double resolutionWeight = 4.0;      //!< ν_0
     double maxCorrelation = 0.9;
+    double modelNoise = 0.0;            //!< m: model variance / measured-mean variance
 };
 
 struct NoiseCovariance

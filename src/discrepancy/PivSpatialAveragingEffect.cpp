@@ -22,6 +22,9 @@ PivSpatialAveragingEffect::PivSpatialAveragingEffect()
 std::string PivSpatialAveragingEffect::key(const std::string& modelKind) const
 {
     if (modelKind == "muIChuteFoam") return "constant/muIProperties/pivTemperatureLoss";
+    // a DEM chain model measured by DEM truth (cases/hiddenEffect/model, source dem):
+    // its Allrun reports (1 - s) T
+    if (modelKind == "demChuteFoam") return "constant/measurementProperties/pivTemperatureLoss";
     return "";
 }
 

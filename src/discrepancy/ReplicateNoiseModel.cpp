@@ -45,12 +45,18 @@ NoiseCovariance ReplicateNoiseModel::simulate(std::mt19937_64& rng, Eigen::Vecto
 {
     static thread_local std::normal_distribution<double> normal;
     const Eigen::Index n = Eigen::Index(layout_.size());
-    Eigen::VectorXd za(n), zb(n);
+    Eigen::VectorXd za(n), zb(n), zm = Eigen::VectorXd::Zero(n);
     for (Eigen::Index i = 0; i < n; ++i) { za(i) = normal(rng); zb(i) = normal(rng); }
-    // each view has twice the variance of the mean
-    const Eigen::VectorXd ea = std::sqrt(2.0)*(choleskyL_*za);
-    const Eigen::VectorXd eb = std::sqrt(2.0)*(choleskyL_*zb);
-    noiseOfMean = 0.5*(ea + eb);
+    if (settings_.modelNoise > 0.0)
+    {
+        for (Eigen::Index i = 0; i < n; ++i) zm(i) = normal(rng);
+    }
+    // choleskyL_ holds the gap's noise, (1 + m) times the mean's; each view has
+    // twice the variance of the mean; the model adds m times the mean's
+    const double m = settings_.modelNoise;
+    const Eigen::VectorXd ea = std::sqrt(2.0/(1.0 + m))*(choleskyL_*za);
+    const Eigen::VectorXd eb = std::sqrt(2.0/(1.0 + m))*(choleskyL_*zb);
+    noiseOfMean = 0.5*(ea + eb) + std::sqrt(m/(1.0 + m))*(choleskyL_*zm);
     return fromDifference(ea - eb);
 }
 

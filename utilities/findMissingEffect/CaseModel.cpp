@@ -56,7 +56,7 @@ fs::path projectDirAbove(const fs::path& start)
 
 CaseModel::CaseModel
 (
-    const fs::path& modelCase, std::string kind, std::string profiles,
+    const fs::path& modelCase, std::string kind, std::vector<std::string> profiles,
     std::string velocityColumn, std::string temperatureColumn
 )
 :
@@ -68,6 +68,32 @@ CaseModel::CaseModel
     {
         throw Error("model case " + modelCase_.string() + " has no Allrun");
     }
+    if (profiles_.empty())
+    {
+        throw Error("model case " + modelCase_.string() + ": no profile table to read");
+    }
+}
+
+
+bool CaseModel::finished(const fs::path& dir) const
+{
+    for (const std::string& p : profiles_)
+    {
+        if (!fs::exists(dir / p)) return false;
+    }
+    return true;
+}
+
+
+ChuteObservables CaseModel::read(const fs::path& dir) const
+{
+    std::vector<ChuteObservables> views;
+    for (const std::string& p : profiles_)
+    {
+        views.push_back(ChuteObservables::fromTable(DatTable::read(dir / p), velocityColumn_,
+                                                    temperatureColumn_));
+    }
+    return ChuteObservables::mean(views);
 }
 
 
@@ -118,13 +144,12 @@ ChuteObservables CaseModel::evaluate(const ParameterValues& values)
         {
             const fs::path dir = item.path();
             next = std::max(next, std::atoi(dir.filename().string().c_str()) + 1);
-            if (fs::exists(dir / "changes") && fs::exists(dir / profiles_)
+            if (fs::exists(dir / "changes") && finished(dir)
              && readTextFile(dir / "changes") == changes)
             {
                 ++reused_;
                 if (log) log("run " + dir.filename().string() + " reused");
-                return ChuteObservables::fromTable(DatTable::read(dir / profiles_),
-                                                   velocityColumn_, temperatureColumn_);
+                return read(dir);
             }
         }
     }
@@ -143,7 +168,7 @@ ChuteObservables CaseModel::evaluate(const ParameterValues& values)
     }
     const std::string command = "cd '" + dir.string() + "' && " + env + "./Allrun > log.Allrun 2>&1";
     const int status = std::system(command.c_str());
-    if (status != 0 || !fs::exists(dir / profiles_))
+    if (status != 0 || !finished(dir))
     {
         throw Error("model run " + dir.string() + " failed (see its log.Allrun and log.*)");
     }
@@ -153,7 +178,7 @@ ChuteObservables CaseModel::evaluate(const ParameterValues& values)
         for (const auto& [k, v] : values) list += (list.empty() ? "" : ", ") + k + " " + formatNumber(v, 17);
         return list;
     }()));
-    return ChuteObservables::fromTable(DatTable::read(dir / profiles_), velocityColumn_, temperatureColumn_);
+    return read(dir);
 }
 
 } // namespace gf

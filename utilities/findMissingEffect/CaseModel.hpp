@@ -7,13 +7,15 @@ Description
     `changes`, run by its own Allrun; the observables are read back from its
     profiles table. A run whose `changes` match and whose table exists is
     reused, so nothing is rerun needlessly and an interrupted study resumes.
+    A model measured through several views (the DEM chain: SV1, SV2) lists
+    one table per view; its observables are their bin-by-bin mean.
 
     Allrun scripts find bin/RunFunctions through GF_PROJECT_DIR, which is
     set for the child from the first folder above the model case that holds
     bin/RunFunctions when it is not set already.
 
 Usage
-    gf::CaseModel model("cases/muIChute", "muIChuteFoam", "postProcessing/muIChuteFoam/profiles.dat");
+    gf::CaseModel model("cases/muIChute", "muIChuteFoam", {"postProcessing/muIChuteFoam/profiles.dat"});
     gf::ChuteObservables o = model.run({{"constant/muIProperties/wallFriction", 0.02}});
 \*---------------------------------------------------------------------------*/
 #pragma once
@@ -23,6 +25,7 @@ Usage
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace gf
 {
@@ -32,7 +35,7 @@ class CaseModel : public Model
 public:
     CaseModel
     (
-        const fs::path& modelCase, std::string kind, std::string profiles,
+        const fs::path& modelCase, std::string kind, std::vector<std::string> profiles,
         std::string velocityColumn = "u", std::string temperatureColumn = "T"
     );
 
@@ -50,8 +53,14 @@ protected:
     ChuteObservables evaluate(const ParameterValues& values) override;
 
 private:
+    //- The mean of the run's profile tables
+    ChuteObservables read(const fs::path& dir) const;
+    bool finished(const fs::path& dir) const;
+
     fs::path modelCase_;
-    std::string kind_, profiles_, velocityColumn_, temperatureColumn_;
+    std::string kind_;
+    std::vector<std::string> profiles_;
+    std::string velocityColumn_, temperatureColumn_;
     fs::path runs_;
     int reused_ = 0;
 };

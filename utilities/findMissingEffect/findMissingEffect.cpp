@@ -5,8 +5,8 @@ Application
 Description
     Find where a model and a measurement disagree, name the missing effect,
     add it to the model and show the gap shrink (docs/findMissingEffect.md).
-    The model is a case directory (muIChuteFoam now; the DEM chain once its
-    stages write profiles), run as copies under
+    The model is a case directory (muIChuteFoam, or the DEM chain of
+    demChuteFoam, renderSideViews, pivFoam and granularProfiles), run as copies under
     <modelCase>/findMissingEffect/runs/NNN (resumable); the measured case
     provides replicate views (SV1, SV2) or time windows of its profiles.
     Set-up errors (unknown effect, missing observable, budget too small) stop
@@ -36,28 +36,15 @@ using namespace gf;
 namespace
 {
 
-ChuteObservables meanOf(const std::vector<ChuteObservables>& views)
+//- A word or a list of words: `profiles "a.dat";` or `profiles ("a.dat" "b.dat");`
+std::vector<std::string> wordOrList(const Dictionary& dict, const std::string& key)
 {
-    ChuteObservables m = views.front();
-    for (std::size_t v = 1; v < views.size(); ++v)
+    const Entry& e = dict.lookupEntry(key);
+    if (!e.tokens.empty() && e.tokens.front().kind == Token::Kind::punctuation)
     {
-        if (views[v].z.size() != m.z.size())
-        {
-            throw Error("measured views have different numbers of bins");
-        }
-        for (std::size_t k = 0; k < m.z.size(); ++k)
-        {
-            m.u[k] += views[v].u[k];
-            m.T[k] += views[v].T[k];
-        }
-        m.flowHeight += views[v].flowHeight;
-        m.surfaceVelocity += views[v].surfaceVelocity;
+        return dict.lookup<std::vector<std::string>>(key);
     }
-    const double n = double(views.size());
-    for (std::size_t k = 0; k < m.z.size(); ++k) { m.u[k] /= n; m.T[k] /= n; }
-    m.flowHeight /= n;
-    m.surfaceVelocity /= n;
-    return m;
+    return {dict.lookup<std::string>(key)};
 }
 
 std::string capitalised(std::string s)
@@ -92,7 +79,7 @@ int main(int argc, char** argv)
         // model
         const Dictionary& modelDict = dict.subDict("model");
         const std::string kind = modelDict.lookupChoice("kind", {"demChuteFoam", "muIChuteFoam"});
-        CaseModel model(modelDir, kind, modelDict.lookup<std::string>("profiles"),
+        CaseModel model(modelDir, kind, wordOrList(modelDict, "profiles"),
                         modelDict.lookupOrDefault<std::string>("velocity", "u"),
                         modelDict.lookupOrDefault<std::string>("temperature", "T"));
         model.log = [&log](const std::string& line) { log.info(line); };
@@ -123,6 +110,13 @@ int main(int argc, char** argv)
         noiseSettings.halfWindow = measuredDict.lookupOrDefault<int>("halfWindow", noiseSettings.halfWindow);
         noiseSettings.profileFloor =
             measuredDict.lookupOrDefault<double>("profileFloor", noiseSettings.profileFloor);
+        // a model with its own sampling noise (the DEM chain): its variance, as a
+        // multiple of the measured mean's, is added to the noise of the gap
+        noiseSettings.modelNoise = dict.lookupOrDefault<double>("modelNoise", 0.0);
+        if (noiseSettings.modelNoise < 0.0)
+        {
+            throw dict.error("modelNoise must be >= 0", "modelNoise");
+        }
         noiseSettings.resolutionWeight =
             measuredDict.lookupOrDefault<double>("resolutionWeight", noiseSettings.resolutionWeight);
         const Dictionary resolution = measuredDict.subOrEmptyDict("resolution");
@@ -131,7 +125,7 @@ int main(int argc, char** argv)
         noiseSettings.scalarResolution["surfaceVelocity"] = resolution.lookupOrDefault<double>(
             "surfaceVelocity", noiseSettings.scalarResolution["surfaceVelocity"]);
 
-        const ChuteObservables mean = meanOf(measured);
+        const ChuteObservables mean = ChuteObservables::mean(measured);
         const auto observables = dict.lookup<std::vector<std::string>>("observables");
         const double binHeight = mean.z.size() > 1 ? mean.z[1] - mean.z[0] : 2.0*mean.z[0];
         const ObservableLayout layout = ObservableLayout::forMeasured(
@@ -170,6 +164,19 @@ int main(int argc, char** argv)
         settings.attribution.detectionMargin = dict.lookupOrDefault<double>("detectionMargin", 2.5);
         settings.nullSamples = dict.lookupOrDefault<int>("nullSamples", 300);
         settings.seed = unsigned(dict.lookupOrDefault<int>("seed", 1));
+        settings.secantProbes = dict.lookupOrDefault<bool>("secantProbes", settings.secantProbes);
+        settings.calibrationEvaluations =
+            dict.lookupOrDefault<int>("calibrationEvaluations", settings.calibrationEvaluations);
+        settings.refineEvaluations = dict.lookupOrDefault<int>("refineEvaluations", settings.refineEvaluations);
+        if (settings.calibrationEvaluations < 3)
+        {
+            throw dict.error("calibrationEvaluations must be at least 3", "calibrationEvaluations");
+        }
+        const Dictionary probeSteps = dict.subOrEmptyDict("probeSteps");
+        for (const Entry& e : probeSteps.entries())
+        {
+            settings.probeSteps[e.keyword] = probeSteps.lookup<double>(e.keyword);
+        }
 
         const auto candidates = dict.lookup<std::vector<std::string>>("candidates");
         MissingEffectStudy study(model, layout, mean, *noise, retune, candidates, settings);

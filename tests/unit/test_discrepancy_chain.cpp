@@ -1,0 +1,213 @@
+/*---------------------------------------------------------------------------*\
+Description
+    Unit tests of the parts of src/discrepancy that the DEM chain model uses:
+    observables read from granularProfiles tables (heights above their own
+    base top, the flow height from the samples per bin, the mean of views),
+    the model's own sampling noise in the noise of the gap (modelNoise), probe
+    sizes given by the study, and the "backwards look-alike" rule of naming.
+
+Usage
+    build/tests/test_discrepancy_chain
+\*---------------------------------------------------------------------------*/
+#include "TestSupport.hpp"
+
+#include "caseDict/Error.hpp"
+#include "discrepancy/ContinuumModel.hpp"
+#include "discrepancy/EffectAttribution.hpp"
+#include "discrepancy/EffectRegistry.hpp"
+#include "discrepancy/GapStatistics.hpp"
+#include "discrepancy/MissingEffectStudy.hpp"
+#include "discrepancy/NullCalibration.hpp"
+#include "discrepancy/ReplicateNoiseModel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace gf;
+using gf::test::expectErrorMatching;
+using gf::test::HasSubstr;
+
+namespace
+{
+constexpr double d = 8.754e-4;
+
+//- A granularProfiles-like PIV table: base top 0.8 mm, 10 bins, samples alternating
+//  13000/11000 (vector rows aliasing with bins) and 2000 in the top bin
+DatTable pivTable(double uScale)
+{
+    DatTable t({{"z", "m"}, {"zD43", ""}, {"samples", ""}, {"u", "m/s"}, {"T", "m^2/s^2"}});
+    t.addComment("binHeight 0.0008754 [m]");
+    t.addComment("baseTop 0.0008 [m]");
+    t.addComment("d43 0.0008754 [m]");
+    for (int k = 0; k < 10; ++k)
+    {
+        const double zD43 = k + 0.5;
+        const double samples = k < 9 ? (k % 2 ? 11000.0 : 13000.0) : 2000.0;
+        t.addRow({0.0008 + zD43*d, zD43, samples, uScale*0.03*zD43, 1e-4*(10 - k)});
+    }
+    return t;
+}
+
+} // namespace
+
+
+TEST(ChuteObservables, GranularProfilesTablesGiveHeightsAboveTheirBase)
+{
+    const ChuteObservables o = ChuteObservables::fromTable(pivTable(1.0));
+    ASSERT_EQ(o.z.size(), 10u);
+    EXPECT_NEAR(o.z[0], 0.5*d, 1e-12);             // zD43·d43, not the chute-frame z
+    EXPECT_NEAR(o.z[9], 9.5*d, 1e-12);
+    // half the bulk level (the median of the lower half, bins 0-4: 13000 11000 13000
+    // 11000 13000 -> 13000) = 6500, crossed between 8.5 (13000) and 9.5 (2000) d43
+    const double h = (8.5 + (13000.0 - 6500.0)/(13000.0 - 2000.0))*d;
+    EXPECT_NEAR(o.flowHeight, h, 1e-9);
+    // surface velocity: u half a bin below h, interpolated
+    EXPECT_NEAR(o.surfaceVelocity, 0.03*(h/d - 0.5), 1e-9);
+
+    // header lines win over the computed values
+    DatTable withHeader = pivTable(1.0);
+    withHeader.addComment("flowHeight 0.007 [m]");
+    withHeader.addComment("surfaceVelocity 0.25 [m/s]");
+    const ChuteObservables w = ChuteObservables::fromTable(withHeader);
+    EXPECT_DOUBLE_EQ(w.flowHeight, 0.007);
+    EXPECT_DOUBLE_EQ(w.surfaceVelocity, 0.25);
+}
+
+
+TEST(ChuteObservables, MeanOfViews)
+{
+    const ChuteObservables a = ChuteObservables::fromTable(pivTable(1.0));
+    const ChuteObservables b = ChuteObservables::fromTable(pivTable(3.0));
+    const ChuteObservables m = ChuteObservables::mean({a, b});
+    EXPECT_NEAR(m.u[4], 2.0*a.u[4], 1e-12);
+    EXPECT_NEAR(m.surfaceVelocity, 0.5*(a.surfaceVelocity + b.surfaceVelocity), 1e-12);
+    EXPECT_NEAR(m.flowHeight, a.flowHeight, 1e-12);
+
+    ChuteObservables shorter = a;
+    shorter.z.pop_back();
+    shorter.u.pop_back();
+    shorter.T.pop_back();
+    expectErrorMatching([&] { ChuteObservables::mean({a, shorter}); },
+                        "different numbers of bins \\(10 and 9\\)");
+}
+
+
+TEST(NoiseModel, ModelNoiseScalesTheGapCovarianceAndItsSimulation)
+{
+    const ChuteObservables a = ChuteObservables::fromTable(pivTable(1.0));
+    ChuteObservables b = a;
+    for (std::size_t k = 0; k < b.u.size(); ++k) b.u[k] *= 1.0 + 0.02*((k % 3) - 1.0);
+    b.flowHeight *= 1.01;
+    const ObservableLayout layout = ObservableLayout::forMeasured({"velocity", "flowHeight"}, a);
+    NoiseSettings plain;
+    NoiseSettings withModel;
+    withModel.modelNoise = 1.0;
+    const ReplicateNoiseModel n0(layout, a, b, plain), n1(layout, a, b, withModel);
+    const Eigen::MatrixXd c0 = n0.estimate().matrix, c1 = n1.estimate().matrix;
+    EXPECT_NEAR((c1 - 2.0*c0).norm()/c0.norm(), 0.0, 1e-12);
+
+    // the simulated noise of the gap has the gap's covariance: (1 + m) Σ
+    std::mt19937_64 rng(3);
+    Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(c1.rows(), c1.cols());
+    const int samples = 4000;
+    for (int s = 0; s < samples; ++s)
+    {
+        Eigen::VectorXd e;
+        n1.simulate(rng, e);
+        sum += e*e.transpose()/samples;
+    }
+    for (Eigen::Index i = 0; i < c1.rows(); ++i)
+    {
+        EXPECT_NEAR(sum(i, i)/c1(i, i), 1.0, 0.1) << "entry " << i;
+    }
+}
+
+
+TEST(MissingEffectStudy, ProbeStepsOfTheStudy)
+{
+    MuIProperties p;
+    p.slope = 25*3.14159265358979323846/180;
+    p.particleDiameter = d;
+    p.flowHeight = 20*d;
+    p.channelWidth = 10*d;
+    ContinuumModel model(p);
+    const ChuteObservables measured = model.run({});
+    const ObservableLayout layout = ObservableLayout::forMeasured({"velocity", "flowHeight"}, measured);
+    ChuteObservables other = measured;
+    for (double& u : other.u) u *= 1.01;
+    other.flowHeight *= 1.002;
+    const ReplicateNoiseModel noise(layout, measured, other);
+
+    StudySettings s;
+    s.runBudget = 100;
+    s.probeSteps = {{"cohesion", 0.01}};
+    expectErrorMatching([&] { MissingEffectStudy(model, layout, measured, noise, {},
+                                                 {"sidewallFriction"}, s); },
+                        "probeSteps: 'cohesion' is not a candidate");
+    s.probeSteps = {{"sidewallFriction", 0.0}};
+    expectErrorMatching([&] { MissingEffectStudy(model, layout, measured, noise, {},
+                                                 {"sidewallFriction"}, s); },
+                        "must not be zero");
+
+    // the report carries the probe used; without re-tuning a study of one candidate
+    // needs baseline + probe + calibration + 1 runs
+    s.probeSteps = {{"sidewallFriction", 0.03}};
+    s.secantProbes = false;
+    s.calibrationEvaluations = 4;
+    s.refineEvaluations = 0;
+    MissingEffectStudy study(model, layout, measured, noise, {}, {"sidewallFriction"}, s);
+    EXPECT_EQ(study.minimumRuns(), 1 + 1 + 4 + 1);
+    const StudyReport r = study.run();
+    ASSERT_FALSE(r.candidates.empty());
+    EXPECT_DOUBLE_EQ(r.candidates.front().probeStep, 0.03);
+}
+
+
+TEST(EffectAttribution, BackwardsLookAlikeIsUnexplained)
+{
+    // the gap is -3 g0: rollingResistance run backwards. The second signature leans the
+    // other way, g1 = -g0 + 0.6 h (h orthogonal to g0, as long), so sidewallFriction fits
+    // it with a positive size and explains 1/1.36 = 74 % of it: eligible, but it must not
+    // be named, as the backwards look-alike fits clearly better
+    const int n = 12;
+    Eigen::MatrixXd G(n, 2);
+    Eigen::VectorXd h(n);
+    for (int i = 0; i < n; ++i)
+    {
+        G(i, 0) = 1.0 + 0.1*i;
+        h(i) = std::cos(0.8*i);
+    }
+    h -= h.dot(G.col(0))/G.col(0).squaredNorm()*G.col(0);
+    h *= G.col(0).norm()/h.norm();
+    G.col(1) = -G.col(0) + 0.6*h;
+    const Eigen::VectorXd r = -3.0*G.col(0);
+    const Eigen::MatrixXd none(n, 0);
+    Eigen::MatrixXd S(n, 1);
+    S.col(0) = Eigen::VectorXd::Ones(n);
+    const GapStatistics stats = GapStatistics::compute(r, none, S, G);
+
+    // null distributions of the noise of two views that differ by ±2 per bin
+    ChuteObservables a;
+    for (int k = 0; k < n; ++k) { a.z.push_back((k + 0.5)*d); a.u.push_back(1.0); a.T.push_back(1.0); }
+    a.flowHeight = (n + 2)*d;
+    a.surfaceVelocity = 1.0;
+    const ObservableLayout layout({"velocity"}, a.z);
+    ChuteObservables b = a;
+    for (int k = 0; k < n; ++k) b.u[k] = 1.0 + ((k % 2) ? 2.0 : -2.0);
+    const ReplicateNoiseModel noise(layout, a, b);
+    const NullCalibration null(noise, none, S, G, 200, 1);
+
+    auto rolling = EffectRegistry::instance().create("rollingResistance");
+    auto wall = EffectRegistry::instance().create("sidewallFriction");
+    std::vector<CandidateScore> scores;
+    const Verdict v = EffectAttribution(AttributionSettings())
+        .decide(stats, null, {rolling.get(), wall.get()}, {"a", "b"}, layout, scores);
+    ASSERT_EQ(scores.size(), 2u);
+    EXPECT_FALSE(scores[0].signOk);
+    EXPECT_TRUE(scores[1].eligible);
+    EXPECT_NEAR(scores[1].deltaChi2/scores[0].deltaChi2, 1.0/1.36, 1e-9);
+    EXPECT_EQ(v.kind, "unexplained") << v.message;
+    EXPECT_TEXT(v.message, HasSubstr("rollingResistance with a size of the wrong sign"));
+}

@@ -95,6 +95,9 @@ int PivCalibration::addTables
     const auto vDem = dem.column("vx"), tDem = dem.column("T2D");
     const auto solid = dem.column("solidFraction");
     const auto vPiv = piv.column("u"), tPiv = piv.column("T");
+    const bool variances = dem.hasColumn("varX") && piv.hasColumn("varU");
+    const auto varDem = variances ? dem.column("varX") : std::vector<double>();
+    const auto varPiv = variances ? piv.column("varU") : std::vector<double>();
     int added = 0;
     for (std::size_t i = 0; i < zPiv.size(); ++i)
     {
@@ -113,6 +116,11 @@ int PivCalibration::addTables
             continue;
         }
         Pair p{caseIndex, view, zD43[i], vDem[j], vPiv[i], tDem[j], tPiv[i]};
+        if (variances)
+        {
+            p.demVariance = varDem[j];
+            p.pivVariance = varPiv[i];
+        }
         const bool finite = std::isfinite(p.demVelocity) && std::isfinite(p.pivVelocity)
                          && std::isfinite(p.demTemperature) && std::isfinite(p.pivTemperature);
         if (!finite || !(solid[j] >= minSolidFraction))
@@ -134,18 +142,29 @@ void PivCalibration::fit()
         throw Error("only " + std::to_string(pairs.size()) + " usable (DEM, PIV) bin pairs: "
                     "too few to calibrate (" + std::to_string(skippedBins) + " skipped)");
     }
-    std::vector<double> uPiv, uDem, tPiv, tDem;
+    std::vector<double> uPiv, uDem, tPiv, tDem, varPiv, varDem;
+    int withVariance = 0;
     for (const Pair& p : pairs)
     {
         uPiv.push_back(p.pivVelocity);
         uDem.push_back(p.demVelocity);
         tPiv.push_back(p.pivTemperature);
         tDem.push_back(p.demTemperature);
+        varPiv.push_back(p.pivVariance);
+        varDem.push_back(p.demVariance);
+        if (std::isfinite(p.pivVariance) && std::isfinite(p.demVariance)) ++withVariance;
     }
     velocity = OriginFit::fit(uPiv, uDem);
     OriginFit::bootstrap(uPiv, uDem, velocity, resamples, seed);
     temperature = OriginFit::fit(tPiv, tDem);
     OriginFit::bootstrap(tPiv, tDem, temperature, resamples, seed);
+    variance = OriginFit();
+    variance.slope = NAN;
+    if (withVariance >= 2)
+    {
+        variance = OriginFit::fit(varPiv, varDem);
+        OriginFit::bootstrap(varPiv, varDem, variance, resamples, seed);
+    }
 }
 
 
@@ -168,6 +187,14 @@ std::string PivCalibration::dictionaryText() const
     s << "temperatureR2Centred " << number(temperature.r2Centred) << ";\n";
     s << "temperatureWithin10 " << number(100*temperature.within10, 4) << ";   // % of points\n";
     s << "temperatureWithin20 " << number(100*temperature.within20, 4) << ";\n";
+    if (std::isfinite(variance.slope))
+    {
+        s << "varianceFactor      " << number(variance.slope)
+          << ";   // c in varX_DEM = c varU_PIV (downslope velocity variance)\n";
+        s << "varianceInterval    (" << number(variance.ciLow) << " " << number(variance.ciHigh)
+          << ");\n";
+        s << "varianceR2          " << number(variance.r2) << ";\n";
+    }
     s << "velocityFactor      " << number(velocity.slope) << ";   // a in v_DEM = a v_PIV\n";
     s << "velocityInterval    (" << number(velocity.ciLow) << " " << number(velocity.ciHigh) << ");\n";
     s << "velocityR2          " << number(velocity.r2) << ";\n";
@@ -187,7 +214,7 @@ DatTable PivCalibration::pairTable() const
 {
     DatTable t({{"case", ""}, {"view", ""}, {"zD43", ""}, {"velocityPIV", "m/s"},
                 {"velocityDEM", "m/s"}, {"TPIV", "m^2/s^2"}, {"TDEM2D", "m^2/s^2"},
-                {"TPIVcorrected", "m^2/s^2"}});
+                {"TPIVcorrected", "m^2/s^2"}, {"varUPIV", "m^2/s^2"}, {"varXDEM", "m^2/s^2"}});
     t.addComment("calibratePIV: (DEM, PIV) pairs, one per height bin, view and case");
     for (std::size_t k = 0; k < cases.size(); ++k)
     {
@@ -204,7 +231,8 @@ DatTable PivCalibration::pairTable() const
             viewNumber = std::atof(p.view.c_str() + 2);
         }
         t.addRow({double(p.caseIndex), viewNumber, p.zD43, p.pivVelocity, p.demVelocity,
-                  p.pivTemperature, p.demTemperature, temperature.slope*p.pivTemperature});
+                  p.pivTemperature, p.demTemperature, temperature.slope*p.pivTemperature,
+                  p.pivVariance, p.demVariance});
     }
     return t;
 }

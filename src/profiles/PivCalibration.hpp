@@ -9,7 +9,9 @@ Description
         T_DEM2D      = k T_PIV               (T2D against T)
 
     with R^2, the share of points within 10 % and 20 % of the fit, and a
-    bootstrap 95 % interval on k (OriginFit). A bin is used when both sides
+    bootstrap 95 % interval on k (OriginFit). When both tables have the
+    variance columns, also var_x,DEM = c var_u,PIV (the downslope velocity
+    variance of the paper's Fig 5b), over the same bins. A bin is used when both sides
     are finite (NaN bins are skipped, never zero) and the DEM solid fraction
     there is at least minSolidFraction (bins above the free surface hold a
     few saltating grains, not a flow). The DEM and PIV tables must have the
@@ -28,6 +30,7 @@ Usage
 #include "caseTree/DatWriter.hpp"
 #include "profiles/OriginFit.hpp"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -44,6 +47,7 @@ public:
         double zD43 = 0;
         double demVelocity = 0, pivVelocity = 0;
         double demTemperature = 0, pivTemperature = 0;
+        double demVariance = NAN, pivVariance = NAN;     //!< varX, varU (NaN: no such column)
     };
 
     double minSolidFraction = 0.05;
@@ -54,6 +58,7 @@ public:
     std::vector<Pair> pairs;
     int skippedBins = 0;
     OriginFit velocity, temperature;
+    OriginFit variance;            //!< slope NaN when fewer than 2 pairs have variances
 
     //- Every pivSV*/profiles.dat of the case with its demSV*; gf::Error when none
     void addCase(const fs::path& caseDir);
@@ -65,7 +70,8 @@ public:
 
     //- constant/pivCalibration, OpenFOAM syntax with a FoamFile header
     std::string dictionaryText() const;
-    //- One row per pair (case index, view number, zD43, velocities, temperatures, k T_PIV)
+    //- One row per pair (case index, view number, zD43, velocities, temperatures, k T_PIV,
+    //  variances)
     DatTable pairTable() const;
     //- Fig 7 style: velocity, T and corrected T correlations
     std::string plotScript(const std::string& pairsFile, const std::string& png) const;

@@ -74,6 +74,24 @@ int ProfileTables::lastFilledBin(const Profile& p)
 }
 
 
+double ProfileTables::surfaceVelocity(const Profile& p, double flowHeight)
+{
+    if (!std::isfinite(flowHeight)) return NAN;
+    const double deepest = flowHeight - surfaceBins*p.bins.binHeight();
+    double sum = 0, weight = 0;
+    for (int i = 0; i < int(p.size()); ++i)
+    {
+        const double centre = p.bins.centreAboveBase(i);
+        if (centre >= deepest && centre < flowHeight && p.weight[i] > 0 && std::isfinite(p.meanX[i]))
+        {
+            sum += p.weight[i]*p.meanX[i];
+            weight += p.weight[i];
+        }
+    }
+    return weight > 0 ? sum/weight : NAN;
+}
+
+
 int ProfileTables::column(const DatTable& t, const std::string& name)
 {
     return indexIn(t.columns(), name);

@@ -16,9 +16,15 @@ Description
     Bins above the highest bin with samples are left out; empty bins inside
     the profile are written as nan, never as zero.
 
+    Surface velocity (a header line of profiles.dat): the mean velocity of
+    the top of the flow, the bins whose centres lie less than surfaceBins
+    bin heights below the flow height (the 99 % weight height above baseTop),
+    each weighted by its sample weight.
+
 Usage
     gf::DatTable t = gf::ProfileTables::demTable(profile, d43);
     gf::DatTable p = gf::ProfileTables::pivTable(profile, d43, pixelSize*frameRate, k);
+    double v = gf::ProfileTables::surfaceVelocity(profile, flowHeight);   // units of meanX
     std::string gp = gf::ProfileTables::demPlot({"dem", "demSV1"}, "profiles.png");
 \*---------------------------------------------------------------------------*/
 #pragma once
@@ -63,6 +69,14 @@ public:
 
     //- Last bin with samples (-1 when none)
     static int lastFilledBin(const Profile& p);
+
+    //- Bins below the flow height that make up the surface velocity
+    static constexpr int surfaceBins = 2;
+
+    //- Weighted mean meanX of the bins whose centres lie in
+    //  [flowHeight - surfaceBins binHeight, flowHeight) above baseTop; NaN when
+    //  none of them has samples or flowHeight is not finite
+    static double surfaceVelocity(const Profile& p, double flowHeight);
 };
 
 } // namespace gf

@@ -26,13 +26,18 @@ WindowedProfiles::WindowedProfiles
 void WindowedProfiles::addFrame
 (
     double time, const std::vector<ProfileAccumulator>& subsets,
-    const SteadyWindowDetector::Sample& sample
+    const SteadyWindowDetector::Sample& sample, const std::vector<double>& flowHeights
 )
 {
     if (int(subsets.size()) != subsets_)
     {
         throw Error("a frame brings " + std::to_string(subsets.size()) + " subsets, expected "
                     + std::to_string(subsets_));
+    }
+    if (!flowHeights.empty() && int(flowHeights.size()) != subsets_)
+    {
+        throw Error("a frame brings " + std::to_string(flowHeights.size()) + " flow heights, "
+                    "expected " + std::to_string(subsets_));
     }
     if (!samples_.empty() && !(time > samples_.back().time))
     {
@@ -43,12 +48,16 @@ void WindowedProfiles::addFrame
     SteadyWindowDetector::Sample s = sample;
     s.time = time;
     samples_.push_back(s);
+    flowHeights_.push_back(flowHeights.empty()
+                           ? std::vector<double>(subsets_, sample.flowHeight) : flowHeights);
 
     if (given_)
     {
         const double span = given_->second - given_->first;
         const double tiny = std::isfinite(span) ? 1e-9*span : 0.0;
-        if (time >= given_->first - tiny && time <= given_->second + tiny)
+        const bool in = time >= given_->first - tiny && time <= given_->second + tiny;
+        inGiven_.push_back(in);
+        if (in)
         {
             for (int k = 0; k < subsets_; ++k) inGivenWindow_[k].merge(subsets[k]);
             ++framesInGiven_;
@@ -95,6 +104,7 @@ WindowedProfiles::Result WindowedProfiles::finish() const
         }
         r.profiles = inGivenWindow_;
         r.frames = framesInGiven_;
+        r.flowHeight = meanFlowHeight(inGiven_);
         return r;
     }
     r.window = detector_.detect(samples_);
@@ -112,7 +122,39 @@ WindowedProfiles::Result WindowedProfiles::finish() const
         for (int k = 0; k < subsets_; ++k) r.profiles[k].merge(perInterval_[i][k]);
     }
     r.frames = r.profiles.front().frames();
+    std::vector<bool> inWindow;
+    for (const SteadyWindowDetector::Sample& s : samples_)
+    {
+        const int i = detector_.intervalOf(s.time, samples_.front().time);
+        inWindow.push_back(i >= r.window.firstInterval && i <= r.window.lastInterval);
+    }
+    r.flowHeight = meanFlowHeight(inWindow);
     return r;
+}
+
+
+std::vector<double> WindowedProfiles::meanFlowHeight(const std::vector<bool>& inWindow) const
+{
+    std::vector<double> sum(subsets_, 0.0);
+    std::vector<int> count(subsets_, 0);
+    for (std::size_t f = 0; f < flowHeights_.size(); ++f)
+    {
+        if (!inWindow[f]) continue;
+        for (int k = 0; k < subsets_; ++k)
+        {
+            if (std::isfinite(flowHeights_[f][k]))
+            {
+                sum[k] += flowHeights_[f][k];
+                ++count[k];
+            }
+        }
+    }
+    std::vector<double> mean(subsets_, NAN);
+    for (int k = 0; k < subsets_; ++k)
+    {
+        if (count[k] > 0) mean[k] = sum[k]/count[k];
+    }
+    return mean;
 }
 
 } // namespace gf

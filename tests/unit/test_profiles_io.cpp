@@ -178,19 +178,24 @@ TEST(ProfileTables, nanBinsStayNanAndEmptyTopIsTrimmed)
 TEST(WindowedProfiles, givenWindowPoolsOnlyItsFrames)
 {
     HeightBins bins(0, 1, 1);
-    WindowedProfiles w(bins, 1, SteadyWindowDetector::Options{}, std::make_pair(1.0, 2.0));
+    WindowedProfiles w(bins, 2, SteadyWindowDetector::Options{}, std::make_pair(1.0, 2.0));
     for (int k = 0; k < 40; ++k)
     {
         const double t = 0.1*k;
         ProfileAccumulator a(bins);
         a.addFrame();
         a.add({0, 0, 0.5, t < 1.0 ? 100.0 : (k % 2 ? 1.0 : 3.0), 0, 0, 1});
-        w.addFrame(t, {a}, {t, 1, 0.1, 1});
+        // flow height per subset; outside the window far off, so that it must not count
+        const double h = t < 1.0 ? 100.0 : (k % 2 ? 2.0 : 4.0);
+        w.addFrame(t, {a, a}, {t, 1, 0.1, 7.0}, {h, 0.5*h});
     }
     const auto r = w.finish();
     EXPECT_EQ(r.frames, 11);           // t = 1.0 ... 2.0
     const Profile p = r.profiles[0].profile();
     EXPECT_NEAR(p.meanX[0], (5*1.0 + 6*3.0)/11.0, 1e-12);
+    ASSERT_EQ(r.flowHeight.size(), 2u);
+    EXPECT_NEAR(r.flowHeight[0], (5*2.0 + 6*4.0)/11.0, 1e-12);
+    EXPECT_NEAR(r.flowHeight[1], 0.5*(5*2.0 + 6*4.0)/11.0, 1e-12);
 }
 
 TEST(WindowedProfiles, allFramesIsReportedAsTheRecord)
@@ -221,12 +226,14 @@ TEST(WindowedProfiles, detectedWindowExcludesTheRamp)
         ProfileAccumulator a(bins);
         a.addFrame();
         a.add({0, 0, 0.5, u, 0, 0, 1});
-        w.addFrame(t, {a}, {t, u, 0.1*u, 1});
+        // no per-subset flow heights: the steady sample's, rising with the ramp
+        w.addFrame(t, {a}, {t, u, 0.1*u, t < 1.0 ? 10*t : 3.0});
     }
     const auto r = w.finish();
     EXPECT_NEAR(r.window.start, 1.0, 1e-9);
     EXPECT_NEAR(r.profiles[0].profile().meanX[0], 2.0, 1e-12);
     EXPECT_NEAR(r.profiles[0].profile().varX[0], 0.0, 1e-20);
+    EXPECT_NEAR(r.flowHeight[0], 3.0, 1e-12);          // the ramp's heights do not count
 
     WindowedProfiles never(bins, 1, SteadyWindowDetector::Options{});
     for (int k = 0; k < 300; ++k)
@@ -295,4 +302,79 @@ TEST(ProfileTables, plotScriptsUseTheRightColumns)
     const std::string map = ProfileTables::transientPlot("transient.dat", "t.png", "title");
     EXPECT_NE(map.find("set logscale cb"), std::string::npos);
     EXPECT_NE(map.find("using 1:3:($6 > 0 ? $6 : 1/0)"), std::string::npos);
+}
+
+TEST(ProfileTables, surfaceVelocityIsTheWeightedMeanOfTheTopBinsBelowTheFlowHeight)
+{
+    HeightBins bins(1e-3, 1e-3, 6);                    // centres 0.5 ... 5.5 mm above baseTop
+    ProfileAccumulator acc(bins);
+    acc.addFrame();
+    const double velocity[] = {0.1, 0.2, 0.3, 0.4, 0.5, 9.0};
+    for (int i = 0; i < 6; ++i)
+    {
+        acc.add({0, 0, bins.centre(i), velocity[i], 0, 0, 1.0 + i});   // weight 1 + i
+    }
+    const Profile p = acc.profile();
+    // flow height 4.6 mm: the bins centred at 3.5 and 4.5 mm (2.6 <= centre < 4.6)
+    EXPECT_NEAR(ProfileTables::surfaceVelocity(p, 4.6e-3), (4*0.4 + 5*0.5)/9.0, 1e-12);
+    // exactly on a centre: that bin is above the surface, the two below count
+    EXPECT_NEAR(ProfileTables::surfaceVelocity(p, 4.5e-3), (3*0.3 + 4*0.4)/7.0, 1e-12);
+    EXPECT_TRUE(std::isnan(ProfileTables::surfaceVelocity(p, 0.4e-3)));      // no bin below
+    EXPECT_TRUE(std::isnan(ProfileTables::surfaceVelocity(p, NAN)));
+
+    ProfileAccumulator gap(bins);                      // an empty (nan) bin is skipped, not 0
+    gap.addFrame();
+    gap.add({0, 0, bins.centre(3), 0.4, 0, 0, 1});
+    EXPECT_NEAR(ProfileTables::surfaceVelocity(gap.profile(), 5.0e-3), 0.4, 1e-12);
+}
+
+TEST(WindowedProfiles, oneFlowHeightPerSubsetOrNone)
+{
+    HeightBins bins(0, 1, 1);
+    WindowedProfiles wrong(bins, 2, SteadyWindowDetector::Options{});
+    ProfileAccumulator a(bins);
+    EXPECT_NE(expectError([&] { wrong.addFrame(0, {a, a}, {0, 1, 0.1, 1}, {1.0}); })
+              .find("flow heights"), std::string::npos);
+}
+
+TEST(PivCalibration, varianceFitWhenBothTablesHaveVariances)
+{
+    const fs::path dir = freshCase("calibrationVariance");
+    DatTable dem({{"z", "m"}, {"zD43", ""}, {"vx", "m/s"}, {"varX", "m^2/s^2"}, {"T2D", "m^2/s^2"},
+                  {"solidFraction", ""}});
+    DatTable piv({{"z", "m"}, {"zD43", ""}, {"u", "m/s"}, {"varU", "m^2/s^2"}, {"T", "m^2/s^2"}});
+    for (DatTable* t : {&dem, &piv}) t->addComment("binHeight 1 [m]");
+    for (int i = 0; i < 4; ++i)
+    {
+        const double z = i + 0.5;
+        dem.addRow({z, z, 1.0 + i, 3.0*(1 + i), 2.0*(1 + i), 0.5});
+        piv.addRow({z, z, 1.0 + i, i == 2 ? NAN : 1.0 + i, 1.0 + i});    // one nan variance
+    }
+    dem.write(dir/"dem.dat");
+    piv.write(dir/"piv.dat");
+    PivCalibration c;
+    c.resamples = 200;
+    EXPECT_EQ(c.addTables(0, "SV1", dir/"dem.dat", dir/"piv.dat"), 4);   // nan variance: kept
+    c.fit();
+    EXPECT_NEAR(c.temperature.slope, 2.0, 1e-12);
+    EXPECT_NEAR(c.variance.slope, 3.0, 1e-12);
+    EXPECT_EQ(c.variance.points, 3u);
+    const Dictionary d = Dictionary::parse(c.dictionaryText(), "pivCalibration");
+    EXPECT_NEAR(d.lookup<double>("varianceFactor"), 3.0, 1e-9);
+    const DatTable pairs = c.pairTable();
+    EXPECT_NEAR(pairs.column("varXDEM")[0], 3.0, 1e-12);
+    EXPECT_TRUE(std::isnan(pairs.column("varUPIV")[2]));
+
+    // tables without variance columns: no variance fit, no entry
+    DatTable demOnly({{"z", "m"}, {"zD43", ""}, {"vx", "m/s"}, {"T2D", "m^2/s^2"},
+                      {"solidFraction", ""}});
+    demOnly.addComment("binHeight 1 [m]");
+    for (int i = 0; i < 3; ++i) demOnly.addRow({i + 0.5, i + 0.5, 1.0 + i, 2.0 + i, 0.5});
+    demOnly.write(dir/"demOnly.dat");
+    PivCalibration plain;
+    plain.resamples = 50;
+    plain.addTables(0, "SV1", dir/"demOnly.dat", dir/"piv.dat");
+    plain.fit();
+    EXPECT_TRUE(std::isnan(plain.variance.slope));
+    EXPECT_EQ(plain.dictionaryText().find("varianceFactor"), std::string::npos);
 }

@@ -23,9 +23,10 @@ Usage
 \*---------------------------------------------------------------------------*/
 #include "caseTree/Application.hpp"
 #include "caseTree/CaseTree.hpp"
+#include "caseTree/Gnuplot.hpp"
 #include "profiles/PivCalibration.hpp"
 
-#include <cstdlib>
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
@@ -91,6 +92,12 @@ int main(int argc, char** argv)
                  + percent(t.within10) + " within 10 %, " + percent(t.within20)
                  + " within 20 %, 95 % interval of k " + number(t.ciLow) + " to "
                  + number(t.ciHigh) + " (paper: 1.344, R2 0.992, 79.75 % and 96.2 %)");
+        if (std::isfinite(calibration.variance.slope))
+        {
+            const OriginFit& c = calibration.variance;
+            log.info("varX_DEM = " + number(c.slope) + " varU_PIV, R2 = " + number(c.r2)
+                     + ", 95 % interval " + number(c.ciLow) + " to " + number(c.ciHigh));
+        }
         log.info(std::to_string(calibration.pairs.size()) + " pairs used, "
                  + std::to_string(calibration.skippedBins) + " bins skipped (NaN, or solid fraction < "
                  + number(calibration.minSolidFraction) + ")");
@@ -100,10 +107,10 @@ int main(int argc, char** argv)
         const fs::path dir = tree.postProcessing("calibratePIV");
         calibration.pairTable().write(dir/"pairs.dat");
         atomicWriteText(dir/"calibration.gp", calibration.plotScript("pairs.dat", "calibration.png"));
-        const std::string command = "cd '" + dir.string() + "' && gnuplot calibration.gp > /dev/null 2>&1";
-        if (std::system(command.c_str()) != 0)
+        const GnuplotRun plot = runGnuplot(dir/"calibration.gp");
+        if (!plot.ok)
         {
-            log.warning("gnuplot failed on " + tree.display(dir/"calibration.gp"));
+            log.warning(plot.message);
         }
         log.info("wrote " + tree.display(tree.constant()/"pivCalibration") + " and "
                  + tree.display(dir/"calibration.png"));

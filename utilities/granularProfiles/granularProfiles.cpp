@@ -34,6 +34,7 @@ Usage
 #include "caseTree/Application.hpp"
 #include "caseTree/CaseTree.hpp"
 #include "caseTree/DatWriter.hpp"
+#include "caseTree/Gnuplot.hpp"
 #include "dem/FrameFile.hpp"
 #include "profiles/BagnoldFit.hpp"
 #include "profiles/DemProfile.hpp"
@@ -45,7 +46,6 @@ Usage
 #include "profiles/WindowedProfiles.hpp"
 
 #include <cmath>
-#include <cstdlib>
 #include <iomanip>
 #include <sstream>
 
@@ -66,13 +66,13 @@ std::string number(double v)
 //- Run gnuplot on `script` in its folder; a missing or failing gnuplot is a warning only
 void drawPlot(const fs::path& script, const Log& log)
 {
-    const std::string command = "cd '" + script.parent_path().string() + "' && gnuplot '"
-                              + script.filename().string() + "' > /dev/null 2>&1";
-    if (std::system(command.c_str()) != 0)
+    const GnuplotRun run = runGnuplot(script);
+    if (!run.ok)
     {
-        log.warning("gnuplot failed on " + script.string() + " (the data are written; run it by hand)");
+        log.warning(run.message + " (the data are written; run it by hand)");
     }
 }
+
 
 void writeSteadyStateTable(const fs::path& file, const SteadyWindowDetector::Window& w,
                            const std::string& velocityUnits)
@@ -111,6 +111,15 @@ std::vector<std::string> commonComments(const ProfileSettings& s, const std::str
 void addComments(DatTable& t, const std::vector<std::string>& comments)
 {
     for (const std::string& c : comments) t.addComment(c);
+}
+
+//- The flow height (window mean of each frame's 99 % weight height above baseTop) and the
+//  surface velocity (ProfileTables::surfaceVelocity, converted by toSI) header lines
+void addSurfaceComments(DatTable& t, const Profile& p, double flowHeight, double toSI)
+{
+    t.addComment("flowHeight " + number(flowHeight) + " [m]");
+    t.addComment("surfaceVelocity " + number(toSI*ProfileTables::surfaceVelocity(p, flowHeight))
+                 + " [m/s]");
 }
 
 //- Bagnold fit of the vx profile over the dense bins (solid fraction at least half its
@@ -210,9 +219,15 @@ int runDem(const CaseTree& tree, const ProfileSettings& s, bool transient, Log& 
     {
         const Frame f = readFrame(path);
         std::vector<ProfileAccumulator> perSlice;
-        for (const DemProfile& d : dem) perSlice.push_back(d.accumulate(f));
-        windowed.addFrame(f.time, perSlice,
-                          SteadyWindowDetector::sampleOf(f.time, dem[0].samples(f), s.baseTop));
+        std::vector<SteadyWindowDetector::Sample> steady;
+        std::vector<double> flowHeights;
+        for (const DemProfile& d : dem)
+        {
+            perSlice.push_back(d.accumulate(f));
+            steady.push_back(SteadyWindowDetector::sampleOf(f.time, d.samples(f), s.baseTop));
+            flowHeights.push_back(steady.back().flowHeight);
+        }
+        windowed.addFrame(f.time, perSlice, steady.front(), flowHeights);
         progress.advance();
     }
     progress.finish();
@@ -230,6 +245,7 @@ int runDem(const CaseTree& tree, const ProfileSettings& s, bool transient, Log& 
         addComments(t, commonComments(s, "DEM truth, " + slices[k].name + ": "
                                          + slices[k].description, r, from));
         t.addComment(bagnoldComment(t));
+        addSurfaceComments(t, p, r.flowHeight[k], 1.0);
         if (t.rows() == 0)
         {
             log.warning(slices[k].name + ": no flowing particle in " + slices[k].description);
@@ -355,6 +371,7 @@ int runPiv(const CaseTree& tree, ProfileSettings s, const std::string& view, boo
     DatTable t = ProfileTables::pivTable(p, s.d43, toSI, s.temperatureFactor);
     addComments(t, commonComments(s, "PIV, view " + view + " (valid vectors only, eqs 3-4)", r, from));
     t.addComment("pixelSize " + number(pixelSize) + " [m] frameRate " + number(frameRate) + " [Hz]");
+    addSurfaceComments(t, p, r.flowHeight[0], toSI);
     if (s.temperatureFactor)
     {
         t.addComment("temperatureFactor " + number(*s.temperatureFactor) + " from "

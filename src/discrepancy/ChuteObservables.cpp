@@ -135,27 +135,39 @@ ChuteObservables ChuteObservables::mean(const std::vector<ChuteObservables>& vie
     {
         throw Error("no profiles to average");
     }
-    ChuteObservables m = views.front();
+    // views may end at different bins (a table stops at its last bin with data): the
+    // longest sets the bins, a bin missing from a view has no data (NaN) in the mean
+    std::size_t longest = 0;
     for (std::size_t v = 1; v < views.size(); ++v)
     {
-        if (views[v].z.size() != m.z.size())
-        {
-            throw Error("profiles of different views have different numbers of bins ("
-                        + std::to_string(m.z.size()) + " and " + std::to_string(views[v].z.size()) + ")");
-        }
-        for (std::size_t k = 0; k < m.z.size(); ++k)
-        {
-            m.z[k] += views[v].z[k];
-            m.u[k] += views[v].u[k];
-            m.T[k] += views[v].T[k];
-        }
-        m.flowHeight += views[v].flowHeight;
-        m.surfaceVelocity += views[v].surfaceVelocity;
+        if (views[v].z.size() > views[longest].z.size()) longest = v;
     }
+    ChuteObservables m;
+    m.z = views[longest].z;
+    const std::size_t bins = m.z.size();
+    m.u.assign(bins, 0.0);
+    m.T.assign(bins, 0.0);
     const double n = double(views.size());
-    for (std::size_t k = 0; k < m.z.size(); ++k) { m.z[k] /= n; m.u[k] /= n; m.T[k] /= n; }
-    m.flowHeight /= n;
-    m.surfaceVelocity /= n;
+    for (const ChuteObservables& view : views)
+    {
+        const double binHeight = bins > 1 ? m.z[1] - m.z[0] : 2.0*m.z[0];
+        for (std::size_t k = 0; k < view.z.size(); ++k)
+        {
+            if (std::abs(view.z[k] - m.z[k]) > 0.01*binHeight)
+            {
+                throw Error("profiles of different views have different bins (bin "
+                            + std::to_string(k) + " at z = " + std::to_string(view.z[k]) + " and "
+                            + std::to_string(m.z[k]) + " m)");
+            }
+        }
+        for (std::size_t k = 0; k < bins; ++k)
+        {
+            m.u[k] += (k < view.z.size() ? view.u[k] : std::nan(""))/n;
+            m.T[k] += (k < view.z.size() ? view.T[k] : std::nan(""))/n;
+        }
+        m.flowHeight += view.flowHeight/n;
+        m.surfaceVelocity += view.surfaceVelocity/n;
+    }
     return m;
 }
 

@@ -54,7 +54,8 @@ struct ChuteObservables
         const std::string& temperatureColumn = "T"
     );
 
-    //- Bin-by-bin mean of views with the same bins (z included)
+    //- Bin-by-bin mean of views with the same bins; a view that ends lower has no
+    //  data (NaN) in the bins above its last one
     static ChuteObservables mean(const std::vector<ChuteObservables>& views);
 
     //- Height where `samples` falls to half its bulk level (see above)

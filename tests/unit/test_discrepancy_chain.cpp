@@ -89,8 +89,14 @@ TEST(ChuteObservables, MeanOfViews)
     shorter.z.pop_back();
     shorter.u.pop_back();
     shorter.T.pop_back();
-    expectErrorMatching([&] { ChuteObservables::mean({a, shorter}); },
-                        "different numbers of bins \\(10 and 9\\)");
+    const ChuteObservables padded = ChuteObservables::mean({shorter, a});
+    ASSERT_EQ(padded.z.size(), 10u);
+    EXPECT_NEAR(padded.u[8], a.u[8], 1e-12);
+    EXPECT_TRUE(std::isnan(padded.u[9]));
+
+    ChuteObservables shifted = a;
+    for (double& z : shifted.z) z += 0.5*d;
+    expectErrorMatching([&] { ChuteObservables::mean({a, shifted}); }, "different bins \\(bin 0");
 }
 
 

@@ -1,7 +1,13 @@
 """bench/piv/bench.py: driven by bench/piv/run (see there). pivFoam and openpiv.windef
 on the same images; CPU seconds per pair (time.process_time / child rusage, so that a
 shared machine does not distort the comparison), RMS and bias of the vectors each code
-keeps (pivFoam: flag 0; OpenPIV: not flagged by its validation) against the truth."""
+keeps (pivFoam: flag 0; OpenPIV: not flagged by its validation) against the truth.
+
+Per case, in this order: pivFoam on one thread (the chain's CPU seconds per pair from its
+log: the mean over the pairs, FFTW planning excluded as it is made once per run, and the
+whole process per pair), the FFT floor on one thread, pivFoam on two threads (chain CPU
+and wall seconds), the floor on two threads, and OpenPIV (single-threaded; best of 2 runs).
+The goals (20x OpenPIV, chain <= 2x floor) are judged on one thread, CPU time."""
 import argparse
 import os
 import re
@@ -25,6 +31,24 @@ CASES = [
      lambda x, y: (8.0 * (H - 1 - y) / H, 0 * y)),
 ]
 PASSES = [(64, 32, 16, 8), (64, 32, 16)]
+
+
+def floor_seconds(out, passes, threads):
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    text = subprocess.run([os.path.join(out, "fftFloor"), str(W), str(H)] + [str(p) for p in passes],
+                          capture_output=True, text=True, check=True, env=env).stdout
+    m = re.search(r"total ([0-9.]+) s CPU, ([0-9.]+) s wall", text)
+    return float(m.group(1)), float(m.group(2))
+
+
+def run_pivfoam(piv, case, threads, pairs):
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    c0 = child_cpu()
+    log = subprocess.run([piv, "-case", case, "-overwrite"], capture_output=True, text=True, check=True,
+                         env=env).stdout
+    total_cpu = (child_cpu() - c0) / pairs
+    m = re.search(r"\(([0-9.]+) s correlation chain, ([0-9.]+) s CPU\)", log)
+    return float(m.group(2)), float(m.group(1)), total_cpu
 
 
 def child_cpu():
@@ -69,46 +93,59 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--bin", required=True)
     ap.add_argument("--out", required=True)
-    ap.add_argument("--images", type=int, default=3, help="images per case (pivFoam pairs = images-1)")
+    ap.add_argument("--images", type=int, default=5, help="images per case (pivFoam pairs = images-1)")
     args = ap.parse_args()
     make = os.path.join(args.bin, "makePivCase")
     piv = os.path.join(args.bin, "pivFoam")
 
     rows = []
+    pairs = args.images - 1
     for passes in PASSES:
-        floor = subprocess.run([os.path.join(args.out, "fftFloor"), str(W), str(H)] + [str(p) for p in passes],
-                               capture_output=True, text=True, check=True).stdout
-        floor_s = float(re.search(r"total ([0-9.]+)", floor).group(1))
         for name, extra, truth in CASES:
             case = os.path.join(args.out, "case_" + re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_")
                                 + "_" + "_".join(map(str, passes)))
             subprocess.run(["rm", "-rf", case], check=True)
             subprocess.run([make, "make", case, "-width", str(W), "-height", str(H), "-images", str(args.images),
                             "-windows", " ".join(map(str, passes))] + extra, check=True, capture_output=True)
-            c0 = child_cpu()
-            log = subprocess.run([piv, "-case", case], capture_output=True, text=True, check=True).stdout
-            total_cpu = (child_cpu() - c0) / (args.images - 1)
-            chain_cpu = float(re.search(r"s correlation chain, ([0-9.]+) s CPU", log).group(1))
+            chain1, _, total1 = run_pivfoam(piv, case, 1, pairs)
+            floor1, _ = floor_seconds(args.out, passes, 1)
+            chain2cpu, chain2wall, _ = run_pivfoam(piv, case, 2, pairs)
+            floor2cpu, floor2wall = floor_seconds(args.out, passes, 2)
             check = subprocess.run([make, "check", case, "100", "100"], capture_output=True, text=True).stdout
             m = re.search(r"rms ([0-9.]+) px, bias u ([-0-9.]+) w ([-0-9.]+)", check)
             ours = (float(m.group(1)), float(m.group(2)), -float(m.group(3)))  # w up -> v down
             a = imread(os.path.join(case, "images/SV1/img_000000.png")).astype(np.float64)
             b = imread(os.path.join(case, "images/SV1/img_000001.png")).astype(np.float64)
-            op = run_openpiv(a, b, passes, truth)
-            rows.append((passes, name, chain_cpu, total_cpu, op[0], ours, op[1:4], floor_s, op[4]))
-            print(f"{'/'.join(map(str, passes)):>11}  {name:34s} pivFoam {chain_cpu:6.3f} s "
-                  f"(whole run {total_cpu:6.3f} s)  OpenPIV {op[0]:6.2f} s  ratio {op[0] / chain_cpu:5.1f}x  "
+            op = min((run_openpiv(a, b, passes, truth) for _ in range(2)), key=lambda r: r[0])
+            rows.append(dict(passes=passes, name=name, chain1=chain1, total1=total1, floor1=floor1,
+                             chain2cpu=chain2cpu, chain2wall=chain2wall, floor2cpu=floor2cpu,
+                             floor2wall=floor2wall, op=op[0], ours=ours, theirs=op[1:4]))
+            print(f"{'/'.join(map(str, passes)):>11}  {name:34s} 1 thread: pivFoam {chain1:6.3f} s "
+                  f"(whole run {total1:6.3f} s)  OpenPIV {op[0]:6.2f} s  ratio {op[0] / chain1:5.1f}x  "
+                  f"floor {floor1:.3f} s ({chain1 / floor1:.2f}x)  |  2 threads: chain {chain2cpu:.3f} s CPU "
+                  f"{chain2wall:.3f} s wall, floor {floor2cpu:.3f} s CPU {floor2wall:.3f} s wall  |  "
                   f"RMS {ours[0]:.4f} vs {op[1]:.4f} px  bias ({ours[1]:+.4f}, {ours[2]:+.4f}) vs "
-                  f"({op[2]:+.4f}, {op[3]:+.4f}) px  FFT floor {floor_s:.3f} s", flush=True)
+                  f"({op[2]:+.4f}, {op[3]:+.4f}) px", flush=True)
 
-    print("\n| passes | case | pivFoam chain [s/pair] | pivFoam run [s/pair] | OpenPIV [s/pair] | speed-up "
-          "| RMS pivFoam [px] | RMS OpenPIV [px] | bias pivFoam (u, v) [px] | bias OpenPIV (u, v) [px] "
-          "| FFT floor [s] | chain / floor |")
+    print("\nOne thread (CPU seconds per pair; the goals are judged here):\n")
+    print("| passes | case | pivFoam chain [s] | pivFoam run [s] | OpenPIV [s] | speed-up | FFT floor [s] "
+          "| chain / floor | RMS pivFoam [px] | RMS OpenPIV [px] | bias pivFoam (u, v) [px] "
+          "| bias OpenPIV (u, v) [px] |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
-    for passes, name, chain, total, opt, ours, op, floor_s, kept in rows:
-        print(f"| {'/'.join(map(str, passes))} | {name} | {chain:.3f} | {total:.3f} | {opt:.2f} | "
-              f"{opt / chain:.1f}x | {ours[0]:.4f} | {op[0]:.4f} | ({ours[1]:+.4f}, {ours[2]:+.4f}) | "
-              f"({op[1]:+.4f}, {op[2]:+.4f}) | {floor_s:.3f} | {chain / floor_s:.1f} |")
+    for r in rows:
+        ours, theirs = r["ours"], r["theirs"]
+        print(f"| {'/'.join(map(str, r['passes']))} | {r['name']} | {r['chain1']:.3f} | {r['total1']:.3f} | "
+              f"{r['op']:.2f} | {r['op'] / r['chain1']:.1f}x | {r['floor1']:.3f} | {r['chain1'] / r['floor1']:.2f} | "
+              f"{ours[0]:.4f} | {theirs[0]:.4f} | ({ours[1]:+.4f}, {ours[2]:+.4f}) | "
+              f"({theirs[1]:+.4f}, {theirs[2]:+.4f}) |")
+    print("\nTwo threads (pivFoam and the floor; OpenPIV stays on one):\n")
+    print("| passes | case | chain CPU [s] | chain wall [s] | floor CPU [s] | floor wall [s] "
+          "| chain / floor (CPU) | chain / floor (wall) | OpenPIV / chain wall |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        print(f"| {'/'.join(map(str, r['passes']))} | {r['name']} | {r['chain2cpu']:.3f} | {r['chain2wall']:.3f} | "
+              f"{r['floor2cpu']:.3f} | {r['floor2wall']:.3f} | {r['chain2cpu'] / r['floor2cpu']:.2f} | "
+              f"{r['chain2wall'] / r['floor2wall']:.2f} | {r['op'] / r['chain2wall']:.1f}x |")
 
 
 if __name__ == "__main__":

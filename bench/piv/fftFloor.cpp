@@ -1,59 +1,86 @@
 /*---------------------------------------------------------------------------*\
 Description
-    The floor of any FFT-based PIV on one core: the bare FFTW single-precision
-    transforms (2 real-to-complex + 1 complex-to-real per window, plans made
-    once, FFTW_MEASURE; CPU time, best of 3) for the windows of the given passes on a W x H image
-    with 50 % overlap, nothing else. Built and run by bench/piv/run.
+    The floor of any FFT-based PIV: the bare FFTW single-precision transforms
+    the chain makes, nothing else: per window and pass, a real-to-complex
+    transform of the window of A and of B and one complex-to-real inverse,
+    the sizes of the given passes on a W x H image with 50 % overlap, plans
+    made once (FFTW_MEASURE, as pivFoam; not timed), each thread with its own
+    plans and buffers, the windows split between the threads as pivFoam
+    splits them (OpenMP, static). Best of 3; prints CPU seconds (all threads)
+    and wall seconds. Built and run by bench/piv/run.
+
+    The transforms read an input that stays in the cache, which is the best
+    case: pivFoam has to bring its windows from the images.
 
 Usage
-    fftFloor 2048 1152 64 32 16 8     # prints seconds per pair
+    fftFloor 2048 1152 64 32 16 8              # OMP_NUM_THREADS threads
 \*---------------------------------------------------------------------------*/
 #include <fftw3.h>
+#include <omp.h>
 
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <vector>
 
 int main(int argc, char** argv)
 {
     if (argc < 4) { std::fprintf(stderr, "Usage: fftFloor W H window...\n"); return 2; }
     const int width = std::atoi(argv[1]), height = std::atoi(argv[2]);
-    double total = 0.0;
+    double totalCpu = 0.0, totalWall = 0.0;
     for (int a = 3; a < argc; ++a)
     {
         const int N = std::atoi(argv[a]);
         const int step = N / 2;
         const long windows = static_cast<long>((width - N) / step + 1) * ((height - N) / step + 1);
-        float* real = fftwf_alloc_real(N * N);
-        float* back = fftwf_alloc_real(N * N);
-        fftwf_complex* sa = fftwf_alloc_complex(N * (N / 2 + 1));
-        fftwf_complex* sb = fftwf_alloc_complex(N * (N / 2 + 1));
-        fftwf_plan f = fftwf_plan_dft_r2c_2d(N, N, real, sa, FFTW_MEASURE);
-        fftwf_plan i = fftwf_plan_dft_c2r_2d(N, N, sa, back, FFTW_MEASURE);
-        for (int k = 0; k < N * N; ++k) real[k] = static_cast<float>(k % 7);
-        double best = 1e30;
+        const int threads = omp_get_max_threads();
+        std::vector<float*> real(threads), back(threads);
+        std::vector<fftwf_complex*> sa(threads), sb(threads);
+        std::vector<fftwf_plan> forward(threads), inverse(threads);
+        for (int t = 0; t < threads; ++t)
+        {
+            real[t] = fftwf_alloc_real(N * N);
+            back[t] = fftwf_alloc_real(N * N);
+            sa[t] = fftwf_alloc_complex(N * (N / 2 + 1));
+            sb[t] = fftwf_alloc_complex(N * (N / 2 + 1));
+            forward[t] = fftwf_plan_dft_r2c_2d(N, N, real[t], sa[t], FFTW_MEASURE);
+            inverse[t] = fftwf_plan_dft_c2r_2d(N, N, sa[t], back[t], FFTW_MEASURE);
+            for (int k = 0; k < N * N; ++k) real[t][k] = static_cast<float>(k % 7);
+        }
+        double bestCpu = 1e30, bestWall = 1e30;
         for (int repeat = 0; repeat < 3; ++repeat)
         {
-            const std::clock_t t0 = std::clock();   // CPU time: the machine may be shared
-            for (long w = 0; w < windows; ++w)
+            const std::clock_t c0 = std::clock();   // CPU time: the machine may be shared
+            const double w0 = omp_get_wtime();
+            #pragma omp parallel
             {
-                fftwf_execute_dft_r2c(f, real, sa);
-                fftwf_execute_dft_r2c(f, real, sb);
-                fftwf_execute_dft_c2r(i, sa, back);
+                const int t = omp_get_thread_num();
+                #pragma omp for schedule(static)
+                for (long w = 0; w < windows; ++w)
+                {
+                    fftwf_execute_dft_r2c(forward[t], real[t], sa[t]);
+                    fftwf_execute_dft_r2c(forward[t], real[t], sb[t]);
+                    fftwf_execute_dft_c2r(inverse[t], sa[t], back[t]);
+                }
             }
-            const double s = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
-            if (s < best) best = s;
+            const double wall = omp_get_wtime() - w0;
+            const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+            if (cpu < bestCpu) bestCpu = cpu;
+            if (wall < bestWall) bestWall = wall;
         }
-        std::printf("window %3d: %7ld windows, %.4f s\n", N, windows, best);
-        total += best;
-        fftwf_destroy_plan(f);
-        fftwf_destroy_plan(i);
-        fftwf_free(real);
-        fftwf_free(back);
-        fftwf_free(sa);
-        fftwf_free(sb);
+        std::printf("window %3d: %7ld windows, %.4f s CPU, %.4f s wall\n", N, windows, bestCpu, bestWall);
+        totalCpu += bestCpu;
+        totalWall += bestWall;
+        for (int t = 0; t < threads; ++t)
+        {
+            fftwf_destroy_plan(forward[t]);
+            fftwf_destroy_plan(inverse[t]);
+            fftwf_free(real[t]);
+            fftwf_free(back[t]);
+            fftwf_free(sa[t]);
+            fftwf_free(sb[t]);
+        }
     }
-    std::printf("total %.4f s per pair\n", total);
+    std::printf("total %.4f s CPU, %.4f s wall per pair (%d threads)\n", totalCpu, totalWall, omp_get_max_threads());
     return 0;
 }

@@ -58,27 +58,45 @@ PivImage splineCoefficients(const PivImage& in)
     const double lambda = (1.0 - z) * (1.0 - 1.0 / z);
     const int w = in.width(), h = in.height();
     PivImage c(w, h);
-    // rows
+    // rows: eight at a time, transposed into a buffer so that the recursion
+    // along the row runs over eight independent lanes (the same operations per
+    // element as one row at a time, so the same values, without waiting on
+    // each multiply-add of the recursion in turn)
+    constexpr int lanes = 8;
     #pragma omp parallel
     {
-        std::vector<double> s(w);
+        std::vector<double> buffer(static_cast<std::size_t>(w) * lanes);
         #pragma omp for schedule(static)
-        for (int y = 0; y < h; ++y)
+        for (int y0 = 0; y0 < h; y0 += lanes)
         {
-            const float* src = in.row(y);
-            for (int k = 0; k < w; ++k) s[k] = src[k] * lambda;
+            const int ny = std::min(lanes, h - y0);
+            auto at = [&](int k, int i) -> double& { return buffer[static_cast<std::size_t>(k) * lanes + i]; };
+            for (int i = 0; i < lanes; ++i)
+            {
+                const float* src = in.row(y0 + std::min(i, ny - 1));
+                for (int k = 0; k < w; ++k) at(k, i) = src[k] * lambda;
+            }
             if (w > 1)
             {
                 const int horizon = std::min(w, 30);
-                double sum = s[0], zk = z;
-                for (int k = 1; k < horizon; ++k) { sum += zk * s[k]; zk *= z; }
-                s[0] = sum;
-                for (int k = 1; k < w; ++k) s[k] += z * s[k - 1];
-                s[w - 1] = (z / (z * z - 1.0)) * (s[w - 1] + z * s[w - 2]);
-                for (int k = w - 2; k >= 0; --k) s[k] = z * (s[k + 1] - s[k]);
+                double zk = z;
+                for (int k = 1; k < horizon; ++k)
+                {
+                    for (int i = 0; i < lanes; ++i) at(0, i) += zk * at(k, i);
+                    zk *= z;
+                }
+                for (int k = 1; k < w; ++k)
+                    for (int i = 0; i < lanes; ++i) at(k, i) += z * at(k - 1, i);
+                for (int i = 0; i < lanes; ++i)
+                    at(w - 1, i) = (z / (z * z - 1.0)) * (at(w - 1, i) + z * at(w - 2, i));
+                for (int k = w - 2; k >= 0; --k)
+                    for (int i = 0; i < lanes; ++i) at(k, i) = z * (at(k + 1, i) - at(k, i));
             }
-            float* dst = c.row(y);
-            for (int k = 0; k < w; ++k) dst[k] = static_cast<float>(s[k]);
+            for (int i = 0; i < ny; ++i)
+            {
+                float* dst = c.row(y0 + i);
+                for (int k = 0; k < w; ++k) dst[k] = static_cast<float>(at(k, i));
+            }
         }
     }
     if (h < 2) return c;

@@ -146,6 +146,16 @@ VectorField MultiPassPiv::correlatePass
     return field;
 }
 
+void MultiPassPiv::planTransforms() const
+{
+    for (int windowSize : settings_.windowSizes)
+    {
+        const FftCorrelator correlator(windowSize, settings_.correlation);
+        #pragma omp parallel
+        correlator.prepare();
+    }
+}
+
 void MultiPassPiv::validate(VectorField& field) const
 {
     if (settings_.medianTest)

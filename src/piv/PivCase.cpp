@@ -372,6 +372,12 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             vs.width = a.width();
             vs.height = a.height();
 
+            if (vs.computed == 0)
+            {
+                const auto planStart = Clock::now();
+                piv.planTransforms();
+                vs.planSeconds = since(planStart);
+            }
             const auto pivStart = Clock::now();
             const std::clock_t cpuStart = std::clock();
             VectorField f;

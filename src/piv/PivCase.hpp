@@ -61,6 +61,7 @@ public:
         double seconds = 0.0;                   //!< wall time of computed pairs
         double pivSeconds = 0.0;                //!< of which the correlation chain
         double pivCpuSeconds = 0.0;             //!< CPU time of the chain (all threads)
+        double planSeconds = 0.0;               //!< FFTW planning, once before the first pair
         double validFraction = 0.0;             //!< mean over computed pairs
         bool undistorted = false;               //!< frames corrected with cameraProperties lens
     };

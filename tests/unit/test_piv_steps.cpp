@@ -368,6 +368,13 @@ TEST(PivDeformer, SplineRowsEqualPointSamples)
             }
         EXPECT_EQ(mismatches, 0) << "fraction " << fraction;
     }
+    // the prefilter (rows in blocks of eight, 47 rows = 5 blocks + 7) makes an
+    // interpolating spline: no displacement gives the pixels back, borders too
+    const PivImage same = spline.deformPrepared(prepared, PivImage(w, h), PivImage(w, h), 1.0);
+    double worst = 0.0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) worst = std::max(worst, std::abs(double(same(x, y)) - img(x, y)));
+    EXPECT_LT(worst, 2e-6);
     // and a uniform shift reproduces the image moved by whole pixels exactly
     const PivImage shifted = spline.deformPrepared(prepared, PivImage(w, h, 2.0f), PivImage(w, h, 1.0f), 1.0);
     EXPECT_NEAR(shifted(20, 20), img(22, 21), 1e-5);

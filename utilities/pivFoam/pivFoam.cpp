@@ -87,7 +87,8 @@ int main(int argc, char** argv)
                          + " s per pair (" + formatFixed(v.pivSeconds / v.computed, 3)
                          + " s correlation chain, " + formatFixed(v.pivCpuSeconds / v.computed, 3)
                          + " s CPU) on " + std::to_string(v.width) + " x "
-                         + std::to_string(v.height) + " px");
+                         + std::to_string(v.height) + " px; FFTW plans " + formatFixed(v.planSeconds, 3)
+                         + " s once");
             }
         }
         return 0;

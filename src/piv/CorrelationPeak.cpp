@@ -72,10 +72,12 @@ inline float maxFrom(float start, const float* v, int n)
     return high;
 }
 
-} // namespace
-
-CorrelationPeak CorrelationPeak::find(const float* plane, int P, int exclusionRadius)
+//- The search for a plane size known at compile time (the usual ones: the
+//  short loops of small planes unroll), or 0 for any
+template<int Size>
+CorrelationPeak findPeak(const float* plane, int planeSize, int exclusionRadius)
 {
+    const int P = Size ? Size : planeSize;
     CorrelationPeak p;
     const int n = P * P;
     float best, lowest;
@@ -129,6 +131,20 @@ CorrelationPeak CorrelationPeak::find(const float* plane, int P, int exclusionRa
     }
     p.secondValue = second;
     return p;
+}
+
+} // namespace
+
+CorrelationPeak CorrelationPeak::find(const float* plane, int P, int exclusionRadius)
+{
+    switch (P)
+    {
+        case 8: return findPeak<8>(plane, P, exclusionRadius);
+        case 16: return findPeak<16>(plane, P, exclusionRadius);
+        case 32: return findPeak<32>(plane, P, exclusionRadius);
+        case 64: return findPeak<64>(plane, P, exclusionRadius);
+        default: return findPeak<0>(plane, P, exclusionRadius);
+    }
 }
 
 } // namespace gf

@@ -19,6 +19,7 @@ Description
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 namespace gf
 {
@@ -218,11 +219,11 @@ VectorField MultiPassPiv::process(const PivImage& a, const PivImage& b, const Pi
             }
         }
         validate(field);
-        passFields_.push_back(field);
         if (p + 1 < settings_.windowSizes.size())
         {
             predictor = DisplacementPredictor(field);
         }
+        passFields_.push_back(std::move(field));
     }
     return passFields_.back();
 }

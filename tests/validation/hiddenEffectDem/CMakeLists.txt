@@ -1,0 +1,25 @@
+# Real-DEM hidden-effect studies of findMissingEffect (issue 8, cases/hiddenEffect):
+#   hiddenEffectDem.ci    the CI cases, each made from the tiny DEM chain (~520 grains:
+#                         demChuteFoam, renderSideViews, pivFoam SV1 SV2, granularProfiles) with
+#                         another seed and particle draw and reduced to the two PIV profiles:
+#                         PIV spatial averaging hidden (against the chain measured by DEM truth,
+#                         candidates pivSpatialAveraging, rollingResistance, sidewallFriction):
+#                         named, structured gap halved; and a null case (against the chain
+#                         measured by PIV): none. 13 DEM runs, 5 of them with rendering and PIV.
+#   hiddenEffectDem.full  the whole set of cases/hiddenEffect/Allrun, labelled long: side-wall
+#                         friction and rolling resistance hidden give "ambiguous" (their
+#                         signatures are parallel in this narrow chute), with the truth one of
+#                         the pair.
+set(studyDir ${CMAKE_BINARY_DIR}/testTmp/validation/hiddenEffectDem)
+add_test(NAME hiddenEffectDem.ci
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runStudies.sh ${PROJECT_SOURCE_DIR}/cases/hiddenEffect
+          ${studyDir}/ci $<TARGET_FILE_DIR:findMissingEffect> ${PROJECT_SOURCE_DIR}
+          -ci -- pivSpatialAveraging=pivSpatialAveraging none=none)
+set_tests_properties(hiddenEffectDem.ci PROPERTIES LABELS "validation;dem;piv" TIMEOUT 2400)
+
+add_test(NAME hiddenEffectDem.full
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runStudies.sh ${PROJECT_SOURCE_DIR}/cases/hiddenEffect
+          ${studyDir}/full $<TARGET_FILE_DIR:findMissingEffect> ${PROJECT_SOURCE_DIR}
+          -- sidewallFriction=ambiguous:sidewallFriction rollingResistance=ambiguous:rollingResistance
+             pivSpatialAveraging=pivSpatialAveraging none=none)
+set_tests_properties(hiddenEffectDem.full PROPERTIES LABELS "validation;dem;piv;long" TIMEOUT 14400)

@@ -10,7 +10,7 @@ Description
     structured gap falls by >= 50 % when named; at 0.5× never a wrong name;
     null case "none" in >= 90 %; a confounded pair (PIV averaging against
     restitution, identical T-scale signatures in this model) "ambiguous";
-    an effect outside the catalogue (basal slip) "unexplained".
+    an effect outside the catalogue (a non-local temperature offset) "unexplained".
     The rates are printed (RATE lines) for docs/findMissingEffect.md.
 \*---------------------------------------------------------------------------*/
 #include "discrepancy/ChiSquared.hpp"

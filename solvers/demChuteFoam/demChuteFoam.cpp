@@ -85,6 +85,10 @@ int main(int argc, char** argv)
                 log.info("dictionaries are valid (dry run: nothing written)");
                 return 0;
             }
+            // the handler reads the session's static strings: construct them before
+            // registering it, so that they are destroyed after it runs
+            (void)gf::LammpsSession::currentCommand();
+            (void)gf::LammpsSession::logFile();
             std::atexit(explainLammpsExit);
             return run.execute(args.parallel());
         };

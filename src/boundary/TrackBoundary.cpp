@@ -26,6 +26,7 @@ namespace
 constexpr double defaultColumnWidth = 23.0;   // d43, the paper's spatio-temporal column (§3.3.2)
 constexpr double defaultBinHeight = 0.5;      // d43, as fine as the last PIV window
 constexpr long minProfilePoints = 4;          // what ZoneClassifier needs
+constexpr double frontFactor = 10.0;          // velocity maximum (x threshold) of the front
 
 // piv/<view>/piv.pvd: <DataSet timestep="t" ... file="NNNNNN.vti"/>
 std::vector<std::pair<double, std::string>> readPvd(const fs::path& pvd)
@@ -233,13 +234,27 @@ BoundaryTracker TrackBoundary::run(const std::function<void()>& tick, std::vecto
         throw Error("trackBoundary: no frame has a column profile of at least "
                     + std::to_string(minProfilePoints) + " heights with data");
     }
-    // The erosion datum: given, or the substrate top of the first frame (the
-    // top of a resting bed, or the boundary under a flow already running)
-    // top of a resting bed, or the boundary under a flow already running), else, when the
-    // first frame already flows, the bed top demChuteFoam measured (dem/chuteGeometry bedTop)
-    const ZoneProfile& firstFrame = frames.front().second;
-    const double bed = initialBedLevel_ ? *initialBedLevel_
-                     : (firstFrame.hasFlow && demBedTop_) ? *demBedTop_ : firstFrame.substrateTop;
+    // The erosion datum: given; else the median substrate top of the frames before the
+    // front (the leading frames whose velocity maximum stays below frontFactor x the
+    // threshold: a resting bed, or one whose top creeps); else, when the first frame
+    // already carries the front, the bed top demChuteFoam measured (dem/chuteGeometry
+    // bedTop), or the boundary under that first flow
+    std::vector<double> beforeFront;
+    for (const auto& [time, zones] : frames)
+    {
+        if (zones.hasFlow && zones.maxVelocity >= frontFactor*threshold()) break;
+        beforeFront.push_back(zones.substrateTop);
+    }
+    double bed = frames.front().second.substrateTop;
+    if (initialBedLevel_) bed = *initialBedLevel_;
+    else if (!beforeFront.empty())
+    {
+        std::sort(beforeFront.begin(), beforeFront.end());
+        const std::size_t n = beforeFront.size();
+        bed = n % 2 ? beforeFront[n/2] : 0.5*(beforeFront[n/2 - 1] + beforeFront[n/2]);
+    }
+    else if (demBedTop_) bed = *demBedTop_;
+    framesBeforeFront_ = beforeFront.size();
     BoundaryTracker tracker(bed);
     for (const auto& [time, zones] : frames) tracker.add(time, zones);
 

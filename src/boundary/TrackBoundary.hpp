@@ -23,7 +23,7 @@ Description
     columnWidth     | width of the sampled column                 | 23 [d43]           | m or d43
     columnCentre    | x of the column centre                      | centre of the field (DEM: chuteGeometry windowCentre, else the domain centre) | m
     binHeight       | height bins of DEM-truth profiles           | 0.5 [d43]          | m or d43
-    initialBedLevel | bed level before the flow (erosion datum)   | substrate top of the 1st frame (chuteGeometry bedTop if that frame flows) | m
+    initialBedLevel | bed level before the flow (erosion datum)   | median substrate top of the frames before the front (velocity maximum < 10 x threshold); chuteGeometry bedTop if the first frame carries it | m
     d43             | particle size for [d43] values              | dem/chuteGeometry flowD43 | m
 
     pixelSize and frameRate (to convert px/frame) come from images/<view>/viewInfo,
@@ -67,6 +67,8 @@ public:
     double d43() const { return d43_; }
     std::size_t frames() const { return inputs_.size(); }
     fs::path outputDir() const { return tree_.postProcessing("trackBoundary"); }
+    //- Leading frames (of the last run) whose median substrate top is the initial bed level
+    std::size_t framesBeforeFront() const { return framesBeforeFront_; }
 
     //- Classify every frame and write the outputs; `tick` after each frame.
     //  Frames whose column has fewer than 4 heights with data are left out
@@ -87,6 +89,7 @@ private:
     int persistence_ = 2, minBufferPoints_ = 3;
     bool weightBySigma_ = false;
     std::optional<double> columnCentre_, initialBedLevel_, demBedTop_, windowCentre_;
+    mutable std::size_t framesBeforeFront_ = 0;
     std::vector<Input> inputs_;
 };
 

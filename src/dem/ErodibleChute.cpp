@@ -279,9 +279,21 @@ std::vector<std::string> ErodibleChute::fixCommands
     {
         c.push_back("fix gate flow wall/gran/region granular " + wall + " region gateClosed");
     }
-    c.push_back("fix outlet flow evaporate " + std::to_string(everySteps) + " 1000000 outlet "
-                + std::to_string(seed % 900000000 + 1));
+    if (gateOpen)
+    {
+        const auto outlet = outletCommands(everySteps, seed);
+        c.insert(c.end(), outlet.begin(), outlet.end());
+    }
     return c;
+}
+
+
+std::vector<std::string> ErodibleChute::outletCommands(long everySteps, std::uint64_t seed) const
+{
+    // fix evaporate schedules its next deletion when it is defined: define it after
+    // reset_timestep 0, or it stays idle until the old step count comes round again
+    return {"fix outlet flow evaporate " + std::to_string(everySteps) + " 1000000 outlet "
+            + std::to_string(seed % 900000000 + 1)};
 }
 
 

@@ -81,10 +81,14 @@ public:
     std::vector<std::string> regionCommands(double baseTop) const;
     //- Remove inserted grains that overlap the closed gate
     std::vector<std::string> clearGateCommands() const;
-    //- Upstream wall, lip, gate (closed or open), outlet evaporation every `everySteps`
+    //- Upstream wall, lip, gate (closed or open); with the gate open (a resumed run)
+    //  also the outlet
     std::vector<std::string> fixCommands(const LammpsInput& input, const Material& material,
                                          bool gateOpen, long everySteps,
                                          std::uint64_t seed) const;
+    //- Remove the grains in the outlet every `everySteps` (fix evaporate); issue after
+    //  reset_timestep 0 (fix evaporate keeps the step it was defined at)
+    std::vector<std::string> outletCommands(long everySteps, std::uint64_t seed) const;
     //- Replace the closed gate by the open one (lower edge at bedTop + gateOpening)
     std::vector<std::string> openGateCommands(const LammpsInput& input,
                                               const Material& material) const;

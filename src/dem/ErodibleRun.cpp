@@ -302,6 +302,7 @@ int ErodibleRun::execute(bool parallel)
                + fmt(chute.bedTop + chute.gateOpening) + " m: t = 0");
         issue(chute.openGateCommands(input, material));
         issue({"reset_timestep 0"});
+        issue(chute.outletCommands(c.stepsPerFrame, c.randomSeed));
         if (root)
         {
             atomicWriteText(tree.dem() / "chuteGeometry",

@@ -202,8 +202,9 @@ TEST(ErodibleChute, lammpsCommandsOfTheFiniteChute)
               std::string::npos) << closed;
     EXPECT_NE(closed.find("region lip\n"), std::string::npos);
     EXPECT_NE(closed.find("region gateClosed\n"), std::string::npos);
-    EXPECT_NE(closed.find("fix outlet flow evaporate 262 1000000 outlet 12346\n"), std::string::npos)
-        << closed;
+    EXPECT_EQ(closed.find("evaporate"), std::string::npos) << closed;   // defined after reset_timestep
+    EXPECT_EQ(gf::ErodibleChute().outletCommands(262, 12345).at(0),
+              "fix outlet flow evaporate 262 1000000 outlet 12346");
     e.bedTop = 7.2e-3;
     const std::string open = joined(e.openGateCommands(input, m));
     EXPECT_NE(open.find("unfix gate\n"), std::string::npos);
@@ -212,7 +213,9 @@ TEST(ErodibleChute, lammpsCommandsOfTheFiniteChute)
               std::string::npos) << open;
     EXPECT_NE(open.find("region gateOpen\n"), std::string::npos);
     // the resumed run defines the open gate directly
-    EXPECT_NE(joined(e.fixCommands(input, m, true, 262, 1)).find("region gateOpen\n"), std::string::npos);
+    const std::string resumed = joined(e.fixCommands(input, m, true, 262, 1));
+    EXPECT_NE(resumed.find("region gateOpen\n"), std::string::npos);
+    EXPECT_NE(resumed.find("fix outlet flow evaporate 262 1000000 outlet 2\n"), std::string::npos);
 }
 
 

@@ -65,7 +65,8 @@ int main(int argc, char** argv)
         for (const ZoneProfile& z : tracker.zones()) noBuffer += z.hasFlow && !z.hasBuffer;
 
         std::ostringstream summary;
-        summary << "initial bed level " << tracker.initialBedLevel() << " m, maximum erosion depth "
+        summary << "initial bed level " << tracker.initialBedLevel() << " m (median of "
+                << stage.framesBeforeFront() << " frames before the front), maximum erosion depth "
                 << tracker.maxErosionDepth() << " m; buffer zone with R^2 >= 0.9 in "
                 << 100.0*tracker.bufferFraction(0.9) << " % of the frames with flow; no buffer zone in "
                 << noBuffer << " frames";

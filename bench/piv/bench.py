@@ -3,11 +3,12 @@ on the same images; CPU seconds per pair (time.process_time / child rusage, so t
 shared machine does not distort the comparison), RMS and bias of the vectors each code
 keeps (pivFoam: flag 0; OpenPIV: not flagged by its validation) against the truth.
 
-Per case, in this order: pivFoam on one thread (the chain's CPU seconds per pair from its
-log: the mean over the pairs, FFTW planning excluded as it is made once per run, and the
-whole process per pair), the FFT floor on one thread, pivFoam on two threads (chain CPU
-and wall seconds), the floor on two threads, and OpenPIV (single-threaded; best of 2 runs).
-The goals (20x OpenPIV, chain <= 2x floor) are judged on one thread, CPU time."""
+Per case, in this order: pivFoam on one thread (its whole process per pair, and the chain's
+CPU seconds per pair from its log, the mean over the pairs, FFTW planning excluded as it is
+made once per run), the chain alone (MultiPassPiv::process, `makePivCase time`: best of 5
+on the first pair, as the floor is a best of 3), the FFT floor on one thread, the same two
+on two threads, and OpenPIV (single-threaded; best of 2 runs). The goals (20x OpenPIV,
+chain <= 2x floor) are judged on one thread, CPU time, best against best."""
 import argparse
 import os
 import re
@@ -49,6 +50,13 @@ def run_pivfoam(piv, case, threads, pairs):
     total_cpu = (child_cpu() - c0) / pairs
     m = re.search(r"\(([0-9.]+) s correlation chain, ([0-9.]+) s CPU\)", log)
     return float(m.group(2)), float(m.group(1)), total_cpu
+
+
+def chain_best(make, case, threads):
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    text = subprocess.run([make, "time", case, "5"], capture_output=True, text=True, check=True, env=env).stdout
+    m = re.search(r"best of 5 ([0-9.]+) s CPU, ([0-9.]+) s wall", text)
+    return float(m.group(1)), float(m.group(2))
 
 
 def child_cpu():
@@ -107,9 +115,10 @@ def main():
             subprocess.run(["rm", "-rf", case], check=True)
             subprocess.run([make, "make", case, "-width", str(W), "-height", str(H), "-images", str(args.images),
                             "-windows", " ".join(map(str, passes))] + extra, check=True, capture_output=True)
-            chain1, _, total1 = run_pivfoam(piv, case, 1, pairs)
+            log1, _, total1 = run_pivfoam(piv, case, 1, pairs)
+            chain1, _ = chain_best(make, case, 1)
             floor1, _ = floor_seconds(args.out, passes, 1)
-            chain2cpu, chain2wall, _ = run_pivfoam(piv, case, 2, pairs)
+            chain2cpu, chain2wall = chain_best(make, case, 2)
             floor2cpu, floor2wall = floor_seconds(args.out, passes, 2)
             check = subprocess.run([make, "check", case, "100", "100"], capture_output=True, text=True).stdout
             m = re.search(r"rms ([0-9.]+) px, bias u ([-0-9.]+) w ([-0-9.]+)", check)
@@ -117,24 +126,25 @@ def main():
             a = imread(os.path.join(case, "images/SV1/img_000000.png")).astype(np.float64)
             b = imread(os.path.join(case, "images/SV1/img_000001.png")).astype(np.float64)
             op = min((run_openpiv(a, b, passes, truth) for _ in range(2)), key=lambda r: r[0])
-            rows.append(dict(passes=passes, name=name, chain1=chain1, total1=total1, floor1=floor1,
+            rows.append(dict(passes=passes, name=name, chain1=chain1, log1=log1, total1=total1, floor1=floor1,
                              chain2cpu=chain2cpu, chain2wall=chain2wall, floor2cpu=floor2cpu,
                              floor2wall=floor2wall, op=op[0], ours=ours, theirs=op[1:4]))
             print(f"{'/'.join(map(str, passes)):>11}  {name:34s} 1 thread: pivFoam {chain1:6.3f} s "
-                  f"(whole run {total1:6.3f} s)  OpenPIV {op[0]:6.2f} s  ratio {op[0] / chain1:5.1f}x  "
+                  f"(log mean {log1:6.3f} s, whole run {total1:6.3f} s)  OpenPIV {op[0]:6.2f} s  ratio {op[0] / chain1:5.1f}x  "
                   f"floor {floor1:.3f} s ({chain1 / floor1:.2f}x)  |  2 threads: chain {chain2cpu:.3f} s CPU "
                   f"{chain2wall:.3f} s wall, floor {floor2cpu:.3f} s CPU {floor2wall:.3f} s wall  |  "
                   f"RMS {ours[0]:.4f} vs {op[1]:.4f} px  bias ({ours[1]:+.4f}, {ours[2]:+.4f}) vs "
                   f"({op[2]:+.4f}, {op[3]:+.4f}) px", flush=True)
 
     print("\nOne thread (CPU seconds per pair; the goals are judged here):\n")
-    print("| passes | case | pivFoam chain [s] | pivFoam run [s] | OpenPIV [s] | speed-up | FFT floor [s] "
-          "| chain / floor | RMS pivFoam [px] | RMS OpenPIV [px] | bias pivFoam (u, v) [px] "
+    print("| passes | case | pivFoam chain [s] | chain, pivFoam log [s] | pivFoam run [s] | OpenPIV [s] | speed-up "
+          "| FFT floor [s] | chain / floor | RMS pivFoam [px] | RMS OpenPIV [px] | bias pivFoam (u, v) [px] "
           "| bias OpenPIV (u, v) [px] |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         ours, theirs = r["ours"], r["theirs"]
-        print(f"| {'/'.join(map(str, r['passes']))} | {r['name']} | {r['chain1']:.3f} | {r['total1']:.3f} | "
+        print(f"| {'/'.join(map(str, r['passes']))} | {r['name']} | {r['chain1']:.3f} | {r['log1']:.3f} | "
+              f"{r['total1']:.3f} | "
               f"{r['op']:.2f} | {r['op'] / r['chain1']:.1f}x | {r['floor1']:.3f} | {r['chain1'] / r['floor1']:.2f} | "
               f"{ours[0]:.4f} | {theirs[0]:.4f} | ({ours[1]:+.4f}, {ours[2]:+.4f}) | "
               f"({theirs[1]:+.4f}, {theirs[2]:+.4f}) |")

@@ -21,7 +21,8 @@ Description
           truth must not exceed the limits; vectors in the blank band must be
           flagged 2; no valid vector may be NaN. Prints the numbers.
       time DIR [repeats]
-          CPU seconds of MultiPassPiv::process on the first pair of DIR after one
+          CPU (and wall) seconds of MultiPassPiv::process, with the settings of
+          DIR's pivDict (windows in px), on the first pair of DIR after one
           warm-up call (FFTW plans made), best of `repeats` (default 5), and the
           same chain step by step (correlation, validation, predictor and
           deformation of each pass). For bench/piv/run and profiling.
@@ -45,6 +46,7 @@ Usage
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -256,13 +258,16 @@ int timeStages(const fs::path& dir, int repeats)
     const PivImage a = readPng(dir / "images/SV1/img_000000.png");
     const PivImage b = readPng(dir / "images/SV1/img_000001.png");
     const Dictionary dict = Dictionary::read((dir / "system/pivDict").string());
-    PivSettings s;
-    s.windowSizes.clear();
-    for (double w : dict.lookup<std::vector<double>>("windowSizes", "px")) s.windowSizes.push_back(static_cast<int>(w));
+    const PivSettings s = PivSettings::read(dict, 4e-5, 0.0);   // the case's pivDict, as pivFoam reads it
     MultiPassPiv piv(s);
     const double first = cpuSeconds([&] { piv.process(a, b); });
-    double best = 1e30;
-    for (int r = 0; r < repeats; ++r) best = std::min(best, cpuSeconds([&] { piv.process(a, b); }));
+    double best = 1e30, bestWall = 1e30;
+    for (int r = 0; r < repeats; ++r)
+    {
+        const auto w0 = std::chrono::steady_clock::now();
+        best = std::min(best, cpuSeconds([&] { piv.process(a, b); }));
+        bestWall = std::min(bestWall, std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
+    }
 
     // the chain of MultiPassPiv::process step by step (B-only deformation)
     const std::size_t n = s.windowSizes.size();
@@ -287,8 +292,8 @@ int timeStages(const fs::path& dir, int repeats)
             if (p + 1 < n) tPredict[p] = std::min(tPredict[p], cpuSeconds([&] { predictor = DisplacementPredictor(field); }));
         }
     }
-    std::printf("process: first call %.4f s (FFTW planning included), then best of %d %.4f s CPU per pair\n",
-                first, repeats, best);
+    std::printf("process: first call %.4f s (FFTW planning included), then best of %d %.4f s CPU, "
+                "%.4f s wall per pair\n", first, repeats, best, bestWall);
     double sum = tPrepare;
     std::printf("  spline coefficients of B        %.4f s\n", tPrepare);
     for (std::size_t p = 0; p < n; ++p)

@@ -67,7 +67,14 @@ std::string StudyReportWriter::markdown() const
       << r.verdict.omnibusP << " |\n";
     m << "| structure along depth | " << r.structure << " | " << r.structureDof << " | "
       << r.verdict.structureP << " |\n\n";
-    m << "Significance α = " << context_.significance << " (α/2 per detection test, α/K per candidate).\n\n";
+    m << "Significance α = " << context_.significance << " (α/2 per detection test, α/K per candidate).";
+    m << " Noise: " << context_.noiseModel << " of the measured case";
+    if (context_.modelNoise > 0.0)
+    {
+        m << ", plus the model's own sampling noise, " << context_.modelNoise
+          << " × the measured mean's (the gap's noise is " << 1.0 + context_.modelNoise << " Σ)";
+    }
+    m << ".\n\n";
 
     m << "## Candidates\n\n| effect | Δχ² | p | share of structured gap | fitted size | detectable size | eligible | note |\n"
       << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";

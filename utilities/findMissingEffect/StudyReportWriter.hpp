@@ -26,6 +26,8 @@ struct ReportContext
     std::string measuredCase, modelCase, calibratedCase, command;
     int runBudget = 0, reusedRuns = 0;
     double significance = 0.0;
+    std::string noiseModel;       //!< replicates or blockBootstrap
+    double modelNoise = 0.0;      //!< the model's own variance / the measured mean's
 };
 
 class StudyReportWriter

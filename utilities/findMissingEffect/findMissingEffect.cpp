@@ -193,6 +193,8 @@ int main(int argc, char** argv)
         context.runBudget = settings.runBudget;
         context.reusedRuns = model.reused();
         context.significance = settings.attribution.significance;
+        context.noiseModel = noiseType;
+        context.modelNoise = noiseSettings.modelNoise;
         if (report.verdict.kind == "named")
         {
             const fs::path calibrated = modelDir.string() + ".with" + capitalised(report.verdict.effect);

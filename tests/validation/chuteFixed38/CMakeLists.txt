@@ -5,8 +5,11 @@
 # the frames show a velocity rising monotonically from ~0
 # at the base and a bulk solid fraction in [0.50, 0.62] (chuteFixed38.profile). The Bagnold
 # fit (R² >= 0.95) is a separate test, chuteFixed38.bagnold, labelled long because it FAILS
-# with the tutorial's wall-friction-stabilised flow (convex profile, R² 0.940 measured): see
-# docs/demChuteFoam.md.
+# with the tutorial's wall-friction-stabilised flow (nearly linear, slightly convex profile,
+# R² 0.935 measured): the parameter scans of docs/demChuteFoam.md found no contact set for which
+# 36-40° are steady and the profile is Bagnold-like with a solid fraction >= 0.50.
+# Measured with the machine loaded 12-16: the whole chain 1,284 s, of which the DEM 1,138 s
+# (5 min 20 s on a quiet machine): hence the 2,400 s timeout.
 add_executable(checkChuteFlow checkChuteFlow.cpp)
 target_link_libraries(checkChuteFlow PRIVATE gf_dem)
 target_compile_options(checkChuteFlow PRIVATE ${GF_WARNINGS})
@@ -19,7 +22,7 @@ add_test(NAME chuteFixed38.run
           system/controlDict sampleDuration "0.25 [s]"
           system/controlDict writeInterval "0 [s]"
           system/controlDict restartInterval "0 [s]")
-set_tests_properties(chuteFixed38.run PROPERTIES LABELS "validation;dem;piv" TIMEOUT 1500
+set_tests_properties(chuteFixed38.run PROPERTIES LABELS "validation;dem;piv" TIMEOUT 2400
   FIXTURES_SETUP chuteFixed38Run)
 
 add_test(NAME chuteFixed38.profile COMMAND checkChuteFlow ${caseDir} -skip bagnold)

@@ -26,7 +26,7 @@ namespace
 constexpr double defaultColumnWidth = 23.0;   // d43, the paper's spatio-temporal column (§3.3.2)
 constexpr double defaultBinHeight = 0.5;      // d43, as fine as the last PIV window
 constexpr long minProfilePoints = 4;          // what ZoneClassifier needs
-constexpr double frontFactor = 10.0;          // velocity maximum (x threshold) of the front
+constexpr double frontFactor = 30.0;          // velocity maximum (x threshold) of the front
 
 // piv/<view>/piv.pvd: <DataSet timestep="t" ... file="NNNNNN.vti"/>
 std::vector<std::pair<double, std::string>> readPvd(const fs::path& pvd)

@@ -23,7 +23,7 @@ Description
     columnWidth     | width of the sampled column                 | 23 [d43]           | m or d43
     columnCentre    | x of the column centre                      | centre of the field (DEM: chuteGeometry windowCentre, else the domain centre) | m
     binHeight       | height bins of DEM-truth profiles           | 0.5 [d43]          | m or d43
-    initialBedLevel | bed level before the flow (erosion datum)   | median substrate top of the frames before the front (velocity maximum < 10 x threshold); chuteGeometry bedTop if the first frame carries it | m
+    initialBedLevel | bed level before the flow (erosion datum)   | median substrate top of the frames before the front (velocity maximum < 30 x threshold); chuteGeometry bedTop if the first frame carries it | m
     d43             | particle size for [d43] values              | dem/chuteGeometry flowD43 | m
 
     pixelSize and frameRate (to convert px/frame) come from images/<view>/viewInfo,

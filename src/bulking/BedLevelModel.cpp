@@ -13,7 +13,10 @@ Description
 namespace gf
 {
 
-BedLevelPrediction predictBedLevel(const ErosionLaw& law, const FlowSeries& series)
+BedLevelPrediction predictBedLevel
+(
+    const ErosionLaw& law, const FlowSeries& series, const DebulkingTerm& debulking
+)
 {
     const std::size_t n = series.size();
     if (series.acceleration.size() != n)
@@ -33,7 +36,11 @@ BedLevelPrediction predictBedLevel(const ErosionLaw& law, const FlowSeries& seri
         if (i > 0)
         {
             const double rate = law.erosionRate(series.state(i));
-            depth += 0.5*(previousRate + rate)*(series.time[i] - series.time[i - 1]);
+            const double dt = series.time[i] - series.time[i - 1];
+            const bool bulked = depth > 0.0;
+            const double kPrevious = bulked ? debulking.relaxation(series.state(i - 1)) : 0.0;
+            const double k = bulked ? debulking.relaxation(series.state(i)) : 0.0;
+            depth = (depth + 0.5*dt*(previousRate + rate) - 0.5*dt*kPrevious*depth)/(1.0 + 0.5*dt*k);
             previousRate = rate;
         }
         p.erosionDepth[i] = depth;
@@ -47,7 +54,8 @@ BedLevelPrediction predictBedLevel(const ErosionLaw& law, const FlowSeries& seri
 
 ErosionCalibration calibrateToMaxDepth
 (
-    ErosionLaw& law, const FlowSeries& series, const std::string& parameter, double targetMaxDepth
+    ErosionLaw& law, const FlowSeries& series, const std::string& parameter, double targetMaxDepth,
+    const DebulkingTerm& debulking
 )
 {
     const auto [low, high] = law.parameterRange(parameter);
@@ -61,7 +69,7 @@ ErosionCalibration calibrateToMaxDepth
     auto misfit = [&](double value)
     {
         law.setParameter(parameter, value);
-        return predictBedLevel(law, series).maxErosionDepth - targetMaxDepth;
+        return predictBedLevel(law, series, debulking).maxErosionDepth - targetMaxDepth;
     };
 
     ErosionCalibration c;
@@ -89,7 +97,7 @@ ErosionCalibration calibrateToMaxDepth
     {
         c.value = bestValue;
         law.setParameter(parameter, c.value);
-        c.maxDepth = predictBedLevel(law, series).maxErosionDepth;
+        c.maxDepth = predictBedLevel(law, series, debulking).maxErosionDepth;
         c.converged = false;
         return c;
     }
@@ -103,7 +111,7 @@ ErosionCalibration calibrateToMaxDepth
     }
     c.value = 0.5*(a + b);
     law.setParameter(parameter, c.value);
-    c.maxDepth = predictBedLevel(law, series).maxErosionDepth;
+    c.maxDepth = predictBedLevel(law, series, debulking).maxErosionDepth;
     c.converged = true;
     return c;
 }

@@ -8,6 +8,8 @@ Description
     Prediction: erosion depth e(t) = e(t0) + integral of erosionRate dt
     (trapezoidal rule over the series' times), starting from the observed
     depth at the first time (0 when none). Bed level = initialBedLevel - e.
+    With a gf::DebulkingTerm (DebulkingTerm.hpp), the bulked depth relaxes
+    back while the flow slows (implicit trapezoidal step); absent by default.
 
     Calibration: a 1-D root find of maxDepth(p) - observed max depth over the
     law's range for parameter p: a scan of 48 points (log or linear, as the
@@ -25,6 +27,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 #pragma once
 
+#include "bulking/DebulkingTerm.hpp"
 #include "bulking/ErosionLaw.hpp"
 #include "bulking/FlowSeries.hpp"
 
@@ -56,11 +59,13 @@ struct BedLevelErrors
     double maxDepthError = 0.0;    //!< [m], predicted - observed
 };
 
-BedLevelPrediction predictBedLevel(const ErosionLaw& law, const FlowSeries& series);
+BedLevelPrediction predictBedLevel(const ErosionLaw& law, const FlowSeries& series,
+                                   const DebulkingTerm& debulking = DebulkingTerm());
 
 //- Sets the law's parameter to the calibrated value and returns it
 ErosionCalibration calibrateToMaxDepth(ErosionLaw& law, const FlowSeries& series,
-                                const std::string& parameter, double targetMaxDepth);
+                                const std::string& parameter, double targetMaxDepth,
+                                const DebulkingTerm& debulking = DebulkingTerm());
 
 BedLevelErrors predictionErrors(const BedLevelPrediction& prediction, const FlowSeries& series);
 

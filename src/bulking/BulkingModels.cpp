@@ -91,8 +91,9 @@ std::vector<BulkingModels::Result> BulkingModels::run() const
             choices.push_back("none");
             fit = coeffs.lookupChoiceOrDefault("fit", choices, fit);
         }
-        if (fit != "none") r.calibration = calibrateToMaxDepth(*r.law, series_, fit, target);
-        r.prediction = predictBedLevel(*r.law, series_);
+        r.debulking = DebulkingTerm::read(bulking_, coeffs);
+        if (fit != "none") r.calibration = calibrateToMaxDepth(*r.law, series_, fit, target, r.debulking);
+        r.prediction = predictBedLevel(*r.law, series_, r.debulking);
         r.errors = predictionErrors(r.prediction, series_);
         results.push_back(std::move(r));
     }

@@ -17,6 +17,7 @@ Description
     d43           | flow d43 (bernard2014)                           | dem/chuteGeometry flowD43 | m
     <law>Coeffs   | the law's coefficients; else read from bulking   |                  |
     <law>Coeffs/fit | parameter calibrated to the max depth, or none | the law's first  | word
+    debulkingRate | debulking term k (DebulkingTerm.hpp); also in <law>Coeffs | 0  | 1/s
 
 Usage
     gf::BulkingModels stage(tree);
@@ -44,6 +45,7 @@ public:
     {
         std::string name;
         std::shared_ptr<ErosionLaw> law;
+        DebulkingTerm debulking;   //!< absent unless debulkingRate is given
         std::optional<ErosionCalibration> calibration;
         BedLevelPrediction prediction;
         BedLevelErrors errors;

@@ -1,6 +1,10 @@
 # Steeper is faster: chuteFixed36 and chuteFixed40, shortened, both reach a steady state, and
-# at the same height above the base the 40° flow is faster. About 2 x 5 minutes of one core,
-# so labelled long (not in the 30-minute CI); run with `ctest -L long -R chuteFixed36vs40`.
+# at the same height above the base the 40° flow is faster. Labelled long (not in CI): 3 s of
+# flow each, 2 x 12 minutes of a quiet core, and with the tutorial's contact defaults the 40°
+# flow is still accelerating slowly at 3 s (docs/demChuteFoam.md: the scans found no set with
+# 36-40° steady and a Bagnold profile), so run40 fails. On a machine loaded 12-16 the first
+# attempt reached only 1 s of flow in 1,200 s: hence the 2,400 s timeout.
+# Run with `ctest -L long -R chuteFixed36vs40 -j2`.
 set(runCase ${PROJECT_SOURCE_DIR}/tests/validation/chuteFixed38/runCase.sh)
 set(tmp ${CMAKE_BINARY_DIR}/testTmp/validation/chuteFixed36vs40)
 foreach(slope 36 40)
@@ -12,7 +16,7 @@ foreach(slope 36 40)
             system/controlDict writeInterval "0 [s]"
             system/controlDict restartInterval "0 [s]")
   set_tests_properties(chuteFixed36vs40.run${slope} PROPERTIES LABELS "validation;dem;long"
-    TIMEOUT 1200 FIXTURES_SETUP chuteFixed36vs40Run)
+    TIMEOUT 2400 FIXTURES_SETUP chuteFixed36vs40Run)
 endforeach()
 add_test(NAME chuteFixed36vs40.faster
   COMMAND checkChuteFlow ${tmp}/chuteFixed36 -faster ${tmp}/chuteFixed40 -skip bagnold)

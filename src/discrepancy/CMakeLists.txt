@@ -1,1 +1,1 @@
-gf_add_library(discrepancy DEPS gf_caseTree gf_continuum Eigen3::Eigen)
+gf_add_library(discrepancy DEPS gf_caseTree gf_continuum gf_bulking Eigen3::Eigen)

@@ -168,6 +168,16 @@ ChuteObservables ChuteObservables::mean(const std::vector<ChuteObservables>& vie
         m.flowHeight += view.flowHeight/n;
         m.surfaceVelocity += view.surfaceVelocity/n;
     }
+    m.traceTime = views.front().traceTime;
+    m.erosionDepth.assign(m.traceTime.size(), 0.0);
+    for (const ChuteObservables& view : views)
+    {
+        if (view.traceTime != m.traceTime)
+        {
+            throw Error("boundary traces of different views have different times");
+        }
+        for (std::size_t i = 0; i < m.traceTime.size(); ++i) m.erosionDepth[i] += view.erosionDepth[i]/n;
+    }
     return m;
 }
 

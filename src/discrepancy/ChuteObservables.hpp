@@ -5,6 +5,10 @@ Description
     (bin centres z above the base, 1 d43 bins), the flow height and the
     surface velocity. SI units. NaN marks a bin without data.
 
+    For an erodible bed, the boundary trace: the erosion depth (initial bed
+    level - substrate top, trackBoundary's zones.dat `erosionDepth`) at the
+    times traceTime; empty otherwise. Views are averaged time by time.
+
     A model may also give point profiles on a fine grid (pointZ, pointU,
     pointT): a bin is then the mean over its part below the model's flow
     height (a bin wholly above it takes the surface value), which keeps the
@@ -46,6 +50,9 @@ struct ChuteObservables
     //- Optional point profiles from 0 to flowHeight (a continuum model's grid):
     //  when present, bins are averaged from them over the measured bins
     std::vector<double> pointZ, pointU, pointT;
+
+    //- Boundary trace of an erodible bed (bulkingModels): erosion depth [m] at traceTime [s]
+    std::vector<double> traceTime, erosionDepth;
 
     static ChuteObservables fromTable
     (

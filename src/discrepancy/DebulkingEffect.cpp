@@ -4,24 +4,28 @@ Description
 \*---------------------------------------------------------------------------*/
 #include "discrepancy/DebulkingEffect.hpp"
 
+#include "discrepancy/BulkingModel.hpp"
+
 namespace gf
 {
 
 DebulkingEffect::DebulkingEffect()
 {
     name_ = "debulking";
-    description_ = "deposition (debulking) term of the erosion laws";
+    description_ = "debulking (re-compaction) term of the erosion laws: bulked material"
+                   " returns to the bed while the flow slows or stops";
+    units_ = "1/s";
     minimumSize_ = 0.0;
-    maximumSize_ = 1.0;
-    probeStep_ = 0.05;
+    maximumSize_ = 50.0;
+    probeStep_ = 0.5;
     separationHint_ = "it shows in the bed-level trace of an erodible bed (trackBoundary),"
                       " not in fixed-bed profiles";
 }
 
 
-std::string DebulkingEffect::key(const std::string&) const
+std::string DebulkingEffect::key(const std::string& modelKind) const
 {
-    return "";
+    return modelKind == "bulkingModels" ? BulkingModel::debulkingKey() : "";
 }
 
 } // namespace gf

@@ -1,9 +1,12 @@
 /*---------------------------------------------------------------------------*\
 Description
     gf::DebulkingEffect: effect 'debulking' of the findMissingEffect catalogue.
-    The debulking (deposition) term of the erodible-bed laws (the paper's
-    §4.4). Belongs to bulkingModels, which is not a chute-profile model:
-    not expressible by muIChuteFoam or demChuteFoam.
+    The debulking (re-compaction) term of the erodible-bed laws (the paper's
+    §4.4: the laws miss the bulking-debulking oscillation of the bed):
+    gf::DebulkingTerm, size = debulkingRate k [1/s], range 0-50, probe 0.5.
+    Key for kind bulkingModels: system/postProcessDict/bulking/debulkingRate;
+    not expressible by muIChuteFoam or demChuteFoam (fixed beds). It shows
+    in the observable boundaryTrace.
 \*---------------------------------------------------------------------------*/
 #pragma once
 

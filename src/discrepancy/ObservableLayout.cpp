@@ -63,14 +63,17 @@ double binMean(const std::vector<double>& z, const std::vector<double>& f, doubl
 const std::vector<std::string>& ObservableLayout::validObservables()
 {
     static const std::vector<std::string> names =
-        {"flowHeight", "surfaceVelocity", "temperature", "velocity"};
+        {"boundaryTrace", "flowHeight", "surfaceVelocity", "temperature", "velocity"};
     return names;
 }
 
 
-ObservableLayout::ObservableLayout(const std::vector<std::string>& observables, std::vector<double> binZ)
+ObservableLayout::ObservableLayout
+(
+    const std::vector<std::string>& observables, std::vector<double> binZ, std::vector<double> traceTime
+)
 :
-    binZ_(std::move(binZ))
+    binZ_(std::move(binZ)), traceTime_(std::move(traceTime))
 {
     if (observables.empty())
     {
@@ -92,12 +95,12 @@ ObservableLayout::ObservableLayout(const std::vector<std::string>& observables, 
         ObservableBlock b;
         b.name = name;
         b.begin = size_;
-        b.profile = name == "velocity" || name == "temperature";
-        b.size = b.profile ? binZ_.size() : 1;
+        b.profile = name == "velocity" || name == "temperature" || name == "boundaryTrace";
+        b.size = name == "boundaryTrace" ? traceTime_.size() : b.profile ? binZ_.size() : 1;
         if (b.profile && b.size < 4)
         {
-            throw Error("profile '" + name + "' needs at least 4 bins with data, has "
-                        + std::to_string(b.size));
+            throw Error("profile '" + name + "' needs at least 4 " + (name == "boundaryTrace"
+                        ? "times" : "bins") + " with data, has " + std::to_string(b.size));
         }
         size_ += b.size;
         blocks_.push_back(b);
@@ -120,7 +123,12 @@ ObservableLayout ObservableLayout::forMeasured
             z.push_back(measured.z[k]);
         }
     }
-    return ObservableLayout(observables, z);
+    std::vector<double> times;
+    for (std::size_t i = 0; i < measured.traceTime.size(); ++i)
+    {
+        if (std::isfinite(measured.erosionDepth[i])) times.push_back(measured.traceTime[i]);
+    }
+    return ObservableLayout(observables, z, times);
 }
 
 
@@ -148,6 +156,17 @@ Eigen::VectorXd ObservableLayout::stack(const ChuteObservables& o) const
     {
         if (b.name == "flowHeight") v(b.begin) = o.flowHeight;
         else if (b.name == "surfaceVelocity") v(b.begin) = o.surfaceVelocity;
+        else if (b.name == "boundaryTrace")
+        {
+            if (o.traceTime.empty())
+            {
+                throw Error("observable 'boundaryTrace': no boundary trace (erosion depth) given");
+            }
+            for (std::size_t k = 0; k < b.size; ++k)
+            {
+                v(b.begin + k) = interpolate(o.traceTime, o.erosionDepth, traceTime_[k]);
+            }
+        }
         else
         {
             const bool points = !o.pointZ.empty();

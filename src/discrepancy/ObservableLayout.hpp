@@ -2,8 +2,10 @@
 Description
     gf::ObservableLayout: which observables are compared and on which bins,
     and how they stack into one vector: the profiles `velocity` and
-    `temperature` (one entry per bin, in bin order from the base up) and the
-    scalars `flowHeight` and `surfaceVelocity`, in the order requested.
+    `temperature` (one entry per bin, in bin order from the base up), the
+    scalars `flowHeight` and `surfaceVelocity`, and for an erodible bed the
+    profile in time `boundaryTrace` (erosion depth at the measured trace
+    times, ChuteObservables::traceTime), in the order requested.
     A model's profiles are interpolated linearly onto the measured bins
     (held constant beyond its first and last bin).
 
@@ -37,9 +39,11 @@ class ObservableLayout
 {
 public:
     //- Throws gf::Error for an unknown or repeated name (the message lists the valid ones)
-    ObservableLayout(const std::vector<std::string>& observables, std::vector<double> binZ);
+    ObservableLayout(const std::vector<std::string>& observables, std::vector<double> binZ,
+                     std::vector<double> traceTime = {});
 
-    //- The bins where the measurement has finite u and T and whose centre is
+    //- The trace times where the measurement has a finite erosion depth, and
+    //  the bins where it has finite u and T and whose centre is
     //  at least `surfaceMargin` below the measured flow height (the sparse
     //  surface layer is represented by flowHeight and surfaceVelocity)
     static ObservableLayout forMeasured
@@ -48,7 +52,7 @@ public:
         double surfaceMargin = 0.0
     );
 
-    //- flowHeight, surfaceVelocity, temperature, velocity
+    //- boundaryTrace, flowHeight, surfaceVelocity, temperature, velocity
     static const std::vector<std::string>& validObservables();
 
     Eigen::VectorXd stack(const ChuteObservables& o) const;
@@ -57,11 +61,13 @@ public:
     const ObservableBlock& block(const std::string& name) const;
     bool has(const std::string& name) const;
     const std::vector<double>& binZ() const { return binZ_; }
+    const std::vector<double>& traceTime() const { return traceTime_; }
     std::size_t size() const { return size_; }
 
 private:
     std::vector<ObservableBlock> blocks_;
     std::vector<double> binZ_;
+    std::vector<double> traceTime_;
     std::size_t size_ = 0;
 };
 

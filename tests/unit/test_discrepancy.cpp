@@ -99,8 +99,8 @@ TEST(ObservableLayout, StackingOrderAndNames)
     EXPECT_DOUBLE_EQ(v(17), o.surfaceVelocity);
     EXPECT_EQ(layout.block("temperature").begin, 9u);
 
-    const std::string e = errorOf([&] { ObservableLayout({"velocity", "boundaryTrace"}, o.z); });
-    EXPECT_NE(e.find("unknown observable 'boundaryTrace'; valid observables: flowHeight "
+    const std::string e = errorOf([&] { ObservableLayout({"velocity", "bedShear"}, o.z); });
+    EXPECT_NE(e.find("unknown observable 'bedShear'; valid observables: boundaryTrace flowHeight "
                      "surfaceVelocity temperature velocity"), std::string::npos) << e;
     // bins whose centre is within 1.5 d of the surface (7.5 d) are left out
     EXPECT_EQ(ObservableLayout::forMeasured({"velocity"}, o, 1.5*d).size(), 7u);

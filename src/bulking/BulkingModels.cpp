@@ -107,6 +107,13 @@ std::vector<BulkingModels::Result> BulkingModels::run() const
     bed.addComment(comment.str());
     bed.addComment("bed level = initialBedLevel - erosion depth; predictions integrate each law's"
                    " erosion rate driven by trackBoundary's flowVelocity and flowThickness");
+    for (const Result& r : results)
+    {
+        if (r.debulking.absent()) continue;
+        std::ostringstream line;
+        line << std::setprecision(9) << r.name << " debulkingRate " << r.debulking.rate() << " [1/s]";
+        bed.addComment(line.str());
+    }
     for (std::size_t i = 0; i < series_.size(); ++i)
     {
         const double observed = series_.observedErosion.empty() ? std::nan("") : series_.observedErosion[i];

@@ -3,12 +3,16 @@ Description
     Known-answer tests of gf::DebulkingTerm (src/bulking/DebulkingTerm.hpp):
     the implicit trapezoidal bed-level step against a hand-computed series,
     absence at k = 0, the exponential refill of a stopped flow, reading
-    debulkingRate (units, the law's coefficients winning) and its errors.
+    debulkingRate (units, the law's coefficients winning) and its errors,
+    the bulkingModels stage on a hand-made case with the term on.
 \*---------------------------------------------------------------------------*/
 #include "bulking/BedLevelModel.hpp"
+#include "bulking/BulkingModels.hpp"
 #include "bulking/DebulkingTerm.hpp"
 #include "bulking/FagentsBaloga2006.hpp"
 #include "caseDict/Error.hpp"
+#include "caseTree/CaseTree.hpp"
+#include "caseTree/DatWriter.hpp"
 
 #include "TestSupport.hpp"
 
@@ -156,4 +160,53 @@ TEST(DebulkingTerm, calibrationWithTheTermStillReachesTheObservedMaximumDepth)
     // without the term the same depth needs a smaller lambda
     FagentsBaloga2006 plain(dict(""), d43);
     EXPECT_LT(calibrateToMaxDepth(plain, s, "lambda", target).value, 1.7);
+}
+
+
+TEST(DebulkingTerm, caseStageCalibratesWithTheTermAndRecordsIt)
+{
+    const fs::path dir = fs::path(GF_TEST_TMP) / "bulkingDebulkingCase";
+    fs::remove_all(dir);
+    fs::create_directories(dir / "system");
+    fs::create_directories(dir / "postProcessing" / "trackBoundary");
+    atomicWriteText(dir / "system" / "postProcessDict",
+        "bulking\n{\n    models (fagentsBaloga2006);\n    smoothingTime 0 [s];\n    d43 8.754e-4 [m];\n"
+        "    debulkingRate 2 [1/s];\n    fagentsBaloga2006Coeffs { fit lambda; }\n}\n");
+    // "observed" boundary: lambda 1.1 with the term at 2 1/s, surging flow
+    FlowSeries s;
+    for (int i = 0; i <= 120; ++i)
+    {
+        const double t = i/40.0;
+        s.time.push_back(t);
+        s.velocity.push_back(0.6*(1.0 + 0.35*std::sin(2*3.14159265358979*t/0.6)));
+        s.thickness.push_back(0.006);
+    }
+    const fs::path zonesFile = dir / "postProcessing" / "trackBoundary" / "zones.dat";
+    auto writeZones = [&](const FlowSeries& f, const std::vector<double>& erosion)
+    {
+        DatTable zones({{"time", "s"}, {"substrateTop", "m"}, {"erosionDepth", "m"}, {"flowThickness", "m"},
+                        {"flowVelocity", "m/s"}, {"hasFlow", ""}});
+        zones.addComment("initialBedLevel 0.03 [m]");
+        for (std::size_t i = 0; i < f.size(); ++i)
+        {
+            zones.addRow({f.time[i], 0.03 - erosion[i], erosion[i], f.thickness[i], f.velocity[i], 1.0});
+        }
+        zones.write(zonesFile);
+    };
+    // the truth is driven by the series as the stage reads it back: the switch s follows the
+    // sign of dv_f/dt, which rounding in the table can flip at the peaks of v_f
+    writeZones(s, std::vector<double>(s.size(), 0.0));
+    const FlowSeries read = FlowSeries::fromZones(DatTable::read(zonesFile), 0.0);
+    FagentsBaloga2006 truth(dict("lambda 1.1 [m^-1];"), d43);
+    const BedLevelPrediction observed = predictBedLevel(truth, read, DebulkingTerm(2.0));
+    writeZones(read, observed.erosionDepth);
+
+    const CaseTree tree(dir);
+    const std::vector<BulkingModels::Result> results = BulkingModels(tree).run();
+    ASSERT_EQ(results.size(), 1u);
+    EXPECT_DOUBLE_EQ(results[0].debulking.rate(), 2.0);
+    EXPECT_NEAR(results[0].law->parameter("lambda"), 1.1, 1e-6);
+    EXPECT_LT(results[0].errors.rms, 1e-8);
+    const std::string bed = readTextFile(dir / "postProcessing" / "bulkingModels" / "bedLevel.dat");
+    EXPECT_NE(bed.find("# fagentsBaloga2006 debulkingRate 2 [1/s]"), std::string::npos) << bed.substr(0, 400);
 }

@@ -38,9 +38,14 @@ awk '!/^#/ { if ($17 < 0.95 || $17 > 1.05) { print "FAIL: a = " $17 " for " $21;
              if ($21 == "4d43") k1 = $8; if ($21 == "4-2-1-0.5d43") k4 = $8 }
      END { if (!(k4 < k1)) { print "FAIL: k of 4 passes " k4 " not below 1 pass " k1; bad = 1 }
            exit bad }' $table || bad=1
+# the sweep: every variant underestimates T, except 600 Hz, where the largest displacement is
+# more than a quarter of the first window (loss of pairs: pivFoam warns, T_PIV blows up)
 table=study/sweep/sweep.dat
 [ "$(grep -vc '^#' $table)" -eq 12 ] || fail "$table: not 12 variants"
-awk '!/^#/ && !($8 > 1) { print "FAIL: k = " $8 " for " $21; bad = 1 } END { exit bad }' $table || bad=1
+awk '!/^#/ && $21 != "rate600Hz" && !($8 > 1) { print "FAIL: k = " $8 " for " $21; bad = 1 }
+     END { exit bad }' $table || bad=1
+grep -q "below 4x the largest displacement" study/sweep/rate600Hz/log.pivFoam.SV1 \
+    || fail "no loss-of-pair warning from pivFoam at 600 Hz"
 for png in postProcessing/calibratePIV/calibration.png study/configurations/configurations.png \
            study/sweep/sweep.png; do
     [ -s "$png" ] || fail "no $png"

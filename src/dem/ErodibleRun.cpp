@@ -30,7 +30,8 @@ namespace
 
 using Clock = std::chrono::steady_clock;
 
-constexpr double defaultRelaxTime = 0.05;    // s of tilted settling before the gate opens
+constexpr double defaultRelaxTime = 0.2;     // s of tilted settling before the gate opens (0.05 s
+                                             // left the bed top creeping at 8 mm/s)
 constexpr double minimumFlowTime = 0.05;     // s before "at rest" may end the record
 
 double seconds(Clock::time_point a, Clock::time_point b)

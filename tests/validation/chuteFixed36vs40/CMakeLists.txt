@@ -1,9 +1,9 @@
 # Steeper is faster: chuteFixed36 and chuteFixed40, shortened, both reach a steady state, and
-# at the same height above the base the 40° flow is faster. Labelled long (not in CI): 3 s of
-# flow each, 2 x 12 minutes of a quiet core, and with the tutorial's contact defaults the 40°
-# flow is still accelerating slowly at 3 s (docs/demChuteFoam.md: the scans found no set with
-# 36-40° steady and a Bagnold profile), so run40 fails. On a machine loaded 12-16 the first
-# attempt reached only 1 s of flow in 1,200 s: hence the 2,400 s timeout.
+# at the same height above the base the 40° flow is faster. Labelled long (not in CI): 36°
+# becomes steady at 2.0 s and 40° only at 2.75 s (trend 4.2 % of the 5 % allowed), measured
+# 1,023 s and 1,151 s of DEM on the loaded machine (docs/demChuteFoam.md); passes (0.21 against
+# 0.83 m/s at 8.5 d43). On a machine loaded 12-16 a first attempt reached only 1 s of flow in
+# 1,200 s: hence the 2,400 s timeout.
 # Run with `ctest -L long -R chuteFixed36vs40 -j2`.
 set(runCase ${PROJECT_SOURCE_DIR}/tests/validation/chuteFixed38/runCase.sh)
 set(tmp ${CMAKE_BINARY_DIR}/testTmp/validation/chuteFixed36vs40)

@@ -8,6 +8,7 @@
 #include "dem/FrameFile.hpp"
 #include "dem/LammpsInput.hpp"
 #include "dem/LammpsSession.hpp"
+#include "dem/RestartFiles.hpp"
 #include "dem/SteadyStateDetector.hpp"
 #include "granular/ChuteGeometry.hpp"
 #include "granular/Material.hpp"
@@ -112,35 +113,7 @@ struct ChuteRun::Impl
 
     fs::path restartDir() const { return tree.dem() / "restart"; }
 
-    // Newest restart whose LAMMPS file and state file both exist
-    std::optional<std::pair<fs::path, fs::path>> newestRestart() const
-    {
-        if (!fs::is_directory(restartDir()))
-        {
-            return std::nullopt;
-        }
-        long best = -1;
-        for (const auto& e : fs::directory_iterator(restartDir()))
-        {
-            const std::string name = e.path().filename().string();
-            if (name.rfind("state_", 0) == 0 && name.find(".tmp") == std::string::npos)
-            {
-                const long k = std::atol(name.c_str() + 6);
-                if (k > best && fs::exists(restartDir() / ("restart_" + std::to_string(k)
-                                                           + ".lammps")))
-                {
-                    best = k;
-                }
-            }
-        }
-        if (best < 0)
-        {
-            return std::nullopt;
-        }
-        const std::string k = std::to_string(best);
-        return std::make_pair(restartDir() / ("restart_" + k + ".lammps"),
-                              restartDir() / ("state_" + k));
-    }
+    RestartFiles restarts() const { return RestartFiles(restartDir()); }
 };
 
 ChuteRun::ChuteRun(CaseTree tree, RunMessages messages)
@@ -210,7 +183,7 @@ int ChuteRun::execute(bool parallel)
     {
         throw Error("-parallel needs a build with GF_WITH_MPI=ON");
     }
-    const auto resume = m.newestRestart();
+    const auto resume = m.restarts().newest();
 
     // LAMMPS paths are relative to the case folder, so that dem/in.lammps replays there
     fs::current_path(m.tree.root());
@@ -332,26 +305,7 @@ int ChuteRun::execute(bool parallel)
 
     auto makeFrame = [&](const ParticleArrays& a, std::uint64_t index, double t)
     {
-        Frame frame;
-        frame.index = index;
-        frame.time = t;
-        frame.box = {0, chute.length, 0, chute.width, 0, 0};
-        const std::size_t n = a.size();
-        frame.resize(n);
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            frame.id[i] = static_cast<float>(a.id[i]);
-            frame.type[i] = static_cast<float>(a.type[i]);
-            frame.d[i] = static_cast<float>(2*a.radius[i]);
-            frame.x[i] = static_cast<float>(a.x[3*i]);
-            frame.y[i] = static_cast<float>(a.x[3*i + 1]);
-            frame.z[i] = static_cast<float>(a.x[3*i + 2]);
-            frame.vx[i] = static_cast<float>(a.v[3*i]);
-            frame.vy[i] = static_cast<float>(a.v[3*i + 1]);
-            frame.vz[i] = static_cast<float>(a.v[3*i + 2]);
-            frame.box[5] = std::max(frame.box[5], a.x[3*i + 2] + a.radius[i]);
-        }
-        return frame;
+        return frameFromParticles(a, index, t, chute.length, chute.width);
     };
 
     const auto runStart = Clock::now();
@@ -410,17 +364,7 @@ int ChuteRun::execute(bool parallel)
             }
             if (root && vtkNow)
             {
-                VtpParticles p;
-                p.setPoints(frame.x, frame.y, frame.z);
-                p.addField("id", frame.id);
-                p.addField("type", frame.type);
-                p.addField("d", frame.d);
-                p.addVectorField("v", frame.vx, frame.vy, frame.vz);
-                std::ostringstream name;
-                name << "particles_" << std::setw(7) << std::setfill('0') << k << ".vtp";
-                p.write(vtkDir / name.str());
-                state.vtkFiles.emplace_back(t, name.str());
-                writePvd(vtkDir / "particles.pvd", state.vtkFiles);
+                writeFrameVtp(vtkDir, frame, k, state.vtkFiles);
             }
         }
         outputSeconds += seconds(outStart, Clock::now());
@@ -465,7 +409,6 @@ int ChuteRun::execute(bool parallel)
         if (m.framesPerRestart > 0 && k % m.framesPerRestart == 0)
         {
             const auto rs0 = Clock::now();
-            const std::string key = std::to_string(k);
             lmp->command("write_restart dem/restart/writing.lammps");
             // Continue from the file just written, exactly as a rerun resumed from it does:
             // the next run's setup (needed after write_restart, which re-inits LAMMPS and
@@ -478,16 +421,7 @@ int ChuteRun::execute(bool parallel)
             state.frameCount = k;
             if (root)
             {
-                fs::rename(m.restartDir() / "writing.lammps",
-                           m.restartDir() / ("restart_" + key + ".lammps"));
-                atomicWriteText(m.restartDir() / ("state_" + key), stateText(state));
-                // keep the two newest
-                const long old = k - 2*m.framesPerRestart;
-                if (old > 0)
-                {
-                    fs::remove(m.restartDir() / ("restart_" + std::to_string(old) + ".lammps"));
-                    fs::remove(m.restartDir() / ("state_" + std::to_string(old)));
-                }
+                m.restarts().commit(k, stateText(state), m.framesPerRestart);
             }
             outputSeconds += seconds(rs0, Clock::now());
         }

@@ -263,27 +263,35 @@ std::vector<std::string> ErodibleChute::fixCommands
     std::uint64_t seed
 ) const
 {
-    const std::string wall = input.contactArguments(m.wallFriction, m.wallFriction > 0);
-    std::vector<std::string> c =
-    {
-        "fix upstreamWall flow wall/gran granular " + wall + " xplane 0 NULL",
-        "fix lip flow wall/gran/region granular " + wall + " region lip",
-    };
+    std::vector<std::string> c;
     if (gateOpen)
     {
         c.push_back("region gateOpen block " + formatNumber(gateX()) + ' ' + formatNumber(gateX() + gateThickness)
                     + " INF INF " + formatNumber(bedTop + gateOpening) + " INF side out units box");
-        c.push_back("fix gate flow wall/gran/region granular " + wall + " region gateOpen");
     }
-    else
-    {
-        c.push_back("fix gate flow wall/gran/region granular " + wall + " region gateClosed");
-    }
+    const auto walls = wallCommands(input, m, gateOpen);
+    const std::size_t shared = input.wallCommands().size();   // floor, side walls: in modelCommands
+    c.insert(c.end(), walls.begin() + static_cast<long>(shared), walls.end());
     if (gateOpen)
     {
         const auto outlet = outletCommands(everySteps, seed);
         c.insert(c.end(), outlet.begin(), outlet.end());
     }
+    return c;
+}
+
+
+std::vector<std::string> ErodibleChute::wallCommands
+(
+    const LammpsInput& input, const Material& m, bool gateOpen
+) const
+{
+    const std::string wall = input.contactArguments(m.wallFriction, m.wallFriction > 0);
+    std::vector<std::string> c = input.wallCommands();   // floor, side walls
+    c.push_back("fix upstreamWall flow wall/gran granular " + wall + " xplane 0 NULL");
+    c.push_back("fix lip flow wall/gran/region granular " + wall + " region lip");
+    c.push_back("fix gate flow wall/gran/region granular " + wall + " region "
+                + (gateOpen ? "gateOpen" : "gateClosed"));
     return c;
 }
 
@@ -363,34 +371,6 @@ std::string ErodibleChute::dictionaryText
        << "bedEnd " << lipX() << " [m];\n"
        << "windowCentre " << windowCentre() << " [m];   // middle of the bed: camera window\n";
     return os.str();
-}
-
-
-Frame frameFromParticles
-(
-    const ParticleArrays& a, std::uint64_t index, double time, double xLength, double width
-)
-{
-    Frame frame;
-    frame.index = index;
-    frame.time = time;
-    frame.box = {0, xLength, 0, width, 0, 0};
-    const std::size_t n = a.size();
-    frame.resize(n);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        frame.id[i] = static_cast<float>(a.id[i]);
-        frame.type[i] = static_cast<float>(a.type[i]);
-        frame.d[i] = static_cast<float>(2*a.radius[i]);
-        frame.x[i] = static_cast<float>(a.x[3*i]);
-        frame.y[i] = static_cast<float>(a.x[3*i + 1]);
-        frame.z[i] = static_cast<float>(a.x[3*i + 2]);
-        frame.vx[i] = static_cast<float>(a.v[3*i]);
-        frame.vy[i] = static_cast<float>(a.v[3*i + 1]);
-        frame.vz[i] = static_cast<float>(a.v[3*i + 2]);
-        frame.box[5] = std::max(frame.box[5], a.x[3*i + 2] + a.radius[i]);
-    }
-    return frame;
 }
 
 } // namespace gf

@@ -86,6 +86,12 @@ public:
     std::vector<std::string> fixCommands(const LammpsInput& input, const Material& material,
                                          bool gateOpen, long everySteps,
                                          std::uint64_t seed) const;
+    //- The chute's own walls afresh: upstream wall, lip, gate (its region defined), plus
+    //  LammpsInput::wallCommands (floor, side walls). In this LAMMPS every init of a
+    //  wall/gran fix re-applies the Tsuji conversion of its damping, so the walls are
+    //  redefined before each run that follows an init (LammpsInput::wallCommands)
+    std::vector<std::string> wallCommands(const LammpsInput& input, const Material& material,
+                                          bool gateOpen) const;
     //- Remove the grains in the outlet every `everySteps` (fix evaporate); issue after
     //  reset_timestep 0 (fix evaporate keeps the step it was defined at)
     std::vector<std::string> outletCommands(long everySteps, std::uint64_t seed) const;
@@ -126,10 +132,5 @@ public:
     double bedTop = 0;
     double baseTop = 0;
 };
-
-//- One DEM frame from gathered atoms (box x 0..xLength, y 0..width, z 0..highest top)
-struct Frame;
-Frame frameFromParticles(const ParticleArrays& a, std::uint64_t index, double time,
-                         double xLength, double width);
 
 } // namespace gf

@@ -14,6 +14,7 @@ Description
 #include "dem/FrameFile.hpp"
 #include "dem/LammpsInput.hpp"
 #include "dem/LammpsSession.hpp"
+#include "dem/RestartFiles.hpp"
 #include "granular/Material.hpp"
 
 #include <chrono>
@@ -120,26 +121,7 @@ struct ErodibleRun::Impl
     void warn(const std::string& s) const { if (msg.warning) msg.warning(s); }
     fs::path restartDir() const { return tree.dem() / "restart"; }
 
-    std::optional<std::pair<fs::path, fs::path>> newestRestart() const
-    {
-        if (!fs::is_directory(restartDir())) return std::nullopt;
-        long best = -1;
-        for (const auto& e : fs::directory_iterator(restartDir()))
-        {
-            const std::string name = e.path().filename().string();
-            if (name.rfind("state_", 0) == 0 && name.find(".tmp") == std::string::npos)
-            {
-                const long k = std::atol(name.c_str() + 6);
-                if (k > best && fs::exists(restartDir() / ("restart_" + std::to_string(k) + ".lammps")))
-                {
-                    best = k;
-                }
-            }
-        }
-        if (best < 0) return std::nullopt;
-        const std::string k = std::to_string(best);
-        return std::make_pair(restartDir() / ("restart_" + k + ".lammps"), restartDir() / ("state_" + k));
-    }
+    RestartFiles restarts() const { return RestartFiles(restartDir()); }
 };
 
 
@@ -208,7 +190,7 @@ int ErodibleRun::execute(bool parallel)
     {
         throw Error("-parallel needs a build with GF_WITH_MPI=ON");
     }
-    const auto resume = m.newestRestart();
+    const auto resume = m.restarts().newest();
 
     fs::current_path(m.tree.root());
     CaseTree tree(".");
@@ -260,19 +242,24 @@ int ErodibleRun::execute(bool parallel)
         preFlow.insert(preFlow.end(), lines.begin(), lines.end());
     };
 
+    // the state of a restart file, as a rerun resumed from it has it; regions and fixes
+    // are not in the restart, and pair granular must be redefined after read_restart in
+    // this LAMMPS (the contact history is reassigned from the file)
+    auto loadRestart = [&](const std::string& file)
+    {
+        lmp->commands(input.restartSystemCommands(file));
+        lmp->commands(input.modelCommands());
+        lmp->commands(chute.regionCommands(packing.baseTop));
+        lmp->commands(chute.fixCommands(input, material, true, c.stepsPerFrame, c.randomSeed));
+        lmp->command(input.tiltCommands(false)[1]);
+    };
     if (resume)
     {
         state = readState(resume->second);
         chute.bedTop = state.bedTop;
         m.info("resuming from " + tree.display(resume->first) + " at t = "
                + fmt(state.frameCount*framePeriod) + " s after the gate opened");
-        lmp->commands(input.restartSystemCommands(resume->first.string()));
-        // pair granular must be redefined after read_restart in this LAMMPS; contact
-        // history starts afresh; regions and fixes are not in the restart
-        lmp->commands(input.modelCommands());
-        lmp->commands(chute.regionCommands(packing.baseTop));
-        lmp->commands(chute.fixCommands(input, material, true, c.stepsPerFrame, c.randomSeed));
-        lmp->command(input.tiltCommands(false)[1]);
+        loadRestart(resume->first.string());
     }
     else
     {
@@ -293,6 +280,7 @@ int ErodibleRun::execute(bool parallel)
         issue({"run " + std::to_string(input.settleSteps())});
         const long relaxSteps = std::lround(m.relaxTime/c.timeStep);
         issue(input.tiltCommands(false));
+        issue(chute.wallCommands(input, material, false));   // walls afresh (ErodibleChute.hpp)
         m.info("tilted to the slope; relaxing for " + fmt(m.relaxTime) + " s ("
                + std::to_string(relaxSteps) + " steps)");
         if (relaxSteps > 0) issue({"run " + std::to_string(relaxSteps)});
@@ -304,6 +292,7 @@ int ErodibleRun::execute(bool parallel)
         issue(chute.openGateCommands(input, material));
         issue({"reset_timestep 0"});
         issue(chute.outletCommands(c.stepsPerFrame, c.randomSeed));
+        issue(chute.wallCommands(input, material, true));    // walls afresh for the flow
         if (root)
         {
             atomicWriteText(tree.dem() / "chuteGeometry",
@@ -378,17 +367,7 @@ int ErodibleRun::execute(bool parallel)
             writeFrame(framesDir / frameFileName(frame.index), frame);
             if (m.framesPerVtk > 0 && k % m.framesPerVtk == 0)
             {
-                VtpParticles p;
-                p.setPoints(frame.x, frame.y, frame.z);
-                p.addField("id", frame.id);
-                p.addField("type", frame.type);
-                p.addField("d", frame.d);
-                p.addVectorField("v", frame.vx, frame.vy, frame.vz);
-                std::ostringstream name;
-                name << "particles_" << std::setw(7) << std::setfill('0') << k << ".vtp";
-                p.write(vtkDir / name.str());
-                state.vtkFiles.emplace_back(t, name.str());
-                writePvd(vtkDir / "particles.pvd", state.vtkFiles);
+                writeFrameVtp(vtkDir, frame, k, state.vtkFiles);
             }
             if (k % 18 == 0) table.write(statsDir / "flowStats.dat");
         }
@@ -404,21 +383,18 @@ int ErodibleRun::execute(bool parallel)
         }
         if (m.framesPerRestart > 0 && k > 0 && k % m.framesPerRestart == 0)
         {
-            const std::string key = std::to_string(k);
             lmp->command("write_restart dem/restart/writing.lammps");
+            // continue from the file just written, as a rerun resumed from it does: the
+            // write re-inits LAMMPS (which changes the walls' damping) and the next run
+            // needs its setup
+            lmp->command("clear");
+            loadRestart("dem/restart/writing.lammps");
+            ran = false;
             state.frameCount = k;
             if (root)
             {
-                fs::rename(m.restartDir() / "writing.lammps",
-                           m.restartDir() / ("restart_" + key + ".lammps"));
                 table.write(statsDir / "flowStats.dat");
-                atomicWriteText(m.restartDir() / ("state_" + key), stateText(state));
-                const long old = k - 2*m.framesPerRestart;
-                if (old > 0)
-                {
-                    fs::remove(m.restartDir() / ("restart_" + std::to_string(old) + ".lammps"));
-                    fs::remove(m.restartDir() / ("state_" + std::to_string(old)));
-                }
+                m.restarts().commit(k, stateText(state), m.framesPerRestart);
             }
         }
     }

@@ -2,10 +2,12 @@
 
 #include "caseDict/Error.hpp"
 #include "caseTree/CaseTree.hpp"
+#include "caseTree/VtkWriter.hpp"
 
 #include <algorithm>
 #include <cstring>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 
 namespace gf
@@ -218,6 +220,22 @@ std::vector<std::filesystem::path> listFrames(const std::filesystem::path& dir)
     }
     std::sort(files.begin(), files.end());
     return files;
+}
+
+void writeFrameVtp(const std::filesystem::path& dir, const Frame& frame, long step,
+                   std::vector<std::pair<double, std::string>>& series)
+{
+    VtpParticles p;
+    p.setPoints(frame.x, frame.y, frame.z);
+    p.addField("id", frame.id);
+    p.addField("type", frame.type);
+    p.addField("d", frame.d);
+    p.addVectorField("v", frame.vx, frame.vy, frame.vz);
+    std::ostringstream name;
+    name << "particles_" << std::setw(7) << std::setfill('0') << step << ".vtp";
+    p.write(dir / name.str());
+    series.emplace_back(frame.time, name.str());
+    writePvd(dir / "particles.pvd", series);
 }
 
 } // namespace gf

@@ -30,6 +30,7 @@ Usage
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gf
@@ -59,5 +60,10 @@ Frame readFrame(const std::filesystem::path& path);
 Frame readFrameHeader(const std::filesystem::path& path);
 //- *.gfr files of a folder sorted by name; gf::Error when the folder is missing
 std::vector<std::filesystem::path> listFrames(const std::filesystem::path& dir);
+
+//- The frame as dir/particles_<step>.vtp (points; id, type, d, v) for ParaView, appended
+//  to `series` (time, file name) and dir/particles.pvd rewritten with the whole series
+void writeFrameVtp(const std::filesystem::path& dir, const Frame& frame, long step,
+                   std::vector<std::pair<double, std::string>>& series);
 
 } // namespace gf

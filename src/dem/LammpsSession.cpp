@@ -172,4 +172,31 @@ ParticleArrays LammpsSession::gather() const
     return a;
 }
 
+Frame frameFromParticles
+(
+    const ParticleArrays& a, std::uint64_t index, double time, double xLength, double width
+)
+{
+    Frame frame;
+    frame.index = index;
+    frame.time = time;
+    frame.box = {0, xLength, 0, width, 0, 0};
+    const std::size_t n = a.size();
+    frame.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        frame.id[i] = static_cast<float>(a.id[i]);
+        frame.type[i] = static_cast<float>(a.type[i]);
+        frame.d[i] = static_cast<float>(2*a.radius[i]);
+        frame.x[i] = static_cast<float>(a.x[3*i]);
+        frame.y[i] = static_cast<float>(a.x[3*i + 1]);
+        frame.z[i] = static_cast<float>(a.x[3*i + 2]);
+        frame.vx[i] = static_cast<float>(a.v[3*i]);
+        frame.vy[i] = static_cast<float>(a.v[3*i + 1]);
+        frame.vz[i] = static_cast<float>(a.v[3*i + 2]);
+        frame.box[5] = std::max(frame.box[5], a.x[3*i + 2] + a.radius[i]);
+    }
+    return frame;
+}
+
 } // namespace gf

@@ -17,9 +17,13 @@ Usage
     gf::LammpsSession lmp("dem/log.lammps", args.parallel());
     lmp.command("units si");
     gf::ParticleArrays a = lmp.gather();
+    gf::Frame f = gf::frameFromParticles(a, index, t, xLength, width);
 \*---------------------------------------------------------------------------*/
 #pragma once
 
+#include "dem/FrameFile.hpp"
+
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -33,6 +37,10 @@ struct ParticleArrays
     std::vector<double> x, v;    //!< 3 per atom, interleaved
     std::size_t size() const { return id.size(); }
 };
+
+//- One DEM frame of gathered atoms (box x 0..xLength, y 0..width, z 0..highest top)
+Frame frameFromParticles(const ParticleArrays& a, std::uint64_t index, double time,
+                         double xLength, double width);
 
 class LammpsSession
 {

@@ -83,17 +83,7 @@ ErodibleChute ErodibleChute::fromDict(Dictionary& dict, const Material& material
         throw dict.error("an erodible bed needs a finite chute: set 'periodic no' (the bed is "
                          "held by a lip and fed from a release box)", "periodic");
     }
-    g.size = dict.lookupChoiceOrDefault("size", {"paper", "small"}, "small");
-    if (!dict.isDict("sizes"))
-    {
-        throw dict.error("sub-dictionary 'sizes' (small and paper domains) is missing", "sizes");
-    }
-    const Dictionary& sizes = dict.subDict("sizes");
-    if (!sizes.isDict(g.size))
-    {
-        throw sizes.error("no sub-dictionary '" + g.size + "' for size " + g.size, g.size);
-    }
-    const Dictionary& s = sizes.subDict(g.size);
+    const Dictionary& s = ChuteGeometry::sizeDict(dict, g.size);
     e.chuteLength = positiveLength(s, "length");
     g.width = positiveLength(s, "width");
     g.packingFraction = dict.lookupOrDefault<double>("packingFraction", 0.58);

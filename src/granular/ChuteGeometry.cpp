@@ -9,6 +9,21 @@
 namespace gf
 {
 
+const Dictionary& ChuteGeometry::sizeDict(const Dictionary& dict, std::string& size)
+{
+    size = dict.lookupChoiceOrDefault("size", {"paper", "small"}, "small");
+    if (!dict.isDict("sizes"))
+    {
+        throw dict.error("sub-dictionary 'sizes' (small and paper domains) is missing", "sizes");
+    }
+    const Dictionary& sizes = dict.subDict("sizes");
+    if (!sizes.isDict(size))
+    {
+        throw sizes.error("no sub-dictionary '" + size + "' for size " + size, size);
+    }
+    return sizes.subDict(size);
+}
+
 ChuteGeometry ChuteGeometry::fromDict(Dictionary& dict, double flowD43, double maxFlowDiameter)
 {
     constexpr double pi = 3.14159265358979323846;
@@ -21,17 +36,7 @@ ChuteGeometry ChuteGeometry::fromDict(Dictionary& dict, double flowD43, double m
         msg << "slope " << g.slope*180.0/pi << " deg is outside (0, 60) deg";
         throw dict.error(msg.str(), "slope");
     }
-    g.size = dict.lookupChoiceOrDefault("size", {"paper", "small"}, "small");
-    if (!dict.isDict("sizes"))
-    {
-        throw dict.error("sub-dictionary 'sizes' (small and paper domains) is missing", "sizes");
-    }
-    const Dictionary& sizes = dict.subDict("sizes");
-    if (!sizes.isDict(g.size))
-    {
-        throw sizes.error("no sub-dictionary '" + g.size + "' for size " + g.size, g.size);
-    }
-    const Dictionary& s = sizes.subDict(g.size);
+    const Dictionary& s = ChuteGeometry::sizeDict(dict, g.size);
     g.length = s.lookup<double>("length", "m");
     g.width = s.lookup<double>("width", "m");
     g.depth = s.lookup<double>("depth", "m");

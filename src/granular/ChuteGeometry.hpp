@@ -38,6 +38,10 @@ public:
     //- `dict` gets setD43(flowD43) so [d43] lengths resolve
     static ChuteGeometry fromDict(Dictionary& dict, double flowD43, double maxFlowDiameter);
 
+    //- The `sizes` sub-dictionary chosen by `size` (small | paper, default small);
+    //  `size` is set to the name chosen. Throws naming the missing sub-dictionary.
+    static const Dictionary& sizeDict(const Dictionary& dict, std::string& size);
+
     //- dem/chuteGeometry (the interface read by the renderer and profiles)
     std::string dictionaryText
     (

@@ -35,6 +35,15 @@ add_test(NAME chuteErodible31.check100 COMMAND checkErodibleFlow ${tmp}/chuteEro
 set_tests_properties(chuteErodible31.check100 PROPERTIES LABELS "validation;dem;long" TIMEOUT 120
   FIXTURES_REQUIRED chuteErodible31Run100)
 
+# Resume of the erodible bed (resumeCase.sh): a run killed after its first restart and rerun
+# gives the uninterrupted run's frames bit for bit. Three settles of ~3,300 grains (~10 min on a
+# loaded machine): long. Measured 2026-12-13: 108 of 108 frames identical.
+add_test(NAME chuteErodible31.resume
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resumeCase.sh ${src} ${tmp}/chuteErodibleResume
+          $<TARGET_FILE_DIR:demChuteFoam>)
+set_tests_properties(chuteErodible31.resume PROPERTIES LABELS "validation;dem;long" TIMEOUT 3000
+  PASS_REGULAR_EXPRESSION "frames identical" FAIL_REGULAR_EXPRESSION "FAIL")
+
 # Bad input of the erodible bed: exit 1, a message naming the file and keyword, nothing written
 # (the script of chuteFixedBadInput)
 set(badInput ${PROJECT_SOURCE_DIR}/tests/validation/chuteFixedBadInput/badInput.sh)

@@ -23,6 +23,14 @@ add_test(NAME hiddenEffectDem.ci
           -ci -- pivSpatialAveraging=pivSpatialAveraging none=none)
 set_tests_properties(hiddenEffectDem.ci PROPERTIES LABELS "validation;dem;piv;long" TIMEOUT 2400)
 
+# the null case alone stays in CI: the DEM chain measured by PIV against the same chain with
+# another seed and particle draw must give "none"
+add_test(NAME hiddenEffectDem.null
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runStudies.sh ${PROJECT_SOURCE_DIR}/cases/hiddenEffect
+          ${studyDir}/null $<TARGET_FILE_DIR:findMissingEffect> ${PROJECT_SOURCE_DIR}
+          none -- none=none)
+set_tests_properties(hiddenEffectDem.null PROPERTIES LABELS "validation;dem;piv" TIMEOUT 2400)
+
 add_test(NAME hiddenEffectDem.full
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runStudies.sh ${PROJECT_SOURCE_DIR}/cases/hiddenEffect
           ${studyDir}/full $<TARGET_FILE_DIR:findMissingEffect> ${PROJECT_SOURCE_DIR}

@@ -135,10 +135,7 @@ void ChuteRun::prepare()
     dem.setD43(m.material->psd.d43());
     m.controls = DemControls::fromDicts(control, dem, *m.material);
 
-    for (const auto& w : granular.unknownKeywords({"psd", "density", "contactModel",
-         "youngsModulus", "poissonRatio", "normalStiffness", "restitution", "friction",
-         "rollingFriction", "rollingStiffness", "rollingDamping", "cohesion", "wallFriction",
-         "floorFriction"})) m.warn(w);
+    for (const auto& w : granular.unknownKeywords(Material::keywords())) m.warn(w);
     for (const auto& w : chuteDict.unknownKeywords({"slope", "size", "sizes", "packingFraction",
          "periodic", "substrate"})) m.warn(w);
     for (const auto& w : dem.unknownKeywords({"rayleighFraction", "timeStep", "neighbourSkin",

@@ -205,23 +205,6 @@ ChutePacking ErodibleChute::pack
 }
 
 
-std::vector<std::string> ErodibleChute::systemCommands(const std::string& dataFile) const
-{
-    return
-    {
-        "units si",
-        "atom_style sphere",
-        "atom_modify map array",
-        "dimension 3",
-        // finite in x: grains leave through the outlet (fix evaporate) before the boundary
-        "boundary f f fm",
-        "newton off",
-        "comm_modify vel yes",
-        "read_data " + dataFile
-    };
-}
-
-
 std::vector<std::string> ErodibleChute::regionCommands(double base) const
 {
     const double g0 = gateX(), g1 = gateX() + gateThickness;

@@ -75,8 +75,6 @@ public:
     ChutePacking pack(const Material& material, double fillFraction, std::uint64_t seed,
                       std::size_t* releaseGrains = nullptr) const;
 
-    //- units, boundary f f fm, read_data
-    std::vector<std::string> systemCommands(const std::string& dataFile) const;
     //- Regions of the gate, the lip, the outlet (also after read_restart)
     std::vector<std::string> regionCommands(double baseTop) const;
     //- Remove inserted grains that overlap the closed gate

@@ -149,10 +149,7 @@ void ErodibleRun::prepare()
         throw dem.error("'relaxTime' must be >= 0", "relaxTime");
     }
 
-    for (const auto& w : granular.unknownKeywords({"psd", "density", "contactModel",
-         "youngsModulus", "poissonRatio", "normalStiffness", "restitution", "friction",
-         "rollingFriction", "rollingStiffness", "rollingDamping", "cohesion", "wallFriction",
-         "floorFriction"})) m.warn(w);
+    for (const auto& w : granular.unknownKeywords(Material::keywords())) m.warn(w);
     for (const auto& w : chuteDict.unknownKeywords({"slope", "size", "sizes", "packingFraction",
          "periodic", "substrate"})) m.warn(w);
     for (const auto& w : chuteDict.subDict("substrate").unknownKeywords({"type", "depth",
@@ -269,7 +266,7 @@ int ErodibleRun::execute(bool parallel)
             fs::remove(statsDir / "flowStats.dat");
             atomicWriteText(tree.dem() / "initial.data", packing.lammpsData());
         }
-        issue(chute.systemCommands("dem/initial.data"));
+        issue(input.systemCommands("dem/initial.data"));
         issue(input.modelCommands());
         issue(chute.regionCommands(packing.baseTop));
         issue(chute.clearGateCommands());

@@ -41,7 +41,9 @@ std::vector<std::string> LammpsInput::systemCommands(const std::string& dataFile
         "atom_style sphere",
         "atom_modify map array",
         "dimension 3",
-        "boundary p f fm",
+        // periodic in x, or finite (erodible bed: grains leave through the outlet, fix
+        // evaporate, before the boundary)
+        chute_.periodic ? "boundary p f fm" : "boundary f f fm",
         "newton off",
         "comm_modify vel yes",
         "read_data " + dataFile

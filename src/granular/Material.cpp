@@ -25,6 +25,14 @@ void requireRange(const Dictionary& dict, const std::string& key, double v, doub
 
 } // namespace
 
+const std::vector<std::string>& Material::keywords()
+{
+    static const std::vector<std::string> k{"psd", "density", "contactModel", "youngsModulus",
+        "poissonRatio", "normalStiffness", "restitution", "friction", "rollingFriction",
+        "rollingStiffness", "rollingDamping", "cohesion", "wallFriction", "floorFriction"};
+    return k;
+}
+
 Material Material::fromDict(Dictionary& dict)
 {
     Material m;

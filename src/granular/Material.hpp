@@ -29,6 +29,7 @@ Usage
 #include "granular/ParticleSizeDistribution.hpp"
 
 #include <string>
+#include <vector>
 
 namespace gf
 {
@@ -39,6 +40,8 @@ class Material
 {
 public:
     static Material fromDict(Dictionary& dict);
+    //- The keywords of constant/granularProperties that fromDict reads (for unknownKeywords)
+    static const std::vector<std::string>& keywords();
 
     //- Rayleigh time [s] of a grain of diameter d: π R sqrt(ρ/G)/(0.1631ν + 0.8766)
     double rayleighTime(double d) const;

@@ -183,7 +183,7 @@ TEST(ErodibleChute, lammpsCommandsOfTheFiniteChute)
         for (const auto& l : v) s += l + "\n";
         return s;
     };
-    const std::string system = joined(e.systemCommands("dem/initial.data"));
+    const std::string system = joined(input.systemCommands("dem/initial.data"));
     EXPECT_NE(system.find("boundary f f fm\n"), std::string::npos) << system;
     const std::string regions = joined(e.regionCommands(baseTop));
     // closed gate: lower edge one d43 below the nominal bed top (baseTop + depth)

@@ -149,6 +149,32 @@ const ObservableBlock& ObservableLayout::block(const std::string& name) const
 }
 
 
+ChuteObservables ObservableLayout::unstack(const Eigen::VectorXd& v) const
+{
+    ChuteObservables o;
+    o.z = binZ_;
+    o.u.assign(o.z.size(), 0.0);
+    o.T.assign(o.z.size(), 0.0);
+    for (const ObservableBlock& b : blocks_)
+    {
+        if (b.name == "boundaryTrace")
+        {
+            o.traceTime = traceTime_;
+            o.erosionDepth.assign(b.size, 0.0);
+        }
+        for (std::size_t k = 0; k < b.size; ++k)
+        {
+            const double x = v(Eigen::Index(b.begin + k));
+            if (b.name == "velocity") o.u[k] = x;
+            else if (b.name == "temperature") o.T[k] = x;
+            else if (b.name == "flowHeight") o.flowHeight = x;
+            else if (b.name == "surfaceVelocity") o.surfaceVelocity = x;
+            else if (b.name == "boundaryTrace") o.erosionDepth[k] = x;
+        }
+    }
+    return o;
+}
+
 Eigen::VectorXd ObservableLayout::stack(const ChuteObservables& o) const
 {
     Eigen::VectorXd v(size_);

@@ -56,6 +56,9 @@ public:
     static const std::vector<std::string>& validObservables();
 
     Eigen::VectorXd stack(const ChuteObservables& o) const;
+    //- The inverse of stack: observables on this layout's bins and trace times (profile
+    //  entries of blocks not in the layout are 0); for synthetic measured data in studies
+    ChuteObservables unstack(const Eigen::VectorXd& v) const;
 
     const std::vector<ObservableBlock>& blocks() const { return blocks_; }
     const ObservableBlock& block(const std::string& name) const;

@@ -107,6 +107,26 @@ TEST(ObservableLayout, StackingOrderAndNames)
 }
 
 
+TEST(ObservableLayout, UnstackIsTheInverseOfStack)
+{
+    const ChuteObservables o = synthetic(8, 0.0);
+    const ObservableLayout layout = ObservableLayout::forMeasured(
+        {"flowHeight", "velocity", "temperature", "surfaceVelocity"}, o);
+    const Eigen::VectorXd v = layout.stack(o);
+    const ChuteObservables back = layout.unstack(v);
+    ASSERT_EQ(back.u.size(), o.u.size());
+    for (std::size_t k = 0; k < o.u.size(); ++k)
+    {
+        EXPECT_DOUBLE_EQ(back.u[k], o.u[k]);
+        EXPECT_DOUBLE_EQ(back.T[k], o.T[k]);
+    }
+    EXPECT_DOUBLE_EQ(back.flowHeight, o.flowHeight);
+    EXPECT_DOUBLE_EQ(back.surfaceVelocity, o.surfaceVelocity);
+    EXPECT_TRUE(back.traceTime.empty());
+    EXPECT_EQ((layout.stack(back) - v).norm(), 0.0);
+}
+
+
 TEST(ObservableLayout, PointProfilesAreBinAveraged)
 {
     // u = z on a fine grid up to h = 4.5 d: full bins average to their centre,

@@ -95,26 +95,6 @@ Eigen::MatrixXd viewCovariance(const ObservableLayout& layout, const Eigen::Vect
     return NoiseCovariance::build(layout, sigma, rho).matrix;
 }
 
-ChuteObservables unstack(const ObservableLayout& layout, const Eigen::VectorXd& v)
-{
-    ChuteObservables o;
-    o.z = layout.binZ();
-    o.u.assign(o.z.size(), 0.0);
-    o.T.assign(o.z.size(), 0.0);
-    for (const ObservableBlock& b : layout.blocks())
-    {
-        for (std::size_t k = 0; k < b.size; ++k)
-        {
-            const double x = v(Eigen::Index(b.begin + k));
-            if (b.name == "velocity") o.u[k] = x;
-            if (b.name == "temperature") o.T[k] = x;
-            if (b.name == "flowHeight") o.flowHeight = x;
-            if (b.name == "surfaceVelocity") o.surfaceVelocity = x;
-        }
-    }
-    return o;
-}
-
 struct Truth
 {
     ParameterValues hidden;                                 //!< effect parameters
@@ -155,11 +135,11 @@ Outcome runStudy(const Truth& truth, unsigned seed, const std::vector<std::strin
     {
         Eigen::VectorXd z(y.size());
         for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = normal(rng);
-        return unstack(layout, y + L*z);
+        return layout.unstack(y + L*z);
     };
     const ChuteObservables sv1 = view(), sv2 = view();
     const ReplicateNoiseModel noise(layout, sv1, sv2, noiseSettings());
-    const ChuteObservables measured = unstack(layout, noise.mean());
+    const ChuteObservables measured = layout.unstack(noise.mean());
 
     ContinuumModel model(chute());
     StudySettings settings;

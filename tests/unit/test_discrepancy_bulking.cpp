@@ -90,14 +90,6 @@ Eigen::MatrixXd viewCovariance(const ObservableLayout& layout, const Eigen::Vect
     return NoiseCovariance::build(layout, sigma, {{"boundaryTrace", shape.rho}}).matrix;
 }
 
-ChuteObservables unstack(const ObservableLayout& layout, const Eigen::VectorXd& v)
-{
-    ChuteObservables o;
-    o.traceTime = layout.traceTime();
-    o.erosionDepth.assign(v.data(), v.data() + v.size());
-    return o;
-}
-
 struct Outcome
 {
     StudyReport report;
@@ -117,11 +109,11 @@ Outcome runStudy(double hiddenRate, unsigned seed)
     {
         Eigen::VectorXd z(y.size());
         for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = normal(rng);
-        return unstack(layout, y + L*z);
+        return layout.unstack(y + L*z);
     };
     const ChuteObservables sv1 = view(), sv2 = view();
     const ReplicateNoiseModel noise(layout, sv1, sv2, NoiseSettings());
-    const ChuteObservables measured = unstack(layout, noise.mean());
+    const ChuteObservables measured = layout.unstack(noise.mean());
 
     BulkingModel model(drive(), law, bulking(modelLambda), d43);
     StudySettings settings;

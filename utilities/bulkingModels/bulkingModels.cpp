@@ -19,6 +19,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 #include "bulking/BulkingModels.hpp"
 #include "caseTree/Application.hpp"
+#include "caseTree/Gnuplot.hpp"
 
 #include <cstdlib>
 #include <iostream>
@@ -73,16 +74,9 @@ int main(int argc, char** argv)
         log.info("wrote " + tree.display(out / "bedLevel.dat") + ", errors.dat");
         if (!args.found("noPlot"))
         {
-            const std::string command = "cd '" + out.string() + "' && gnuplot bulkingModels.gp > /dev/null 2>&1";
-            if (std::system(command.c_str()) != 0)
-            {
-                log.warning("gnuplot failed or is missing: plot not drawn (script "
-                            + tree.display(out / "bulkingModels.gp") + ")");
-            }
-            else
-            {
-                log.info("wrote " + tree.display(out / "bulkingModels.png"));
-            }
+            const GnuplotRun plot = runGnuplot(out / "bulkingModels.gp");
+            if (!plot.ok) log.warning(plot.message);
+            for (const fs::path& image : plot.images) log.info("wrote " + tree.display(image));
         }
         return 0;
     });

@@ -24,6 +24,7 @@ Usage
 #include "StudyReportWriter.hpp"
 
 #include "caseTree/Application.hpp"
+#include "caseTree/Gnuplot.hpp"
 #include "discrepancy/BlockBootstrapNoiseModel.hpp"
 #include "discrepancy/EffectRegistry.hpp"
 #include "discrepancy/ReplicateNoiseModel.hpp"
@@ -204,14 +205,8 @@ int main(int argc, char** argv)
         }
         const fs::path out = measuredCase.postProcessing("findMissingEffect");
         StudyReportWriter(layout, report, context).write(out);
-        if (std::system("command -v gnuplot > /dev/null 2>&1") == 0)
-        {
-            const std::string plot = "cd '" + out.string() + "' && gnuplot plots.gp > log.gnuplot 2>&1";
-            if (std::system(plot.c_str()) != 0)
-            {
-                log.warning("gnuplot failed on " + measuredCase.display(out / "plots.gp"));
-            }
-        }
+        const GnuplotRun plot = runGnuplot(out / "plots.gp");
+        if (!plot.ok) log.warning(plot.message);
         log.info("verdict: " + report.verdict.message);
         log.info("wrote " + measuredCase.display(out / "report.md") + " and report.json ("
                  + std::to_string(report.runs) + " runs, " + std::to_string(model.reused()) + " reused)");

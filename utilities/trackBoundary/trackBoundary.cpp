@@ -19,6 +19,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 #include "boundary/TrackBoundary.hpp"
 #include "caseTree/Application.hpp"
+#include "caseTree/Gnuplot.hpp"
 
 #include <cstdlib>
 #include <sstream>
@@ -76,16 +77,9 @@ int main(int argc, char** argv)
 
         if (!args.found("noPlot"))
         {
-            const std::string command = "cd '" + out.string() + "' && gnuplot trackBoundary.gp > /dev/null 2>&1";
-            if (std::system(command.c_str()) != 0)
-            {
-                log.warning("gnuplot failed or is missing: maps not drawn (script " +
-                            tree.display(out / "trackBoundary.gp") + ")");
-            }
-            else
-            {
-                log.info("wrote " + tree.display(out / "velocityMap.png") + ", temperatureMap.png");
-            }
+            const GnuplotRun plot = runGnuplot(out / "trackBoundary.gp");
+            if (!plot.ok) log.warning(plot.message);
+            for (const fs::path& image : plot.images) log.info("wrote " + tree.display(image));
         }
         return 0;
     });

@@ -13,6 +13,7 @@ Description
 #include "piv/PivMaskBuilder.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -52,6 +53,23 @@ std::string vtiName(long index)
     char name[32];
     std::snprintf(name, sizeof(name), "%06ld.vti", index);
     return name;
+}
+
+//- The largest displacement [px] of the valid vectors (flag 0) of a field
+double largestValidDisplacement(const VectorField& f)
+{
+    double largest = 0.0;
+    for (std::size_t k = 0; k < f.size(); ++k)
+    {
+        if (f.flag[k] == VectorFlag::valid) largest = std::max(largest, std::hypot(f.u[k], f.v[k]));
+    }
+    return largest;
+}
+
+//- The smallest even window [px] at least 4x a displacement [px]
+int quarterRuleWindow(double displacement)
+{
+    return 2 * static_cast<int>(std::ceil(2.0 * displacement - 1e-9));
 }
 
 std::string str(double v, int digits = 4)
@@ -236,6 +254,10 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
         {
             g.d43 = viewInfo->lookup<double>("flowD43", "m");
         }
+        const std::string quarterRule = pivDict.lookupChoiceOrDefault
+        (
+            "quarterRule", {"warn", "adapt"}, "warn"
+        );
         const std::vector<double> times = seq.times(g.frameRate);
         if (times.empty())
         {
@@ -311,6 +333,11 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             if (lens) img = lens->undistort(img);
             return img;
         };
+        auto loadImage = [&](long i, cv::Mat& raw, PivImage& image)
+        {
+            raw = prepare(seq.read(static_cast<std::size_t>(i)));
+            image = toPivImage(pre.any() ? pre.apply(raw) : raw);
+        };
         if (pre.settings().background && !pairs.empty())
         {
             cv::Mat background;
@@ -322,6 +349,57 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
                 background = background.empty() ? img.clone() : cv::min(background, img);
             }
             pre.setBackground(background);
+        }
+
+        // quarterRule adapt: the first window from probe pairs spread over the
+        // range (the same on every rank), enlarged until it is at least 4x the
+        // largest displacement the chain measures with it (paper §2.4)
+        if (quarterRule == "adapt" && !allPairs.empty())
+        {
+            const std::size_t probes = std::min<std::size_t>(quarterRuleProbes, allPairs.size());
+            std::vector<std::array<cv::Mat, 2>> raws(probes);
+            std::vector<std::array<PivImage, 2>> images(probes);
+            for (std::size_t p = 0; p < probes; ++p)
+            {
+                const auto& [ia, ib] = allPairs[probes > 1 ? p * (allPairs.size() - 1) / (probes - 1) : 0];
+                loadImage(ia, raws[p][0], images[p][0]);
+                loadImage(ib, raws[p][1], images[p][1]);
+            }
+            const int configured = settings.windowSizes[0];
+            const int limit = std::min(images[0][0].width(), images[0][0].height());
+            for (int round = 0; round < 8; ++round)
+            {
+                MultiPassPiv probe(settings);
+                double largest = 0.0;
+                for (std::size_t p = 0; p < probes; ++p)
+                {
+                    largest = std::max
+                    (
+                        largest,
+                        largestValidDisplacement
+                        (
+                            probe.process(images[p][0], images[p][1], masks.build(raws[p][0], raws[p][1]))
+                        )
+                    );
+                }
+                vs.probeDisplacement = largest;
+                const int needed = quarterRuleWindow(largest);
+                if (needed <= settings.windowSizes[0]) break;
+                if (needed > limit)
+                {
+                    throw pivDict.error
+                    (
+                        "quarterRule adapt, view " + view + ": the largest displacement, " + str(largest, 3) + " px per "
+                        "frame, needs a first window of " + std::to_string(needed) + " px (4x), larger "
+                        "than the " + std::to_string(images[0][0].width()) + " x "
+                      + std::to_string(images[0][0].height()) + " px images: use a higher frame rate "
+                        "or a coarser pixel size", "quarterRule"
+                    );
+                }
+                settings.windowSizes[0] = needed;
+            }
+            vs.windowSizes = settings.windowSizes;
+            vs.adaptedFrom = configured;
         }
 
         MultiPassPiv piv(settings);
@@ -349,8 +427,7 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             auto load = [&](long i, cv::Mat& raw, PivImage& image)
             {
                 if (i == cachedIndex) { raw = cachedRaw; image = cachedImage; return; }
-                raw = prepare(seq.read(static_cast<std::size_t>(i)));
-                image = toPivImage(pre.any() ? pre.apply(raw) : raw);
+                loadImage(i, raw, image);
             };
             cv::Mat rawA, rawB;
             PivImage a, b;
@@ -397,7 +474,7 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             const std::size_t count = f.size();
             std::vector<float> u(count), w(count), ux(count), uz(count), flag(count), ratio(count), corr(count);
             const double toSpeed = g.pixelSize / dt;
-            double maxDisplacement = 0.0;
+            const double maxDisplacement = largestValidDisplacement(f);
             std::size_t valid = 0;
             for (int j = 0; j < nz; ++j)
             {
@@ -416,11 +493,7 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
                     flag[o] = static_cast<float>(static_cast<int>(fl));
                     ratio[o] = static_cast<float>(f.peakRatio[k]);
                     corr[o] = static_cast<float>(f.correlation[k]);
-                    if (fl == VectorFlag::valid)
-                    {
-                        ++valid;
-                        maxDisplacement = std::max(maxDisplacement, std::hypot(f.u[k], f.v[k]));
-                    }
+                    if (fl == VectorFlag::valid) ++valid;
                 }
             }
             validSum += count ? static_cast<double>(valid) / count : 0.0;

@@ -14,6 +14,13 @@ Description
     images/<view>/viewInfo (pixelSize, origin, frameRate, flowD43) and
     times.dat when present, dem/chuteGeometry (flowD43) for [d43] windows.
 
+    quarterRule (pivDict): `warn` (default) warns when the first window is
+    below 4x the largest displacement of the first pair; `adapt` first runs
+    the chain on quarterRuleProbes pairs spread over the range and enlarges
+    the first window (only the first) to the smallest even size at least 4x
+    the largest valid displacement measured with it, repeating with the new
+    window until it holds (paper §2.4); the windows used are in the summary.
+
     Output arrays per vector (VTK ImageData in metres, x-z plane, origin =
     centre of the first window, j = 0 the lowest z, x fastest): u, w
     [px/frame, w positive up], U [m/s] (x, 0, z), flag (0 valid, 1 replaced,
@@ -39,6 +46,9 @@ namespace gf
 class PivCase
 {
 public:
+    //- quarterRule adapt: pairs the first window is measured on
+    static constexpr std::size_t quarterRuleProbes = 8;
+
     struct Options
     {
         std::vector<std::string> views;   //!< empty: pivDict `views`, else every view found
@@ -56,7 +66,9 @@ public:
         long pairs = 0, computed = 0, skipped = 0;
         int width = 0, height = 0;
         int nx = 0, nz = 0;                     //!< vectors per pair
-        std::vector<int> windowSizes;
+        std::vector<int> windowSizes;          //!< as used (after quarterRule adapt)
+        int adaptedFrom = 0;                    //!< quarterRule adapt: the first window asked [px]
+        double probeDisplacement = 0.0;         //!< quarterRule adapt: largest on the probe pairs [px]
         double pixelSize = 0.0, dt = 0.0, d43 = 0.0;
         double seconds = 0.0;                   //!< wall time of computed pairs
         double pivSeconds = 0.0;                //!< of which the correlation chain

@@ -13,6 +13,8 @@ Description
             dem/chuteGeometry (flowD43, for windows in [d43])
     Writes  piv/<view>/NNNNNN.vti per pair (NNNNNN = first image) and
             piv/<view>/piv.pvd. Pairs whose output exists are skipped.
+    pivDict quarterRule adapt: the first window is measured on 8 probe pairs
+    and enlarged to 4x the largest displacement (paper section 2.4).
     Threads: OMP_NUM_THREADS over the windows; with -parallel under mpirun the
     ranks split the pairs (no MPI library needed). See docs/pivFoam.md.
 
@@ -77,6 +79,19 @@ int main(int argc, char** argv)
                      + " already done), windows " + windows + " px, " + std::to_string(v.nx)
                      + " x " + std::to_string(v.nz) + " vectors, "
                      + formatFixed(100.0 * v.validFraction, 1) + " % valid");
+            if (v.adaptedFrom > 0 && v.adaptedFrom != v.windowSizes[0])
+            {
+                log.info("view " + v.name + ": quarterRule adapt: first window " + std::to_string(v.adaptedFrom)
+                         + " -> " + std::to_string(v.windowSizes[0]) + " px (largest displacement "
+                         + formatFixed(v.probeDisplacement, 2) + " px on "
+                         + std::to_string(gf::PivCase::quarterRuleProbes) + " probe pairs)");
+            }
+            else if (v.adaptedFrom > 0)
+            {
+                log.info("view " + v.name + ": quarterRule adapt: first window " + std::to_string(v.adaptedFrom)
+                         + " px kept (largest displacement " + formatFixed(v.probeDisplacement, 2)
+                         + " px on the probe pairs)");
+            }
             if (v.undistorted)
             {
                 log.info("view " + v.name + ": frames undistorted with the lens model of constant/cameraProperties");

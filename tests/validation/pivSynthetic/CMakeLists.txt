@@ -111,3 +111,25 @@ gf_piv_expect_error(passesGrow "sed -i 's/(64 32 16)/(32 64 16)/' system/pivDict
   "pivDict.*pass list grows")
 gf_piv_expect_error(windowUnits "sed -i 's/(64 32 16) \\[px\\]/(4 2 1) [d43]/' system/pivDict"
   "need d43")
+
+# quarterRule adapt (paper section 2.4): 8.6 px per frame with a 24 px first window; pivFoam
+# measures the displacement on probe pairs and runs with the smallest even window >= 4x it
+# (36 px), without the quarter-rule warning, and recovers the shift; a displacement that
+# needs a window larger than the images is an error naming pivDict and quarterRule
+set(quarterDir ${root}/quarterRule)
+add_test(NAME pivSynthetic.quarterRule
+  COMMAND sh -c "rm -rf '${quarterDir}' && '$<TARGET_FILE:makePivCase>' make '${quarterDir}' -flow uniform -u 8.6 -v 0 -windows '24 16' -images 3 -width 160 -height 96 >/dev/null && \
+echo 'quarterRule adapt;' >> '${quarterDir}/system/pivDict' && \
+out=$('$<TARGET_FILE:pivFoam>' -case '${quarterDir}' 2>&1) && echo \"$out\" && \
+echo \"$out\" | grep -q 'first window 24 -> 36 px' && echo \"$out\" | grep -q 'windows 36/16 px' && \
+! echo \"$out\" | grep -q 'below 4x' && '$<TARGET_FILE:makePivCase>' check '${quarterDir}' 0.05 0.02")
+set_tests_properties(pivSynthetic.quarterRule PROPERTIES LABELS "${labels}" TIMEOUT 60)
+set(quarterBig ${root}/quarterRuleTooLarge)
+add_test(NAME pivSynthetic.bad.quarterRuleTooLarge
+  COMMAND sh -c "rm -rf '${quarterBig}' && '$<TARGET_FILE:makePivCase>' make '${quarterBig}' -flow uniform -u 20 -v 0 -windows '48' -images 2 -width 64 -height 64 >/dev/null && \
+echo 'quarterRule adapt;' >> '${quarterBig}/system/pivDict' && \
+out=$('$<TARGET_FILE:pivFoam>' -case '${quarterBig}' 2>&1); rc=$?; echo \"$out\"; [ $rc -eq 1 ] && \
+echo \"$out\" | grep -q 'pivDict.*quarterRule' && echo \"$out\" | grep -Eq 'needs a first window of 8[02] px'")
+set_tests_properties(pivSynthetic.bad.quarterRuleTooLarge PROPERTIES LABELS "${labels}" TIMEOUT 60)
+gf_piv_expect_error(quarterRuleValue "echo 'quarterRule always;' >> system/pivDict"
+  "pivDict.*quarterRule.*(warn|adapt)")

@@ -11,30 +11,7 @@ src=$1; dest=$2; bin=$3
 export PATH="$bin:$PATH"
 rm -rf "$dest"; mkdir -p "$dest"
 
-makeCase()
-{
-    mkdir -p "$1" && cp -r "$src/constant" "$src/system" "$1"/ || exit 1
-    local edits=(
-        constant/chuteProperties sizes/small/length "5 [d43]"
-        constant/chuteProperties sizes/small/width "5 [d43]"
-        constant/chuteProperties sizes/small/depth "6 [d43]"
-        system/controlDict endTime "1 [s]"
-        system/controlDict sampleDuration "0.1 [s]"
-        system/controlDict writeInterval "0 [s]"
-        system/controlDict restartInterval "0.05 [s]"
-        system/demDict settleTime "0.05 [s]"
-        system/demDict steadyState/interval "0.05 [s]"
-        system/demDict steadyState/tolerance 1
-        system/demDict steadyState/stdTolerance 1
-        system/demDict steadyState/heightTolerance 1
-        system/demDict steadyState/trendTolerance 1
-    )
-    local i
-    for ((i = 0; i < ${#edits[@]}; i += 3)); do
-        (cd "$1" && gfDictionary "${edits[i]}" -entry "${edits[i+1]}" -set "${edits[i+2]}") \
-            > /dev/null || exit 1
-    done
-}
+. "$(dirname "${BASH_SOURCE[0]}")/tinyCase.sh"
 
 makeCase "$dest/uninterrupted"
 makeCase "$dest/interrupted"

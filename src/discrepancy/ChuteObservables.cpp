@@ -150,7 +150,7 @@ ChuteObservables ChuteObservables::mean(const std::vector<ChuteObservables>& vie
     const double n = double(views.size());
     for (const ChuteObservables& view : views)
     {
-        const double binHeight = bins > 1 ? m.z[1] - m.z[0] : 2.0*m.z[0];
+        const double binHeight = bins > 1 ? m.z[1] - m.z[0] : bins == 1 ? 2.0*m.z[0] : 0.0;   // none: a trace
         for (std::size_t k = 0; k < view.z.size(); ++k)
         {
             if (std::abs(view.z[k] - m.z[k]) > 0.01*binHeight)

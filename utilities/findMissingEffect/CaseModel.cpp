@@ -110,7 +110,11 @@ double CaseModel::baseline(const std::string& key) const
 }
 
 
-void CaseModel::copyCase(const fs::path& source, const fs::path& target, const ParameterValues& values)
+void CaseModel::copyCase
+(
+    const fs::path& source, const fs::path& target, const ParameterValues& values,
+    const std::map<std::string, std::string>& units
+)
 {
     fs::create_directories(target);
     for (const auto& item : fs::directory_iterator(source))
@@ -127,7 +131,10 @@ void CaseModel::copyCase(const fs::path& source, const fs::path& target, const P
     {
         const auto [file, entry] = splitKey(key);
         const fs::path path = target / file;
-        const std::string edited = setEntryInText(readTextFile(path), path.string(), entry, formatNumber(value, 17));
+        const auto unit = units.find(key);
+        const std::string text = formatNumber(value, 17)
+            + (unit == units.end() || unit->second.empty() ? std::string() : " [" + unit->second + "]");
+        const std::string edited = setEntryInText(readTextFile(path), path.string(), entry, text);
         Dictionary::parse(edited, path.string());
         atomicWriteText(path, edited);
     }

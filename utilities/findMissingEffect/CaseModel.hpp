@@ -24,6 +24,7 @@ Usage
 #include "discrepancy/Model.hpp"
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -43,8 +44,9 @@ public:
     double baseline(const std::string& key) const override;
 
     //- Copy the inputs of `source` (constant/, system/, top-level files but logs) to
-    //  `target` and set `values` there
-    static void copyCase(const fs::path& source, const fs::path& target, const ParameterValues& values);
+    //  `target` and set `values` there, each with its `units` when listed (`lambda 1.9 [m^-1];`)
+    static void copyCase(const fs::path& source, const fs::path& target, const ParameterValues& values,
+                         const std::map<std::string, std::string>& units = {});
 
     int reused() const { return reused_; }
     std::function<void(const std::string&)> log;   //!< one line per run, when set

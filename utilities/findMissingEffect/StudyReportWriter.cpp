@@ -62,10 +62,11 @@ std::string StudyReportWriter::markdown() const
     if (r.verdict.kind == "ambiguous") m << ": " << r.verdict.effect << " or " << r.verdict.alternative;
     m << "**\n\n" << r.verdict.message << "\n\n";
 
+    const std::string along = layout_.has("boundaryTrace") ? "time" : "depth";
     m << "## Detection\n\n| test | statistic | dof | p |\n| --- | --- | --- | --- |\n";
     m << "| omnibus χ² (after re-tuning) | " << r.omnibus << " | " << r.omnibusDof << " | "
       << r.verdict.omnibusP << " |\n";
-    m << "| structure along depth | " << r.structure << " | " << r.structureDof << " | "
+    m << "| structure along " << along << " | " << r.structure << " | " << r.structureDof << " | "
       << r.verdict.structureP << " |\n\n";
     m << "Significance α = " << context_.significance << " (α/2 per detection test, α/K per candidate).";
     m << " Noise: " << context_.noiseModel << " of the measured case";
@@ -107,10 +108,18 @@ std::string StudyReportWriter::markdown() const
           << " | " << g.after << " |\n";
     }
     m << "| all | | | " << r.chi2Before << " | " << r.chi2After << " |\n\n";
-    m << "Structured gap (smooth part along depth): " << r.structureBefore << " before, "
+    m << "Structured gap (smooth part along " << along << "): " << r.structureBefore << " before, "
       << r.structureAfter << " after.\n\n";
-    m << "## Runs\n\n" << r.runs << " model runs (" << context_.reusedRuns
-      << " reused from earlier studies), budget " << context_.runBudget << ".\n";
+    if (context_.inProcess)
+    {
+        m << "## Runs\n\n" << r.runs << " model evaluations in-process (gf::BulkingModel, no case"
+          << " copies), budget " << context_.runBudget << ".\n";
+    }
+    else
+    {
+        m << "## Runs\n\n" << r.runs << " model runs (" << context_.reusedRuns
+          << " reused from earlier studies), budget " << context_.runBudget << ".\n";
+    }
     return m.str();
 }
 
@@ -178,23 +187,29 @@ void StudyReportWriter::write(const fs::path& folder) const
     fs::create_directories(folder);
     atomicWriteText(folder / "report.md", markdown());
     atomicWriteText(folder / "report.json", json());
+    if (report_.measured.size() == 0) return;
 
-    // measured against the model, per profile bin, for plots
-    const StudyReport& r = report_;
-    if (r.measured.size() == 0) return;
+    // gnuplot script beside the data (restyle and rerun: gnuplot plots.gp)
+    std::ostringstream gp;
+    gp << "# findMissingEffect plots: gnuplot plots.gp\n"
+       << "set terminal pngcairo size 1200,500\nset key top left\nset grid\n";
+    writeProfiles(folder, gp);
+    writeTrace(folder, gp);
+    writeScores(folder, gp);
+    atomicWriteText(folder / "plots.gp", gp.str());
+}
+
+
+void StudyReportWriter::writeProfiles(const fs::path& folder, std::ostream& gp) const
+{
+    // measured against the model, per depth bin
     std::vector<DatColumn> columns = {{"z", "m"}};
     std::vector<const ObservableBlock*> profiles;
     for (const ObservableBlock& b : layout_.blocks())
     {
-        if (!b.profile) continue;
+        if (!b.profile || b.name == "boundaryTrace") continue;
         profiles.push_back(&b);
-        const std::string units = b.name == "velocity" ? "m/s" : "m^2/s^2";
-        for (const char* what : {"Measured", "ModelCase", "Retuned", "WithEffect", "Sigma"})
-        {
-            columns.push_back({b.name + what, units});
-        }
-        columns.push_back({b.name + "ResidualBefore", ""});
-        columns.push_back({b.name + "ResidualAfter", ""});
+        addEntryColumns(columns, b.name, b.name == "velocity" ? "m/s" : "m^2/s^2");
     }
     if (profiles.empty()) return;
     DatTable table(columns);
@@ -202,42 +217,14 @@ void StudyReportWriter::write(const fs::path& folder) const
     for (std::size_t k = 0; k < layout_.binZ().size(); ++k)
     {
         std::vector<double> row = {layout_.binZ()[k]};
-        for (const ObservableBlock* b : profiles)
-        {
-            const Eigen::Index i = Eigen::Index(b->begin + k);
-            row.push_back(r.measured(i));
-            row.push_back(r.modelOriginal.size() ? r.modelOriginal(i) : std::nan(""));
-            row.push_back(r.modelBefore(i));
-            row.push_back(r.modelAfter(i));
-            row.push_back(r.noise.sigma(i));
-            row.push_back((r.measured(i) - r.modelBefore(i))/r.noise.sigma(i));
-            row.push_back((r.measured(i) - r.modelAfter(i))/r.noise.sigma(i));
-        }
+        for (const ObservableBlock* b : profiles) addEntry(row, Eigen::Index(b->begin + k));
         table.addRow(row);
     }
     table.write(folder / "profiles.dat");
 
-    DatTable scores({{"index", ""}, {"deltaChi2", ""}, {"share", ""}, {"pValue", ""}});
-    scores.addComment("findMissingEffect: candidate scores, in the order of plots.gp's labels");
-    std::ostringstream labels;
-    int index = 0;
-    for (const CandidateScore& c : r.candidates)
-    {
-        if (!c.expressible) continue;
-        scores.addRow({double(index), c.deltaChi2, c.share, c.pValue});
-        labels << (index ? ", " : "") << "\"" << c.name << "\" " << index;
-        ++index;
-    }
-    scores.write(folder / "scores.dat");
-
-    // gnuplot script beside the data (restyle and rerun: gnuplot plots.gp)
-    const int columnsPerProfile = 7;
-    std::ostringstream gp;
-    gp << "# findMissingEffect plots: gnuplot plots.gp\n"
-       << "set terminal pngcairo size 1200,500\nset key top left\nset grid\n";
     for (std::size_t p = 0; p < profiles.size(); ++p)
     {
-        const int c0 = 2 + int(p)*columnsPerProfile;
+        const int c0 = 2 + int(p)*columnsPerEntry;
         const std::string& name = profiles[p]->name;
         const std::string units = name == "velocity" ? "u [m/s]" : "T [m^2/s^2]";
         gp << "set output '" << name << ".png'\nset multiplot layout 1,2 title '" << name << "'\n"
@@ -251,14 +238,85 @@ void StudyReportWriter::write(const fs::path& folder) const
            << ":1 w lp t 'after', 0 w l lc 'black' notitle\n"
            << "unset multiplot\n";
     }
-    if (index > 0)
+}
+
+
+void StudyReportWriter::writeTrace(const fs::path& folder, std::ostream& gp) const
+{
+    // measured against the model, per trace time (erosion depth, in mm in the plot)
+    if (!layout_.has("boundaryTrace")) return;
+    const ObservableBlock& b = layout_.block("boundaryTrace");
+    std::vector<DatColumn> columns = {{"time", "s"}};
+    addEntryColumns(columns, "erosionDepth", "m");
+    DatTable table(columns);
+    table.addComment("findMissingEffect: measured and model boundary trace, erosion depth against time"
+                     " (Sigma: noise of the measurement)");
+    for (std::size_t k = 0; k < b.size; ++k)
     {
-        gp << "set output 'scores.png'\nset terminal pngcairo size 800,500\nset style fill solid 0.6\n"
-           << "set boxwidth 0.6\nset xtics (" << labels.str() << ")\nset xrange [-0.5:" << index - 0.5 << "]\n"
-           << "set ylabel 'share of the structured gap explained'\nset yrange [0:1.05]\nunset xlabel\n"
-           << "plot 'scores.dat' u 1:3 w boxes t 'share', 0.5 w l dt 2 t 'naming threshold'\n";
+        std::vector<double> row = {layout_.traceTime()[k]};
+        addEntry(row, Eigen::Index(b.begin + k));
+        table.addRow(row);
     }
-    atomicWriteText(folder / "plots.gp", gp.str());
+    table.write(folder / "trace.dat");
+
+    gp << "set output 'boundaryTrace.png'\nset multiplot layout 1,2 title 'boundary trace'\n"
+       << "set xlabel 'time [s]'\nset ylabel 'erosion depth [mm]'\n"
+       << "plot 'trace.dat' u 1:($2*1e3):($6*1e3) w yerrorbars pt 7 ps 0.4 t 'measured', "
+       << "'' u 1:($3*1e3) w l dt 3 t 'model case', '' u 1:($4*1e3) w l t 're-tuned', "
+       << "'' u 1:($5*1e3) w l lw 2 t 'with effect'\n"
+       << "set ylabel 'whitened residual (measured - model)/sigma'\n"
+       << "plot 'trace.dat' u 1:7 w lp pt 7 ps 0.4 t 'before', '' u 1:8 w lp pt 7 ps 0.4 t 'after',"
+       << " 0 w l lc 'black' notitle\n"
+       << "unset multiplot\n";
+}
+
+
+void StudyReportWriter::writeScores(const fs::path& folder, std::ostream& gp) const
+{
+    DatTable scores({{"index", ""}, {"deltaChi2", ""}, {"share", ""}, {"pValue", ""}});
+    scores.addComment("findMissingEffect: candidate scores, in the order of plots.gp's labels");
+    std::ostringstream labels;
+    int index = 0;
+    for (const CandidateScore& c : report_.candidates)
+    {
+        if (!c.expressible) continue;
+        scores.addRow({double(index), c.deltaChi2, c.share, c.pValue});
+        labels << (index ? ", " : "") << "\"" << c.name << "\" " << index;
+        ++index;
+    }
+    scores.write(folder / "scores.dat");
+    if (index == 0) return;
+    gp << "set output 'scores.png'\nset terminal pngcairo size 800,500\nset style fill solid 0.6\n"
+       << "set boxwidth 0.6\nset xtics (" << labels.str() << ")\nset xrange [-0.5:" << index - 0.5 << "]\n"
+       << "set ylabel 'share of the structured gap explained'\nset yrange [0:1.05]\nunset xlabel\n"
+       << "plot 'scores.dat' u 1:3 w boxes t 'share', 0.5 w l dt 2 t 'naming threshold'\n";
+}
+
+
+void StudyReportWriter::addEntryColumns
+(
+    std::vector<DatColumn>& columns, const std::string& name, const std::string& units
+)
+{
+    for (const char* what : {"Measured", "ModelCase", "Retuned", "WithEffect", "Sigma"})
+    {
+        columns.push_back({name + what, units});
+    }
+    columns.push_back({name + "ResidualBefore", ""});
+    columns.push_back({name + "ResidualAfter", ""});
+}
+
+
+void StudyReportWriter::addEntry(std::vector<double>& row, Eigen::Index i) const
+{
+    const StudyReport& r = report_;
+    row.push_back(r.measured(i));
+    row.push_back(r.modelOriginal.size() ? r.modelOriginal(i) : std::nan(""));
+    row.push_back(r.modelBefore(i));
+    row.push_back(r.modelAfter(i));
+    row.push_back(r.noise.sigma(i));
+    row.push_back((r.measured(i) - r.modelBefore(i))/r.noise.sigma(i));
+    row.push_back((r.measured(i) - r.modelAfter(i))/r.noise.sigma(i));
 }
 
 } // namespace gf

@@ -4,9 +4,10 @@ Description
     case: report.md (verdict, scores table, fitted size with its interval,
     gap before/after per observable, runs used), report.json (the same,
     machine-readable), profiles.dat (measured against the model before
-    and after, σ and whitened residuals per profile bin), scores.dat and a
-    gnuplot script plots.gp for them (profiles and residual along depth,
-    candidates' scores).
+    and after, σ and whitened residuals per profile bin), for a boundary
+    trace trace.dat (the same per trace time), scores.dat and a gnuplot
+    script plots.gp for them (profiles and residual along depth, the trace
+    and its residual against time, candidates' scores).
 
 Usage
     gf::StudyReportWriter(layout, report, context).write(outputFolder);
@@ -14,9 +15,12 @@ Usage
 #pragma once
 
 #include "caseTree/CaseTree.hpp"
+#include "caseTree/DatWriter.hpp"
 #include "discrepancy/MissingEffectStudy.hpp"
 
+#include <ostream>
 #include <string>
+#include <vector>
 
 namespace gf
 {
@@ -28,6 +32,7 @@ struct ReportContext
     double significance = 0.0;
     std::string noiseModel;       //!< replicates or blockBootstrap
     double modelNoise = 0.0;      //!< the model's own variance / the measured mean's
+    bool inProcess = false;       //!< evaluated in-process (bulkingModels), not case runs
 };
 
 class StudyReportWriter
@@ -40,6 +45,18 @@ public:
     void write(const fs::path& folder) const;
 
 private:
+    //- profiles.dat and the depth-profile plots (velocity, temperature)
+    void writeProfiles(const fs::path& folder, std::ostream& gp) const;
+    //- trace.dat and the time-axis plot of the boundary trace
+    void writeTrace(const fs::path& folder, std::ostream& gp) const;
+    //- scores.dat and its plot
+    void writeScores(const fs::path& folder, std::ostream& gp) const;
+
+    //- Per compared entry: measured, model case, re-tuned, with effect, sigma, residuals before and after
+    static constexpr int columnsPerEntry = 7;
+    static void addEntryColumns(std::vector<DatColumn>& columns, const std::string& name, const std::string& units);
+    void addEntry(std::vector<double>& row, Eigen::Index i) const;
+
     const ObservableLayout& layout_;
     const StudyReport& report_;
     ReportContext context_;

@@ -9,17 +9,37 @@ Description
     demChuteFoam, renderSideViews, pivFoam and granularProfiles), run as copies under
     <modelCase>/findMissingEffect/runs/NNN (resumable); the measured case
     provides replicate views (SV1, SV2) or time windows of its profiles.
-    Set-up errors (unknown effect, missing observable, budget too small) stop
-    the study before any run.
+    For an erodible bed, model kind bulkingModels: one erosion law of the
+    model case's system/postProcessDict (bulking), evaluated in-process
+    (gf::BulkingModel, no case copies), driven by the mean flow series of
+    two measured views (trackBoundary's zones.dat of SV1 and SV2), compared
+    by the boundary trace (erosion depth against time); its effect is
+    debulking. Set-up errors (unknown effect or law, missing observable or
+    column, budget too small) stop the study before any run.
 
 Usage
     findMissingEffect -case cases/hidden/rolling -model cases/muIChute
+    findMissingEffect -case cases/erodibleMeasured -model cases/erodibleModel
 
     Reads <modelCase>/system/findMissingEffectDict; writes
-    postProcessing/findMissingEffect/report.md, report.json, profiles.dat,
-    scores.dat, plots.gp and (with gnuplot) velocity.png, temperature.png,
-    scores.png in the measured case, and <modelCase>.with<Effect> when an effect is named.
+    postProcessing/findMissingEffect/report.md, report.json, profiles.dat
+    (trace.dat for a boundary trace), scores.dat, plots.gp and (with
+    gnuplot) velocity.png, temperature.png (boundaryTrace.png), scores.png
+    in the measured case, and <modelCase>.with<Effect> when an effect is
+    named (the calibrated size and re-tuned baseline written in).
+
+    bulkingModels, in <modelCase>/system/findMissingEffectDict:
+        model { kind bulkingModels; law fagentsBaloga2006; }
+        measured { views ("postProcessing/trackBoundary/SV1/zones.dat"
+                          "postProcessing/trackBoundary/SV2/zones.dat"); noiseModel replicates; }
+        observables (boundaryTrace);
+        candidates (debulking);
+        retune { lambda { key system/postProcessDict/bulking/fagentsBaloga2006Coeffs/lambda;
+                          step 0.01; min 0.1; max 20; } }
+    (a synthetic pair of such cases: makeBulkingCase make DIR, in
+    tests/validation/findMissingEffectBulking)
 \*---------------------------------------------------------------------------*/
+#include "BulkingCase.hpp"
 #include "CaseModel.hpp"
 #include "StudyReportWriter.hpp"
 
@@ -29,6 +49,7 @@ Usage
 #include "discrepancy/EffectRegistry.hpp"
 #include "discrepancy/ReplicateNoiseModel.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <memory>
 
@@ -48,6 +69,32 @@ std::vector<std::string> wordOrList(const Dictionary& dict, const std::string& k
     return {dict.lookup<std::string>(key)};
 }
 
+//- observables: known names; boundaryTrace is the one observable of a bulkingModels model
+void checkObservables(const Dictionary& dict, const std::vector<std::string>& observables, bool trace)
+{
+    const std::vector<std::string>& valid = ObservableLayout::validObservables();
+    for (const std::string& o : observables)
+    {
+        if (std::find(valid.begin(), valid.end(), o) == valid.end())
+        {
+            std::string list;
+            for (const std::string& v : valid) list += " " + v;
+            throw dict.error("observables: unknown observable '" + o + "'; valid observables:" + list,
+                             "observables");
+        }
+        if (trace && o != "boundaryTrace")
+        {
+            throw dict.error("observables: '" + o + "' is not one a bulkingModels model gives: it predicts"
+                             " the boundary trace only (observables (boundaryTrace);)", "observables");
+        }
+        if (!trace && o == "boundaryTrace")
+        {
+            throw dict.error("observables: 'boundaryTrace' (the erosion depth of an erodible bed) needs"
+                             " model kind bulkingModels", "observables");
+        }
+    }
+}
+
 std::string capitalised(std::string s)
 {
     if (!s.empty()) s[0] = char(std::toupper(static_cast<unsigned char>(s[0])));
@@ -61,10 +108,13 @@ int main(int argc, char** argv)
 {
     ArgSpec spec("findMissingEffect",
                  "Find where model and measurement disagree, name the missing effect,"
-                 " calibrate it and report the gap before and after.");
+                 " calibrate it and report the gap before and after (profiles, or the boundary"
+                 " trace of an erodible bed with model kind bulkingModels).");
     spec.addOption("model", "DIR", "the model case (holds system/findMissingEffectDict)");
     spec.addDictionary("<model>/system/findMissingEffectDict");
     spec.addExample("findMissingEffect -case cases/hidden/rolling -model cases/muIChute");
+    spec.addExample("findMissingEffect -case erodibleMeasured -model erodibleModel"
+                    "   (model { kind bulkingModels; }, observables (boundaryTrace);)");
 
     return runApplication(spec, argc, argv, [](const ArgList& args, Log& log)
     {
@@ -79,34 +129,63 @@ int main(int argc, char** argv)
 
         // model
         const Dictionary& modelDict = dict.subDict("model");
-        const std::string kind = modelDict.lookupChoice("kind", {"demChuteFoam", "muIChuteFoam"});
-        CaseModel model(modelDir, kind, wordOrList(modelDict, "profiles"),
-                        modelDict.lookupOrDefault<std::string>("velocity", "u"),
-                        modelDict.lookupOrDefault<std::string>("temperature", "T"));
-        model.log = [&log](const std::string& line) { log.info(line); };
+        const std::string kind =
+            modelDict.lookupChoice("kind", {"bulkingModels", "demChuteFoam", "muIChuteFoam"});
+        const bool trace = kind == "bulkingModels";
+        const auto observables = dict.lookup<std::vector<std::string>>("observables");
+        checkObservables(dict, observables, trace);
 
         // measurement and its noise
         const Dictionary& measuredDict = dict.subDict("measured");
         const std::string noiseType =
             measuredDict.lookupChoiceOrDefault("noiseModel", {"blockBootstrap", "replicates"}, "replicates");
         const auto views = measuredDict.lookup<std::vector<std::string>>("views");
-        const std::string uColumn = measuredDict.lookupOrDefault<std::string>("velocity", "u");
-        const std::string TColumn = measuredDict.lookupOrDefault<std::string>("temperature", "T");
+        if (trace && noiseType != "replicates")
+        {
+            throw measuredDict.error("measured/noiseModel: blockBootstrap resamples the time windows of a"
+                " steady flow, and a boundary trace is one transient: give two views (the zones.dat of"
+                " SV1 and SV2) and noiseModel replicates", "noiseModel");
+        }
+        if (noiseType == "replicates" && views.size() != 2)
+        {
+            const std::string why = trace ? ": the noise of a boundary trace is estimated from the"
+                                            " difference of two views' zones.dat" : "";
+            throw measuredDict.error("measured/views: noiseModel replicates needs exactly 2 views"
+                                     " (SV1 SV2)" + why, "views");
+        }
+        std::unique_ptr<CaseModel> caseModel;
+        std::unique_ptr<BulkingCase> bulkingCase;
         std::vector<ChuteObservables> measured;
-        for (const std::string& v : views)
+        if (trace)
         {
-            const fs::path path = measuredCase.root() / v;
-            if (!fs::exists(path))
+            // in-process: gf::BulkingModel driven by the measured flow series, no case copies
+            bulkingCase = std::make_unique<BulkingCase>(modelCase, measuredCase, modelDict, measuredDict);
+            measured = bulkingCase->views();
+            log.info("model bulkingModels: law " + bulkingCase->law() + ", driven by the mean flow series"
+                     " of " + std::to_string(views.size()) + " views ("
+                     + std::to_string(measured.front().traceTime.size()) + " times), evaluated in-process");
+        }
+        else
+        {
+            caseModel = std::make_unique<CaseModel>(modelDir, kind, wordOrList(modelDict, "profiles"),
+                            modelDict.lookupOrDefault<std::string>("velocity", "u"),
+                            modelDict.lookupOrDefault<std::string>("temperature", "T"));
+            caseModel->log = [&log](const std::string& line) { log.info(line); };
+            const std::string uColumn = measuredDict.lookupOrDefault<std::string>("velocity", "u");
+            const std::string TColumn = measuredDict.lookupOrDefault<std::string>("temperature", "T");
+            for (const std::string& v : views)
             {
-                throw measuredDict.error("measured profile " + measuredCase.display(path)
-                                         + " does not exist", "views");
+                const fs::path path = measuredCase.root() / v;
+                if (!fs::exists(path))
+                {
+                    throw measuredDict.error("measured profile " + measuredCase.display(path)
+                                             + " does not exist", "views");
+                }
+                measured.push_back(ChuteObservables::fromTable(DatTable::read(path), uColumn, TColumn));
             }
-            measured.push_back(ChuteObservables::fromTable(DatTable::read(path), uColumn, TColumn));
         }
-        if (noiseType == "replicates" && measured.size() != 2)
-        {
-            throw measuredDict.error("noiseModel replicates needs exactly 2 views (SV1 SV2)", "views");
-        }
+        Model& model = trace ? static_cast<Model&>(bulkingCase->model()) : *caseModel;
+
         NoiseSettings noiseSettings;
         noiseSettings.halfWindow = measuredDict.lookupOrDefault<int>("halfWindow", noiseSettings.halfWindow);
         noiseSettings.profileFloor =
@@ -127,8 +206,7 @@ int main(int argc, char** argv)
             "surfaceVelocity", noiseSettings.scalarResolution["surfaceVelocity"]);
 
         const ChuteObservables mean = ChuteObservables::mean(measured);
-        const auto observables = dict.lookup<std::vector<std::string>>("observables");
-        const double binHeight = mean.z.size() > 1 ? mean.z[1] - mean.z[0] : 2.0*mean.z[0];
+        const double binHeight = mean.z.size() > 1 ? mean.z[1] - mean.z[0] : mean.z.empty() ? 0.0 : 2.0*mean.z[0];
         const ObservableLayout layout = ObservableLayout::forMeasured(
             observables, mean, dict.lookupOrDefault<double>("surfaceMargin", 1.5)*binHeight);
         std::unique_ptr<NoiseModel> noise;
@@ -153,6 +231,14 @@ int main(int argc, char** argv)
             p.step = e.dict->lookup<double>("step");
             p.minimum = e.dict->lookupOrDefault<double>("min", -HUGE_VAL);
             p.maximum = e.dict->lookupOrDefault<double>("max", HUGE_VAL);
+            try
+            {
+                model.baseline(p.key);
+            }
+            catch (const Error& error)
+            {
+                throw e.dict->error("retune/" + e.keyword + "/key: " + error.message(), "key");
+            }
             retune.push_back(p);
         }
 
@@ -192,7 +278,8 @@ int main(int argc, char** argv)
         context.modelCase = modelDir.string();
         context.command = args.commandLine();
         context.runBudget = settings.runBudget;
-        context.reusedRuns = model.reused();
+        context.reusedRuns = caseModel ? caseModel->reused() : 0;
+        context.inProcess = trace;
         context.significance = settings.attribution.significance;
         context.noiseModel = noiseType;
         context.modelNoise = noiseSettings.modelNoise;
@@ -200,7 +287,15 @@ int main(int argc, char** argv)
         {
             const fs::path calibrated = modelDir.string() + ".with" + capitalised(report.verdict.effect);
             fs::remove_all(calibrated);
-            CaseModel::copyCase(modelDir, calibrated, report.calibratedBaseline);
+            if (bulkingCase)
+            {
+                const ParameterValues entries = bulkingCase->caseEntries(report.calibratedBaseline);
+                CaseModel::copyCase(modelDir, calibrated, entries, bulkingCase->units(entries));
+            }
+            else
+            {
+                CaseModel::copyCase(modelDir, calibrated, report.calibratedBaseline);
+            }
             context.calibratedCase = calibrated.string();
         }
         const fs::path out = measuredCase.postProcessing("findMissingEffect");
@@ -209,7 +304,7 @@ int main(int argc, char** argv)
         if (!plot.ok) log.warning(plot.message);
         log.info("verdict: " + report.verdict.message);
         log.info("wrote " + measuredCase.display(out / "report.md") + " and report.json ("
-                 + std::to_string(report.runs) + " runs, " + std::to_string(model.reused()) + " reused)");
+                 + std::to_string(report.runs) + " runs, " + std::to_string(context.reusedRuns) + " reused)");
         return 0;
     });
 }

@@ -396,7 +396,7 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
                         "or a coarser pixel size", "quarterRule"
                     );
                 }
-                settings.windowSizes[0] = needed;
+                settings.enlargeFirstWindow(needed);
             }
             vs.windowSizes = settings.windowSizes;
             vs.adaptedFrom = configured;

@@ -17,9 +17,10 @@ Description
     quarterRule (pivDict): `warn` (default) warns when the first window is
     below 4x the largest displacement of the first pair; `adapt` first runs
     the chain on quarterRuleProbes pairs spread over the range and enlarges
-    the first window (only the first) to the smallest even size at least 4x
-    the largest valid displacement measured with it, repeating with the new
-    window until it holds (paper §2.4); the windows used are in the summary.
+    the first window to the smallest even size at least 4x the largest valid
+    displacement measured with it, repeating with the new window until it
+    holds (paper §2.4; the passes between keep halving, the last two stay:
+    PivSettings::enlargeFirstWindow); the windows used are in the summary.
 
     Output arrays per vector (VTK ImageData in metres, x-z plane, origin =
     centre of the first window, j = 0 the lowest z, x fastest): u, w

@@ -6,6 +6,7 @@ Description
 
 #include "caseDict/Error.hpp"
 
+#include <algorithm>
 #include <string>
 
 namespace gf
@@ -63,6 +64,17 @@ void PivSettings::check(int width, int height) const
               + std::to_string(width) + "x" + std::to_string(height) + " px)"
             );
         }
+    }
+}
+
+void PivSettings::enlargeFirstWindow(int first)
+{
+    if (windowSizes.empty()) return;
+    windowSizes[0] = std::max(windowSizes[0], first);
+    for (std::size_t p = 1; p + 2 < windowSizes.size(); ++p)
+    {
+        const int half = 2 * ((windowSizes[p - 1] / 2 + 1) / 2);
+        windowSizes[p] = std::max(windowSizes[p], half);
     }
 }
 

@@ -64,6 +64,13 @@ struct PivSettings
     void check(int width, int height) const;
     void check() const;
 
+    //- quarterRule adapt (paper §2.4): the first window becomes at least
+    //  `first` px; each pass before the last two then at least half of the
+    //  one before (rounded up to even), the paper's halving; the last two
+    //  passes, which set the resolution, stay as configured.
+    //  (4 2 1 0.5) d43 = 88/44/22/10 px with first 140 -> 140/70/22/10.
+    void enlargeFirstWindow(int first);
+
     //- From a pivDict; window sizes in [px] or [d43] (needs d43 and pixelSize)
     static PivSettings read(const Dictionary& pivDict, double pixelSize, double d43);
 };

@@ -46,6 +46,29 @@ TEST(PivSettingsRead, WindowSizesInPixelsAndD43)
     EXPECT_EQ(mm.windowSizes, (std::vector<int>{64, 32}));
 }
 
+// quarterRule adapt: the first window enlarged, the passes between halving from it, the last
+// two (the resolution) as configured; never smaller than configured
+TEST(PivSettings, EnlargeFirstWindowKeepsTheLastTwoPasses)
+{
+    PivSettings s;
+    s.windowSizes = {88, 44, 22, 10};
+    s.enlargeFirstWindow(140);
+    EXPECT_EQ(s.windowSizes, (std::vector<int>{140, 70, 22, 10}));
+    s.windowSizes = {88, 44, 22, 10};
+    s.enlargeFirstWindow(142);                     // half of 142 rounded up to even
+    EXPECT_EQ(s.windowSizes, (std::vector<int>{142, 72, 22, 10}));
+    s.windowSizes = {88, 44, 22, 10};
+    s.enlargeFirstWindow(60);                      // already large enough
+    EXPECT_EQ(s.windowSizes, (std::vector<int>{88, 44, 22, 10}));
+    s.windowSizes = {64, 32, 16};
+    s.enlargeFirstWindow(100);
+    EXPECT_EQ(s.windowSizes, (std::vector<int>{100, 32, 16}));
+    s.windowSizes = {24};
+    s.enlargeFirstWindow(36);
+    EXPECT_EQ(s.windowSizes, (std::vector<int>{36}));
+    EXPECT_NO_THROW(s.check());
+}
+
 TEST(PivSettingsRead, ChoicesAndValidation)
 {
     const PivSettings s = PivSettings::read(parse(

@@ -18,6 +18,7 @@ Description
     The rates are printed (RATE lines) for docs/findMissingEffect.md.
     GF_BLIND_SEEDS overrides the number of seeds.
 \*---------------------------------------------------------------------------*/
+#include "SurgingFront.hpp"
 #include "bulking/FagentsBaloga2006.hpp"
 #include "discrepancy/BulkingModel.hpp"
 #include "discrepancy/EffectRegistry.hpp"
@@ -47,21 +48,10 @@ const std::vector<std::string> catalogue =
     {"rollingResistance", "sidewallFriction", "pivSpatialAveraging",
      "cohesion", "basalRoughness", "debulking"};
 
-// A surging front: v_f and h rise over 0.2 s and oscillate with a 0.6 s period
+// The surging front of tests/unit/SurgingFront.hpp
 FlowSeries drive()
 {
-    FlowSeries s;
-    for (int i = 0; i <= 120; ++i)
-    {
-        const double t = i/40.0;
-        const double front = 1.0 - std::exp(-t/0.2);
-        s.time.push_back(t);
-        s.velocity.push_back(0.6*front*(1.0 + 0.35*std::sin(2*pi*t/0.6)));
-        s.thickness.push_back(0.006*front*(1.0 + 0.25*std::sin(2*pi*t/0.6 - 0.5)));
-    }
-    s.initialBedLevel = 0.03;
-    s.differentiate(0.0);
-    return s;
+    return test::surgingFront(0.03, 0.0);
 }
 
 Dictionary bulking(double lambda)

@@ -37,6 +37,7 @@ Usage
     findMissingEffect -case /tmp/b/hidden -model /tmp/b/model
     makeBulkingCase check /tmp/b/hidden debulking /tmp/b/model
 \*---------------------------------------------------------------------------*/
+#include "../../unit/SurgingFront.hpp"
 #include "caseDict/Dictionary.hpp"
 #include "caseTree/CaseTree.hpp"
 #include "caseTree/DatWriter.hpp"
@@ -76,21 +77,10 @@ std::string foamFile(const std::string& object, const std::string& body)
     return "FoamFile { version 2.0; format ascii; class dictionary; object " + object + "; }\n\n" + body;
 }
 
-// A surging front: v_f and h rise over 0.2 s and oscillate with a 0.6 s period
+// The surging front of tests/unit/SurgingFront.hpp
 FlowSeries drive()
 {
-    FlowSeries s;
-    for (int i = 0; i <= 120; ++i)
-    {
-        const double t = i/40.0;
-        const double front = 1.0 - std::exp(-t/0.2);
-        s.time.push_back(t);
-        s.velocity.push_back(0.6*front*(1.0 + 0.35*std::sin(2*pi*t/0.6)));
-        s.thickness.push_back(0.006*front*(1.0 + 0.25*std::sin(2*pi*t/0.6 - 0.5)));
-    }
-    s.initialBedLevel = initialBedLevel;
-    s.differentiate(smoothingTime);
-    return s;
+    return test::surgingFront(initialBedLevel, smoothingTime);
 }
 
 Dictionary bulking(double lambda)

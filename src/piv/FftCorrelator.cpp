@@ -18,6 +18,10 @@ Description
 #ifdef __SSE2__
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define GF_DIRECT8 1
+#endif
 
 namespace gf
 {
@@ -35,11 +39,13 @@ struct Workspace
 {
     int P = 0;
     int nc = 0;                      // complex columns: P/2 + 1
+    int stride = 0;                  // image row length of the in-place plan (0: none)
     float* real = nullptr;
     fftwf_complex* specA = nullptr;
     fftwf_complex* specB = nullptr;
     fftwf_plan forward = nullptr;    // real -> specA
     fftwf_plan inverse = nullptr;    // specA -> real
+    fftwf_plan forwardInPlace = nullptr;   // a window read in place, rows `stride` apart
 
     explicit Workspace(int planeSize)
     :
@@ -61,11 +67,35 @@ struct Workspace
         }
     }
 
+    //- The forward plan reading a window in place from an image whose rows are
+    //  `rowLength` floats apart (made on first use per row length; the windows
+    //  then need no copy). Null when FFTW cannot make one.
+    fftwf_plan inPlaceFor(int rowLength)
+    {
+        if (rowLength == stride) return forwardInPlace;
+        std::lock_guard<std::mutex> lock(plannerMutex());
+        if (forwardInPlace) fftwf_destroy_plan(forwardInPlace);
+        forwardInPlace = nullptr;
+        stride = rowLength;
+        float* scratch = fftwf_alloc_real(static_cast<std::size_t>(P) * rowLength);
+        if (!scratch) return nullptr;
+        const int n[2] = {P, P};
+        const int inembed[2] = {P, rowLength};
+        const int onembed[2] = {P, nc};
+        forwardInPlace = fftwf_plan_many_dft_r2c
+        (
+            2, n, 1, scratch, inembed, 1, 0, specA, onembed, 1, 0, FFTW_MEASURE
+        );
+        fftwf_free(scratch);
+        return forwardInPlace;
+    }
+
     ~Workspace()
     {
         std::lock_guard<std::mutex> lock(plannerMutex());
         fftwf_destroy_plan(forward);
         fftwf_destroy_plan(inverse);
+        if (forwardInPlace) fftwf_destroy_plan(forwardInPlace);
         fftwf_free(real);
         fftwf_free(specA);
         fftwf_free(specB);
@@ -74,6 +104,13 @@ struct Workspace
     Workspace(const Workspace&) = delete;
     Workspace& operator=(const Workspace&) = delete;
 };
+
+//- FFTW executes a plan on new arrays only with the alignment it was planned
+//  with (fftwf_alloc: 0)
+inline bool planAligned(const void* p)
+{
+    return fftwf_alignment_of(static_cast<float*>(const_cast<void*>(p))) == 0;
+}
 
 Workspace& workspaceFor(int planeSize)
 {
@@ -139,7 +176,10 @@ void loadWindow(Workspace& ws, const float* window, int W, int stride, bool subt
 
 //- conj(A) B into A, with the energies of both half spectra (Parseval: sum
 //  of |F|^2, columns 0 and P/2 once, the others twice) in the same pass;
-//  inverse transform, fftshift into the plane. `Size` is the plane size when
+//  inverse transform straight into the plane. The fftshift is done in the
+//  spectrum: a shift by P/2 in both directions is the factor (-1)^(kx + ky),
+//  which for P/2 even (nc odd) is (-1)^k of the flat index k; FFTW's factor
+//  P^2 is undone there too (a power of 2 for the usual sizes: exact). `Size` is the plane size when
 //  known at compile time (the usual ones, so that the short loops of small
 //  planes unroll), 0 otherwise.
 template<int Size>
@@ -166,10 +206,13 @@ void crossCorrelate(Workspace& ws, float* plane, double& sumA, double& sumB)
     }
     int k = 0;
     double allA = 0.0, allB = 0.0;
+    const float scale = 1.0f / (static_cast<float>(P) * P);
+    const bool alternating = nc % 2 == 1;
 #ifdef __SSE2__
     __m128 ea = _mm_setzero_ps(), eb = _mm_setzero_ps();
     const __m128 sign = _mm_set_ps(-1.0f, -1.0f, 1.0f, 1.0f);
-    for (; k + 2 <= n; k += 2)
+    const __m128 shift = _mm_set_ps(-scale, -scale, scale, scale);   // bins k (even), k + 1
+    for (; alternating && k + 2 <= n; k += 2)
     {
         const __m128 va = _mm_loadu_ps(fa + 2 * k);           // ar0 ai0 ar1 ai1
         const __m128 vb = _mm_loadu_ps(fb + 2 * k);           // br0 bi0 br1 bi1
@@ -180,7 +223,7 @@ void crossCorrelate(Workspace& ws, float* plane, double& sumA, double& sumB)
         const __m128 lo = _mm_shuffle_ps(p, q, _MM_SHUFFLE(2, 0, 2, 0));   // p0 p2 q0 q2
         const __m128 hi = _mm_shuffle_ps(p, q, _MM_SHUFFLE(3, 1, 3, 1));   // p1 p3 q1 q3
         const __m128 r = _mm_add_ps(lo, _mm_mul_ps(hi, sign));           // re0 re1 im0 im1
-        _mm_storeu_ps(fa + 2 * k, _mm_shuffle_ps(r, r, _MM_SHUFFLE(3, 1, 2, 0)));
+        _mm_storeu_ps(fa + 2 * k, _mm_mul_ps(_mm_shuffle_ps(r, r, _MM_SHUFFLE(3, 1, 2, 0)), shift));
     }
     float la[4], lb[4];
     _mm_storeu_ps(la, ea);
@@ -194,23 +237,21 @@ void crossCorrelate(Workspace& ws, float* plane, double& sumA, double& sumB)
         const float br = fb[2 * k], bi = fb[2 * k + 1];
         allA += ar * ar + ai * ai;
         allB += br * br + bi * bi;
-        fa[2 * k] = ar * br + ai * bi;
-        fa[2 * k + 1] = ar * bi - ai * br;
+        const int parity = alternating ? k : k / nc + k % nc;
+        const float f = parity % 2 == 0 ? scale : -scale;
+        fa[2 * k] = (ar * br + ai * bi) * f;
+        fa[2 * k + 1] = (ar * bi - ai * br) * f;
     }
     sumA = 2.0 * allA - edgeA;
     sumB = 2.0 * allB - edgeB;
-    fftwf_execute_dft_c2r(ws.inverse, ws.specA, ws.real);
-
-    // fftshift, undoing FFTW's factor P^2
-    const float scale = 1.0f / (static_cast<float>(P) * P);
-    const int h = P / 2;
-    for (int y = 0; y < P; ++y)
+    if (planAligned(plane))
     {
-        const int sy = y < h ? y + h : y - h;
-        const float* src = ws.real + static_cast<std::size_t>(y) * P;
-        float* dst = plane + static_cast<std::size_t>(sy) * P;
-        for (int x = 0; x < h; ++x) dst[x + h] = src[x] * scale;
-        for (int x = 0; x < h; ++x) dst[x] = src[x + h] * scale;
+        fftwf_execute_dft_c2r(ws.inverse, ws.specA, plane);
+    }
+    else
+    {
+        fftwf_execute_dft_c2r(ws.inverse, ws.specA, ws.real);
+        std::memcpy(plane, ws.real, sizeof(float) * P * P);
     }
 }
 
@@ -226,14 +267,99 @@ void crossCorrelate(Workspace& ws, float* plane, double& sumA, double& sumB)
     }
 }
 
+#ifdef GF_DIRECT8
+//- The 8 x 8 circular correlation computed directly, R(s) = sum_x a(x) b(x + s)
+//  with the wrap-around, 8 lags at a time (AVX2): 512 multiply-adds, fewer
+//  cycles than FFTW's three 8 x 8 transforms plus the product. The plane as the
+//  transforms make it (zero lag at (4, 4)); with `removeMeans` the means are
+//  taken off first (as the zeroed zero-frequency bins do) and, like Parseval,
+//  the sums of squares about them are returned.
+__attribute__((target("avx2,fma")))
+double total(__m256 v)
+{
+    alignas(32) float l[8];
+    _mm256_store_ps(l, v);
+    return ((static_cast<double>(l[0]) + l[1]) + (static_cast<double>(l[2]) + l[3]))
+         + ((static_cast<double>(l[4]) + l[5]) + (static_cast<double>(l[6]) + l[7]));
+}
+
+__attribute__((target("avx2,fma")))
+void directCircular8
+(
+    const float* a, int strideA, const float* b, int strideB, float* plane,
+    bool removeMeans, double& meanA, double& meanB, double& energyA, double& energyB
+)
+{
+    __m256 ra[8], rb[8];
+    __m256 sa = _mm256_setzero_ps(), sb = _mm256_setzero_ps();
+    for (int y = 0; y < 8; ++y)
+    {
+        ra[y] = _mm256_loadu_ps(a + static_cast<std::size_t>(y) * strideA);
+        rb[y] = _mm256_loadu_ps(b + static_cast<std::size_t>(y) * strideB);
+        sa = _mm256_add_ps(sa, ra[y]);
+        sb = _mm256_add_ps(sb, rb[y]);
+    }
+    meanA = total(sa) / 64.0;
+    meanB = total(sb) / 64.0;
+    const __m256 ma = _mm256_set1_ps(removeMeans ? static_cast<float>(meanA) : 0.0f);
+    const __m256 mb = _mm256_set1_ps(removeMeans ? static_cast<float>(meanB) : 0.0f);
+    // a about its mean; b about its mean, each row twice so that the eight
+    // columns x + sx (mod 8), sx = 0..7, are one unaligned load
+    alignas(32) float ca[64];
+    alignas(32) float cb[8][16];
+    __m256 ea = _mm256_setzero_ps(), eb = _mm256_setzero_ps();
+    for (int y = 0; y < 8; ++y)
+    {
+        const __m256 va = _mm256_sub_ps(ra[y], ma);
+        const __m256 vb = _mm256_sub_ps(rb[y], mb);
+        ea = _mm256_fmadd_ps(va, va, ea);
+        eb = _mm256_fmadd_ps(vb, vb, eb);
+        _mm256_store_ps(ca + 8 * y, va);
+        _mm256_store_ps(cb[y], vb);
+        _mm256_store_ps(cb[y] + 8, vb);
+    }
+    energyA = total(ea);
+    energyB = total(eb);
+    __m256 r[8];
+    for (int sy = 0; sy < 8; ++sy) r[sy] = _mm256_setzero_ps();
+    for (int y = 0; y < 8; ++y)
+    {
+        for (int x = 0; x < 8; ++x)
+        {
+            const __m256 va = _mm256_broadcast_ss(ca + 8 * y + x);
+            for (int sy = 0; sy < 8; ++sy)
+            {
+                r[sy] = _mm256_fmadd_ps(va, _mm256_loadu_ps(cb[(y + sy) & 7] + x), r[sy]);
+            }
+        }
+    }
+    // lag (sx, sy) at (sx + 4, sy + 4) mod 8: swap the halves of each row
+    for (int sy = 0; sy < 8; ++sy)
+    {
+        _mm256_storeu_ps(plane + 8 * ((sy + 4) & 7), _mm256_permute2f128_ps(r[sy], r[sy], 1));
+    }
+}
+
+bool haveAvx2()
+{
+    static const bool have = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    return have;
+}
+#endif
+
 } // namespace
 
-FftCorrelator::FftCorrelator(int windowSize, Mode mode)
+FftCorrelator::FftCorrelator(int windowSize, Mode mode, bool allowDirect)
 :
     windowSize_(windowSize),
     planeSize_(mode == Mode::linear ? 2 * windowSize : windowSize),
     mode_(mode)
 {
+#ifdef GF_DIRECT8
+    direct_ = allowDirect && mode == Mode::circular && windowSize == 8 && haveAvx2();
+#else
+    (void)allowDirect;
+#endif
     if (windowSize < 4 || windowSize % 2 != 0)
     {
         throw Error
@@ -246,11 +372,19 @@ FftCorrelator::FftCorrelator(int windowSize, Mode mode)
 
 void FftCorrelator::prepare() const
 {
-    workspaceFor(planeSize_);
+    if (!direct_) workspaceFor(planeSize_);
 }
 
 void FftCorrelator::correlate(const float* a, const float* b, float* plane) const
 {
+#ifdef GF_DIRECT8
+    if (direct_)
+    {
+        double ma, mb, ea, eb;
+        directCircular8(a, 8, b, 8, plane, false, ma, mb, ea, eb);
+        return;
+    }
+#endif
     Workspace& ws = workspaceFor(planeSize_);
     loadWindow(ws, a, windowSize_, windowSize_);
     fftwf_execute_dft_r2c(ws.forward, ws.real, ws.specA);
@@ -265,18 +399,39 @@ FftCorrelator::Energies FftCorrelator::correlateRaw
     const float* a, int strideA, const float* b, int strideB, float* plane
 ) const
 {
+    Energies e;
+#ifdef GF_DIRECT8
+    if (direct_)
+    {
+        directCircular8(a, strideA, b, strideB, plane, true, e.meanA, e.meanB, e.energyA, e.energyB);
+        return e;
+    }
+#endif
     Workspace& ws = workspaceFor(planeSize_);
     const int W = windowSize_;
     const int P = ws.P;
     const double n = static_cast<double>(W) * W;
     const double norm = 1.0 / (static_cast<double>(P) * P);
     const bool linear = mode_ == Mode::linear;
-    Energies e;
 
+    // circular: the windows read in place, no copy (a contiguous window with the
+    // plan of the workspace, windows of one image with a plan for its rows)
+    fftwf_plan inPlace = nullptr;
+    if (!linear && strideA == strideB && planAligned(a) && planAligned(b))
+    {
+        inPlace = strideA == W ? ws.forward : ws.inPlaceFor(strideA);
+    }
     auto transform = [&](const float* w, int stride, fftwf_complex* spec, double& mean)
     {
-        loadWindow(ws, w, W, stride, linear);
-        fftwf_execute_dft_r2c(ws.forward, ws.real, spec);
+        if (inPlace)
+        {
+            fftwf_execute_dft_r2c(inPlace, const_cast<float*>(w), spec);
+        }
+        else
+        {
+            loadWindow(ws, w, W, stride, linear);
+            fftwf_execute_dft_r2c(ws.forward, ws.real, spec);
+        }
         if (!linear)
         {
             mean = spec[0][0] / n;

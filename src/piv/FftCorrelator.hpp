@@ -11,7 +11,12 @@ Description
 
     The plane is P x P, row-major, zero displacement at index (P/2, P/2).
     Plans are made once per plane size and per thread (FFTW's planner is
-    serialised by a mutex; execution is thread-safe), and reused.
+    serialised by a mutex; execution is thread-safe), and reused. Windows
+    read in place from an image (correlateRaw, circular) are transformed
+    there, with a plan for the image's row length, without a copy. The 8 px
+    circular correlation is computed directly instead (AVX2, 8 lags at a
+    time; faster than three 8 x 8 transforms), unless allowDirect is false or
+    the processor has no AVX2.
 
 Usage
     gf::FftCorrelator corr(32, gf::FftCorrelator::Mode::circular);
@@ -31,7 +36,10 @@ class FftCorrelator
 public:
     enum class Mode { circular, linear };
 
-    FftCorrelator(int windowSize, Mode mode = Mode::circular);
+    //- allowDirect: an 8 px circular correlation is computed directly (AVX2,
+    //  when the processor has it), which is faster than the transforms; the
+    //  same plane within float rounding. false: always the transforms.
+    FftCorrelator(int windowSize, Mode mode = Mode::circular, bool allowDirect = true);
 
     int windowSize() const { return windowSize_; }
     int planeSize() const { return planeSize_; }
@@ -62,6 +70,7 @@ private:
     int windowSize_;
     int planeSize_;
     Mode mode_;
+    bool direct_ = false;
 };
 
 } // namespace gf

@@ -14,6 +14,10 @@ Description
 #ifdef __SSE2__
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define GF_SPLINE_AVX2 1
+#endif
 
 namespace gf
 {
@@ -191,6 +195,95 @@ inline float spline(const PivImage& c, float x, float y)
     return sum;
 }
 
+#ifdef GF_SPLINE_AVX2
+//- splineRow's four-pixel runs (below) eight pixels at a time, for processors
+//  with AVX2 (selected at run time). AVX2 without FMA: the same operations in
+//  the same order as spline(), so the same floats. Returns the first pixel not
+//  done (the rest of the row goes to the four-pixel and scalar loops).
+__attribute__((target("avx2")))
+int splineRowAvx2
+(
+    const PivImage& c, int y, const float* du, const float* dv, float f, float* out
+)
+{
+    const int w = c.width(), h = c.height();
+    int x = 0;
+    const __m256 zero = _mm256_setzero_ps();
+    const __m256 xMax = _mm256_set1_ps(static_cast<float>(w - 1));
+    const __m256 yMax = _mm256_set1_ps(static_cast<float>(h - 1));
+    const __m256 vf = _mm256_set1_ps(f);
+    const __m256 vy = _mm256_set1_ps(static_cast<float>(y));
+    const __m256 sixth = _mm256_set1_ps(1.0f / 6.0f);
+    const __m256 one = _mm256_set1_ps(1.0f), three = _mm256_set1_ps(3.0f);
+    const __m256 four = _mm256_set1_ps(4.0f), six = _mm256_set1_ps(6.0f);
+    const __m256 minusThree = _mm256_set1_ps(-3.0f);
+    const __m256i lane = _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0);
+    for (; x + 8 <= w; x += 8)
+    {
+        const __m256 xs = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(x), lane));
+        __m256 sx = _mm256_add_ps(xs, _mm256_mul_ps(vf, _mm256_loadu_ps(du + x)));
+        __m256 sy = _mm256_add_ps(vy, _mm256_mul_ps(vf, _mm256_loadu_ps(dv + x)));
+        sx = _mm256_min_ps(_mm256_max_ps(sx, zero), xMax);
+        sy = _mm256_min_ps(_mm256_max_ps(sy, zero), yMax);
+        const __m256i ix = _mm256_cvttps_epi32(sx), iy = _mm256_cvttps_epi32(sy);
+        const int x0 = _mm_cvtsi128_si32(_mm256_castsi256_si128(ix));
+        const int y0 = _mm_cvtsi128_si32(_mm256_castsi256_si128(iy));
+        const __m256i sameRun = _mm256_and_si256
+        (
+            _mm256_cmpeq_epi32(ix, _mm256_add_epi32(_mm256_set1_epi32(x0), lane)),
+            _mm256_cmpeq_epi32(iy, _mm256_set1_epi32(y0))
+        );
+        if (_mm256_movemask_epi8(sameRun) != -1 || x0 < 1 || y0 < 1 || x0 + 9 >= w || y0 + 2 >= h)
+        {
+            for (int k = 0; k < 8; ++k) out[x + k] = spline(c, x + k + f * du[x + k], y + f * dv[x + k]);
+            continue;
+        }
+        __m256 wx[4], wy[4];
+        for (int d = 0; d < 2; ++d)
+        {
+            const __m256 t = d == 0 ? _mm256_sub_ps(sx, _mm256_cvtepi32_ps(ix)) : _mm256_sub_ps(sy, _mm256_cvtepi32_ps(iy));
+            __m256* wt = d == 0 ? wx : wy;
+            const __m256 t2 = _mm256_mul_ps(t, t), t3 = _mm256_mul_ps(t2, t), u = _mm256_sub_ps(one, t);
+            wt[0] = _mm256_mul_ps(_mm256_mul_ps(_mm256_mul_ps(u, u), u), sixth);
+            wt[1] = _mm256_mul_ps(_mm256_add_ps(_mm256_sub_ps(_mm256_mul_ps(three, t3), _mm256_mul_ps(six, t2)), four), sixth);
+            wt[2] = _mm256_mul_ps
+            (
+                _mm256_add_ps
+                (
+                    _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(minusThree, t3), _mm256_mul_ps(three, t2)), _mm256_mul_ps(three, t)),
+                    one
+                ),
+                sixth
+            );
+            wt[3] = _mm256_mul_ps(t3, sixth);
+        }
+        const float* r = c.row(y0 - 1) + (x0 - 1);
+        __m256 sum = zero;
+        for (int m = 0; m < 4; ++m, r += w)
+        {
+            const __m256 row = _mm256_add_ps
+            (
+                _mm256_add_ps
+                (
+                    _mm256_add_ps(_mm256_mul_ps(wx[0], _mm256_loadu_ps(r)), _mm256_mul_ps(wx[1], _mm256_loadu_ps(r + 1))),
+                    _mm256_mul_ps(wx[2], _mm256_loadu_ps(r + 2))
+                ),
+                _mm256_mul_ps(wx[3], _mm256_loadu_ps(r + 3))
+            );
+            sum = _mm256_add_ps(sum, _mm256_mul_ps(wy[m], row));
+        }
+        _mm256_storeu_ps(out + x, sum);
+    }
+    return x;
+}
+
+bool haveAvx2()
+{
+    static const bool have = __builtin_cpu_supports("avx2");
+    return have;
+}
+#endif
+
 //- A row of spline samples: out[x] = spline(c, x + f du[x], y + f dv[x]).
 //  Four pixels at a time where their 4x4 neighbourhoods are the same rows and
 //  consecutive columns (the predictor is smooth, so that is almost everywhere;
@@ -204,6 +297,9 @@ void splineRow
 {
     const int w = c.width(), h = c.height();
     int x = 0;
+#ifdef GF_SPLINE_AVX2
+    if (haveAvx2()) x = splineRowAvx2(c, y, du, dv, f, out);
+#endif
 #ifdef __SSE2__
     const __m128 zero = _mm_setzero_ps();
     const __m128 xMax = _mm_set1_ps(static_cast<float>(w - 1));

@@ -143,6 +143,54 @@ TEST(PivCorrelator, RawWindowsInPlaceMatchMeanRemovedWindows)
     }
 }
 
+TEST(PivCorrelator, InPlaceAndDirectPlanesMatchTheTransformsOfCopies)
+{
+    // correlateRaw transforms windows in place (aligned ones, a plan for the
+    // image's row length) or copies them, and computes the 8 px circular
+    // correlation directly: all the same plane as the transforms of
+    // mean-removed copies, within float rounding
+    const int stride = 72;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(0.2f, 1.0f);
+    for (int W : {8, 16, 32})
+    {
+        std::vector<float> imgA(stride * W), imgB(stride * W);
+        for (auto& v : imgA) v = u(rng);
+        for (auto& v : imgB) v = u(rng);
+        const FftCorrelator reference(W, FftCorrelator::Mode::circular, false);
+        const FftCorrelator corr(W);
+        for (int x0 : {4, 5, 36})
+        {
+            std::vector<float> a(W * W), b(W * W);
+            for (int y = 0; y < W; ++y)
+                for (int x = 0; x < W; ++x)
+                {
+                    a[y * W + x] = imgA[y * stride + x0 + x];
+                    b[y * W + x] = imgB[y * stride + x0 + x];
+                }
+            double ma = 0, mb = 0;
+            for (int k = 0; k < W * W; ++k) { ma += a[k]; mb += b[k]; }
+            ma /= W * W; mb /= W * W;
+            double ea = 0, eb = 0;
+            for (int k = 0; k < W * W; ++k) { a[k] -= ma; b[k] -= mb; ea += a[k] * a[k]; eb += b[k] * b[k]; }
+            std::vector<float> p1(W * W), p2(W * W), p3(W * W);
+            reference.correlate(a.data(), b.data(), p1.data());
+            const FftCorrelator::Energies e =
+                corr.correlateRaw(imgA.data() + x0, stride, imgB.data() + x0, stride, p2.data());
+            corr.correlate(a.data(), b.data(), p3.data());
+            EXPECT_NEAR(e.meanA, ma, 1e-6);
+            EXPECT_NEAR(e.meanB, mb, 1e-6);
+            EXPECT_NEAR(e.energyA, ea, 1e-4 * ea);
+            EXPECT_NEAR(e.energyB, eb, 1e-4 * eb);
+            for (int k = 0; k < W * W; ++k)
+            {
+                ASSERT_NEAR(p1[k], p2[k], 1e-4) << "W " << W << " x0 " << x0 << " cell " << k;
+                ASSERT_NEAR(p1[k], p3[k], 1e-4) << "W " << W << " x0 " << x0 << " cell " << k;
+            }
+        }
+    }
+}
+
 TEST(PivCorrelator, LinearModeIsZeroPaddedAndFindsShift)
 {
     const int W = 16;

@@ -10,12 +10,13 @@
 #                         friction and rolling resistance hidden give "ambiguous" (their
 #                         signatures are parallel in this narrow chute), with the truth one of
 #                         the pair.
-# hiddenEffectDem.ci is labelled long since the wall fix of demChuteFoam (8ca157f, walls no
-# longer re-damped at every LAMMPS init): on a fresh clone its pivSpatialAveraging case came out
-# "ambiguous: rollingResistance or sidewallFriction" (velocity gap χ² 154 between the measured
-# seed 2003 and the model, against the calibrated modelNoise 15 made with the old solver); the
-# null case still gave "none". The model noise must be recalibrated on the fixed solver
-# (docs/findMissingEffect.md) before it returns to CI.
+# hiddenEffectDem.ci is labelled long since the wall fix of demChuteFoam (8ca157f): its
+# pivSpatialAveraging case comes out "ambiguous: rollingResistance or sidewallFriction", also with
+# modelNoise recalibrated on the fixed solver (36, cases/hiddenEffect/calibrateModelNoise; 149 s
+# wall on 2026-12-13): the measured seed 2003 flows 20-35 % slower than the model seed 1001 (the
+# runs are sampled while still accelerating, at 0.3 and 0.5 s), a gap of friction shape that no
+# m removes (docs/findMissingEffect.md); the null case gives "none". hiddenEffectDem.full: the
+# friction pair ambiguous (passes), PIV averaging as in .ci (fails), none (passes), 118 s wall.
 set(studyDir ${CMAKE_BINARY_DIR}/testTmp/validation/hiddenEffectDem)
 add_test(NAME hiddenEffectDem.ci
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runStudies.sh ${PROJECT_SOURCE_DIR}/cases/hiddenEffect

@@ -12,16 +12,72 @@ Description
     The transforms read an input that stays in the cache, which is the best
     case: pivFoam has to bring its windows from the images.
 
+    8 px windows: pivFoam correlates them directly (AVX2) instead of through
+    the transforms, as that is faster; the floor of that pass is then the
+    bare direct correlation (the 512 multiply-adds of the 64 lags, input in
+    the cache, no means or energies), when it is faster than the transforms
+    on this processor. Both are printed.
+
 Usage
     fftFloor 2048 1152 64 32 16 8              # OMP_NUM_THREADS threads
 \*---------------------------------------------------------------------------*/
 #include <fftw3.h>
+#include <immintrin.h>
 #include <omp.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <vector>
+
+//- The arithmetic of pivFoam's 8 x 8 direct circular correlation
+//  (FftCorrelator.cpp, directCircular8) without its preparation
+__attribute__((target("avx2,fma")))
+void direct8(const float* ca, const float (*cb)[16], float* plane)
+{
+    __m256 r[8];
+    for (int sy = 0; sy < 8; ++sy) r[sy] = _mm256_setzero_ps();
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x)
+        {
+            const __m256 va = _mm256_broadcast_ss(ca + 8 * y + x);
+            for (int sy = 0; sy < 8; ++sy)
+                r[sy] = _mm256_fmadd_ps(va, _mm256_loadu_ps(cb[(y + sy) & 7] + x), r[sy]);
+        }
+    for (int sy = 0; sy < 8; ++sy)
+        _mm256_storeu_ps(plane + 8 * ((sy + 4) & 7), _mm256_permute2f128_ps(r[sy], r[sy], 1));
+}
+
+//- Best of 3, CPU and wall seconds, of the direct 8 x 8 correlation of `windows` windows
+void timeDirect8(long windows, double& bestCpu, double& bestWall)
+{
+    bestCpu = bestWall = 1e30;
+    for (int repeat = 0; repeat < 3; ++repeat)
+    {
+        const std::clock_t c0 = std::clock();
+        const double w0 = omp_get_wtime();
+        #pragma omp parallel
+        {
+            alignas(32) float ca[64], cb[8][16], plane[64];
+            for (int k = 0; k < 64; ++k) ca[k] = static_cast<float>(k % 7) - 3.0f;
+            for (int y = 0; y < 8; ++y)
+                for (int x = 0; x < 16; ++x) cb[y][x] = static_cast<float>((y * 8 + x % 8) % 5) - 2.0f;
+            float sink = 0.0f;
+            #pragma omp for schedule(static)
+            for (long w = 0; w < windows; ++w)
+            {
+                direct8(ca, cb, plane);
+                sink += plane[w & 63];
+                ca[w & 63] += 1e-7f;   // keep the compiler from hoisting the work
+            }
+            if (sink == 12345.0f) std::printf(" ");
+        }
+        const double wall = omp_get_wtime() - w0;
+        const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+        if (cpu < bestCpu) bestCpu = cpu;
+        if (wall < bestWall) bestWall = wall;
+    }
+}
 
 int main(int argc, char** argv)
 {
@@ -69,6 +125,18 @@ int main(int argc, char** argv)
             if (wall < bestWall) bestWall = wall;
         }
         std::printf("window %3d: %7ld windows, %.4f s CPU, %.4f s wall\n", N, windows, bestCpu, bestWall);
+        if (N == 8 && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+        {
+            double directCpu, directWall;
+            timeDirect8(windows, directCpu, directWall);
+            std::printf("window   8 direct: %7ld windows, %.4f s CPU, %.4f s wall%s\n", windows, directCpu,
+                        directWall, directCpu < bestCpu ? " (faster: the floor of this pass)" : "");
+            if (directCpu < bestCpu)
+            {
+                bestCpu = directCpu;
+                bestWall = directWall;
+            }
+        }
         totalCpu += bestCpu;
         totalWall += bestWall;
         for (int t = 0; t < threads; ++t)

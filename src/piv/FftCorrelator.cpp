@@ -370,9 +370,11 @@ FftCorrelator::FftCorrelator(int windowSize, Mode mode, bool allowDirect)
     }
 }
 
-void FftCorrelator::prepare() const
+void FftCorrelator::prepare(int rowLength) const
 {
-    if (!direct_) workspaceFor(planeSize_);
+    if (direct_) return;
+    Workspace& ws = workspaceFor(planeSize_);
+    if (rowLength > 0 && rowLength != windowSize_ && mode_ == Mode::circular) ws.inPlaceFor(rowLength);
 }
 
 void FftCorrelator::correlate(const float* a, const float* b, float* plane) const

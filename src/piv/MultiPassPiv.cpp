@@ -59,7 +59,7 @@ VectorField MultiPassPiv::correlatePass
     {
         std::vector<float> wa(static_cast<std::size_t>(W) * W), wb(wa.size());
         std::vector<float> plane(static_cast<std::size_t>(P) * P);
-        correlator.prepare();
+        correlator.prepare(a.width());
 
         #pragma omp for schedule(static)
         for (long k = 0; k < n; ++k)
@@ -147,13 +147,13 @@ VectorField MultiPassPiv::correlatePass
     return field;
 }
 
-void MultiPassPiv::planTransforms() const
+void MultiPassPiv::planTransforms(int imageWidth) const
 {
     for (int windowSize : settings_.windowSizes)
     {
         const FftCorrelator correlator(windowSize, settings_.correlation);
         #pragma omp parallel
-        correlator.prepare();
+        correlator.prepare(imageWidth);
     }
 }
 

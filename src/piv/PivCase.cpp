@@ -452,7 +452,7 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             if (vs.computed == 0)
             {
                 const auto planStart = Clock::now();
-                piv.planTransforms();
+                piv.planTransforms(a.width());
                 vs.planSeconds = since(planStart);
             }
             const auto pivStart = Clock::now();

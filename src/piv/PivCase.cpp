@@ -66,10 +66,28 @@ double largestValidDisplacement(const VectorField& f)
     return largest;
 }
 
-//- The smallest even window [px] at least 4x a displacement [px]
-int quarterRuleWindow(double displacement)
+//- A pair of frames as read (for the masks) and as correlated
+struct FramePair
 {
-    return 2 * static_cast<int>(std::ceil(2.0 * displacement - 1e-9));
+    std::array<cv::Mat, 2> raw;
+    std::array<PivImage, 2> image;
+};
+
+//- quarterRule adapt: the largest valid displacement [px] the chain with
+//  `settings` measures on the probe pairs
+double probeDisplacement
+(
+    const PivSettings& settings, const std::vector<FramePair>& probes, const PivMaskBuilder& masks
+)
+{
+    MultiPassPiv piv(settings);
+    double largest = 0.0;
+    for (const FramePair& p : probes)
+    {
+        const PivMask mask = masks.build(p.raw[0], p.raw[1]);
+        largest = std::max(largest, largestValidDisplacement(piv.process(p.image[0], p.image[1], mask)));
+    }
+    return largest;
 }
 
 std::string str(double v, int digits = 4)
@@ -356,44 +374,30 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
         // largest displacement the chain measures with it (paper §2.4)
         if (quarterRule == "adapt" && !allPairs.empty())
         {
-            const std::size_t probes = std::min<std::size_t>(quarterRuleProbes, allPairs.size());
-            std::vector<std::array<cv::Mat, 2>> raws(probes);
-            std::vector<std::array<PivImage, 2>> images(probes);
-            for (std::size_t p = 0; p < probes; ++p)
+            const std::size_t count = std::min<std::size_t>(quarterRuleProbes, allPairs.size());
+            std::vector<FramePair> probes(count);
+            for (std::size_t p = 0; p < count; ++p)
             {
-                const auto& [ia, ib] = allPairs[probes > 1 ? p * (allPairs.size() - 1) / (probes - 1) : 0];
-                loadImage(ia, raws[p][0], images[p][0]);
-                loadImage(ib, raws[p][1], images[p][1]);
+                const auto& [ia, ib] = allPairs[count > 1 ? p * (allPairs.size() - 1) / (count - 1) : 0];
+                loadImage(ia, probes[p].raw[0], probes[p].image[0]);
+                loadImage(ib, probes[p].raw[1], probes[p].image[1]);
             }
             const int configured = settings.windowSizes[0];
-            const int limit = std::min(images[0][0].width(), images[0][0].height());
+            const int width = probes[0].image[0].width(), height = probes[0].image[0].height();
             for (int round = 0; round < 8; ++round)
             {
-                MultiPassPiv probe(settings);
-                double largest = 0.0;
-                for (std::size_t p = 0; p < probes; ++p)
-                {
-                    largest = std::max
-                    (
-                        largest,
-                        largestValidDisplacement
-                        (
-                            probe.process(images[p][0], images[p][1], masks.build(raws[p][0], raws[p][1]))
-                        )
-                    );
-                }
+                const double largest = probeDisplacement(settings, probes, masks);
                 vs.probeDisplacement = largest;
-                const int needed = quarterRuleWindow(largest);
+                const int needed = PivSettings::evenAtLeast(4.0 * largest);
                 if (needed <= settings.windowSizes[0]) break;
-                if (needed > limit)
+                if (needed > std::min(width, height))
                 {
                     throw pivDict.error
                     (
-                        "quarterRule adapt, view " + view + ": the largest displacement, " + str(largest, 3) + " px per "
-                        "frame, needs a first window of " + std::to_string(needed) + " px (4x), larger "
-                        "than the " + std::to_string(images[0][0].width()) + " x "
-                      + std::to_string(images[0][0].height()) + " px images: use a higher frame rate "
-                        "or a coarser pixel size", "quarterRule"
+                        "quarterRule adapt, view " + view + ": the largest displacement, " + str(largest, 3)
+                      + " px per frame, needs a first window of " + std::to_string(needed) + " px (4x), "
+                        "larger than the " + std::to_string(width) + " x " + std::to_string(height)
+                      + " px images: use a higher frame rate or a coarser pixel size", "quarterRule"
                     );
                 }
                 settings.enlargeFirstWindow(needed);

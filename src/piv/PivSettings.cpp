@@ -7,6 +7,7 @@ Description
 #include "caseDict/Error.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace gf
@@ -67,14 +68,19 @@ void PivSettings::check(int width, int height) const
     }
 }
 
+int PivSettings::evenAtLeast(double px)
+{
+    return 2 * static_cast<int>(std::ceil(0.5 * px - 1e-9));
+}
+
+
 void PivSettings::enlargeFirstWindow(int first)
 {
     if (windowSizes.empty()) return;
     windowSizes[0] = std::max(windowSizes[0], first);
     for (std::size_t p = 1; p + 2 < windowSizes.size(); ++p)
     {
-        const int half = 2 * ((windowSizes[p - 1] / 2 + 1) / 2);
-        windowSizes[p] = std::max(windowSizes[p], half);
+        windowSizes[p] = std::max(windowSizes[p], evenAtLeast(0.5 * windowSizes[p - 1]));
     }
 }
 

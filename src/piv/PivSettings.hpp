@@ -71,6 +71,9 @@ struct PivSettings
     //  (4 2 1 0.5) d43 = 88/44/22/10 px with first 140 -> 140/70/22/10.
     void enlargeFirstWindow(int first);
 
+    //- The smallest even window [px] not below `px` (windows are even)
+    static int evenAtLeast(double px);
+
     //- From a pivDict; window sizes in [px] or [d43] (needs d43 and pixelSize)
     static PivSettings read(const Dictionary& pivDict, double pixelSize, double d43);
 };

@@ -67,6 +67,11 @@ TEST(PivSettings, EnlargeFirstWindowKeepsTheLastTwoPasses)
     s.enlargeFirstWindow(36);
     EXPECT_EQ(s.windowSizes, (std::vector<int>{36}));
     EXPECT_NO_THROW(s.check());
+    // the even window at least a size: 4x a displacement of 8.6 px -> 36, of 9 px -> 36 exactly
+    EXPECT_EQ(PivSettings::evenAtLeast(34.4), 36);
+    EXPECT_EQ(PivSettings::evenAtLeast(36.0), 36);
+    EXPECT_EQ(PivSettings::evenAtLeast(36.1), 38);
+    EXPECT_EQ(PivSettings::evenAtLeast(71.0), 72);
 }
 
 TEST(PivSettingsRead, ChoicesAndValidation)

@@ -23,20 +23,32 @@ constexpr double defaultSmoothingTime = 0.05;   // s: a few frames of 1800 Hz fo
 } // namespace
 
 
+Dictionary BulkingModels::bulkingDict(const CaseTree& tree)
+{
+    if (!tree.has("system/postProcessDict")) return Dictionary();
+    return tree.readDict("system/postProcessDict").subOrEmptyDict("bulking");
+}
+
+
+double BulkingModels::flowD43(const CaseTree& geometry, Dictionary& bulking)
+{
+    double d43 = 0.0;
+    if (geometry.has("dem/chuteGeometry"))
+    {
+        d43 = geometry.readDict("dem/chuteGeometry").lookup<double>("flowD43", "m");
+    }
+    if (bulking.found("d43")) d43 = bulking.lookup<double>("d43", "m");
+    if (d43 > 0.0) bulking.setD43(d43);
+    return d43;
+}
+
+
 BulkingModels::BulkingModels(const CaseTree& tree, const fs::path& zonesFile)
 :
     tree_(tree)
 {
-    Dictionary postProcess;
-    if (tree.has("system/postProcessDict")) postProcess = tree.readDict("system/postProcessDict");
-    bulking_ = postProcess.subOrEmptyDict("bulking");
-
-    if (tree.has("dem/chuteGeometry"))
-    {
-        d43_ = Dictionary::read((tree.dem() / "chuteGeometry").string()).lookup<double>("flowD43", "m");
-    }
-    if (bulking_.found("d43")) d43_ = bulking_.lookup<double>("d43", "m");
-    if (d43_ > 0.0) bulking_.setD43(d43_);
+    bulking_ = bulkingDict(tree);
+    d43_ = flowD43(tree, bulking_);
 
     models_ = bulking_.found("models") ? bulking_.lookup<std::vector<std::string>>("models")
                                        : ErosionLaw::names();

@@ -54,6 +54,12 @@ public:
     //- `zonesFile` empty: postProcessing/trackBoundary/zones.dat
     explicit BulkingModels(const CaseTree& tree, const fs::path& zonesFile = {});
 
+    //- The `bulking` sub-dictionary of a case's system/postProcessDict (empty when absent)
+    static Dictionary bulkingDict(const CaseTree& tree);
+    //- The flow d43 [m]: `d43` of `bulking`, else flowD43 of `geometry`'s
+    //  dem/chuteGeometry, else 0; when found, set in `bulking` for its [d43] units
+    static double flowD43(const CaseTree& geometry, Dictionary& bulking);
+
     const FlowSeries& series() const { return series_; }
     const std::vector<std::string>& models() const { return models_; }
     fs::path outputDir() const { return tree_.postProcessing("bulkingModels"); }

@@ -59,16 +59,8 @@ BulkingCase::BulkingCase
     if (modelDict.found("law")) law_ = modelDict.lookupChoice("law", ErosionLaw::names());
 
     // the law's coefficients and the d43: where bulkingModels takes them
-    if (modelCase.has("system/postProcessDict"))
-    {
-        bulking_ = modelCase.readDict("system/postProcessDict").subOrEmptyDict("bulking");
-    }
-    if (measuredCase.has("dem/chuteGeometry"))
-    {
-        d43_ = measuredCase.readDict("dem/chuteGeometry").lookup<double>("flowD43", "m");
-    }
-    if (bulking_.found("d43")) d43_ = bulking_.lookup<double>("d43", "m");
-    if (d43_ > 0.0) bulking_.setD43(d43_);
+    bulking_ = BulkingModels::bulkingDict(modelCase);
+    d43_ = BulkingModels::flowD43(measuredCase, bulking_);
 
     // the views: trackBoundary's zones.dat, each read as bulkingModels reads it
     const auto names = measuredDict.lookup<std::vector<std::string>>("views");

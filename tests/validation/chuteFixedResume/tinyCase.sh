@@ -5,9 +5,9 @@
 #   extra edits. Needs $src and gfDictionary on PATH.
 makeCase()
 {
-    mkdir -p "$1" && cp -r "$src/constant" "$src/system" "$1"/ || exit 1
     local dir=$1
     shift
+    mkdir -p "$dir" && cp -r "$src/constant" "$src/system" "$dir"/ || exit 1
     local edits=(
         constant/chuteProperties sizes/small/length "5 [d43]"
         constant/chuteProperties sizes/small/width "5 [d43]"

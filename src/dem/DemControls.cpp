@@ -120,6 +120,15 @@ DemControls DemControls::fromDicts
     }
     c.steady.stoppedVelocity = positive(s, "stoppedVelocity",
                                         s.lookupOrDefault<double>("stoppedVelocity", "m/s", 0.01));
+    c.steady.earliestTime = positive(s, "earliestTime",
+                                     s.lookupOrDefault<double>("earliestTime", "s", 0.0), true);
+    if (c.steady.earliestTime >= c.endTime)
+    {
+        std::ostringstream msg;
+        msg << "'earliestTime' " << c.steady.earliestTime << " s is not before endTime "
+            << c.endTime << " s of system/controlDict: the flow could never be steady";
+        throw s.error(msg.str(), "earliestTime");
+    }
     const double statsPeriod = c.framesPerStatsSample*framePeriod;
     if (c.steady.interval < 4*statsPeriod)
     {

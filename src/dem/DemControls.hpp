@@ -28,6 +28,7 @@ Description
     steadyState/trendTolerance  | change of the fitted mean velocity over the window | no | 0.05 |
     steadyState/intervals       | consecutive intervals compared         | no       | 3       |
     steadyState/stoppedVelocity | below this the flow counts as stopped  | no       | 0.01    | m/s
+    steadyState/earliestTime    | no window ending before this is steady | no       | 0       | s
 
 Usage
     gf::DemControls c = gf::DemControls::fromDicts(controlDict, demDict, material);
@@ -52,6 +53,7 @@ struct SteadyStateCriteria
     double trendTolerance = 0.05;
     int intervals = 3;
     double stoppedVelocity = 0.01;
+    double earliestTime = 0;         // s after the tilt: no interval ending earlier is steady
 };
 
 class DemControls

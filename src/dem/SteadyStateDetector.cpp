@@ -88,6 +88,11 @@ bool SteadyStateDetector::steady() const
     {
         return false;
     }
+    // intervals end on whole frames: a tolerance of a microsecond on the interval's end
+    if (intervals_.back().endTime < criteria_.earliestTime - 1e-6)
+    {
+        return false;
+    }
     const std::vector<double> c = lastChanges();
     return c[0] < criteria_.tolerance && c[1] < criteria_.stdTolerance
         && c[2] < criteria_.heightTolerance && trend() < criteria_.trendTolerance;

@@ -7,7 +7,9 @@ Description
     test pairwise, so the detector also fits a line to the mean velocity of the
     last `intervals` intervals and requires the fitted change over the window
     to stay below trendTolerance. A flow whose mean velocity falls below
-    stoppedVelocity for two intervals is reported as stopped.
+    stoppedVelocity for two intervals is reported as stopped. With earliestTime
+    set, no window whose last interval ends before it is steady (a model that
+    must be sampled at a fixed time after the tilt, whatever its seed).
 
 Usage
     gf::SteadyStateDetector detector(controls.steady);

@@ -159,6 +159,9 @@ TEST(DemControls, badRunControlNamesFileAndKeyword)
     expectErrorMatching([] { setup("", "", "sampleDuration 5 [s];"); }, "controlDict.*sampleDuration");
     expectErrorMatching([] { setup("", "steadyState { tolerance -1; }"); }, "demDict.*tolerance");
     expectErrorMatching([] { setup("", "fillFraction 0.6;"); }, "demDict.*fillFraction");
+    expectErrorMatching([] { setup("", "steadyState { earliestTime 3 [s]; }"); },
+                        "demDict.*earliestTime.*endTime");
+    EXPECT_DOUBLE_EQ(setup("", "steadyState { earliestTime 2 [s]; }").controls.steady.earliestTime, 2.0);
 }
 
 TEST(ChutePacking, baseLayerAndFlowGrainsWithoutOverlap)

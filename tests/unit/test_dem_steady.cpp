@@ -32,6 +32,20 @@ TEST(SteadyStateDetector, steadyAfterConsecutiveQuietIntervals)
     EXPECT_TRUE(d.steady()) << d.report();
 }
 
+TEST(SteadyStateDetector, noWindowEndingBeforeEarliestTimeIsSteady)
+{
+    gf::SteadyStateCriteria c;
+    c.earliestTime = 1.5;
+    gf::SteadyStateDetector d(c);
+    for (int i = 1; i <= 5; ++i)
+    {
+        d.add(interval(0.25*i, 1.0));              // steady from 0.75 s on by the other tests
+        EXPECT_FALSE(d.steady()) << "t = " << 0.25*i;
+    }
+    d.add(interval(1.5, 1.0));
+    EXPECT_TRUE(d.steady()) << d.report();
+}
+
 TEST(SteadyStateDetector, slowRampPassesPairwiseButFailsTheTrend)
 {
     gf::SteadyStateDetector d(gf::SteadyStateCriteria{});

@@ -8,6 +8,7 @@ Description
 #include "caseDict/Error.hpp"
 #include "caseTree/DatWriter.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <iomanip>
@@ -39,6 +40,15 @@ std::string changesText(const ParameterValues& values)
     s << std::setprecision(17);
     for (const auto& [key, value] : values) s << "\"" << key << "\" " << value << ";\n";
     return s.str();
+}
+
+//- Whether `name` (a file or folder at the top of a case) is one of its inputs: constant/,
+//  system/ and the top-level files but its logs (what copyCase copies)
+bool isInput(const fs::directory_entry& item)
+{
+    const std::string name = item.path().filename().string();
+    return item.is_directory() ? (name == "constant" || name == "system")
+                               : item.is_regular_file() && name.rfind("log.", 0) != 0;
 }
 
 fs::path projectDirAbove(const fs::path& start)
@@ -119,11 +129,8 @@ void CaseModel::copyCase
     fs::create_directories(target);
     for (const auto& item : fs::directory_iterator(source))
     {
-        // the inputs of a case: constant/, system/ and the top-level files but its logs
+        if (!isInput(item)) continue;
         const std::string name = item.path().filename().string();
-        const bool inputs = item.is_directory() ? (name == "constant" || name == "system")
-                                                : name.rfind("log.", 0) != 0;
-        if (!inputs) continue;
         fs::copy(item.path(), target / name,
                  fs::copy_options::recursive | fs::copy_options::overwrite_existing);
     }
@@ -141,23 +148,63 @@ void CaseModel::copyCase
 }
 
 
+std::string CaseModel::inputsText(const fs::path& modelCase)
+{
+    std::vector<fs::path> files;
+    for (const auto& item : fs::directory_iterator(modelCase))
+    {
+        if (!isInput(item)) continue;
+        if (item.is_regular_file())
+        {
+            files.push_back(item.path());
+            continue;
+        }
+        for (const auto& f : fs::recursive_directory_iterator(item.path()))
+        {
+            if (f.is_regular_file()) files.push_back(f.path());
+        }
+    }
+    std::sort(files.begin(), files.end());
+    std::string text;
+    for (const fs::path& f : files)
+    {
+        const std::string body = readTextFile(f);
+        text += "==> " + fs::relative(f, modelCase).generic_string() + " ("
+              + std::to_string(body.size()) + " bytes) <==\n" + body + "\n";
+    }
+    return text;
+}
+
+
 ChuteObservables CaseModel::evaluate(const ParameterValues& values)
 {
     const std::string changes = changesText(values);
+    // the model case's own inputs when the run was made: a run of an edited model case is
+    // stale, whatever its changes
+    const std::string inputs = inputsText(modelCase_);
     int next = 0;
     if (fs::exists(runs_))
     {
-        for (const auto& item : fs::directory_iterator(runs_))
+        std::vector<fs::path> dirs;
+        for (const auto& item : fs::directory_iterator(runs_)) dirs.push_back(item.path());
+        std::sort(dirs.begin(), dirs.end());
+        for (const fs::path& dir : dirs)
         {
-            const fs::path dir = item.path();
             next = std::max(next, std::atoi(dir.filename().string().c_str()) + 1);
-            if (fs::exists(dir / "changes") && finished(dir)
-             && readTextFile(dir / "changes") == changes)
+            if (!fs::exists(dir / "changes") || !finished(dir)
+             || readTextFile(dir / "changes") != changes)
             {
-                ++reused_;
-                if (log) log("run " + dir.filename().string() + " reused");
-                return read(dir);
+                continue;
             }
+            if (!fs::exists(dir / "modelInputs") || readTextFile(dir / "modelInputs") != inputs)
+            {
+                if (log) log("run " + dir.filename().string() + " not reused: the model case's"
+                             " inputs changed since it was made (its modelInputs)");
+                continue;
+            }
+            ++reused_;
+            if (log) log("run " + dir.filename().string() + " reused");
+            return read(dir);
         }
     }
     std::ostringstream name;
@@ -166,6 +213,7 @@ ChuteObservables CaseModel::evaluate(const ParameterValues& values)
     fs::remove_all(dir);
     copyCase(modelCase_, dir, values);
     atomicWriteText(dir / "changes", changes);
+    atomicWriteText(dir / "modelInputs", inputs);
 
     std::string env;
     if (!std::getenv("GF_PROJECT_DIR"))

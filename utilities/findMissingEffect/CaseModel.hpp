@@ -6,7 +6,10 @@ Description
     entries written into it (source-preserving edits) and listed in its file
     `changes`, run by its own Allrun; the observables are read back from its
     profiles table. A run whose `changes` match and whose table exists is
-    reused, so nothing is rerun needlessly and an interrupted study resumes.
+    reused, so nothing is rerun needlessly and an interrupted study resumes;
+    but only while the model case's own inputs (constant/, system/, its
+    top-level files, kept with each run as `modelInputs`) are what they were
+    when the run was made: after an edit of the model case, its runs are redone.
     A model measured through several views (the DEM chain: SV1, SV2) lists
     one table per view; its observables are their bin-by-bin mean.
 
@@ -49,6 +52,9 @@ public:
                          const std::map<std::string, std::string>& units = {});
 
     int reused() const { return reused_; }
+    //- The inputs of a case (constant/, system/, top-level files but logs), path and text of
+    //  each in path order: what a run's `modelInputs` must equal to be reused
+    static std::string inputsText(const fs::path& modelCase);
     std::function<void(const std::string&)> log;   //!< one line per run, when set
 
 protected:

@@ -1,0 +1,32 @@
+#!/bin/bash
+# Description: a study reuses its model runs, and stops reusing them once the model case is
+#   edited. Runs cases/muIChute/hidden/Allrun in a copy, then findMissingEffect on its null
+#   case twice more: unchanged (all runs reused, no new run folder) and after the density of
+#   the model case's constant/muIProperties is changed, an entry that no study varies (no run
+#   reused, each skipped as stale, as many new run folders).
+# Usage: reuse.sh SOURCE DEST BIN_DIR PROJECT_DIR
+set -u
+src=$1; dest=$2; bin=$3; top=$4
+rm -rf "$dest"; mkdir -p "$dest" || exit 1
+cp -r "$src"/constant "$src"/system "$src"/Allrun "$src"/Allclean "$src"/hidden "$dest"/ || exit 1
+export PATH="$bin:$top/build/bin:$PATH"
+export GF_PROJECT_DIR="$top"
+cd "$dest/hidden" || exit 1
+./Allrun > log.Allrun 2>&1 || { echo "hidden/Allrun failed"; tail -20 log.Allrun; exit 1; }
+runs() { find model/findMissingEffect/runs -mindepth 1 -maxdepth 1 -type d | wc -l; }
+n0=$(runs)
+(cd none && findMissingEffect -model ../model > log.again 2>&1) || { cat none/log.again; exit 1; }
+n1=$(runs)
+reused1=$(grep -c " reused$" none/log.again)
+echo "after the studies: $n0 runs; the null case again: $n1 runs, $reused1 reused"
+[ "$n1" -eq "$n0" ] && [ "$reused1" -gt 0 ] || { echo "FAIL: an unchanged model must reuse its runs"; exit 1; }
+gfDictionary model/constant/muIProperties -entry density -set "2651 [kg/m^3]" || exit 1
+(cd none && findMissingEffect -model ../model > log.edited 2>&1) || { cat none/log.edited; exit 1; }
+n2=$(runs)
+reused2=$(grep -c " reused$" none/log.edited)
+stale=$(grep -c "not reused: the model case's inputs changed" none/log.edited)
+echo "after editing the density of the model case: $n2 runs, $reused2 reused, $stale stale runs skipped"
+[ "$reused2" -eq 0 ] && [ "$n2" -eq $((n0 + reused1)) ] && [ "$stale" -ge "$reused1" ] \
+    || { echo "FAIL: runs of an edited model case must be redone"; exit 1; }
+grep -q "density  *2651" "model/findMissingEffect/runs/$(printf %03d "$n0")/modelInputs" || { echo "FAIL: no modelInputs"; exit 1; }
+echo PASS

@@ -10,27 +10,26 @@
 #                         friction and rolling resistance hidden give "ambiguous" (their
 #                         signatures are parallel in this narrow chute), with the truth one of
 #                         the pair.
-# hiddenEffectDem.ci is labelled long since the wall fix of demChuteFoam (8ca157f): its
-# pivSpatialAveraging case comes out "ambiguous: rollingResistance or sidewallFriction", also with
-# modelNoise recalibrated on the fixed solver (36, cases/hiddenEffect/calibrateModelNoise; 149 s
-# wall on 2026-12-13): the measured seed 2003 flows 20-35 % slower than the model seed 1001 (the
-# runs are sampled while still accelerating, at 0.3 and 0.5 s), a gap of friction shape that no
-# m removes (docs/findMissingEffect.md); the null case gives "none". hiddenEffectDem.full: the
-# friction pair ambiguous (passes), PIV averaging as in .ci (fails), none (passes), 118 s wall.
+# The model is sampled at a fixed time, 2.0 s after the tilt (model/system/demDict
+# steadyState/earliestTime), where the tiny 30 deg flow has settled: the seed-to-seed spread
+# is then small (modelNoise 2, cases/hiddenEffect/calibrateModelNoise). Sampled as soon as the
+# steady test first passed (0.3-0.5 s, still accelerating), the measured seed 2003 flowed
+# 20-35 % slower than the model seed 1001 and the PIV-averaging case came out "ambiguous";
+# hiddenEffectDem.ci was labelled long from the wall fix (8ca157f) until then.
 set(studyDir ${CMAKE_BINARY_DIR}/testTmp/validation/hiddenEffectDem)
 add_test(NAME hiddenEffectDem.ci
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runStudies.sh ${PROJECT_SOURCE_DIR}/cases/hiddenEffect
           ${studyDir}/ci $<TARGET_FILE_DIR:findMissingEffect> ${PROJECT_SOURCE_DIR}
           -ci -- pivSpatialAveraging=pivSpatialAveraging none=none)
-set_tests_properties(hiddenEffectDem.ci PROPERTIES LABELS "validation;dem;piv;long" TIMEOUT 2400)
+set_tests_properties(hiddenEffectDem.ci PROPERTIES LABELS "validation;dem;piv" TIMEOUT 2400)
 
-# the null case alone stays in CI: the DEM chain measured by PIV against the same chain with
-# another seed and particle draw must give "none"
+# the null case alone (part of hiddenEffectDem.ci): the DEM chain measured by PIV against the
+# same chain with another seed and particle draw must give "none"
 add_test(NAME hiddenEffectDem.null
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runStudies.sh ${PROJECT_SOURCE_DIR}/cases/hiddenEffect
           ${studyDir}/null $<TARGET_FILE_DIR:findMissingEffect> ${PROJECT_SOURCE_DIR}
           none -- none=none)
-set_tests_properties(hiddenEffectDem.null PROPERTIES LABELS "validation;dem;piv" TIMEOUT 2400)
+set_tests_properties(hiddenEffectDem.null PROPERTIES LABELS "validation;dem;piv;long" TIMEOUT 2400)
 
 add_test(NAME hiddenEffectDem.full
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runStudies.sh ${PROJECT_SOURCE_DIR}/cases/hiddenEffect

@@ -164,6 +164,11 @@ std::string CaseModel::inputsText(const fs::path& modelCase)
             if (f.is_regular_file()) files.push_back(f.path());
         }
     }
+    // the study's own dictionary is read by findMissingEffect, not by the model's Allrun: a
+    // new modelNoise or candidate list must not make the runs stale
+    const fs::path studyDict = fs::path("system") / "findMissingEffectDict";
+    files.erase(std::remove_if(files.begin(), files.end(), [&](const fs::path& f)
+                { return fs::relative(f, modelCase) == studyDict; }), files.end());
     std::sort(files.begin(), files.end());
     std::string text;
     for (const fs::path& f : files)

@@ -7,9 +7,10 @@ Description
     `changes`, run by its own Allrun; the observables are read back from its
     profiles table. A run whose `changes` match and whose table exists is
     reused, so nothing is rerun needlessly and an interrupted study resumes;
-    but only while the model case's own inputs (constant/, system/, its
-    top-level files, kept with each run as `modelInputs`) are what they were
-    when the run was made: after an edit of the model case, its runs are redone.
+    but only while the model case's own inputs (constant/, system/ but the
+    study's system/findMissingEffectDict, its top-level files; kept with each
+    run as `modelInputs`) are what they were when the run was made: after an
+    edit of the model case, its runs are redone.
     A model measured through several views (the DEM chain: SV1, SV2) lists
     one table per view; its observables are their bin-by-bin mean.
 

@@ -1,7 +1,8 @@
 #!/bin/bash
 # Description: a study reuses its model runs, and stops reusing them once the model case is
 #   edited. Runs cases/muIChute/hidden/Allrun in a copy, then findMissingEffect on its null
-#   case twice more: unchanged (all runs reused, no new run folder) and after the density of
+#   case three times more: unchanged (all runs reused, no new run folder), after an edit of
+#   the model's system/findMissingEffectDict (the same), and after the density of
 #   the model case's constant/muIProperties is changed, an entry that no study varies (no run
 #   reused, each skipped as stale, as many new run folders).
 # Usage: reuse.sh SOURCE DEST BIN_DIR PROJECT_DIR
@@ -20,6 +21,12 @@ n1=$(runs)
 reused1=$(grep -c " reused$" none/log.again)
 echo "after the studies: $n0 runs; the null case again: $n1 runs, $reused1 reused"
 [ "$n1" -eq "$n0" ] && [ "$reused1" -gt 0 ] || { echo "FAIL: an unchanged model must reuse its runs"; exit 1; }
+# the study's own dictionary is not an input of the model: edited, every run is reused
+echo "// edited after the studies (findMissingEffectReuse)" >> model/system/findMissingEffectDict
+(cd none && findMissingEffect -model ../model > log.study 2>&1) || { cat none/log.study; exit 1; }
+nStudy=$(runs)
+echo "after an edit of the model's findMissingEffectDict: $nStudy runs, $(grep -c " reused$" none/log.study) reused"
+[ "$nStudy" -eq "$n0" ] || { echo "FAIL: an edit of findMissingEffectDict made the runs stale"; exit 1; }
 gfDictionary model/constant/muIProperties -entry density -set "2651 [kg/m^3]" || exit 1
 (cd none && findMissingEffect -model ../model > log.edited 2>&1) || { cat none/log.edited; exit 1; }
 n2=$(runs)

@@ -42,7 +42,7 @@ std::string changesText(const ParameterValues& values)
     return s.str();
 }
 
-//- Whether `name` (a file or folder at the top of a case) is one of its inputs: constant/,
+//- Whether `item` (a file or folder at the top of a case) is one of its inputs: constant/,
 //  system/ and the top-level files but its logs (what copyCase copies)
 bool isInput(const fs::directory_entry& item)
 {

@@ -12,6 +12,13 @@ Description
     The transforms read an input that stays in the cache, which is the best
     case: pivFoam has to bring its windows from the images.
 
+    Two ways of making the transforms are timed per window size, and the
+    faster is the floor of that pass: the real ones above (two r2c and one
+    c2r per window) and the complex ones pivFoam makes
+    (FftCorrelator::correlateRawPair: per two windows, one complex transform
+    of a + i b for each and one complex inverse of both products), which
+    FFTW vectorises better.
+
     8 px windows: pivFoam correlates them directly (AVX2) instead of through
     the transforms, as that is faster; the floor of that pass is then the
     bare direct correlation (the 512 multiply-adds of the 64 lags, input in
@@ -79,6 +86,55 @@ void timeDirect8(long windows, double& bestCpu, double& bestWall)
     }
 }
 
+//- Best of 3, CPU and wall seconds, of the complex transforms of `windows`
+//  N x N windows taken two at a time: a forward transform per window (of
+//  a + i b) and one inverse per two (of P0 + i P1), each thread its own plans
+void timePairs(int N, long windows, double& bestCpu, double& bestWall)
+{
+    const int threads = omp_get_max_threads();
+    std::vector<fftwf_complex*> in(threads), spec(threads), out(threads);
+    std::vector<fftwf_plan> forward(threads), inverse(threads);
+    for (int t = 0; t < threads; ++t)
+    {
+        in[t] = fftwf_alloc_complex(N * N);
+        spec[t] = fftwf_alloc_complex(N * N);
+        out[t] = fftwf_alloc_complex(N * N);
+        forward[t] = fftwf_plan_dft_2d(N, N, in[t], spec[t], FFTW_FORWARD, FFTW_MEASURE);
+        inverse[t] = fftwf_plan_dft_2d(N, N, spec[t], out[t], FFTW_BACKWARD, FFTW_MEASURE);
+        for (int k = 0; k < N * N; ++k) in[t][k][0] = in[t][k][1] = static_cast<float>(k % 7);
+    }
+    bestCpu = bestWall = 1e30;
+    const long pairs = (windows + 1) / 2;
+    for (int repeat = 0; repeat < 3; ++repeat)
+    {
+        const std::clock_t c0 = std::clock();
+        const double w0 = omp_get_wtime();
+        #pragma omp parallel
+        {
+            const int t = omp_get_thread_num();
+            #pragma omp for schedule(static)
+            for (long w = 0; w < pairs; ++w)
+            {
+                fftwf_execute_dft(forward[t], in[t], spec[t]);
+                fftwf_execute_dft(forward[t], in[t], spec[t]);
+                fftwf_execute_dft(inverse[t], spec[t], out[t]);
+            }
+        }
+        const double wall = omp_get_wtime() - w0;
+        const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+        if (cpu < bestCpu) bestCpu = cpu;
+        if (wall < bestWall) bestWall = wall;
+    }
+    for (int t = 0; t < threads; ++t)
+    {
+        fftwf_destroy_plan(forward[t]);
+        fftwf_destroy_plan(inverse[t]);
+        fftwf_free(in[t]);
+        fftwf_free(spec[t]);
+        fftwf_free(out[t]);
+    }
+}
+
 int main(int argc, char** argv)
 {
     if (argc < 4) { std::fprintf(stderr, "Usage: fftFloor W H window...\n"); return 2; }
@@ -124,7 +180,19 @@ int main(int argc, char** argv)
             if (cpu < bestCpu) bestCpu = cpu;
             if (wall < bestWall) bestWall = wall;
         }
-        std::printf("window %3d: %7ld windows, %.4f s CPU, %.4f s wall\n", N, windows, bestCpu, bestWall);
+        std::printf("window %3d: %7ld windows, %.4f s CPU, %.4f s wall (real transforms)\n", N, windows,
+                    bestCpu, bestWall);
+        {
+            double pairCpu, pairWall;
+            timePairs(N, windows, pairCpu, pairWall);
+            std::printf("window %3d: %7ld windows, %.4f s CPU, %.4f s wall (complex, two windows at a time)%s\n",
+                        N, windows, pairCpu, pairWall, pairCpu < bestCpu ? " (faster)" : "");
+            if (pairCpu < bestCpu)
+            {
+                bestCpu = pairCpu;
+                bestWall = pairWall;
+            }
+        }
         if (N == 8 && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
         {
             double directCpu, directWall;

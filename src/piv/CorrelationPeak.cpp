@@ -11,6 +11,10 @@ Description
 #ifdef __SSE2__
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define GF_PEAK_AVX2 1
+#endif
 
 namespace gf
 {
@@ -133,10 +137,100 @@ CorrelationPeak findPeak(const float* plane, int planeSize, int exclusionRadius)
     return p;
 }
 
+#ifdef GF_PEAK_AVX2
+__attribute__((target("avx2")))
+float highest(__m256 v)
+{
+    __m128 m = _mm_max_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+    m = _mm_max_ps(m, _mm_movehl_ps(m, m));
+    m = _mm_max_ss(m, _mm_shuffle_ps(m, m, 1));
+    return _mm_cvtss_f32(m);
+}
+
+__attribute__((target("avx2")))
+float lowestOf(__m256 v)
+{
+    __m128 m = _mm_min_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+    m = _mm_min_ps(m, _mm_movehl_ps(m, m));
+    m = _mm_min_ss(m, _mm_shuffle_ps(m, m, 1));
+    return _mm_cvtss_f32(m);
+}
+
+//- findPeak for P a multiple of 8, eight cells at a time: one pass for the
+//  highest and lowest values, the first cell holding the highest, and one
+//  pass for the second peak with the cells of the exclusion box replaced by
+//  the lowest value. The same result as findPeak; false for a plane with a
+//  NaN (no cell equals the highest), which findPeak then scans the plain way.
+__attribute__((target("avx2")))
+bool findPeakAvx2(const float* plane, int P, int exclusionRadius, CorrelationPeak& p)
+{
+    const int n = P * P;
+    __m256 h = _mm256_loadu_ps(plane), l = h;
+    for (int k = 8; k < n; k += 8)
+    {
+        const __m256 x = _mm256_loadu_ps(plane + k);
+        h = _mm256_max_ps(h, x);
+        l = _mm256_min_ps(l, x);
+    }
+    const float best = highest(h), lowest = lowestOf(l);
+    const __m256 target = _mm256_set1_ps(best);
+    int bestIndex = -1;
+    for (int k = 0; k < n; k += 8)
+    {
+        const int hit = _mm256_movemask_ps(_mm256_cmp_ps(_mm256_loadu_ps(plane + k), target, _CMP_EQ_OQ));
+        if (hit) { bestIndex = k + __builtin_ctz(static_cast<unsigned>(hit)); break; }
+    }
+    if (bestIndex < 0) return false;
+    p.ix = bestIndex % P;
+    p.iy = bestIndex / P;
+    p.value = best;
+    p.minValue = lowest;
+    p.onBorder = (p.ix == 0 || p.iy == 0 || p.ix == P - 1 || p.iy == P - 1);
+
+    const int r = exclusionRadius;
+    const int top = std::max(0, p.iy - r), bottom = std::min(P, p.iy + r + 1);
+    const int left = std::max(0, p.ix - r), right = std::min(P, p.ix + r + 1);
+    const __m256 low = _mm256_set1_ps(lowest);
+    __m256 s = low;
+    for (int k = 0; k < top * P; k += 8) s = _mm256_max_ps(s, _mm256_loadu_ps(plane + k));
+    for (int k = bottom * P; k < n; k += 8) s = _mm256_max_ps(s, _mm256_loadu_ps(plane + k));
+    const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    for (int x0 = 0; x0 < P; x0 += 8)
+    {
+        const __m256i column = _mm256_add_epi32(_mm256_set1_epi32(x0), lane);
+        // inside the box: left <= column < right
+        const __m256 inside = _mm256_castsi256_ps(_mm256_andnot_si256
+        (
+            _mm256_cmpgt_epi32(_mm256_set1_epi32(left), column),
+            _mm256_cmpgt_epi32(_mm256_set1_epi32(right), column)
+        ));
+        for (int y = top; y < bottom; ++y)
+        {
+            s = _mm256_max_ps(s, _mm256_blendv_ps(_mm256_loadu_ps(plane + y * P + x0), low, inside));
+        }
+    }
+    p.secondValue = highest(s);
+    return true;
+}
+
+bool haveAvx2()
+{
+    static const bool have = __builtin_cpu_supports("avx2");
+    return have;
+}
+#endif
+
 } // namespace
 
 CorrelationPeak CorrelationPeak::find(const float* plane, int P, int exclusionRadius)
 {
+#ifdef GF_PEAK_AVX2
+    if (P % 8 == 0 && haveAvx2())
+    {
+        CorrelationPeak p;
+        if (findPeakAvx2(plane, P, exclusionRadius, p)) return p;
+    }
+#endif
     switch (P)
     {
         case 8: return findPeak<8>(plane, P, exclusionRadius);

@@ -46,6 +46,14 @@ struct Workspace
     fftwf_plan forward = nullptr;    // real -> specA
     fftwf_plan inverse = nullptr;    // specA -> real
     fftwf_plan forwardInPlace = nullptr;   // a window read in place, rows `stride` apart
+    // correlateRawPair's complex transforms, P x P (made on first use)
+    fftwf_complex* packed = nullptr;       // a + i b of one window
+    fftwf_complex* spec0 = nullptr;        // its transform, first window
+    fftwf_complex* spec1 = nullptr;        // second window
+    fftwf_complex* product = nullptr;      // P0 + i P1, shifted and scaled
+    fftwf_complex* planes = nullptr;       // R0 + i R1
+    fftwf_plan complexForward = nullptr;   // packed -> spec0
+    fftwf_plan complexInverse = nullptr;   // product -> planes
 
     explicit Workspace(int planeSize)
     :
@@ -90,12 +98,33 @@ struct Workspace
         return forwardInPlace;
     }
 
+    void makeComplexPlans()
+    {
+        if (complexForward) return;
+        std::lock_guard<std::mutex> lock(plannerMutex());
+        const std::size_t n = static_cast<std::size_t>(P) * P;
+        for (fftwf_complex** b : {&packed, &spec0, &spec1, &product, &planes})
+        {
+            *b = fftwf_alloc_complex(n);
+            if (!*b) throw Error("FFTW could not allocate a " + std::to_string(P) + "^2 workspace");
+        }
+        complexForward = fftwf_plan_dft_2d(P, P, packed, spec0, FFTW_FORWARD, FFTW_MEASURE);
+        complexInverse = fftwf_plan_dft_2d(P, P, product, planes, FFTW_BACKWARD, FFTW_MEASURE);
+        if (!complexForward || !complexInverse)
+        {
+            throw Error("FFTW could not plan a " + std::to_string(P) + "^2 complex transform");
+        }
+    }
+
     ~Workspace()
     {
         std::lock_guard<std::mutex> lock(plannerMutex());
         fftwf_destroy_plan(forward);
         fftwf_destroy_plan(inverse);
         if (forwardInPlace) fftwf_destroy_plan(forwardInPlace);
+        if (complexForward) fftwf_destroy_plan(complexForward);
+        if (complexInverse) fftwf_destroy_plan(complexInverse);
+        for (fftwf_complex* b : {packed, spec0, spec1, product, planes}) fftwf_free(b);
         fftwf_free(real);
         fftwf_free(specA);
         fftwf_free(specB);
@@ -267,6 +296,130 @@ void crossCorrelate(Workspace& ws, float* plane, double& sumA, double& sumB)
     }
 }
 
+//- Window a (real part) and b (imaginary part), rows `stride` apart, into the
+//  P x P complex input
+template<int Size>
+void packWindows(const float* a, const float* b, int stride, int size, fftwf_complex* out)
+{
+    const int P = Size ? Size : size;
+    for (int y = 0; y < P; ++y)
+    {
+        const float* ra = a + static_cast<std::size_t>(y) * stride;
+        const float* rb = b + static_cast<std::size_t>(y) * stride;
+        float* d = out[static_cast<std::size_t>(y) * P];
+        for (int x = 0; x < P; ++x)
+        {
+            d[2 * x] = ra[x];
+            d[2 * x + 1] = rb[x];
+        }
+    }
+}
+
+//- From the transforms Z0, Z1 of a0 + i b0 and a1 + i b1: with u = Z(k) and
+//  w = Z(-k), A = (u + conj w)/2 and B = (u - conj w)/(2i); the product
+//  conj(A) B of each window, P0 + i P1 into `product`, times the shift
+//  (-1)^(kx + ky) (zero lag to (P/2, P/2)) and 1/P^2, and the energies
+//  sum |A|^2, sum |B|^2 of each (the zero-frequency bins, zeroed by the caller
+//  so that the means are removed, add nothing). A and B are formed per bin
+//  (not from sums of |u|^2 and Re(u w)), so that a flat window next to a
+//  textured one keeps an energy of float round-off squared.
+template<int Size>
+void combinePair(Workspace& ws, double energy[4])
+{
+    const int P = Size ? Size : ws.P;
+    const float half = 0.5f;
+    const float scale = 1.0f / (static_cast<float>(P) * P);
+    float* q = ws.product[0];
+    double sums[4] = {0, 0, 0, 0};
+    alignas(32) float w0[2 * (Size ? Size : 1)], w1[2 * (Size ? Size : 1)];
+    std::vector<float> wv0, wv1;
+    float* m0 = w0;
+    float* m1 = w1;
+    if (!Size)
+    {
+        wv0.resize(2 * P);
+        wv1.resize(2 * P);
+        m0 = wv0.data();
+        m1 = wv1.data();
+    }
+    for (int ky = 0; ky < P; ++ky)
+    {
+        const int my = ky == 0 ? 0 : P - ky;
+        const float* u0 = ws.spec0[static_cast<std::size_t>(ky) * P];
+        const float* u1 = ws.spec1[static_cast<std::size_t>(ky) * P];
+        const float* r0 = ws.spec0[static_cast<std::size_t>(my) * P];
+        const float* r1 = ws.spec1[static_cast<std::size_t>(my) * P];
+        // the mirrored row, reversed: m(x) = Z(my, -x)
+        for (int x = 0; x < P; ++x)
+        {
+            const int mx = x == 0 ? 0 : P - x;
+            m0[2 * x] = r0[2 * mx];
+            m0[2 * x + 1] = r0[2 * mx + 1];
+            m1[2 * x] = r1[2 * mx];
+            m1[2 * x + 1] = r1[2 * mx + 1];
+        }
+        float* out = q + 2 * static_cast<std::size_t>(ky) * P;
+        float ea0 = 0, eb0 = 0, ea1 = 0, eb1 = 0;
+        for (int x = 0; x < P; ++x)
+        {
+            const float s = ((x + ky) & 1) ? -scale : scale;
+            const float ar0 = half * (u0[2 * x] + m0[2 * x]), ai0 = half * (u0[2 * x + 1] - m0[2 * x + 1]);
+            const float br0 = half * (u0[2 * x + 1] + m0[2 * x + 1]), bi0 = half * (m0[2 * x] - u0[2 * x]);
+            const float ar1 = half * (u1[2 * x] + m1[2 * x]), ai1 = half * (u1[2 * x + 1] - m1[2 * x + 1]);
+            const float br1 = half * (u1[2 * x + 1] + m1[2 * x + 1]), bi1 = half * (m1[2 * x] - u1[2 * x]);
+            ea0 += ar0 * ar0 + ai0 * ai0;
+            eb0 += br0 * br0 + bi0 * bi0;
+            ea1 += ar1 * ar1 + ai1 * ai1;
+            eb1 += br1 * br1 + bi1 * bi1;
+            const float pr0 = ar0 * br0 + ai0 * bi0, pi0 = ar0 * bi0 - ai0 * br0;
+            const float pr1 = ar1 * br1 + ai1 * bi1, pi1 = ar1 * bi1 - ai1 * br1;
+            out[2 * x] = s * (pr0 - pi1);
+            out[2 * x + 1] = s * (pi0 + pr1);
+        }
+        sums[0] += ea0;
+        sums[1] += eb0;
+        sums[2] += ea1;
+        sums[3] += eb1;
+    }
+    for (int i = 0; i < 4; ++i) energy[i] = sums[i] * scale;
+}
+
+//- R0 + i R1 into the two planes
+template<int Size>
+void unpackPlanes(const fftwf_complex* in, int size, float* plane0, float* plane1)
+{
+    const int n = (Size ? Size : size) * (Size ? Size : size);
+    const float* v = in[0];
+    for (int i = 0; i < n; ++i)
+    {
+        plane0[i] = v[2 * i];
+        plane1[i] = v[2 * i + 1];
+    }
+}
+
+template<int Size>
+void correlatePair
+(
+    Workspace& ws, const float* a0, const float* b0, const float* a1, const float* b1,
+    int stride, float* plane0, float* plane1, double means[4], double energy[4]
+)
+{
+    const int P = Size ? Size : ws.P;
+    const double n = static_cast<double>(P) * P;
+    packWindows<Size>(a0, b0, stride, P, ws.packed);
+    fftwf_execute_dft(ws.complexForward, ws.packed, ws.spec0);
+    packWindows<Size>(a1, b1, stride, P, ws.packed);
+    fftwf_execute_dft(ws.complexForward, ws.packed, ws.spec1);
+    means[0] = ws.spec0[0][0] / n;
+    means[1] = ws.spec0[0][1] / n;
+    means[2] = ws.spec1[0][0] / n;
+    means[3] = ws.spec1[0][1] / n;
+    ws.spec0[0][0] = ws.spec0[0][1] = ws.spec1[0][0] = ws.spec1[0][1] = 0.0f;
+    combinePair<Size>(ws, energy);
+    fftwf_execute_dft(ws.complexInverse, ws.product, ws.planes);
+    unpackPlanes<Size>(ws.planes, P, plane0, plane1);
+}
+
 #ifdef GF_DIRECT8
 //- The 8 x 8 circular correlation computed directly, R(s) = sum_x a(x) b(x + s)
 //  with the wrap-around, 8 lags at a time (AVX2): 512 multiply-adds, fewer
@@ -345,6 +498,151 @@ bool haveAvx2()
     static const bool have = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
     return have;
 }
+
+//- packWindows with AVX2, P a multiple of 8
+__attribute__((target("avx2,fma")))
+void packAvx2(const float* a, const float* b, int stride, int P, fftwf_complex* out)
+{
+    for (int y = 0; y < P; ++y)
+    {
+        const float* ra = a + static_cast<std::size_t>(y) * stride;
+        const float* rb = b + static_cast<std::size_t>(y) * stride;
+        float* d = out[static_cast<std::size_t>(y) * P];
+        for (int x = 0; x < P; x += 8)
+        {
+            const __m256 va = _mm256_loadu_ps(ra + x), vb = _mm256_loadu_ps(rb + x);
+            const __m256 lo = _mm256_unpacklo_ps(va, vb);   // a0 b0 a1 b1 | a4 b4 a5 b5
+            const __m256 hi = _mm256_unpackhi_ps(va, vb);   // a2 b2 a3 b3 | a6 b6 a7 b7
+            _mm256_storeu_ps(d + 2 * x, _mm256_permute2f128_ps(lo, hi, 0x20));
+            _mm256_storeu_ps(d + 2 * x + 8, _mm256_permute2f128_ps(lo, hi, 0x31));
+        }
+    }
+}
+
+//- conj(A) B of four bins from u = Z(k) and m = Z(-k): A' = u + conj m = 2A,
+//  B' = -i (u - conj m) = 2B; their squares summed into ea, eb
+__attribute__((target("avx2,fma"), always_inline)) inline
+__m256 productAvx2(__m256 u, __m256 m, __m256& ea, __m256& eb)
+{
+    const __m256 conjSign = _mm256_setr_ps(0.0f, -0.0f, 0.0f, -0.0f, 0.0f, -0.0f, 0.0f, -0.0f);
+    const __m256 cm = _mm256_xor_ps(m, conjSign);
+    const __m256 A = _mm256_add_ps(u, cm);
+    const __m256 d = _mm256_sub_ps(u, cm);                                  // dr di
+    const __m256 B = _mm256_xor_ps(_mm256_permute_ps(d, 0xB1), conjSign);  // di -dr
+    ea = _mm256_fmadd_ps(A, A, ea);
+    eb = _mm256_fmadd_ps(B, B, eb);
+    // conj(A) B = (Ar Br + Ai Bi) + i (Ar Bi - Ai Br)
+    const __m256 bSwap = _mm256_permute_ps(B, 0xB1);
+    return _mm256_fmsubadd_ps(_mm256_moveldup_ps(A), B, _mm256_mul_ps(_mm256_movehdup_ps(A), bSwap));
+}
+
+//- Z(-x), Z(-x - 1), Z(-x - 2), Z(-x - 3) of the row r (P complex, indices mod
+//  P) for x a multiple of 4: r[P - x - 3 .. P - x] reversed; for x = 0 the
+//  first is r[0] (read straight from the spectrum: a copy of the row extended
+//  by r[0] would make these unaligned loads wait on the stores of the copy)
+__attribute__((target("avx2,fma"), always_inline)) inline
+__m256 mirroredAvx2(const float* r, int P, int x)
+{
+    if (x == 0)
+    {
+        const __m256d v = _mm256_castps_pd(_mm256_loadu_ps(r + 2 * (P - 4)));   // r[P-4] .. r[P-1]
+        const __m256d first = _mm256_broadcast_sd(reinterpret_cast<const double*>(r));
+        return _mm256_castpd_ps(_mm256_blend_pd(_mm256_permute4x64_pd(v, 0x6C), first, 0x1));
+    }
+    const __m256 v = _mm256_loadu_ps(r + 2 * (P - x - 3));
+    return _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(v), 0x1B));
+}
+
+//- correlatePair for P a multiple of 8 with AVX2: the same arithmetic, four
+//  complex bins per vector (the mirrored bins Z(my, -x) of four consecutive x
+//  from mirroredAvx2). Products 4 P (A, B taken as 2A, 2B): the factor 1/4 is
+//  in the shift's scale and the energies'.
+__attribute__((target("avx2,fma")))
+void correlatePairAvx2
+(
+    Workspace& ws, const float* a0, const float* b0, const float* a1, const float* b1,
+    int stride, float* plane0, float* plane1, double means[4], double energy[4]
+)
+{
+    const int P = ws.P;
+    const double n = static_cast<double>(P) * P;
+    packAvx2(a0, b0, stride, P, ws.packed);
+    fftwf_execute_dft(ws.complexForward, ws.packed, ws.spec0);
+    packAvx2(a1, b1, stride, P, ws.packed);
+    fftwf_execute_dft(ws.complexForward, ws.packed, ws.spec1);
+    means[0] = ws.spec0[0][0] / n;
+    means[1] = ws.spec0[0][1] / n;
+    means[2] = ws.spec1[0][0] / n;
+    means[3] = ws.spec1[0][1] / n;
+    ws.spec0[0][0] = ws.spec0[0][1] = ws.spec1[0][0] = ws.spec1[0][1] = 0.0f;
+
+    const float scale = 0.25f / (static_cast<float>(P) * P);
+    // shift (-1)^(kx + ky) for x = 0, 1, 2, 3 mod 4, even rows; odd rows negated
+    const __m256 shiftEven = _mm256_setr_ps(scale, scale, -scale, -scale, scale, scale, -scale, -scale);
+    const __m256 shiftOdd = _mm256_sub_ps(_mm256_setzero_ps(), shiftEven);
+    const __m256 conjSign = _mm256_setr_ps(0.0f, -0.0f, 0.0f, -0.0f, 0.0f, -0.0f, 0.0f, -0.0f);
+    // energies of the rows 0 and P/2 (their own mirrors) and of the others
+    // (each bin stands for itself and its mirror, which has the same |A|, |B|)
+    __m256 e[2][4];
+    for (auto& row : e)
+        for (auto& v : row) v = _mm256_setzero_ps();
+    float* q = ws.product[0];
+    // Q(-k) = conj P0(k) + i conj P1(k): the rows 1 .. P/2 - 1 give the rows
+    // P - 1 .. P/2 + 1 too, and their shift is the same, (-1)^(ky + kx) = (-1)^(-ky - kx)
+    for (int ky = 0; ky <= P / 2; ++ky)
+    {
+        const int my = ky == 0 ? 0 : P - ky;
+        const bool own = my == ky;
+        __m256* acc = e[own ? 0 : 1];
+        const float* u0 = ws.spec0[static_cast<std::size_t>(ky) * P];
+        const float* u1 = ws.spec1[static_cast<std::size_t>(ky) * P];
+        const float* r0 = ws.spec0[static_cast<std::size_t>(my) * P];
+        const float* r1 = ws.spec1[static_cast<std::size_t>(my) * P];
+        const __m256 shift = (ky & 1) ? shiftOdd : shiftEven;
+        float* out = q + 2 * static_cast<std::size_t>(ky) * P;
+        float* mirror = q + 2 * static_cast<std::size_t>(my) * P;
+        for (int x = 0; x < P; x += 4)
+        {
+            const __m256 p0 = productAvx2(_mm256_loadu_ps(u0 + 2 * x), mirroredAvx2(r0, P, x), acc[0], acc[1]);
+            const __m256 p1 = productAvx2(_mm256_loadu_ps(u1 + 2 * x), mirroredAvx2(r1, P, x), acc[2], acc[3]);
+            const __m256 p1Swap = _mm256_permute_ps(p1, 0xB1);
+            // P0 + i P1 = (P0r - P1i) + i (P0i + P1r)
+            _mm256_storeu_ps(out + 2 * x, _mm256_mul_ps(_mm256_addsub_ps(p0, p1Swap), shift));
+            if (own) continue;
+            // conj P0 + i conj P1 = (P0r + P1i) + i (P1r - P0i), at the bins -x .. -x - 3
+            const __m256d m = _mm256_castps_pd
+            (
+                _mm256_mul_ps(_mm256_add_ps(_mm256_xor_ps(p0, conjSign), p1Swap), shift)
+            );
+            if (x > 0)
+            {
+                _mm256_storeu_ps(mirror + 2 * (P - x - 3), _mm256_castpd_ps(_mm256_permute4x64_pd(m, 0x1B)));
+            }
+            else
+            {
+                alignas(32) double lanes[4];
+                _mm256_store_pd(lanes, m);
+                double* d = reinterpret_cast<double*>(mirror);
+                d[0] = lanes[0];
+                d[P - 1] = lanes[1];
+                d[P - 2] = lanes[2];
+                d[P - 3] = lanes[3];
+            }
+        }
+    }
+    const double e4 = 0.25 / n;
+    for (int i = 0; i < 4; ++i) energy[i] = (total(e[0][i]) + 2.0 * total(e[1][i])) * e4;
+    fftwf_execute_dft(ws.complexInverse, ws.product, ws.planes);
+    const float* v = ws.planes[0];
+    for (int i = 0; i < P * P; i += 8)
+    {
+        const __m256 c0 = _mm256_loadu_ps(v + 2 * i), c1 = _mm256_loadu_ps(v + 2 * i + 8);
+        const __m256 re = _mm256_shuffle_ps(c0, c1, _MM_SHUFFLE(2, 0, 2, 0));   // r0 r1 r4 r5 | r2 r3 r6 r7
+        const __m256 im = _mm256_shuffle_ps(c0, c1, _MM_SHUFFLE(3, 1, 3, 1));
+        _mm256_storeu_ps(plane0 + i, _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(re), 0xD8)));
+        _mm256_storeu_ps(plane1 + i, _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(im), 0xD8)));
+    }
+}
 #endif
 
 } // namespace
@@ -360,6 +658,7 @@ FftCorrelator::FftCorrelator(int windowSize, Mode mode, bool allowDirect)
 #else
     (void)allowDirect;
 #endif
+    pairs_ = mode == Mode::circular && !direct_;
     if (windowSize < 4 || windowSize % 2 != 0)
     {
         throw Error
@@ -374,7 +673,49 @@ void FftCorrelator::prepare(int rowLength) const
 {
     if (direct_) return;
     Workspace& ws = workspaceFor(planeSize_);
+    if (pairs_)
+    {
+        ws.makeComplexPlans();
+        return;
+    }
     if (rowLength > 0 && rowLength != windowSize_ && mode_ == Mode::circular) ws.inPlaceFor(rowLength);
+}
+
+void FftCorrelator::correlateRawPair
+(
+    const float* a0, const float* b0, const float* a1, const float* b1, int stride,
+    float* plane0, float* plane1, Energies& e0, Energies& e1
+) const
+{
+    if (!pairs_)
+    {
+        throw Error("correlateRawPair needs the circular correlation of a transform size");
+    }
+    Workspace& ws = workspaceFor(planeSize_);
+    ws.makeComplexPlans();
+    double means[4], energy[4];
+#ifdef GF_DIRECT8
+    if (ws.P % 8 == 0 && haveAvx2())
+    {
+        correlatePairAvx2(ws, a0, b0, a1, b1, stride, plane0, plane1, means, energy);
+    }
+    else
+#endif
+    switch (ws.P)
+    {
+        case 16: correlatePair<16>(ws, a0, b0, a1, b1, stride, plane0, plane1, means, energy); break;
+        case 32: correlatePair<32>(ws, a0, b0, a1, b1, stride, plane0, plane1, means, energy); break;
+        case 64: correlatePair<64>(ws, a0, b0, a1, b1, stride, plane0, plane1, means, energy); break;
+        default: correlatePair<0>(ws, a0, b0, a1, b1, stride, plane0, plane1, means, energy); break;
+    }
+    e0.meanA = means[0];
+    e0.meanB = means[1];
+    e1.meanA = means[2];
+    e1.meanB = means[3];
+    e0.energyA = energy[0];
+    e0.energyB = energy[1];
+    e1.energyA = energy[2];
+    e1.energyB = energy[3];
 }
 
 void FftCorrelator::correlate(const float* a, const float* b, float* plane) const

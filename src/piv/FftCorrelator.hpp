@@ -18,6 +18,15 @@ Description
     time; faster than three 8 x 8 transforms), unless allowDirect is false or
     the processor has no AVX2.
 
+    Two windows at once (correlateRawPair, circular): the real windows a and
+    b of each are one complex transform of a + i b (A and B are its
+    Hermitian and anti-Hermitian parts), and the two products are one complex
+    inverse of P0 + i P1 (both correlations are real): two correlations for
+    three complex transforms instead of six real ones. FFTW's complex
+    transforms of these sizes are vectorised and its real ones much less:
+    the three complex transforms take 0.32-0.42 of the time of the six real
+    ones for 16-64 px here (bench/piv/fftFloor prints both).
+
 Usage
     gf::FftCorrelator corr(32, gf::FftCorrelator::Mode::circular);
     std::vector<float> plane(corr.planeSize() * corr.planeSize());
@@ -60,6 +69,18 @@ public:
         const float* a, int strideA, const float* b, int strideB, float* plane
     ) const;
 
+    //- Whether correlateRawPair can be used (circular, not the direct 8 px)
+    bool pairs() const { return pairs_; }
+
+    //- Two window pairs (a0, b0) and (a1, b1) read in place, rows `stride`
+    //  floats apart: planes, means and energies as two correlateRaw calls,
+    //  within float rounding; requires pairs()
+    void correlateRawPair
+    (
+        const float* a0, const float* b0, const float* a1, const float* b1, int stride,
+        float* plane0, float* plane1, Energies& e0, Energies& e1
+    ) const;
+
     static Mode modeFromName(const std::string& name);
     static std::vector<std::string> modeNames();   //!< sorted
 
@@ -73,6 +94,7 @@ private:
     int planeSize_;
     Mode mode_;
     bool direct_ = false;
+    bool pairs_ = false;
 };
 
 } // namespace gf

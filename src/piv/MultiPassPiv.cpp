@@ -55,68 +55,35 @@ VectorField MultiPassPiv::correlatePass
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const long n = static_cast<long>(grid.count());
 
+    // texture-free: no fluctuation above float round-off of the mean
+    auto flat = [W](double mean, double energy)
+    {
+        const double scale = std::max(1e-30, mean * mean);
+        return !(energy > 1e-10 * scale * W * W);
+    };
+
     #pragma omp parallel
     {
         std::vector<float> wa(static_cast<std::size_t>(W) * W), wb(wa.size());
-        std::vector<float> plane(static_cast<std::size_t>(P) * P);
+        std::vector<float> planes[2];
+        for (auto& plane : planes) plane.resize(static_cast<std::size_t>(P) * P);
         correlator.prepare(a.width());
 
-        #pragma omp for schedule(static)
-        for (long k = 0; k < n; ++k)
+        //- The window of k from its correlation plane on: texture, peak, sub-pixel
+        auto finish = [&](long k, float* plane, const FftCorrelator::Energies& e)
         {
-            const int i = static_cast<int>(k % grid.nx), j = static_cast<int>(k / grid.nx);
-            const int x0 = grid.windowX(i), y0 = grid.windowY(j);
-            double pu = 0.0, pv = 0.0;
-            predictor.at(grid.centreX(i), grid.centreY(j), pu, pv);
-
-            const double fraction = mask.empty() ? 0.0 : maskedFraction(mask, a.width(), x0, y0, W);
-            if (fraction > settings_.maskedFractionLimit)
-            {
-                field.u[k] = field.v[k] = nan;
-                field.flag[k] = VectorFlag::masked;
-                continue;
-            }
-            // texture-free: no fluctuation above float round-off of the mean
-            auto flat = [W](double mean, double energy)
-            {
-                const double scale = std::max(1e-30, mean * mean);
-                return !(energy > 1e-10 * scale * W * W);
-            };
-            field.u[k] = pu;
-            field.v[k] = pv;
-            double energyA = 0.0, energyB = 0.0;
-            bool textureFree = false;
-            if (fraction > 0.0)
-            {
-                // masked pixels must add nothing: explicit mean over the rest, zeros
-                const WindowStats sa = extractWindow(a, x0, y0, W, mask, wa.data());
-                const WindowStats sb = extractWindow(b, x0, y0, W, mask, wb.data());
-                textureFree = flat(sa.mean, sa.sumSquares) || flat(sb.mean, sb.sumSquares);
-                if (!textureFree) correlator.correlate(wa.data(), wb.data(), plane.data());
-                energyA = sa.sumSquares;
-                energyB = sb.sumSquares;
-            }
-            else
-            {
-                const FftCorrelator::Energies e = correlator.correlateRaw
-                (
-                    a.row(y0) + x0, a.width(), b.row(y0) + x0, b.width(), plane.data()
-                );
-                textureFree = flat(e.meanA, e.energyA) || flat(e.meanB, e.energyB);
-                energyA = e.energyA;
-                energyB = e.energyB;
-            }
-            if (textureFree)
+            if (flat(e.meanA, e.energyA) || flat(e.meanB, e.energyB))
             {
                 field.flag[k] = VectorFlag::rejected;
-                continue;
+                return;
             }
+            const double pu = field.u[k], pv = field.v[k];
             // What does not move correlates at zero displacement in pass 1 and,
             // once the images are deformed by the predictor d, at -d: suppress there
             if (settings_.disableAutocorrelation)
             {
                 float lowest = plane[0];
-                for (float value : plane) lowest = std::min(lowest, value);
+                for (int c = 0; c < P * P; ++c) lowest = std::min(lowest, plane[c]);
                 const int r = autocorrelationRadius;
                 const int cx = P / 2 - static_cast<int>(std::lround(pu));
                 const int cy = P / 2 - static_cast<int>(std::lround(pv));
@@ -124,24 +91,96 @@ VectorField MultiPassPiv::correlatePass
                     for (int x = std::max(0, cx - r); x <= std::min(P - 1, cx + r); ++x)
                         plane[y * P + x] = lowest;
             }
-            const CorrelationPeak peak = CorrelationPeak::find(plane.data(), P);
+            const CorrelationPeak peak = CorrelationPeak::find(plane, P);
             field.peakRatio[k] = peak.peakRatio();
-            field.correlation[k] = peak.value / std::sqrt(energyA * energyB);
+            field.correlation[k] = peak.value / std::sqrt(e.energyA * e.energyB);
             if (peak.onBorder)
             {
                 field.flag[k] = VectorFlag::rejected;
-                continue;
+                return;
             }
-            const SubPixelResult s = subPixel.fit(plane.data(), P, peak);
+            const SubPixelResult s = subPixel.fit(plane, P, peak);
             const double u = pu + (peak.ix - P / 2) + s.dx;
             const double v = pv + (peak.iy - P / 2) + s.dy;
             if (!std::isfinite(u) || !std::isfinite(v))
             {
                 field.flag[k] = VectorFlag::rejected;
-                continue;
+                return;
             }
             field.u[k] = u;
             field.v[k] = v;
+        };
+
+        // Windows two at a time: two unmasked windows are correlated together
+        // (FftCorrelator::correlateRawPair), the others one by one
+        #pragma omp for schedule(static)
+        for (long q = 0; q < (n + 1) / 2; ++q)
+        {
+            const long ks[2] = {2 * q, std::min(2 * q + 1, n - 1)};
+            const int count = ks[1] == ks[0] ? 1 : 2;
+            double fraction[2] = {0.0, 0.0};
+            for (int c = 0; c < count; ++c)
+            {
+                const long k = ks[c];
+                const int i = static_cast<int>(k % grid.nx), j = static_cast<int>(k / grid.nx);
+                double pu = 0.0, pv = 0.0;
+                predictor.at(grid.centreX(i), grid.centreY(j), pu, pv);
+                field.u[k] = pu;
+                field.v[k] = pv;
+                fraction[c] = mask.empty()
+                            ? 0.0 : maskedFraction(mask, a.width(), grid.windowX(i), grid.windowY(j), W);
+            }
+            auto origin = [&](const PivImage& image, long k)
+            {
+                const int i = static_cast<int>(k % grid.nx), j = static_cast<int>(k / grid.nx);
+                return image.row(grid.windowY(j)) + grid.windowX(i);
+            };
+            if (count == 2 && correlator.pairs() && fraction[0] == 0.0 && fraction[1] == 0.0)
+            {
+                FftCorrelator::Energies e[2];
+                correlator.correlateRawPair
+                (
+                    origin(a, ks[0]), origin(b, ks[0]), origin(a, ks[1]), origin(b, ks[1]),
+                    a.width(), planes[0].data(), planes[1].data(), e[0], e[1]
+                );
+                finish(ks[0], planes[0].data(), e[0]);
+                finish(ks[1], planes[1].data(), e[1]);
+                continue;
+            }
+            for (int c = 0; c < count; ++c)
+            {
+                const long k = ks[c];
+                if (fraction[c] > settings_.maskedFractionLimit)
+                {
+                    field.u[k] = field.v[k] = nan;
+                    field.flag[k] = VectorFlag::masked;
+                    continue;
+                }
+                FftCorrelator::Energies e;
+                if (fraction[c] > 0.0)
+                {
+                    // masked pixels must add nothing: explicit mean over the rest, zeros
+                    const int i = static_cast<int>(k % grid.nx), j = static_cast<int>(k / grid.nx);
+                    const int x0 = grid.windowX(i), y0 = grid.windowY(j);
+                    const WindowStats sa = extractWindow(a, x0, y0, W, mask, wa.data());
+                    const WindowStats sb = extractWindow(b, x0, y0, W, mask, wb.data());
+                    e.meanA = sa.mean;
+                    e.meanB = sb.mean;
+                    e.energyA = sa.sumSquares;
+                    e.energyB = sb.sumSquares;
+                    if (flat(e.meanA, e.energyA) || flat(e.meanB, e.energyB))
+                    {
+                        field.flag[k] = VectorFlag::rejected;
+                        continue;
+                    }
+                    correlator.correlate(wa.data(), wb.data(), planes[c].data());
+                }
+                else
+                {
+                    e = correlator.correlateRaw(origin(a, ks[c]), a.width(), origin(b, ks[c]), b.width(), planes[c].data());
+                }
+                finish(k, planes[c].data(), e);
+            }
         }
     }
     return field;

@@ -191,6 +191,54 @@ TEST(PivCorrelator, InPlaceAndDirectPlanesMatchTheTransformsOfCopies)
     }
 }
 
+TEST(PivCorrelator, PairsOfWindowsMatchTwoSingleCorrelations)
+{
+    // correlateRawPair packs a + i b of each window into one complex transform
+    // and the two products into one inverse: the planes, means and energies of
+    // two correlateRaw calls within float rounding, for power-of-2 and other
+    // even sizes (the d43 rule gives 22 and 10 px); a flat window paired with
+    // a textured one keeps an energy of round-off (the texture test then
+    // rejects it), not a share of its neighbour's
+    const int stride = 100;
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(0.2f, 1.0f);
+    for (int W : {10, 16, 22, 32, 64})
+    {
+        std::vector<float> imgA(stride * W), imgB(stride * W);
+        for (auto& v : imgA) v = u(rng);
+        for (auto& v : imgB) v = u(rng);
+        // the second window of A flat
+        for (int y = 0; y < W; ++y)
+            for (int x = 0; x < W; ++x) imgA[y * stride + 33 + x] = 0.5f;
+        const FftCorrelator corr(W);
+        ASSERT_TRUE(corr.pairs());
+        const int P = corr.planeSize();
+        std::vector<float> r0(P * P), r1(P * P), p0(P * P), p1(P * P);
+        const FftCorrelator::Energies s0 = corr.correlateRaw(imgA.data() + 3, stride, imgB.data() + 3, stride, r0.data());
+        const FftCorrelator::Energies s1 = corr.correlateRaw(imgA.data() + 33, stride, imgB.data() + 33, stride, r1.data());
+        FftCorrelator::Energies e0, e1;
+        corr.correlateRawPair
+        (
+            imgA.data() + 3, imgB.data() + 3, imgA.data() + 33, imgB.data() + 33, stride,
+            p0.data(), p1.data(), e0, e1
+        );
+        EXPECT_NEAR(e0.meanA, s0.meanA, 1e-6);
+        EXPECT_NEAR(e0.meanB, s0.meanB, 1e-6);
+        EXPECT_NEAR(e1.meanA, 0.5, 1e-6);
+        EXPECT_NEAR(e1.meanB, s1.meanB, 1e-6);
+        EXPECT_NEAR(e0.energyA, s0.energyA, 1e-4 * s0.energyA);
+        EXPECT_NEAR(e0.energyB, s0.energyB, 1e-4 * s0.energyB);
+        EXPECT_NEAR(e1.energyB, s1.energyB, 1e-4 * s1.energyB);
+        EXPECT_LT(e1.energyA, 1e-9 * e1.energyB) << "W " << W;
+        for (int k = 0; k < P * P; ++k)
+        {
+            ASSERT_NEAR(p0[k], r0[k], 1e-4) << "W " << W << " cell " << k;
+            ASSERT_NEAR(p1[k], 0.0f, 1e-4) << "W " << W << " cell " << k;
+        }
+    }
+    EXPECT_FALSE(FftCorrelator(16, FftCorrelator::Mode::linear).pairs());
+}
+
 TEST(PivCorrelator, LinearModeIsZeroPaddedAndFindsShift)
 {
     const int W = 16;
@@ -223,6 +271,48 @@ TEST(PivPeak, BorderPeakIsRejectedAndRatioMeasured)
     EXPECT_NEAR(p.peakRatio(), (1.0 - p.minValue) / (0.5 - p.minValue), 1e-6);
     auto edge = gaussianPlane(P, -P / 2, 0, 1.0);   // peak at column 0
     EXPECT_TRUE(CorrelationPeak::find(edge.data(), P).onBorder);
+}
+
+TEST(PivPeak, MatchesAPlainScanOfThePlane)
+{
+    // the vectorised searches (SSE2 for any size, AVX2 for multiples of 8)
+    // against the definition: the first cell (row by row) holding the highest
+    // value, the lowest value, the highest value outside the box of
+    // Chebyshev radius r about the first; with ties and peaks at the edges
+    std::mt19937 rng(3);
+    std::uniform_int_distribution<int> level(0, 40);   // coarse values: ties
+    for (int P : {8, 10, 16, 22, 32, 64})
+    {
+        for (int trial = 0; trial < 50; ++trial)
+        {
+            std::vector<float> plane(P * P);
+            for (auto& v : plane) v = 0.25f * level(rng) - 3.0f;
+            if (trial % 5 == 0) plane[(trial / 5) % P] = 20.0f;                 // top row
+            if (trial % 7 == 0) plane[P * P - 1 - trial % P] = 20.0f;          // bottom row
+            for (int r : {1, 2})
+            {
+                int bi = 0;
+                float lowest = plane[0];
+                for (int k = 0; k < P * P; ++k)
+                {
+                    if (plane[k] > plane[bi]) bi = k;
+                    lowest = std::min(lowest, plane[k]);
+                }
+                float second = lowest;
+                for (int k = 0; k < P * P; ++k)
+                {
+                    if (std::max(std::abs(k % P - bi % P), std::abs(k / P - bi / P)) > r)
+                        second = std::max(second, plane[k]);
+                }
+                const CorrelationPeak p = CorrelationPeak::find(plane.data(), P, r);
+                ASSERT_EQ(p.ix, bi % P) << "P " << P << " trial " << trial;
+                ASSERT_EQ(p.iy, bi / P) << "P " << P << " trial " << trial;
+                ASSERT_EQ(p.value, plane[bi]);
+                ASSERT_EQ(p.minValue, lowest);
+                ASSERT_EQ(p.secondValue, second) << "P " << P << " trial " << trial << " r " << r;
+            }
+        }
+    }
 }
 
 TEST(PivSubPixel, GaussianFitsRecoverAGaussianPeak)

@@ -8,7 +8,10 @@ CPU seconds per pair from its log, the mean over the pairs, FFTW planning exclud
 made once per run), the chain alone (MultiPassPiv::process, `makePivCase time`: best of 5
 on the first pair, as the floor is a best of 3), the FFT floor on one thread, the same two
 on two threads, and OpenPIV (single-threaded; best of 2 runs). The goals (20x OpenPIV,
-chain <= 2x floor) are judged on one thread, CPU time, best against best."""
+chain <= 2x floor) are judged on one thread, CPU time, best against best. The floor is the
+faster of two ways of making each pass's transforms (fftFloor.cpp): the complex transforms
+of two windows at a time that pivFoam makes, or the real r2c/c2r ones; the real-transform
+floor alone is printed too, the floor of a PIV built on FFTW's real transforms."""
 import argparse
 import os
 import re
@@ -39,7 +42,8 @@ def floor_seconds(out, passes, threads):
     text = subprocess.run([os.path.join(out, "fftFloor"), str(W), str(H)] + [str(p) for p in passes],
                           capture_output=True, text=True, check=True, env=env).stdout
     m = re.search(r"total ([0-9.]+) s CPU, ([0-9.]+) s wall", text)
-    return float(m.group(1)), float(m.group(2))
+    real = re.search(r"real transforms only: ([0-9.]+) s CPU", text)
+    return float(m.group(1)), float(m.group(2)), float(real.group(1))
 
 
 def run_pivfoam(piv, case, threads, pairs):
@@ -117,16 +121,16 @@ def main():
                             "-windows", " ".join(map(str, passes))] + extra, check=True, capture_output=True)
             log1, _, total1 = run_pivfoam(piv, case, 1, pairs)
             chain1, _ = chain_best(make, case, 1)
-            floor1, _ = floor_seconds(args.out, passes, 1)
+            floor1, _, realFloor1 = floor_seconds(args.out, passes, 1)
             chain2cpu, chain2wall = chain_best(make, case, 2)
-            floor2cpu, floor2wall = floor_seconds(args.out, passes, 2)
+            floor2cpu, floor2wall, _ = floor_seconds(args.out, passes, 2)
             check = subprocess.run([make, "check", case, "100", "100"], capture_output=True, text=True).stdout
             m = re.search(r"rms ([0-9.]+) px, bias u ([-0-9.]+) w ([-0-9.]+)", check)
             ours = (float(m.group(1)), float(m.group(2)), -float(m.group(3)))  # w up -> v down
             a = imread(os.path.join(case, "images/SV1/img_000000.png")).astype(np.float64)
             b = imread(os.path.join(case, "images/SV1/img_000001.png")).astype(np.float64)
             op = min((run_openpiv(a, b, passes, truth) for _ in range(2)), key=lambda r: r[0])
-            rows.append(dict(passes=passes, name=name, chain1=chain1, log1=log1, total1=total1, floor1=floor1,
+            rows.append(dict(passes=passes, name=name, chain1=chain1, log1=log1, total1=total1, floor1=floor1, realFloor1=realFloor1,
                              chain2cpu=chain2cpu, chain2wall=chain2wall, floor2cpu=floor2cpu,
                              floor2wall=floor2wall, op=op[0], ours=ours, theirs=op[1:4]))
             print(f"{'/'.join(map(str, passes)):>11}  {name:34s} 1 thread: pivFoam {chain1:6.3f} s "
@@ -138,15 +142,15 @@ def main():
 
     print("\nOne thread (CPU seconds per pair; the goals are judged here):\n")
     print("| passes | case | pivFoam chain [s] | chain, pivFoam log [s] | pivFoam run [s] | OpenPIV [s] | speed-up "
-          "| FFT floor [s] | chain / floor | RMS pivFoam [px] | RMS OpenPIV [px] | bias pivFoam (u, v) [px] "
-          "| bias OpenPIV (u, v) [px] |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "| FFT floor [s] | chain / floor | real-transform floor [s] | chain / real floor "
+          "| RMS pivFoam [px] | RMS OpenPIV [px] | bias pivFoam (u, v) [px] | bias OpenPIV (u, v) [px] |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         ours, theirs = r["ours"], r["theirs"]
         print(f"| {'/'.join(map(str, r['passes']))} | {r['name']} | {r['chain1']:.3f} | {r['log1']:.3f} | "
               f"{r['total1']:.3f} | "
               f"{r['op']:.2f} | {r['op'] / r['chain1']:.1f}x | {r['floor1']:.3f} | {r['chain1'] / r['floor1']:.2f} | "
-              f"{ours[0]:.4f} | {theirs[0]:.4f} | ({ours[1]:+.4f}, {ours[2]:+.4f}) | "
+              f"{r['realFloor1']:.3f} | {r['chain1'] / r['realFloor1']:.2f} | {ours[0]:.4f} | {theirs[0]:.4f} | ({ours[1]:+.4f}, {ours[2]:+.4f}) | "
               f"({theirs[1]:+.4f}, {theirs[2]:+.4f}) |")
     print("\nTwo threads (pivFoam and the floor; OpenPIV stays on one):\n")
     print("| passes | case | chain CPU [s] | chain wall [s] | floor CPU [s] | floor wall [s] "

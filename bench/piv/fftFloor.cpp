@@ -33,6 +33,7 @@ Usage
 #include <omp.h>
 
 #include <cstdio>
+#include <algorithm>
 #include <cstdlib>
 #include <ctime>
 #include <vector>
@@ -140,6 +141,7 @@ int main(int argc, char** argv)
     if (argc < 4) { std::fprintf(stderr, "Usage: fftFloor W H window...\n"); return 2; }
     const int width = std::atoi(argv[1]), height = std::atoi(argv[2]);
     double totalCpu = 0.0, totalWall = 0.0;
+    double realCpu = 0.0;   // the real transforms alone (r2c/c2r; direct 8 px when faster)
     for (int a = 3; a < argc; ++a)
     {
         const int N = std::atoi(argv[a]);
@@ -182,6 +184,7 @@ int main(int argc, char** argv)
         }
         std::printf("window %3d: %7ld windows, %.4f s CPU, %.4f s wall (real transforms)\n", N, windows,
                     bestCpu, bestWall);
+        double windowRealCpu = bestCpu;
         {
             double pairCpu, pairWall;
             timePairs(N, windows, pairCpu, pairWall);
@@ -204,7 +207,9 @@ int main(int argc, char** argv)
                 bestCpu = directCpu;
                 bestWall = directWall;
             }
+            windowRealCpu = std::min(windowRealCpu, directCpu);
         }
+        realCpu += windowRealCpu;
         totalCpu += bestCpu;
         totalWall += bestWall;
         for (int t = 0; t < threads; ++t)
@@ -217,6 +222,7 @@ int main(int argc, char** argv)
             fftwf_free(sb[t]);
         }
     }
+    std::printf("real transforms only: %.4f s CPU per pair\n", realCpu);
     std::printf("total %.4f s CPU, %.4f s wall per pair (%d threads)\n", totalCpu, totalWall, omp_get_max_threads());
     return 0;
 }

@@ -196,6 +196,85 @@ inline float spline(const PivImage& c, float x, float y)
 }
 
 #ifdef GF_SPLINE_AVX2
+//- The four cubic B-spline weights of the fractions t (as spline() computes them)
+__attribute__((target("avx2")))
+void splineWeightsAvx2(__m256 t, __m256 wt[4])
+{
+    const __m256 sixth = _mm256_set1_ps(1.0f / 6.0f);
+    const __m256 one = _mm256_set1_ps(1.0f), three = _mm256_set1_ps(3.0f);
+    const __m256 four = _mm256_set1_ps(4.0f), six = _mm256_set1_ps(6.0f);
+    const __m256 minusThree = _mm256_set1_ps(-3.0f);
+    const __m256 t2 = _mm256_mul_ps(t, t), t3 = _mm256_mul_ps(t2, t), u = _mm256_sub_ps(one, t);
+    wt[0] = _mm256_mul_ps(_mm256_mul_ps(_mm256_mul_ps(u, u), u), sixth);
+    wt[1] = _mm256_mul_ps(_mm256_add_ps(_mm256_sub_ps(_mm256_mul_ps(three, t3), _mm256_mul_ps(six, t2)), four), sixth);
+    wt[2] = _mm256_mul_ps
+    (
+        _mm256_add_ps
+        (
+            _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(minusThree, t3), _mm256_mul_ps(three, t2)), _mm256_mul_ps(three, t)),
+            one
+        ),
+        sixth
+    );
+    wt[3] = _mm256_mul_ps(t3, sixth);
+}
+
+//- Eight samples (sx, sy) whose cells (ix, iy) are x + lane + d and e with d
+//  and e each taking at most two neighbouring values over the run: the four
+//  weights of each lane placed on five taps (a zero before or after), so that
+//  every lane reads the same five columns and rows. Adding the zero-weighted
+//  taps changes no float: the same values as spline(). False when the run is
+//  more staggered or too close to the image edge.
+__attribute__((target("avx2")))
+bool splineRunAvx2Staggered
+(
+    const PivImage& c, int x, int y, __m256 sx, __m256 sy, __m256i ix, __m256i iy, float* out
+)
+{
+    (void)y;
+    const int w = c.width(), h = c.height();
+    const __m256i lane = _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0);
+    alignas(32) int dx[8], ys[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(dx), _mm256_sub_epi32(ix, _mm256_add_epi32(_mm256_set1_epi32(x), lane)));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(ys), iy);
+    int dMin = dx[0], dMax = dx[0], yMin = ys[0], yMax = ys[0];
+    for (int k = 1; k < 8; ++k)
+    {
+        dMin = std::min(dMin, dx[k]);
+        dMax = std::max(dMax, dx[k]);
+        yMin = std::min(yMin, ys[k]);
+        yMax = std::max(yMax, ys[k]);
+    }
+    const int col = x + dMin - 1;   // first of the five columns of lane 0
+    if (dMax - dMin > 1 || yMax - yMin > 1 || col < 0 || col + 11 >= w || yMin < 1 || yMin + 3 >= h)
+    {
+        return false;
+    }
+    __m256 wx[4], wy[4];
+    splineWeightsAvx2(_mm256_sub_ps(sx, _mm256_cvtepi32_ps(ix)), wx);
+    splineWeightsAvx2(_mm256_sub_ps(sy, _mm256_cvtepi32_ps(iy)), wy);
+    const __m256 zero = _mm256_setzero_ps();
+    // lanes one cell further on: their weights one tap later
+    const __m256 laterX = _mm256_castsi256_ps(_mm256_cmpgt_epi32(ix, _mm256_add_epi32(_mm256_set1_epi32(x + dMin), lane)));
+    const __m256 laterY = _mm256_castsi256_ps(_mm256_cmpgt_epi32(iy, _mm256_set1_epi32(yMin)));
+    __m256 wx5[5], wy5[5];
+    for (int k = 0; k < 5; ++k)
+    {
+        wx5[k] = _mm256_blendv_ps(k < 4 ? wx[k] : zero, k > 0 ? wx[k - 1] : zero, laterX);
+        wy5[k] = _mm256_blendv_ps(k < 4 ? wy[k] : zero, k > 0 ? wy[k - 1] : zero, laterY);
+    }
+    const float* r = c.row(yMin - 1) + col;
+    __m256 sum = zero;
+    for (int m = 0; m < 5; ++m, r += w)
+    {
+        __m256 row = _mm256_mul_ps(wx5[0], _mm256_loadu_ps(r));
+        for (int k = 1; k < 5; ++k) row = _mm256_add_ps(row, _mm256_mul_ps(wx5[k], _mm256_loadu_ps(r + k)));
+        sum = _mm256_add_ps(sum, _mm256_mul_ps(wy5[m], row));
+    }
+    _mm256_storeu_ps(out, sum);
+    return true;
+}
+
 //- splineRow's four-pixel runs (below) eight pixels at a time, for processors
 //  with AVX2 (selected at run time). AVX2 without FMA: the same operations in
 //  the same order as spline(), so the same floats. Returns the first pixel not
@@ -235,7 +314,12 @@ int splineRowAvx2
         );
         if (_mm256_movemask_epi8(sameRun) != -1 || x0 < 1 || y0 < 1 || x0 + 9 >= w || y0 + 2 >= h)
         {
-            for (int k = 0; k < 8; ++k) out[x + k] = spline(c, x + k + f * du[x + k], y + f * dv[x + k]);
+            // a displacement near a whole pixel (a still bed, v ~ 0) puts the
+            // run's samples in two neighbouring cells: five taps per direction
+            if (!splineRunAvx2Staggered(c, x, y, sx, sy, ix, iy, out + x))
+            {
+                for (int k = 0; k < 8; ++k) out[x + k] = spline(c, x + k + f * du[x + k], y + f * dv[x + k]);
+            }
             continue;
         }
         __m256 wx[4], wy[4];

@@ -484,17 +484,23 @@ TEST(PivDeformer, SplineRowsEqualPointSamples)
     PivImage img(w, h);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) img(x, y) = static_cast<float>(std::sin(0.7 * x + 0.2 * y * y) + 0.01 * x);
-    PivImage du(w, h), dv(w, h);
+    // a smooth field, and one jittering about zero (a still bed: runs of eight
+    // pixels whose samples fall in two neighbouring cells, the staggered path)
+    PivImage du(w, h), dv(w, h), du0(w, h), dv0(w, h);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
         {
             du(x, y) = static_cast<float>(1.3 + 1.9 * std::sin(0.05 * x + 0.11 * y));
             dv(x, y) = static_cast<float>(-0.6 + 1.4 * std::cos(0.09 * x - 0.04 * y));
+            du0(x, y) = static_cast<float>(0.03 * std::sin(1.7 * x + 0.3 * y));
+            dv0(x, y) = static_cast<float>(0.02 * std::cos(2.3 * x - 0.7 * y));
         }
     const ImageDeformer spline(ImageDeformer::Interpolation::spline);
     const PivImage prepared = spline.prepare(img);
-    for (double fraction : {1.0, 0.5, -0.5})
+    for (double fraction : {1.0, 0.5, -0.5, 2.0})
     {
+        // fraction 2: the jittering field (doubled)
+        if (fraction == 2.0) { du = du0; dv = dv0; }
         const PivImage out = spline.deformPrepared(prepared, du, dv, fraction);
         const float f = static_cast<float>(fraction);
         int mismatches = 0;

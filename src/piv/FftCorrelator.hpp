@@ -24,7 +24,7 @@ Description
     inverse of P0 + i P1 (both correlations are real): two correlations for
     three complex transforms instead of six real ones. FFTW's complex
     transforms of these sizes are vectorised and its real ones much less:
-    the three complex transforms take 0.32-0.42 of the time of the six real
+    the three complex transforms take 0.31-0.36 of the time of the six real
     ones for 16-64 px here (bench/piv/fftFloor prints both).
 
 Usage

@@ -56,14 +56,40 @@ void direct8(const float* ca, const float (*cb)[16], float* plane)
         _mm256_storeu_ps(plane + 8 * ((sy + 4) & 7), _mm256_permute2f128_ps(r[sy], r[sy], 1));
 }
 
-//- Best of 3, CPU and wall seconds, of the direct 8 x 8 correlation of `windows` windows
-void timeDirect8(long windows, double& bestCpu, double& bestWall)
+//- Best of 3, CPU and wall seconds, of run() (CPU time: the machine may be shared)
+template<class Run>
+void bestOf3(Run run, double& bestCpu, double& bestWall)
 {
     bestCpu = bestWall = 1e30;
     for (int repeat = 0; repeat < 3; ++repeat)
     {
         const std::clock_t c0 = std::clock();
         const double w0 = omp_get_wtime();
+        run();
+        const double wall = omp_get_wtime() - w0;
+        const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+        if (cpu < bestCpu) bestCpu = cpu;
+        if (wall < bestWall) bestWall = wall;
+    }
+}
+
+//- body(thread, window) for windows 0 .. count-1, split between the threads as pivFoam splits them
+template<class Body>
+void forWindows(long count, Body body)
+{
+    #pragma omp parallel
+    {
+        const int t = omp_get_thread_num();
+        #pragma omp for schedule(static)
+        for (long w = 0; w < count; ++w) body(t, w);
+    }
+}
+
+//- Best of 3, CPU and wall seconds, of the direct 8 x 8 correlation of `windows` windows
+void timeDirect8(long windows, double& bestCpu, double& bestWall)
+{
+    bestOf3([&]
+    {
         #pragma omp parallel
         {
             alignas(32) float ca[64], cb[8][16], plane[64];
@@ -80,11 +106,7 @@ void timeDirect8(long windows, double& bestCpu, double& bestWall)
             }
             if (sink == 12345.0f) std::printf(" ");
         }
-        const double wall = omp_get_wtime() - w0;
-        const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-        if (cpu < bestCpu) bestCpu = cpu;
-        if (wall < bestWall) bestWall = wall;
-    }
+    }, bestCpu, bestWall);
 }
 
 //- Best of 3, CPU and wall seconds, of the complex transforms of `windows`
@@ -104,28 +126,16 @@ void timePairs(int N, long windows, double& bestCpu, double& bestWall)
         inverse[t] = fftwf_plan_dft_2d(N, N, spec[t], out[t], FFTW_BACKWARD, FFTW_MEASURE);
         for (int k = 0; k < N * N; ++k) in[t][k][0] = in[t][k][1] = static_cast<float>(k % 7);
     }
-    bestCpu = bestWall = 1e30;
     const long pairs = (windows + 1) / 2;
-    for (int repeat = 0; repeat < 3; ++repeat)
+    bestOf3([&]
     {
-        const std::clock_t c0 = std::clock();
-        const double w0 = omp_get_wtime();
-        #pragma omp parallel
+        forWindows(pairs, [&](int t, long)
         {
-            const int t = omp_get_thread_num();
-            #pragma omp for schedule(static)
-            for (long w = 0; w < pairs; ++w)
-            {
-                fftwf_execute_dft(forward[t], in[t], spec[t]);
-                fftwf_execute_dft(forward[t], in[t], spec[t]);
-                fftwf_execute_dft(inverse[t], spec[t], out[t]);
-            }
-        }
-        const double wall = omp_get_wtime() - w0;
-        const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-        if (cpu < bestCpu) bestCpu = cpu;
-        if (wall < bestWall) bestWall = wall;
-    }
+            fftwf_execute_dft(forward[t], in[t], spec[t]);
+            fftwf_execute_dft(forward[t], in[t], spec[t]);
+            fftwf_execute_dft(inverse[t], spec[t], out[t]);
+        });
+    }, bestCpu, bestWall);
     for (int t = 0; t < threads; ++t)
     {
         fftwf_destroy_plan(forward[t]);
@@ -161,27 +171,16 @@ int main(int argc, char** argv)
             inverse[t] = fftwf_plan_dft_c2r_2d(N, N, sa[t], back[t], FFTW_MEASURE);
             for (int k = 0; k < N * N; ++k) real[t][k] = static_cast<float>(k % 7);
         }
-        double bestCpu = 1e30, bestWall = 1e30;
-        for (int repeat = 0; repeat < 3; ++repeat)
+        double bestCpu, bestWall;
+        bestOf3([&]
         {
-            const std::clock_t c0 = std::clock();   // CPU time: the machine may be shared
-            const double w0 = omp_get_wtime();
-            #pragma omp parallel
+            forWindows(windows, [&](int t, long)
             {
-                const int t = omp_get_thread_num();
-                #pragma omp for schedule(static)
-                for (long w = 0; w < windows; ++w)
-                {
-                    fftwf_execute_dft_r2c(forward[t], real[t], sa[t]);
-                    fftwf_execute_dft_r2c(forward[t], real[t], sb[t]);
-                    fftwf_execute_dft_c2r(inverse[t], sa[t], back[t]);
-                }
-            }
-            const double wall = omp_get_wtime() - w0;
-            const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-            if (cpu < bestCpu) bestCpu = cpu;
-            if (wall < bestWall) bestWall = wall;
-        }
+                fftwf_execute_dft_r2c(forward[t], real[t], sa[t]);
+                fftwf_execute_dft_r2c(forward[t], real[t], sb[t]);
+                fftwf_execute_dft_c2r(inverse[t], sa[t], back[t]);
+            });
+        }, bestCpu, bestWall);
         std::printf("window %3d: %7ld windows, %.4f s CPU, %.4f s wall (real transforms)\n", N, windows,
                     bestCpu, bestWall);
         double windowRealCpu = bestCpu;

@@ -76,6 +76,20 @@ inline float maxFrom(float start, const float* v, int n)
     return high;
 }
 
+//- The exclusion box about the first peak: rows [top, bottom), columns [left, right)
+struct Box { int top, bottom, left, right; };
+
+//- The first peak at the flat index bestIndex of a P x P plane, and its box
+Box placePeak(CorrelationPeak& p, int bestIndex, int P, float best, float lowest, int r)
+{
+    p.ix = bestIndex % P;
+    p.iy = bestIndex / P;
+    p.value = best;
+    p.minValue = lowest;
+    p.onBorder = (p.ix == 0 || p.iy == 0 || p.ix == P - 1 || p.iy == P - 1);
+    return {std::max(0, p.iy - r), std::min(P, p.iy + r + 1), std::max(0, p.ix - r), std::min(P, p.ix + r + 1)};
+}
+
 //- The search for a plane size known at compile time (the usual ones: the
 //  short loops of small planes unroll), or 0 for any
 template<int Size>
@@ -113,17 +127,9 @@ CorrelationPeak findPeak(const float* plane, int planeSize, int exclusionRadius)
             if (plane[k] < lowest) lowest = plane[k];
         }
     }
-    p.ix = bestIndex % P;
-    p.iy = bestIndex / P;
-    p.value = best;
-    p.minValue = lowest;
-    p.onBorder = (p.ix == 0 || p.iy == 0 || p.ix == P - 1 || p.iy == P - 1);
-
+    const auto [top, bottom, left, right] = placePeak(p, bestIndex, P, best, lowest, exclusionRadius);
     // second peak: the rows above and below the exclusion band as two blocks,
     // the two sides of the band row by row
-    const int r = exclusionRadius;
-    const int top = std::max(0, p.iy - r), bottom = std::min(P, p.iy + r + 1);
-    const int left = std::max(0, p.ix - r), right = std::min(P, p.ix + r + 1);
     float second = lowest;
     second = maxFrom(second, plane, top * P);
     second = maxFrom(second, plane + bottom * P, (P - bottom) * P);
@@ -138,21 +144,15 @@ CorrelationPeak findPeak(const float* plane, int planeSize, int exclusionRadius)
 }
 
 #ifdef GF_PEAK_AVX2
+//- The highest (Max) or lowest of the eight lanes
+template<bool Max>
 __attribute__((target("avx2")))
-float highest(__m256 v)
+float reduceLanes(__m256 v)
 {
-    __m128 m = _mm_max_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
-    m = _mm_max_ps(m, _mm_movehl_ps(m, m));
-    m = _mm_max_ss(m, _mm_shuffle_ps(m, m, 1));
-    return _mm_cvtss_f32(m);
-}
-
-__attribute__((target("avx2")))
-float lowestOf(__m256 v)
-{
-    __m128 m = _mm_min_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
-    m = _mm_min_ps(m, _mm_movehl_ps(m, m));
-    m = _mm_min_ss(m, _mm_shuffle_ps(m, m, 1));
+    auto pick = [](__m128 x, __m128 y) { return Max ? _mm_max_ps(x, y) : _mm_min_ps(x, y); };
+    __m128 m = pick(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+    m = pick(m, _mm_movehl_ps(m, m));
+    m = pick(m, _mm_shuffle_ps(m, m, 1));
     return _mm_cvtss_f32(m);
 }
 
@@ -172,7 +172,7 @@ bool findPeakAvx2(const float* plane, int P, int exclusionRadius, CorrelationPea
         h = _mm256_max_ps(h, x);
         l = _mm256_min_ps(l, x);
     }
-    const float best = highest(h), lowest = lowestOf(l);
+    const float best = reduceLanes<true>(h), lowest = reduceLanes<false>(l);
     const __m256 target = _mm256_set1_ps(best);
     int bestIndex = -1;
     for (int k = 0; k < n; k += 8)
@@ -181,15 +181,7 @@ bool findPeakAvx2(const float* plane, int P, int exclusionRadius, CorrelationPea
         if (hit) { bestIndex = k + __builtin_ctz(static_cast<unsigned>(hit)); break; }
     }
     if (bestIndex < 0) return false;
-    p.ix = bestIndex % P;
-    p.iy = bestIndex / P;
-    p.value = best;
-    p.minValue = lowest;
-    p.onBorder = (p.ix == 0 || p.iy == 0 || p.ix == P - 1 || p.iy == P - 1);
-
-    const int r = exclusionRadius;
-    const int top = std::max(0, p.iy - r), bottom = std::min(P, p.iy + r + 1);
-    const int left = std::max(0, p.ix - r), right = std::min(P, p.ix + r + 1);
+    const auto [top, bottom, left, right] = placePeak(p, bestIndex, P, best, lowest, exclusionRadius);
     const __m256 low = _mm256_set1_ps(lowest);
     __m256 s = low;
     for (int k = 0; k < top * P; k += 8) s = _mm256_max_ps(s, _mm256_loadu_ps(plane + k));
@@ -209,7 +201,7 @@ bool findPeakAvx2(const float* plane, int P, int exclusionRadius, CorrelationPea
             s = _mm256_max_ps(s, _mm256_blendv_ps(_mm256_loadu_ps(plane + y * P + x0), low, inside));
         }
     }
-    p.secondValue = highest(s);
+    p.secondValue = reduceLanes<true>(s);
     return true;
 }
 

@@ -296,6 +296,20 @@ void crossCorrelate(Workspace& ws, float* plane, double& sumA, double& sumB)
     }
 }
 
+//- The means of a0, b0, a1, b1 from the zero-frequency bins of the transforms
+//  of a0 + i b0 and a1 + i b1, and those bins zeroed (the means removed)
+void takeMeans(Workspace& ws, double means[4])
+{
+    const double n = static_cast<double>(ws.P) * ws.P;
+    fftwf_complex* spec[2] = {ws.spec0, ws.spec1};
+    for (int w = 0; w < 2; ++w)
+    {
+        means[2 * w] = spec[w][0][0] / n;
+        means[2 * w + 1] = spec[w][0][1] / n;
+        spec[w][0][0] = spec[w][0][1] = 0.0f;
+    }
+}
+
 //- Window a (real part) and b (imaginary part), rows `stride` apart, into the
 //  P x P complex input
 template<int Size>
@@ -405,16 +419,11 @@ void correlatePair
 )
 {
     const int P = Size ? Size : ws.P;
-    const double n = static_cast<double>(P) * P;
     packWindows<Size>(a0, b0, stride, P, ws.packed);
     fftwf_execute_dft(ws.complexForward, ws.packed, ws.spec0);
     packWindows<Size>(a1, b1, stride, P, ws.packed);
     fftwf_execute_dft(ws.complexForward, ws.packed, ws.spec1);
-    means[0] = ws.spec0[0][0] / n;
-    means[1] = ws.spec0[0][1] / n;
-    means[2] = ws.spec1[0][0] / n;
-    means[3] = ws.spec1[0][1] / n;
-    ws.spec0[0][0] = ws.spec0[0][1] = ws.spec1[0][0] = ws.spec1[0][1] = 0.0f;
+    takeMeans(ws, means);
     combinePair<Size>(ws, energy);
     fftwf_execute_dft(ws.complexInverse, ws.product, ws.planes);
     unpackPlanes<Size>(ws.planes, P, plane0, plane1);
@@ -570,11 +579,7 @@ void correlatePairAvx2
     fftwf_execute_dft(ws.complexForward, ws.packed, ws.spec0);
     packAvx2(a1, b1, stride, P, ws.packed);
     fftwf_execute_dft(ws.complexForward, ws.packed, ws.spec1);
-    means[0] = ws.spec0[0][0] / n;
-    means[1] = ws.spec0[0][1] / n;
-    means[2] = ws.spec1[0][0] / n;
-    means[3] = ws.spec1[0][1] / n;
-    ws.spec0[0][0] = ws.spec0[0][1] = ws.spec1[0][0] = ws.spec1[0][1] = 0.0f;
+    takeMeans(ws, means);
 
     const float scale = 0.25f / (static_cast<float>(P) * P);
     // shift (-1)^(kx + ky) for x = 0, 1, 2, 3 mod 4, even rows; odd rows negated

@@ -292,10 +292,6 @@ int splineRowAvx2
     const __m256 yMax = _mm256_set1_ps(static_cast<float>(h - 1));
     const __m256 vf = _mm256_set1_ps(f);
     const __m256 vy = _mm256_set1_ps(static_cast<float>(y));
-    const __m256 sixth = _mm256_set1_ps(1.0f / 6.0f);
-    const __m256 one = _mm256_set1_ps(1.0f), three = _mm256_set1_ps(3.0f);
-    const __m256 four = _mm256_set1_ps(4.0f), six = _mm256_set1_ps(6.0f);
-    const __m256 minusThree = _mm256_set1_ps(-3.0f);
     const __m256i lane = _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0);
     for (; x + 8 <= w; x += 8)
     {
@@ -323,24 +319,8 @@ int splineRowAvx2
             continue;
         }
         __m256 wx[4], wy[4];
-        for (int d = 0; d < 2; ++d)
-        {
-            const __m256 t = d == 0 ? _mm256_sub_ps(sx, _mm256_cvtepi32_ps(ix)) : _mm256_sub_ps(sy, _mm256_cvtepi32_ps(iy));
-            __m256* wt = d == 0 ? wx : wy;
-            const __m256 t2 = _mm256_mul_ps(t, t), t3 = _mm256_mul_ps(t2, t), u = _mm256_sub_ps(one, t);
-            wt[0] = _mm256_mul_ps(_mm256_mul_ps(_mm256_mul_ps(u, u), u), sixth);
-            wt[1] = _mm256_mul_ps(_mm256_add_ps(_mm256_sub_ps(_mm256_mul_ps(three, t3), _mm256_mul_ps(six, t2)), four), sixth);
-            wt[2] = _mm256_mul_ps
-            (
-                _mm256_add_ps
-                (
-                    _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(minusThree, t3), _mm256_mul_ps(three, t2)), _mm256_mul_ps(three, t)),
-                    one
-                ),
-                sixth
-            );
-            wt[3] = _mm256_mul_ps(t3, sixth);
-        }
+        splineWeightsAvx2(_mm256_sub_ps(sx, _mm256_cvtepi32_ps(ix)), wx);
+        splineWeightsAvx2(_mm256_sub_ps(sy, _mm256_cvtepi32_ps(iy)), wy);
         const float* r = c.row(y0 - 1) + (x0 - 1);
         __m256 sum = zero;
         for (int m = 0; m < 4; ++m, r += w)

@@ -11,6 +11,11 @@ Description
 #include <limits>
 #include <string>
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define GF_MEDIAN_AVX2 1
+#endif
+
 namespace gf
 {
 
@@ -57,6 +62,67 @@ inline double medianOf(double* v, int n)
 {
     return n == 8 ? median8(v) : median(v, v + n);
 }
+
+#ifdef GF_MEDIAN_AVX2
+__attribute__((target("avx2"))) inline void sortPair(__m256d& a, __m256d& b)
+{
+    const __m256d lo = _mm256_min_pd(a, b);
+    b = _mm256_max_pd(a, b);
+    a = lo;
+}
+
+//- median8 for four vectors at once (the same network, so the same values)
+__attribute__((target("avx2"))) inline __m256d median8(__m256d* v)
+{
+    sortPair(v[0], v[1]); sortPair(v[2], v[3]); sortPair(v[4], v[5]); sortPair(v[6], v[7]);
+    sortPair(v[0], v[2]); sortPair(v[1], v[3]); sortPair(v[4], v[6]); sortPair(v[5], v[7]);
+    sortPair(v[1], v[2]); sortPair(v[5], v[6]);
+    sortPair(v[0], v[4]); sortPair(v[1], v[5]); sortPair(v[2], v[6]); sortPair(v[3], v[7]);
+    sortPair(v[2], v[4]); sortPair(v[3], v[5]);
+    sortPair(v[1], v[2]); sortPair(v[3], v[4]); sortPair(v[5], v[6]);
+    return _mm256_mul_pd(_mm256_set1_pd(0.5), _mm256_add_pd(v[3], v[4]));
+}
+
+//- |w(centre) - median| / (median residual + epsilon) of one component for
+//  four vectors, from their eight neighbours' values
+__attribute__((target("avx2"))) inline
+__m256d normalised4(const double* w, std::size_t centre, const __m256d* values, double epsilon)
+{
+    const __m256d sign = _mm256_set1_pd(-0.0);
+    __m256d d[8];
+    for (int n = 0; n < 8; ++n) d[n] = values[n];
+    const __m256d m = median8(d);
+    for (int n = 0; n < 8; ++n) d[n] = _mm256_andnot_pd(sign, _mm256_sub_pd(values[n], m));
+    const __m256d r = median8(d);
+    const __m256d c = _mm256_andnot_pd(sign, _mm256_sub_pd(_mm256_loadu_pd(w + centre), m));
+    return _mm256_div_pd(c, _mm256_add_pd(r, _mm256_set1_pd(epsilon)));
+}
+
+//- The residuals of the four vectors (i .. i+3, j) of a 3x3 test whose
+//  neighbourhoods are all valid: each neighbour offset is one load of four
+//  consecutive values. The same operations as residual(), so the same values.
+__attribute__((target("avx2")))
+void residuals4(const double* u, const double* v, std::size_t centre, std::size_t nx, double epsilon, double* out)
+{
+    const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(nx);
+    const std::ptrdiff_t offsets[8] = {-row - 1, -row, -row + 1, -1, 1, row - 1, row, row + 1};
+    __m256d us[8], vs[8];
+    for (int n = 0; n < 8; ++n)
+    {
+        us[n] = _mm256_loadu_pd(u + centre + offsets[n]);
+        vs[n] = _mm256_loadu_pd(v + centre + offsets[n]);
+    }
+    const __m256d nu = normalised4(u, centre, us, epsilon);
+    const __m256d nv = normalised4(v, centre, vs, epsilon);
+    _mm256_storeu_pd(out, _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(nu, nu), _mm256_mul_pd(nv, nv))));
+}
+
+bool haveAvx2()
+{
+    static const bool have = __builtin_cpu_supports("avx2");
+    return have;
+}
+#endif
 
 } // namespace
 
@@ -114,10 +180,45 @@ double NormalisedMedianTest::residual(const VectorField& f, int i, int j) const
 std::size_t NormalisedMedianTest::apply(VectorField& f) const
 {
     std::vector<char> reject(f.size(), 0);
+#ifdef GF_MEDIAN_AVX2
+    const bool fourAtOnce = radius_ == 1 && haveAvx2();
+#endif
     #pragma omp parallel for schedule(static)
     for (int j = 0; j < f.ny(); ++j)
     {
-        for (int i = 0; i < f.nx(); ++i)
+        int i = 0;
+#ifdef GF_MEDIAN_AVX2
+        // inside the field, four vectors at a time where their 3 x 6 block is all valid
+        if (fourAtOnce && j > 0 && j + 1 < f.ny())
+        {
+            for (i = 1; i + 4 < f.nx(); i += 4)
+            {
+                bool allValid = true;
+                for (int b = j - 1; b <= j + 1 && allValid; ++b)
+                {
+                    for (int a = i - 1; a <= i + 4; ++a)
+                    {
+                        if (f.flag[f.index(a, b)] != VectorFlag::valid) { allValid = false; break; }
+                    }
+                }
+                double r[4];
+                if (allValid)
+                {
+                    residuals4(f.u.data(), f.v.data(), f.index(i, j), f.nx(), epsilon_, r);
+                }
+                for (int c = 0; c < 4; ++c)
+                {
+                    const std::size_t k = f.index(i + c, j);
+                    if (f.flag[k] != VectorFlag::valid) continue;
+                    reject[k] = ((allValid ? r[c] : residual(f, i + c, j)) > threshold_);
+                }
+            }
+            // the first column, then the rest of the row, one by one
+            const std::size_t k = f.index(0, j);
+            if (f.flag[k] == VectorFlag::valid) reject[k] = (residual(f, 0, j) > threshold_);
+        }
+#endif
+        for (; i < f.nx(); ++i)
         {
             const std::size_t k = f.index(i, j);
             if (f.flag[k] != VectorFlag::valid) continue;

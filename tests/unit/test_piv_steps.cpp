@@ -375,6 +375,39 @@ TEST(PivValidation, MedianTestCatchesPlantedOutliers)
     EXPECT_THROW(NormalisedMedianTest(2.0, 0.1, 4), Error);
 }
 
+TEST(PivValidation, MedianTestOfFourAtOnceEqualsOneByOne)
+{
+    // inside the field, where a 3 x 6 block is all valid, four vectors are
+    // tested at once (AVX2); the decision must be the one of residual() for
+    // every vector: noisy field, outliers, invalid vectors, odd widths
+    for (int nx : {5, 13, 30})
+    {
+        VectorField f = uniformField(nx, 9, 1.5, 0.5);
+        std::mt19937 rng(nx);
+        std::normal_distribution<double> noise(0.0, 0.2);
+        std::uniform_int_distribution<int> pick(0, static_cast<int>(f.size()) - 1);
+        for (std::size_t k = 0; k < f.size(); ++k) { f.u[k] += noise(rng); f.v[k] += noise(rng); }
+        for (int m = 0; m < 6; ++m) f.u[pick(rng)] += 3.0;
+        for (int m = 0; m < 4; ++m) f.flag[pick(rng)] = VectorFlag::rejected;
+        const NormalisedMedianTest test(2.0, 0.1, 3);
+        std::vector<VectorFlag> expected(f.flag);
+        for (int j = 0; j < f.ny(); ++j)
+            for (int i = 0; i < f.nx(); ++i)
+            {
+                const std::size_t k = f.index(i, j);
+                if (f.flag[k] == VectorFlag::valid && test.residual(f, i, j) > 2.0) expected[k] = VectorFlag::rejected;
+            }
+        test.apply(f);
+        int rejected = 0;
+        for (std::size_t k = 0; k < f.size(); ++k)
+        {
+            ASSERT_EQ(f.flag[k], expected[k]) << "nx " << nx << " vector " << k;
+            rejected += f.flag[k] == VectorFlag::rejected;
+        }
+        EXPECT_GE(rejected, 4) << "nx " << nx;
+    }
+}
+
 TEST(PivValidation, StdAndPeakRatioFilters)
 {
     VectorField f = uniformField(10, 10, 1.0, 0.0);

@@ -14,7 +14,9 @@ Description
     (border peaks rejected), sub-pixel fit, peak ratio and correlation
     coefficient. Texture-free windows and windows with a non-finite result
     are rejected (then replaced or, with no valid neighbour, masked), never
-    written as valid. Windows threaded with OpenMP.
+    written as valid. Windows threaded with OpenMP, two neighbouring unmasked
+    windows per correlation call (FftCorrelator::correlateRawPair: one complex
+    transform per window, one inverse for both).
 
 Usage
     gf::PivSettings s; s.windowSizes = {64, 32, 16, 8};

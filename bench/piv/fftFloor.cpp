@@ -39,19 +39,29 @@ Usage
 #include <vector>
 
 //- The arithmetic of pivFoam's 8 x 8 direct circular correlation
-//  (FftCorrelator.cpp, directCircular8) without its preparation
+//  (FftCorrelator.cpp, directCircular8) without its preparation: the rows of
+//  B (read from the cache) rotated in registers per column offset, 512
+//  multiply-adds
 __attribute__((target("avx2,fma")))
-void direct8(const float* ca, const float (*cb)[16], float* plane)
+void direct8(const float* ca, const float (*cb)[8], float* plane)
 {
+    __m256 rb[8];
+    for (int y = 0; y < 8; ++y) rb[y] = _mm256_load_ps(cb[y]);
+    const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    const __m256i seven = _mm256_set1_epi32(7);
     __m256 r[8];
     for (int sy = 0; sy < 8; ++sy) r[sy] = _mm256_setzero_ps();
-    for (int y = 0; y < 8; ++y)
-        for (int x = 0; x < 8; ++x)
+    for (int x = 0; x < 8; ++x)
+    {
+        const __m256i idx = _mm256_and_si256(_mm256_add_epi32(lane, _mm256_set1_epi32(x)), seven);
+        __m256 rot[8];
+        for (int y = 0; y < 8; ++y) rot[y] = _mm256_permutevar8x32_ps(rb[y], idx);
+        for (int y = 0; y < 8; ++y)
         {
             const __m256 va = _mm256_broadcast_ss(ca + 8 * y + x);
-            for (int sy = 0; sy < 8; ++sy)
-                r[sy] = _mm256_fmadd_ps(va, _mm256_loadu_ps(cb[(y + sy) & 7] + x), r[sy]);
+            for (int sy = 0; sy < 8; ++sy) r[sy] = _mm256_fmadd_ps(va, rot[(y + sy) & 7], r[sy]);
         }
+    }
     for (int sy = 0; sy < 8; ++sy)
         _mm256_storeu_ps(plane + 8 * ((sy + 4) & 7), _mm256_permute2f128_ps(r[sy], r[sy], 1));
 }
@@ -92,10 +102,10 @@ void timeDirect8(long windows, double& bestCpu, double& bestWall)
     {
         #pragma omp parallel
         {
-            alignas(32) float ca[64], cb[8][16], plane[64];
+            alignas(32) float ca[64], cb[8][8], plane[64];
             for (int k = 0; k < 64; ++k) ca[k] = static_cast<float>(k % 7) - 3.0f;
             for (int y = 0; y < 8; ++y)
-                for (int x = 0; x < 16; ++x) cb[y][x] = static_cast<float>((y * 8 + x % 8) % 5) - 2.0f;
+                for (int x = 0; x < 8; ++x) cb[y][x] = static_cast<float>((y * 8 + x) % 5) - 2.0f;
             float sink = 0.0f;
             #pragma omp for schedule(static)
             for (long w = 0; w < windows; ++w)

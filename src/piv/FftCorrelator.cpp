@@ -465,33 +465,39 @@ void directCircular8
     meanB = total(sb) / 64.0;
     const __m256 ma = _mm256_set1_ps(removeMeans ? static_cast<float>(meanA) : 0.0f);
     const __m256 mb = _mm256_set1_ps(removeMeans ? static_cast<float>(meanB) : 0.0f);
-    // a about its mean; b about its mean, each row twice so that the eight
-    // columns x + sx (mod 8), sx = 0..7, are one unaligned load
+    // a and b about their means
     alignas(32) float ca[64];
-    alignas(32) float cb[8][16];
     __m256 ea = _mm256_setzero_ps(), eb = _mm256_setzero_ps();
     for (int y = 0; y < 8; ++y)
     {
         const __m256 va = _mm256_sub_ps(ra[y], ma);
-        const __m256 vb = _mm256_sub_ps(rb[y], mb);
+        rb[y] = _mm256_sub_ps(rb[y], mb);
         ea = _mm256_fmadd_ps(va, va, ea);
-        eb = _mm256_fmadd_ps(vb, vb, eb);
+        eb = _mm256_fmadd_ps(rb[y], rb[y], eb);
         _mm256_store_ps(ca + 8 * y, va);
-        _mm256_store_ps(cb[y], vb);
-        _mm256_store_ps(cb[y] + 8, vb);
     }
     energyA = total(ea);
     energyB = total(eb);
+    // per column offset x, the rows of b rotated by x (lane l holds column
+    // x + l mod 8) by a permute in registers: an earlier version stored each
+    // row twice and read it back with unaligned loads across the two stores,
+    // which cannot be forwarded and, depending on where the stack fell
+    // against the planes (address layout), cost 0.030 or 0.040 s per pass
+    const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    const __m256i seven = _mm256_set1_epi32(7);
     __m256 r[8];
     for (int sy = 0; sy < 8; ++sy) r[sy] = _mm256_setzero_ps();
-    for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x)
     {
-        for (int x = 0; x < 8; ++x)
+        const __m256i idx = _mm256_and_si256(_mm256_add_epi32(lane, _mm256_set1_epi32(x)), seven);
+        __m256 rot[8];
+        for (int y = 0; y < 8; ++y) rot[y] = _mm256_permutevar8x32_ps(rb[y], idx);
+        for (int y = 0; y < 8; ++y)
         {
             const __m256 va = _mm256_broadcast_ss(ca + 8 * y + x);
             for (int sy = 0; sy < 8; ++sy)
             {
-                r[sy] = _mm256_fmadd_ps(va, _mm256_loadu_ps(cb[(y + sy) & 7] + x), r[sy]);
+                r[sy] = _mm256_fmadd_ps(va, rot[(y + sy) & 7], r[sy]);
             }
         }
     }

@@ -119,28 +119,26 @@ VectorField MultiPassPiv::correlatePass
             const long ks[2] = {2 * q, std::min(2 * q + 1, n - 1)};
             const int count = ks[1] == ks[0] ? 1 : 2;
             double fraction[2] = {0.0, 0.0};
+            int x0[2] = {0, 0}, y0[2] = {0, 0};   // window origins
             for (int c = 0; c < count; ++c)
             {
                 const long k = ks[c];
                 const int i = static_cast<int>(k % grid.nx), j = static_cast<int>(k / grid.nx);
+                x0[c] = grid.windowX(i);
+                y0[c] = grid.windowY(j);
                 double pu = 0.0, pv = 0.0;
                 predictor.at(grid.centreX(i), grid.centreY(j), pu, pv);
                 field.u[k] = pu;
                 field.v[k] = pv;
-                fraction[c] = mask.empty()
-                            ? 0.0 : maskedFraction(mask, a.width(), grid.windowX(i), grid.windowY(j), W);
+                fraction[c] = mask.empty() ? 0.0 : maskedFraction(mask, a.width(), x0[c], y0[c], W);
             }
-            auto origin = [&](const PivImage& image, long k)
-            {
-                const int i = static_cast<int>(k % grid.nx), j = static_cast<int>(k / grid.nx);
-                return image.row(grid.windowY(j)) + grid.windowX(i);
-            };
+            auto origin = [&](const PivImage& image, int c) { return image.row(y0[c]) + x0[c]; };
             if (count == 2 && correlator.pairs() && fraction[0] == 0.0 && fraction[1] == 0.0)
             {
                 FftCorrelator::Energies e[2];
                 correlator.correlateRawPair
                 (
-                    origin(a, ks[0]), origin(b, ks[0]), origin(a, ks[1]), origin(b, ks[1]),
+                    origin(a, 0), origin(b, 0), origin(a, 1), origin(b, 1),
                     a.width(), planes[0].data(), planes[1].data(), e[0], e[1]
                 );
                 finish(ks[0], planes[0].data(), e[0]);
@@ -160,10 +158,8 @@ VectorField MultiPassPiv::correlatePass
                 if (fraction[c] > 0.0)
                 {
                     // masked pixels must add nothing: explicit mean over the rest, zeros
-                    const int i = static_cast<int>(k % grid.nx), j = static_cast<int>(k / grid.nx);
-                    const int x0 = grid.windowX(i), y0 = grid.windowY(j);
-                    const WindowStats sa = extractWindow(a, x0, y0, W, mask, wa.data());
-                    const WindowStats sb = extractWindow(b, x0, y0, W, mask, wb.data());
+                    const WindowStats sa = extractWindow(a, x0[c], y0[c], W, mask, wa.data());
+                    const WindowStats sb = extractWindow(b, x0[c], y0[c], W, mask, wb.data());
                     e.meanA = sa.mean;
                     e.meanB = sb.mean;
                     e.energyA = sa.sumSquares;
@@ -177,7 +173,7 @@ VectorField MultiPassPiv::correlatePass
                 }
                 else
                 {
-                    e = correlator.correlateRaw(origin(a, ks[c]), a.width(), origin(b, ks[c]), b.width(), planes[c].data());
+                    e = correlator.correlateRaw(origin(a, c), a.width(), origin(b, c), b.width(), planes[c].data());
                 }
                 finish(k, planes[c].data(), e);
             }

@@ -47,14 +47,16 @@ inline void sortPair(double& a, double& b)
 //  Batcher's odd-even merge network, 19 branch-free compare-exchanges (on
 //  random data the insertion sort above mispredicts a branch per element);
 //  the same value as median()
+constexpr int network8[19][2] =
+{
+    {0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3}, {4, 6}, {5, 7}, {1, 2}, {5, 6},
+    {0, 4}, {1, 5}, {2, 6}, {3, 7}, {2, 4}, {3, 5}, {1, 2}, {3, 4}, {5, 6}
+};
+
 double median8(double* v)
 {
-    sortPair(v[0], v[1]); sortPair(v[2], v[3]); sortPair(v[4], v[5]); sortPair(v[6], v[7]);
-    sortPair(v[0], v[2]); sortPair(v[1], v[3]); sortPair(v[4], v[6]); sortPair(v[5], v[7]);
-    sortPair(v[1], v[2]); sortPair(v[5], v[6]);
-    sortPair(v[0], v[4]); sortPair(v[1], v[5]); sortPair(v[2], v[6]); sortPair(v[3], v[7]);
-    sortPair(v[2], v[4]); sortPair(v[3], v[5]);
-    sortPair(v[1], v[2]); sortPair(v[3], v[4]); sortPair(v[5], v[6]);
+#pragma GCC unroll 19
+    for (const auto& p : network8) sortPair(v[p[0]], v[p[1]]);
     return 0.5 * (v[3] + v[4]);
 }
 
@@ -74,12 +76,8 @@ __attribute__((target("avx2"))) inline void sortPair(__m256d& a, __m256d& b)
 //- median8 for four vectors at once (the same network, so the same values)
 __attribute__((target("avx2"))) inline __m256d median8(__m256d* v)
 {
-    sortPair(v[0], v[1]); sortPair(v[2], v[3]); sortPair(v[4], v[5]); sortPair(v[6], v[7]);
-    sortPair(v[0], v[2]); sortPair(v[1], v[3]); sortPair(v[4], v[6]); sortPair(v[5], v[7]);
-    sortPair(v[1], v[2]); sortPair(v[5], v[6]);
-    sortPair(v[0], v[4]); sortPair(v[1], v[5]); sortPair(v[2], v[6]); sortPair(v[3], v[7]);
-    sortPair(v[2], v[4]); sortPair(v[3], v[5]);
-    sortPair(v[1], v[2]); sortPair(v[3], v[4]); sortPair(v[5], v[6]);
+#pragma GCC unroll 19
+    for (const auto& p : network8) sortPair(v[p[0]], v[p[1]]);
     return _mm256_mul_pd(_mm256_set1_pd(0.5), _mm256_add_pd(v[3], v[4]));
 }
 

@@ -196,13 +196,14 @@ TEST(PivCorrelator, PairsOfWindowsMatchTwoSingleCorrelations)
     // correlateRawPair packs a + i b of each window into one complex transform
     // and the two products into one inverse: the planes, means and energies of
     // two correlateRaw calls within float rounding, for power-of-2 and other
-    // even sizes (the d43 rule gives 22 and 10 px); a flat window paired with
+    // even sizes (the d43 rule gives 88, 44, 22 and 10 px: the AVX2 path for
+    // multiples of 4, 12 and 44 with a tail of four, the plain one for 10 and 22); a flat window paired with
     // a textured one keeps an energy of round-off (the texture test then
     // rejects it), not a share of its neighbour's
     const int stride = 100;
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> u(0.2f, 1.0f);
-    for (int W : {10, 16, 22, 32, 64})
+    for (int W : {10, 12, 16, 22, 32, 44, 64})
     {
         std::vector<float> imgA(stride * W), imgB(stride * W);
         for (auto& v : imgA) v = u(rng);
@@ -397,14 +398,15 @@ TEST(PivValidation, MedianTestOfFourAtOnceEqualsOneByOne)
                 const std::size_t k = f.index(i, j);
                 if (f.flag[k] == VectorFlag::valid && test.residual(f, i, j) > 2.0) expected[k] = VectorFlag::rejected;
             }
-        test.apply(f);
-        int rejected = 0;
+        std::size_t newlyRejected = 0;
+        for (std::size_t k = 0; k < f.size(); ++k) newlyRejected += expected[k] != f.flag[k];
+        // the planted outliers are caught (some may sit on an invalid vector)
+        EXPECT_GE(newlyRejected, 4u) << "nx " << nx;
+        EXPECT_EQ(test.apply(f), newlyRejected) << "nx " << nx;
         for (std::size_t k = 0; k < f.size(); ++k)
         {
             ASSERT_EQ(f.flag[k], expected[k]) << "nx " << nx << " vector " << k;
-            rejected += f.flag[k] == VectorFlag::rejected;
         }
-        EXPECT_GE(rejected, 4) << "nx " << nx;
     }
 }
 

@@ -4,6 +4,8 @@ Description
 \*---------------------------------------------------------------------------*/
 #include "piv/CorrelationPeak.hpp"
 
+#include "piv/CpuFeatures.hpp"
+
 #include <algorithm>
 #include <cstdlib>
 #include <limits>
@@ -205,11 +207,6 @@ bool findPeakAvx2(const float* plane, int P, int exclusionRadius, CorrelationPea
     return true;
 }
 
-bool haveAvx2()
-{
-    static const bool have = __builtin_cpu_supports("avx2");
-    return have;
-}
 #endif
 
 } // namespace

@@ -6,6 +6,7 @@ Description
 #include "piv/FftCorrelator.hpp"
 
 #include "caseDict/Error.hpp"
+#include "piv/CpuFeatures.hpp"
 
 #include <fftw3.h>
 
@@ -54,6 +55,7 @@ struct Workspace
     fftwf_complex* planes = nullptr;       // R0 + i R1
     fftwf_plan complexForward = nullptr;   // packed -> spec0
     fftwf_plan complexInverse = nullptr;   // product -> planes
+    std::vector<float> mirrored;           // combinePair: a mirrored row of each window
 
     explicit Workspace(int planeSize)
     :
@@ -108,6 +110,7 @@ struct Workspace
             *b = fftwf_alloc_complex(n);
             if (!*b) throw Error("FFTW could not allocate a " + std::to_string(P) + "^2 workspace");
         }
+        mirrored.assign(4 * static_cast<std::size_t>(P), 0.0f);
         complexForward = fftwf_plan_dft_2d(P, P, packed, spec0, FFTW_FORWARD, FFTW_MEASURE);
         complexInverse = fftwf_plan_dft_2d(P, P, product, planes, FFTW_BACKWARD, FFTW_MEASURE);
         if (!complexForward || !complexInverse)
@@ -345,17 +348,8 @@ void combinePair(Workspace& ws, double energy[4])
     const float scale = 1.0f / (static_cast<float>(P) * P);
     float* q = ws.product[0];
     double sums[4] = {0, 0, 0, 0};
-    alignas(32) float w0[2 * (Size ? Size : 1)], w1[2 * (Size ? Size : 1)];
-    std::vector<float> wv0, wv1;
-    float* m0 = w0;
-    float* m1 = w1;
-    if (!Size)
-    {
-        wv0.resize(2 * P);
-        wv1.resize(2 * P);
-        m0 = wv0.data();
-        m1 = wv1.data();
-    }
+    float* m0 = ws.mirrored.data();
+    float* m1 = m0 + 2 * P;
     for (int ky = 0; ky < P; ++ky)
     {
         const int my = ky == 0 ? 0 : P - ky;
@@ -508,13 +502,8 @@ void directCircular8
     }
 }
 
-bool haveAvx2()
-{
-    static const bool have = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-    return have;
-}
 
-//- packWindows with AVX2, P a multiple of 8
+//- packWindows with AVX2, P a multiple of 4
 __attribute__((target("avx2,fma")))
 void packAvx2(const float* a, const float* b, int stride, int P, fftwf_complex* out)
 {
@@ -523,13 +512,20 @@ void packAvx2(const float* a, const float* b, int stride, int P, fftwf_complex* 
         const float* ra = a + static_cast<std::size_t>(y) * stride;
         const float* rb = b + static_cast<std::size_t>(y) * stride;
         float* d = out[static_cast<std::size_t>(y) * P];
-        for (int x = 0; x < P; x += 8)
+        int x = 0;
+        for (; x + 8 <= P; x += 8)
         {
             const __m256 va = _mm256_loadu_ps(ra + x), vb = _mm256_loadu_ps(rb + x);
             const __m256 lo = _mm256_unpacklo_ps(va, vb);   // a0 b0 a1 b1 | a4 b4 a5 b5
             const __m256 hi = _mm256_unpackhi_ps(va, vb);   // a2 b2 a3 b3 | a6 b6 a7 b7
             _mm256_storeu_ps(d + 2 * x, _mm256_permute2f128_ps(lo, hi, 0x20));
             _mm256_storeu_ps(d + 2 * x + 8, _mm256_permute2f128_ps(lo, hi, 0x31));
+        }
+        if (x < P)   // the last four of P = 4 mod 8
+        {
+            const __m128 va = _mm_loadu_ps(ra + x), vb = _mm_loadu_ps(rb + x);
+            _mm_storeu_ps(d + 2 * x, _mm_unpacklo_ps(va, vb));
+            _mm_storeu_ps(d + 2 * x + 4, _mm_unpackhi_ps(va, vb));
         }
     }
 }
@@ -568,7 +564,7 @@ __m256 mirroredAvx2(const float* r, int P, int x)
     return _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(v), 0x1B));
 }
 
-//- correlatePair for P a multiple of 8 with AVX2: the same arithmetic, four
+//- correlatePair for P a multiple of 4 with AVX2: the same arithmetic, four
 //  complex bins per vector (the mirrored bins Z(my, -x) of four consecutive x
 //  from mirroredAvx2). Products 4 P (A, B taken as 2A, 2B): the factor 1/4 is
 //  in the shift's scale and the energies'.
@@ -665,7 +661,7 @@ FftCorrelator::FftCorrelator(int windowSize, Mode mode, bool allowDirect)
     mode_(mode)
 {
 #ifdef GF_DIRECT8
-    direct_ = allowDirect && mode == Mode::circular && windowSize == 8 && haveAvx2();
+    direct_ = allowDirect && mode == Mode::circular && windowSize == 8 && haveAvx2Fma();
 #else
     (void)allowDirect;
 #endif
@@ -680,16 +676,11 @@ FftCorrelator::FftCorrelator(int windowSize, Mode mode, bool allowDirect)
     }
 }
 
-void FftCorrelator::prepare(int rowLength) const
+void FftCorrelator::prepare() const
 {
     if (direct_) return;
-    Workspace& ws = workspaceFor(planeSize_);
-    if (pairs_)
-    {
-        ws.makeComplexPlans();
-        return;
-    }
-    if (rowLength > 0 && rowLength != windowSize_ && mode_ == Mode::circular) ws.inPlaceFor(rowLength);
+    Workspace& ws = workspaceFor(planeSize_);   // plans the real transforms
+    if (pairs_) ws.makeComplexPlans();
 }
 
 void FftCorrelator::correlateRawPair
@@ -706,7 +697,7 @@ void FftCorrelator::correlateRawPair
     ws.makeComplexPlans();
     double means[4], energy[4];
 #ifdef GF_DIRECT8
-    if (ws.P % 8 == 0 && haveAvx2())
+    if (ws.P % 4 == 0 && haveAvx2Fma())
     {
         correlatePairAvx2(ws, a0, b0, a1, b1, stride, plane0, plane1, means, energy);
     }

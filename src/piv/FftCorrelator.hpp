@@ -84,10 +84,11 @@ public:
     static Mode modeFromName(const std::string& name);
     static std::vector<std::string> modeNames();   //!< sorted
 
-    //- Plan the transforms for this size on the calling thread now (optional);
-    //  rowLength > 0: also the plan reading windows in place from images with
-    //  rows that many floats apart (correlateRaw makes it on first use otherwise)
-    void prepare(int rowLength = 0) const;
+    //- Plan the transforms for this size on the calling thread now (optional):
+    //  the complex ones of correlateRawPair when pairs(), the real ones
+    //  otherwise (correlateRaw makes its plan for windows read in place from an
+    //  image on first use)
+    void prepare() const;
 
 private:
     int windowSize_;

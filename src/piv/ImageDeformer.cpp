@@ -5,6 +5,7 @@ Description
 #include "piv/ImageDeformer.hpp"
 
 #include "caseDict/Error.hpp"
+#include "piv/CpuFeatures.hpp"
 #include "piv/DisplacementPredictor.hpp"
 
 #include <algorithm>
@@ -228,10 +229,9 @@ void splineWeightsAvx2(__m256 t, __m256 wt[4])
 __attribute__((target("avx2")))
 bool splineRunAvx2Staggered
 (
-    const PivImage& c, int x, int y, __m256 sx, __m256 sy, __m256i ix, __m256i iy, float* out
+    const PivImage& c, int x, __m256 sx, __m256 sy, __m256i ix, __m256i iy, float* out
 )
 {
-    (void)y;
     const int w = c.width(), h = c.height();
     const __m256i lane = _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0);
     alignas(32) int dx[8], ys[8];
@@ -312,7 +312,7 @@ int splineRowAvx2
         {
             // a displacement near a whole pixel (a still bed, v ~ 0) puts the
             // run's samples in two neighbouring cells: five taps per direction
-            if (!splineRunAvx2Staggered(c, x, y, sx, sy, ix, iy, out + x))
+            if (!splineRunAvx2Staggered(c, x, sx, sy, ix, iy, out + x))
             {
                 for (int k = 0; k < 8; ++k) out[x + k] = spline(c, x + k + f * du[x + k], y + f * dv[x + k]);
             }
@@ -341,11 +341,6 @@ int splineRowAvx2
     return x;
 }
 
-bool haveAvx2()
-{
-    static const bool have = __builtin_cpu_supports("avx2");
-    return have;
-}
 #endif
 
 //- A row of spline samples: out[x] = spline(c, x + f du[x], y + f dv[x]).

@@ -67,7 +67,7 @@ VectorField MultiPassPiv::correlatePass
         std::vector<float> wa(static_cast<std::size_t>(W) * W), wb(wa.size());
         std::vector<float> planes[2];
         for (auto& plane : planes) plane.resize(static_cast<std::size_t>(P) * P);
-        correlator.prepare(a.width());
+        correlator.prepare();
 
         //- The window of k from its correlation plane on: texture, peak, sub-pixel
         auto finish = [&](long k, float* plane, const FftCorrelator::Energies& e)
@@ -111,8 +111,8 @@ VectorField MultiPassPiv::correlatePass
             field.v[k] = v;
         };
 
-        // Windows two at a time: two unmasked windows are correlated together
-        // (FftCorrelator::correlateRawPair), the others one by one
+        // Windows two at a time: unmasked windows are correlated together
+        // (FftCorrelator::correlateRawPair), partly masked ones one by one
         #pragma omp for schedule(static)
         for (long q = 0; q < (n + 1) / 2; ++q)
         {
@@ -133,21 +133,28 @@ VectorField MultiPassPiv::correlatePass
                 fraction[c] = mask.empty() ? 0.0 : maskedFraction(mask, a.width(), x0[c], y0[c], W);
             }
             auto origin = [&](const PivImage& image, int c) { return image.row(y0[c]) + x0[c]; };
-            if (count == 2 && correlator.pairs() && fraction[0] == 0.0 && fraction[1] == 0.0)
+            // the unmasked ones together (one alone with itself: the same path
+            // for every unmasked window, no second way of transforming them)
+            int together[2], nTogether = 0;
+            for (int c = 0; c < count && correlator.pairs(); ++c)
             {
+                if (fraction[c] == 0.0) together[nTogether++] = c;
+            }
+            if (nTogether > 0)
+            {
+                const int c0 = together[0], c1 = together[nTogether - 1];
                 FftCorrelator::Energies e[2];
                 correlator.correlateRawPair
                 (
-                    origin(a, 0), origin(b, 0), origin(a, 1), origin(b, 1),
+                    origin(a, c0), origin(b, c0), origin(a, c1), origin(b, c1),
                     a.width(), planes[0].data(), planes[1].data(), e[0], e[1]
                 );
-                finish(ks[0], planes[0].data(), e[0]);
-                finish(ks[1], planes[1].data(), e[1]);
-                continue;
+                for (int t = 0; t < nTogether; ++t) finish(ks[together[t]], planes[t].data(), e[t]);
             }
             for (int c = 0; c < count; ++c)
             {
                 const long k = ks[c];
+                if (fraction[c] == 0.0 && correlator.pairs()) continue;   // done above
                 if (fraction[c] > settings_.maskedFractionLimit)
                 {
                     field.u[k] = field.v[k] = nan;
@@ -164,11 +171,6 @@ VectorField MultiPassPiv::correlatePass
                     e.meanB = sb.mean;
                     e.energyA = sa.sumSquares;
                     e.energyB = sb.sumSquares;
-                    if (flat(e.meanA, e.energyA) || flat(e.meanB, e.energyB))
-                    {
-                        field.flag[k] = VectorFlag::rejected;
-                        continue;
-                    }
                     correlator.correlate(wa.data(), wb.data(), planes[c].data());
                 }
                 else
@@ -182,13 +184,13 @@ VectorField MultiPassPiv::correlatePass
     return field;
 }
 
-void MultiPassPiv::planTransforms(int imageWidth) const
+void MultiPassPiv::planTransforms() const
 {
     for (int windowSize : settings_.windowSizes)
     {
         const FftCorrelator correlator(windowSize, settings_.correlation);
         #pragma omp parallel
-        correlator.prepare(imageWidth);
+        correlator.prepare();
     }
 }
 

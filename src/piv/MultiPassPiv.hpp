@@ -59,10 +59,8 @@ public:
 
     //- Make the FFTW plans of every pass on every OpenMP thread now (FFTW_MEASURE
     //  times candidate transforms: a fraction of a second, once per run), so that
-    //  process() only executes them; imageWidth > 0: also the plans that read
-    //  the windows in place from images of that width (made in the first
-    //  process() call otherwise)
-    void planTransforms(int imageWidth = 0) const;
+    //  process() only executes them
+    void planTransforms() const;
 
     //- The validated field of every pass of the last process() call
     const std::vector<VectorField>& passFields() const { return passFields_; }

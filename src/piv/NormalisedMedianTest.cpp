@@ -5,6 +5,7 @@ Description
 #include "piv/NormalisedMedianTest.hpp"
 
 #include "caseDict/Error.hpp"
+#include "piv/CpuFeatures.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -115,11 +116,6 @@ void residuals4(const double* u, const double* v, std::size_t centre, std::size_
     _mm256_storeu_pd(out, _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(nu, nu), _mm256_mul_pd(nv, nv))));
 }
 
-bool haveAvx2()
-{
-    static const bool have = __builtin_cpu_supports("avx2");
-    return have;
-}
 #endif
 
 } // namespace

@@ -456,7 +456,7 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             if (vs.computed == 0)
             {
                 const auto planStart = Clock::now();
-                piv.planTransforms(a.width());
+                piv.planTransforms();
                 vs.planSeconds = since(planStart);
             }
             const auto pivStart = Clock::now();

@@ -78,9 +78,67 @@ double normalQuantile(double p)
 }
 
 
+double betaIncomplete(double a, double b, double x)
+{
+    if (x <= 0.0) return 0.0;
+    if (x >= 1.0) return 1.0;
+    // continued fraction (modified Lentz), on the side where it converges fast
+    auto fraction = [](double a, double b, double x)
+    {
+        constexpr double tiny = 1e-300;
+        double c = 1.0, d = 1.0 - (a + b)*x/(a + 1.0);
+        if (std::abs(d) < tiny) d = tiny;
+        d = 1.0/d;
+        double h = d;
+        for (int m = 1; m <= 500; ++m)
+        {
+            const double m2 = 2.0*m;
+            double aa = m*(b - m)*x/((a - 1.0 + m2)*(a + m2));
+            d = 1.0 + aa*d; if (std::abs(d) < tiny) d = tiny;
+            c = 1.0 + aa/c; if (std::abs(c) < tiny) c = tiny;
+            d = 1.0/d; h *= d*c;
+            aa = -(a + m)*(a + b + m)*x/((a + m2)*(a + 1.0 + m2));
+            d = 1.0 + aa*d; if (std::abs(d) < tiny) d = tiny;
+            c = 1.0 + aa/c; if (std::abs(c) < tiny) c = tiny;
+            d = 1.0/d;
+            const double delta = d*c;
+            h *= delta;
+            if (std::abs(delta - 1.0) < 1e-14) break;
+        }
+        return h;
+    };
+    const double logFront = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b)
+                          + a*std::log(x) + b*std::log1p(-x);
+    if (x < (a + 1.0)/(a + b + 2.0)) return std::exp(logFront)*fraction(a, b, x)/a;
+    return 1.0 - std::exp(logFront)*fraction(b, a, 1.0 - x)/b;
+}
+
+
 double ScaledChiSquared::survival(double x) const
 {
+    if (denominatorDof > 0.0)
+    {
+        // P(c ν F > x) = P(F > f) = I_{ν₂/(ν₂ + ν f)}(ν₂/2, ν/2), f = x/(c ν)
+        if (x <= 0.0) return 1.0;
+        const double f = x/(scale*dof);
+        return betaIncomplete(0.5*denominatorDof, 0.5*dof, denominatorDof/(denominatorDof + dof*f));
+    }
     return chiSquaredSurvival(x/scale, dof);
+}
+
+
+ScaledChiSquared ScaledChiSquared::matchWithEstimatedNoise(const std::vector<double>& samples, double dof)
+{
+    const ScaledChiSquared plain = match(samples);
+    const double mean = plain.mean(), variance = 2.0*plain.scale*plain.scale*plain.dof;
+    const double R = variance/(mean*mean);
+    if (!(dof > 0.0) || !(R*dof > 2.0 + 1e-6)) return plain;
+    // var/mean² of c ν F(ν, ν₂) = 2 (ν + ν₂ - 2)/(ν (ν₂ - 4))
+    ScaledChiSquared null;
+    null.dof = dof;
+    null.denominatorDof = (4.0*R*dof + 2.0*dof - 4.0)/(R*dof - 2.0);
+    null.scale = mean*(null.denominatorDof - 2.0)/(dof*null.denominatorDof);
+    return null;
 }
 
 

@@ -28,16 +28,31 @@ double chiSquaredSurvival(double x, double dof);
 //- Φ^{-1}(p), 0 < p < 1
 double normalQuantile(double p);
 
+//- Regularised incomplete beta function I_x(a, b)
+double betaIncomplete(double a, double b, double x);
+
 struct ScaledChiSquared
 {
     double scale = 1.0;   //!< c
     double dof = 1.0;     //!< ν
+    //- ν₂ > 0: the heavier tail of a χ² divided by an estimated variance,
+    //  c·χ²_ν/(χ²_ν₂/ν₂) (c ν F(ν, ν₂)); 0: the plain c χ²_ν
+    double denominatorDof = 0.0;
 
-    double mean() const { return scale*dof; }
+    double mean() const
+    {
+        return denominatorDof > 2.0 ? scale*dof*denominatorDof/(denominatorDof - 2.0) : scale*dof;
+    }
     double survival(double x) const;
 
     //- c and ν with c ν = mean and 2 c² ν = variance of the samples
     static ScaledChiSquared match(const std::vector<double>& samples);
+
+    //- A statistic with `dof` degrees of freedom whitened by an estimated noise:
+    //  c and ν₂ of c ν F(ν, ν₂) from the samples' mean and variance (ν fixed), whose
+    //  tail is heavier than a χ² of the same two moments; the plain match when the
+    //  samples vary no more than a χ²_ν
+    static ScaledChiSquared matchWithEstimatedNoise(const std::vector<double>& samples, double dof);
 };
 
 } // namespace gf

@@ -52,6 +52,8 @@ ChuteObservables ChuteObservables::fromTable
     }
     o.u = table.column(velocityColumn);
     o.T = table.column(temperatureColumn);
+    if (table.hasColumn("phi")) o.phi = table.column("phi");
+    o.holdup = commentNumber(table, "holdup");
     o.flowHeight = commentNumber(table, "flowHeight");
     o.surfaceVelocity = commentNumber(table, "surfaceVelocity");
     if (!std::isnan(o.flowHeight) && !std::isnan(o.surfaceVelocity)) return o;
@@ -147,6 +149,10 @@ ChuteObservables ChuteObservables::mean(const std::vector<ChuteObservables>& vie
     const std::size_t bins = m.z.size();
     m.u.assign(bins, 0.0);
     m.T.assign(bins, 0.0);
+    const bool phi = std::all_of(views.begin(), views.end(),
+                                 [](const ChuteObservables& v) { return !v.phi.empty(); });
+    if (phi) m.phi.assign(bins, 0.0);
+    m.holdup = 0.0;
     const double n = double(views.size());
     for (const ChuteObservables& view : views)
     {
@@ -164,7 +170,9 @@ ChuteObservables ChuteObservables::mean(const std::vector<ChuteObservables>& vie
         {
             m.u[k] += (k < view.z.size() ? view.u[k] : std::nan(""))/n;
             m.T[k] += (k < view.z.size() ? view.T[k] : std::nan(""))/n;
+            if (phi) m.phi[k] += (k < view.phi.size() ? view.phi[k] : std::nan(""))/n;
         }
+        m.holdup += view.holdup/n;   // NaN unless every view has it
         m.flowHeight += view.flowHeight/n;
         m.surfaceVelocity += view.surfaceVelocity/n;
     }

@@ -23,7 +23,8 @@ Description
     and the surface velocity is u half a bin below it; otherwise the top of
     the highest bin with data and that bin's u. A table with a `zD43` column
     and a `# d43` comment (granularProfiles) gives heights above its own base
-    top, z = zD43·d43.
+    top, z = zD43·d43. An optional column `phi` gives the solid fraction per bin
+    and a comment `# holdup H [m]` the holdup.
 
 Usage
     gf::ChuteObservables m = gf::ChuteObservables::fromTable(
@@ -33,6 +34,7 @@ Usage
 
 #include "caseTree/DatWriter.hpp"
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -46,10 +48,14 @@ struct ChuteObservables
     std::vector<double> T;              //!< granular temperature [m^2/s^2]
     double flowHeight = 0.0;            //!< m
     double surfaceVelocity = 0.0;       //!< m/s
+    //- Where measured (a DEM record, a weighed flow): the solid fraction per bin and
+    //  the holdup ∫φ dz [m] (solid volume per unit bed area); empty / NaN otherwise
+    std::vector<double> phi;
+    double holdup = std::numeric_limits<double>::quiet_NaN();
 
     //- Optional point profiles from 0 to flowHeight (a continuum model's grid):
     //  when present, bins are averaged from them over the measured bins
-    std::vector<double> pointZ, pointU, pointT;
+    std::vector<double> pointZ, pointU, pointT, pointPhi;
 
     //- Boundary trace of an erodible bed (bulkingModels): erosion depth [m] at traceTime [s]
     std::vector<double> traceTime, erosionDepth;

@@ -26,7 +26,8 @@ Verdict EffectAttribution::decide
 (
     const GapStatistics& stats, const NullCalibration& null,
     const std::vector<const Effect*>& candidates, const std::vector<std::string>& keys,
-    const ObservableLayout& layout, std::vector<CandidateScore>& scores
+    const ObservableLayout& layout, std::vector<CandidateScore>& scores,
+    const std::vector<std::string>& vetoes, const std::vector<double>& residualP
 ) const
 {
     Verdict v;
@@ -56,13 +57,22 @@ Verdict EffectAttribution::decide
         s.share = s.deltaChi2 > 0.0 ? s.deltaChi2/std::max(excess, s.deltaChi2) : 0.0;
         s.significant = s.pValue < perCandidate;
         s.signOk = e.oneSided() ? s.size > 0.0 : (s.size >= e.minimumSize() && s.size <= e.maximumSize());
-        s.eligible = s.significant && s.signOk && s.share >= settings_.shareThreshold;
+        const std::string veto = c < vetoes.size() ? vetoes[c] : std::string();
+        s.onBound = !veto.empty();
+        s.residualP = c < residualP.size() ? residualP[c] : 1.0;
+        s.eligible = s.significant && s.signOk && s.share >= settings_.shareThreshold && veto.empty();
         const double norm = stats.signatureNorm[c];
         s.detectableSize = norm > 0.0
             ? (zCritical + settings_.detectionMargin)*std::sqrt(null.candidates[c].scale)/norm
             : HUGE_VAL;
         if (norm <= 0.0) s.note = "no signature left after re-tuning the baseline";
+        else if (!veto.empty()) s.note = veto;
         else if (!s.signOk) s.note = "fitted size has the wrong sign";
+        if (s.detectableSize > std::max(std::abs(e.minimumSize()), std::abs(e.maximumSize())))
+        {
+            s.note += std::string(s.note.empty() ? "" : "; ")
+                    + "detectable size outside the effect's range";
+        }
         scores.push_back(s);
     }
 
@@ -128,18 +138,43 @@ Verdict EffectAttribution::decide
         m << "the gap is larger than the noise but its shape is that of " << w.name
           << " with a size of the wrong sign (" << w.size << ", Δχ² " << w.deltaChi2 << "), which"
           << " fits better than the best valid candidate, " << b.name << " (Δχ² " << b.deltaChi2
-          << "): an effect outside the catalogue";
+          << "): an effect outside the catalogue" << tests(v);
         v.message = m.str();
         return v;
     }
 
-    int runner = -1;
+    // the runner-up: the next candidate of valid sign whose fit is not on a bound; a
+    // candidate on a bound that fits clearly better than the best is a rival of its own
+    int runner = -1, bounded = -1;
     for (std::size_t c : order)
     {
-        if (int(c) != best && scores[c].signOk) { runner = int(c); break; }
+        if (int(c) == best || !scores[c].signOk) continue;
+        if (scores[c].onBound)
+        {
+            if (bounded < 0 && scores[c].significant) bounded = int(c);
+            continue;
+        }
+        if (runner < 0) runner = int(c);
     }
 
     const CandidateScore& b = scores[std::size_t(best)];
+    if (bounded >= 0 && scores[std::size_t(bounded)].deltaChi2 >= b.deltaChi2 + settings_.beatMargin
+     && v.detected)
+    {
+        // e.g. one effect of two present: alone, the other pushes a nuisance parameter
+        // onto its bound. The study adds the best tentatively and names it only if the
+        // bounded one joins it later
+        const CandidateScore& o = scores[std::size_t(bounded)];
+        std::ostringstream m;
+        v.kind = "ambiguous";
+        v.effect = b.name;
+        v.alternative = o.name;
+        v.boundedRival = true;
+        m << "unexplained: " << o.name << " fits better than " << b.name << " (Δχ² " << o.deltaChi2
+          << " against " << b.deltaChi2 << ") but " << o.note << tests(v);
+        v.message = m.str();
+        return v;
+    }
     bool ambiguous = false;
     double cosine = 0.0;
     if (runner >= 0)
@@ -147,8 +182,13 @@ Verdict EffectAttribution::decide
         const Eigen::VectorXd gb = stats.projectedSignatures.col(best);
         const Eigen::VectorXd gr = stats.projectedSignatures.col(runner);
         cosine = std::abs(gb.dot(gr))/(gb.norm()*gr.norm() + 1e-300);
-        ambiguous = cosine >= settings_.ambiguityCosine
-                 || b.deltaChi2 - scores[std::size_t(runner)].deltaChi2 < settings_.beatMargin;
+        // a look-alike is an alternative only while its own fit leaves a residual the
+        // noise can explain (secant signatures of two large fits are parallel by
+        // construction: both point at the data)
+        const bool viable = scores[std::size_t(runner)].residualP >= 0.5*alpha;
+        ambiguous = (cosine >= settings_.ambiguityCosine
+                  || b.deltaChi2 - scores[std::size_t(runner)].deltaChi2 < settings_.beatMargin)
+                 && (viable || b.deltaChi2 - scores[std::size_t(runner)].deltaChi2 < settings_.beatMargin);
     }
 
     std::ostringstream m;
@@ -157,7 +197,7 @@ Verdict EffectAttribution::decide
         v.kind = "named";
         v.effect = b.name;
         m << b.name << " explains " << percent(b.share) << " of the structured gap (p = "
-          << b.pValue << ", linear size " << b.size << ")";
+          << b.pValue << ", fitted size " << b.size << ")" << tests(v);
         if (runner >= 0)
         {
             m << "; runner-up " << scores[std::size_t(runner)].name << " Δχ² "
@@ -168,7 +208,17 @@ Verdict EffectAttribution::decide
     }
 
     const CandidateScore& r = scores[std::size_t(runner)];
+    if (!v.detected)
+    {
+        // look-alikes that neither detection test saw: nothing to report as ambiguous
+        v.kind = "none";
+        m << "no missing effect detectable" << tests(v) << "; " << b.name << " and " << r.name
+          << " would fit alike (signature cosine " << cosine << ")";
+        v.message = m.str();
+        return v;
+    }
     v.kind = "ambiguous";
+    v.cosine = cosine;
     v.effect = b.name;
     v.alternative = r.name;
     // where do the two fitted signatures differ most?
@@ -181,7 +231,7 @@ Verdict EffectAttribution::decide
         if (d2 > largest) { largest = d2; v.separatingObservable = block.name; }
     }
     m << "ambiguous: " << b.name << " or " << r.name << " (signature cosine " << cosine
-      << ", Δχ² " << b.deltaChi2 << " and " << r.deltaChi2 << "); ";
+      << ", Δχ² " << b.deltaChi2 << " and " << r.deltaChi2 << ")" << tests(v) << "; ";
     if (largest >= 1.0)
     {
         m << "they differ most in " << v.separatingObservable << " (Δχ² " << largest
@@ -199,6 +249,14 @@ Verdict EffectAttribution::decide
       << "; " << er->name() << ": " << er->separationHint();
     v.message = m.str();
     return v;
+}
+
+
+std::string EffectAttribution::tests(const Verdict& v)
+{
+    std::ostringstream m;
+    m << " (omnibus p = " << v.omnibusP << ", structure p = " << v.structureP << ")";
+    return m.str();
 }
 
 } // namespace gf

@@ -58,22 +58,35 @@ struct CandidateScore
     std::string name, key, note;
     bool expressible = false;
     double probeStep = 0.0;
-    double size = 0.0;                //!< linear fit
+    double size = 0.0;                //!< fitted size (joint fit)
     double deltaChi2 = 0.0;
     double pValue = 1.0;
     double share = 0.0;
     double detectableSize = 0.0;
+    double linearSize = 0.0;          //!< from the first probe alone
+    double residualP = 1.0;           //!< omnibus p of the residual with it fitted
+    bool onBound = false;             //!< fit on a bound of the range (or a nuisance's)
+    std::vector<std::pair<double, double>> trials;   //!< (size, χ²) of the joint fit
     bool significant = false, signOk = false, eligible = false;
 };
 
 struct Verdict
 {
-    std::string kind;                 //!< named, ambiguous, unexplained, none
-    std::string effect, alternative;  //!< named effect; the other of an ambiguous pair
+    std::string kind;                 //!< named, partly, ambiguous, unexplained, none
+    std::string effect, alternative;  //!< (first) named effect; the other of an ambiguous pair
+    std::vector<std::string> effects; //!< named or partly: the selected set
+    std::vector<std::string> residualIn;     //!< partly: observables whose residual is structured
+    std::vector<std::string> contradictedBy; //!< held-out observables that contradict the fit
     std::string separatingObservable;
     std::string message;
     double omnibusP = 1.0, structureP = 1.0;
     bool detected = false;
+    //- ambiguous: the |cosine| of the two fitted signatures (below ambiguityCosine: the
+    //  pair differs in shape and was ambiguous only for lack of a Δχ² lead)
+    double cosine = 0.0;
+    //- ambiguous: the alternative fits better but on a bound (of its range or a
+    //  nuisance's); the pair is resolved only if both are selected
+    bool boundedRival = false;
 };
 
 class EffectAttribution
@@ -82,13 +95,21 @@ public:
     explicit EffectAttribution(AttributionSettings settings) : settings_(settings) {}
 
     //- `candidates` and the columns of the statistics' signatures correspond;
-    //  fills `scores` (one per candidate, in order)
+    //  fills `scores` (one per candidate, in order). A non-empty `vetoes[c]`
+    //  (e.g. "fit on the bound of its range") makes candidate c ineligible and
+    //  becomes its note. "ambiguous" needs a detection test to have fired, and a
+    //  runner-up that is a viable explanation: `residualP[c]`, the p of the omnibus
+    //  test of the residual with candidate c fitted, at least α/2 (empty: all viable).
     Verdict decide
     (
         const GapStatistics& stats, const NullCalibration& null,
         const std::vector<const Effect*>& candidates, const std::vector<std::string>& keys,
-        const ObservableLayout& layout, std::vector<CandidateScore>& scores
+        const ObservableLayout& layout, std::vector<CandidateScore>& scores,
+        const std::vector<std::string>& vetoes = {}, const std::vector<double>& residualP = {}
     ) const;
+
+    //- " (omnibus p = .., structure p = ..)": both detection tests, for every message
+    static std::string tests(const Verdict& v);
 
 private:
     AttributionSettings settings_;

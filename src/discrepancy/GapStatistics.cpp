@@ -60,6 +60,33 @@ Eigen::MatrixXd structureBasis(const ObservableLayout& layout, int degree)
 }
 
 
+BlockGaps blockGaps(const Eigen::VectorXd& rp, const Eigen::MatrixXd& J,
+                    const ObservableLayout& layout, int degree)
+{
+    BlockGaps g;
+    const Eigen::MatrixXd QJ = orthonormalBasis(J);
+    const Eigen::MatrixXd S = structureBasis(layout, degree);
+    Eigen::Index column = 0;
+    for (const ObservableBlock& b : layout.blocks())
+    {
+        const Eigen::Index begin = Eigen::Index(b.begin), size = Eigen::Index(b.size);
+        const Eigen::Index columns = b.profile ? degree + 1 : 1;
+        g.omnibus.push_back(rp.segment(begin, size).squaredNorm());
+        // the block's smooth modes, restricted to the block after projection
+        Eigen::MatrixXd Sb = S.middleCols(column, columns);
+        Sb -= QJ*(QJ.transpose()*Sb);
+        Eigen::MatrixXd local = Eigen::MatrixXd::Zero(rp.size(), columns);
+        local.middleRows(begin, size) = Sb.middleRows(begin, size);
+        const Eigen::MatrixXd Q = orthonormalBasis(local);
+        g.structure.push_back((Q.transpose()*rp).squaredNorm());
+        g.omnibusDof.push_back(int(b.size));
+        g.structureDof.push_back(int(Q.cols()));
+        column += columns;
+    }
+    return g;
+}
+
+
 GapStatistics GapStatistics::compute
 (
     const Eigen::VectorXd& r, const Eigen::MatrixXd& J,

@@ -49,6 +49,19 @@ struct GapStatistics
     );
 };
 
+//- Per block of a layout, of a projected residual r⊥ (orthogonal to J): the block's
+//  share |r⊥_b|² and its smooth part, |Q_bᵀ r⊥|² with Q_b = orth(P S_b) cut to the
+//  block, S_b the block's structure columns (Legendre P_0..P_degree of a profile,
+//  the unit vector of a scalar) taken in the whitened space; calibrated by
+//  gf::NullCalibration with the same function
+struct BlockGaps
+{
+    std::vector<double> omnibus, structure;
+    std::vector<int> omnibusDof, structureDof;   //!< entries, smooth modes kept
+};
+BlockGaps blockGaps(const Eigen::VectorXd& projectedResidual, const Eigen::MatrixXd& J,
+                    const ObservableLayout& layout, int degree);
+
 //- Orthonormal basis of the column space of A (columns below `relativeTolerance`
 //  of the largest singular value dropped)
 Eigen::MatrixXd orthonormalBasis(const Eigen::MatrixXd& A, double relativeTolerance = 1e-9);

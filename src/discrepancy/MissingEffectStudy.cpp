@@ -1,6 +1,7 @@
 /*---------------------------------------------------------------------------*\
 Description
-    gf::MissingEffectStudy (see the header).
+    gf::MissingEffectStudy (see the header): set-up, the fits and the
+    forward selection. The confirmation gate is in MissingEffectConfirmation.cpp.
 \*---------------------------------------------------------------------------*/
 #include "discrepancy/MissingEffectStudy.hpp"
 
@@ -11,9 +12,19 @@ Description
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace gf
 {
+
+namespace
+{
+bool atBound(double x, double bound)
+{
+    return std::isfinite(bound) && std::abs(x - bound) <= 1e-9*(1.0 + std::abs(bound));
+}
+} // namespace
+
 
 MissingEffectStudy::MissingEffectStudy
 (
@@ -22,8 +33,8 @@ MissingEffectStudy::MissingEffectStudy
     const std::vector<std::string>& candidates, StudySettings settings
 )
 :
-    model_(model), layout_(layout), measured_(layout.stack(measured)), noise_(noise),
-    retune_(std::move(retune)), settings_(settings)
+    model_(model), layout_(layout), fitLayout_(layout), measured_(layout.stack(measured)),
+    noise_(noise), retune_(std::move(retune)), settings_(settings)
 {
     for (const std::string& name : candidates)
     {
@@ -59,6 +70,35 @@ MissingEffectStudy::MissingEffectStudy
             throw Error("re-tuned parameter '" + p.key + "' needs a non-zero step");
         }
     }
+
+    // the fitted observables: all but the held-out ones
+    std::vector<std::string> fitted;
+    for (const ObservableBlock& b : layout_.blocks())
+    {
+        if (std::find(settings_.heldOut.begin(), settings_.heldOut.end(), b.name)
+            == settings_.heldOut.end())
+        {
+            fitted.push_back(b.name);
+        }
+    }
+    for (const std::string& h : settings_.heldOut)
+    {
+        if (!layout_.has(h))
+        {
+            throw Error("heldOut: '" + h + "' is not one of the compared observables");
+        }
+    }
+    if (fitted.empty())
+    {
+        throw Error("heldOut: every observable is held out; at least one must be fitted");
+    }
+    fitLayout_ = ObservableLayout(fitted, layout_.binZ(), layout_.traceTime());
+    for (const std::string& name : fitted)
+    {
+        const ObservableBlock& b = layout_.block(name);
+        for (std::size_t k = 0; k < b.size; ++k) fitRows_.push_back(Eigen::Index(b.begin + k));
+    }
+
     covariance_ = noise_.estimate();
     const Eigen::LLT<Eigen::MatrixXd> llt(covariance_.matrix);
     if (llt.info() != Eigen::Success)
@@ -66,16 +106,17 @@ MissingEffectStudy::MissingEffectStudy
         throw Error("the noise covariance is not positive definite");
     }
     choleskyL_ = llt.matrixL();
+    fitCholeskyL_ = Eigen::LLT<Eigen::MatrixXd>(covariance_.matrix(fitRows_, fitRows_)).matrixL();
     checkBudget();
 }
 
 
 int MissingEffectStudy::minimumRuns() const
 {
-    // without re-tuned parameters the baseline and every calibration trial are one run each
+    // baseline, one re-tuning step, a probe on each side of zero per candidate (each
+    // with one re-tuning step), one run more
     const int p = int(retune_.size());
-    return 1 + (p > 0 ? 1 + p : 0) + int(expressible_.size())*(settings_.secantProbes ? 5 : 1)
-         + settings_.calibrationEvaluations*(p > 0 ? 2 + p : 1) + 1;
+    return 1 + (p > 0 ? 1 + p : 0) + int(expressible_.size())*2*(p > 0 ? 2 + p : 1) + 1;
 }
 
 
@@ -83,6 +124,14 @@ double MissingEffectStudy::probeStep(std::size_t c) const
 {
     const auto it = settings_.probeSteps.find(expressible_[c]->name());
     return it == settings_.probeSteps.end() ? expressible_[c]->probeStep() : it->second;
+}
+
+
+std::size_t MissingEffectStudy::index(const std::string& effect) const
+{
+    std::size_t c = 0;
+    while (c < expressible_.size() && expressible_[c]->name() != effect) ++c;
+    return c;
 }
 
 
@@ -98,22 +147,33 @@ void MissingEffectStudy::checkBudget() const
 }
 
 
-ParameterValues MissingEffectStudy::values(const Eigen::VectorXd& theta) const
+RetuneParameter MissingEffectStudy::effectParameter(std::size_t c) const
+{
+    const Effect& e = *expressible_[c];
+    const double base = model_.baseline(keys_[c]);
+    return {keys_[c], std::abs(probeStep(c)), base + e.minimumSize(), base + e.maximumSize()};
+}
+
+
+ParameterValues MissingEffectStudy::values
+(
+    const std::vector<RetuneParameter>& free, const Eigen::VectorXd& x, const ParameterValues& fixed
+) const
 {
     ParameterValues v;
-    for (std::size_t i = 0; i < retune_.size(); ++i) v[retune_[i].key] = theta(Eigen::Index(i));
+    for (std::size_t i = 0; i < free.size(); ++i) v[free[i].key] = x(Eigen::Index(i));
+    for (const auto& [k, value] : fixed) v[k] = value;
     return v;
 }
 
 
-Eigen::VectorXd MissingEffectStudy::clamp(const Eigen::VectorXd& theta) const
+Eigen::VectorXd MissingEffectStudy::clamp(const std::vector<RetuneParameter>& free, Eigen::VectorXd x) const
 {
-    Eigen::VectorXd t = theta;
-    for (std::size_t i = 0; i < retune_.size(); ++i)
+    for (std::size_t i = 0; i < free.size(); ++i)
     {
-        t(Eigen::Index(i)) = std::clamp(t(Eigen::Index(i)), retune_[i].minimum, retune_[i].maximum);
+        x(Eigen::Index(i)) = std::clamp(x(Eigen::Index(i)), free[i].minimum, free[i].maximum);
     }
-    return t;
+    return x;
 }
 
 
@@ -135,310 +195,629 @@ Eigen::VectorXd MissingEffectStudy::evaluate(const ParameterValues& values)
 }
 
 
-double MissingEffectStudy::chi2(const Eigen::VectorXd& m) const
+Eigen::VectorXd MissingEffectStudy::whitenedResidual(const Eigen::VectorXd& m) const
 {
-    if (m.size() == 0) return HUGE_VAL;
-    return choleskyL_.triangularView<Eigen::Lower>().solve(measured_ - m).squaredNorm();
+    const Eigen::VectorXd d = measured_(fitRows_) - m(fitRows_);
+    return fitCholeskyL_.triangularView<Eigen::Lower>().solve(d);
 }
 
 
-MissingEffectStudy::Retuned MissingEffectStudy::retune
+Eigen::MatrixXd MissingEffectStudy::whitenedColumns(const Eigen::MatrixXd& A) const
+{
+    const Eigen::MatrixXd rows = A(fitRows_, Eigen::all);
+    if (rows.cols() == 0) return rows;
+    return fitCholeskyL_.triangularView<Eigen::Lower>().solve(rows);
+}
+
+
+double MissingEffectStudy::chi2(const Eigen::VectorXd& m) const
+{
+    if (m.size() == 0) return HUGE_VAL;
+    return whitenedResidual(m).squaredNorm();
+}
+
+
+Eigen::MatrixXd MissingEffectStudy::jacobian
 (
-    const Eigen::VectorXd& start, const Eigen::VectorXd& startModel, const ParameterValues& fixed,
-    int maxIterations
+    const std::vector<RetuneParameter>& free, const Fit& at, const ParameterValues& fixed
 )
 {
-    auto values = [this, &fixed](const Eigen::VectorXd& theta)
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(measured_.size(), Eigen::Index(free.size()));
+    for (std::size_t i = 0; i < free.size(); ++i)
     {
-        ParameterValues v = this->values(theta);
-        for (const auto& [k, x] : fixed) v[k] = x;
-        return v;
-    };
-    Retuned r{start, startModel, Eigen::MatrixXd(measured_.size(), Eigen::Index(retune_.size()))};
-    const Eigen::Index p = Eigen::Index(retune_.size());
-    if (r.model.size() == 0)
-    {
-        if (fixed.empty())
+        const Eigen::Index c = Eigen::Index(i);
+        Eigen::VectorXd x = at.x;
+        double step = free[i].step;
+        if (x(c) + step > free[i].maximum) step = -step;
+        x(c) += step;
+        Eigen::VectorXd m = evaluate(values(free, x, fixed));
+        if (m.size() == 0)
         {
-            throw Error("the model case has no solution at its baseline parameters");
+            x(c) -= 2.0*step;
+            step = -step;
+            m = evaluate(values(free, x, fixed));
         }
-        return r;
+        if (m.size()) J.col(c) = (m - at.model)/step;   // else no direction: left zero
     }
-    auto jacobian = [&]()
-    {
-        for (Eigen::Index i = 0; i < p; ++i)
-        {
-            Eigen::VectorXd t = r.theta;
-            double step = retune_[std::size_t(i)].step;
-            if (t(i) + step > retune_[std::size_t(i)].maximum) step = -step;
-            t(i) += step;
-            Eigen::VectorXd m = evaluate(values(t));
-            if (m.size() == 0)
-            {
-                t(i) -= 2.0*step;
-                step = -step;
-                m = evaluate(values(t));
-                if (m.size() == 0)
-                {
-                    throw Error("no model solution near the baseline for '"
-                                + retune_[std::size_t(i)].key + "'");
-                }
-            }
-            r.J.col(i) = (m - r.model)/step;
-        }
-    };
-    if (p == 0) return r;
-    jacobian();
-    double current = chi2(r.model);
+    return J;
+}
+
+
+MissingEffectStudy::Fit MissingEffectStudy::solve
+(
+    const std::vector<RetuneParameter>& free, const Eigen::VectorXd& start, const ParameterValues& fixed,
+    int maxIterations, Eigen::VectorXd startModel
+)
+{
+    Fit f;
+    f.x = clamp(free, start);
+    f.model = startModel.size() ? startModel : evaluate(values(free, f.x, fixed));
+    f.J = Eigen::MatrixXd::Zero(measured_.size(), Eigen::Index(free.size()));
+    if (f.model.size() == 0) return f;
+    f.chi2 = chi2(f.model);
+    if (free.empty() || maxIterations <= 0) return f;
+    f.J = jacobian(free, f, fixed);
+    const Eigen::Index p = Eigen::Index(free.size());
     for (int it = 0; it < maxIterations; ++it)
     {
-        const Eigen::MatrixXd Jw = choleskyL_.triangularView<Eigen::Lower>().solve(r.J);
-        const Eigen::VectorXd rw = choleskyL_.triangularView<Eigen::Lower>().solve(measured_ - r.model);
-        Eigen::VectorXd delta = Jw.colPivHouseholderQr().solve(rw);
-        bool improved = false;
-        for (int halving = 0; halving < 5 && !improved; ++halving, delta *= 0.5)
+        const Eigen::MatrixXd Jw = whitenedColumns(f.J);
+        const Eigen::VectorXd rw = whitenedResidual(f.model);
+        // bounded Gauss-Newton: a parameter on a bound that the step pushes outward is
+        // held there and the step solved again for the others
+        std::vector<Eigen::Index> active;
+        for (Eigen::Index i = 0; i < p; ++i) active.push_back(i);
+        Eigen::VectorXd delta = Eigen::VectorXd::Zero(p);
+        for (int pass = 0; pass < 2 && !active.empty(); ++pass)
         {
-            const Eigen::VectorXd t = clamp(r.theta + delta);
-            const Eigen::VectorXd m = evaluate(values(t));
-            const double value = chi2(m);
-            if (value < current)
+            const Eigen::VectorXd d = Jw(Eigen::all, active).colPivHouseholderQr().solve(rw);
+            delta.setZero();
+            for (std::size_t k = 0; k < active.size(); ++k) delta(active[k]) = d(Eigen::Index(k));
+            std::vector<Eigen::Index> inside;
+            for (Eigen::Index i : active)
             {
-                r.theta = t;
-                r.model = m;
-                current = value;
+                const RetuneParameter& q = free[std::size_t(i)];
+                const bool out = (atBound(f.x(i), q.maximum) && delta(i) > 0.0)
+                              || (atBound(f.x(i), q.minimum) && delta(i) < 0.0);
+                if (!out) inside.push_back(i);
+            }
+            if (inside.size() == active.size()) break;
+            active = inside;
+            if (active.empty()) delta.setZero();
+        }
+        bool improved = false;
+        for (int halving = 0; halving < 5 && !improved && delta.norm() > 0.0; ++halving, delta *= 0.5)
+        {
+            const Eigen::VectorXd x = clamp(free, f.x + delta);
+            const Eigen::VectorXd m = evaluate(values(free, x, fixed));
+            const double value = chi2(m);
+            if (value < f.chi2)
+            {
+                f.x = x;
+                f.model = m;
+                f.chi2 = value;
                 improved = true;
             }
         }
         bool small = true;
         for (Eigen::Index i = 0; i < p; ++i)
         {
-            small &= std::abs(delta(i)) < 0.02*std::abs(retune_[std::size_t(i)].step);
+            small &= std::abs(delta(i)) < 0.02*std::abs(free[std::size_t(i)].step);
         }
         if (!improved || small) break;
-        jacobian();
+        f.J = jacobian(free, f, fixed);
     }
-    return r;
+    return f;
 }
 
 
-SizeFit MissingEffectStudy::fitEffect
+MissingEffectStudy::CandidateFit MissingEffectStudy::fitCandidate
 (
-    std::size_t c, const Retuned& base, const Eigen::VectorXd& firstProbe, double linearSize,
-    int evaluations, double deltaChi2, Trial* best
+    std::size_t c, const std::vector<RetuneParameter>& free, const Fit& current, int refine
 )
 {
-    const Effect& effect = *expressible_[c];
-    const std::string key = keys_[c];
-    const double baseValue = model_.baseline(key);
-    const Eigen::Index p = Eigen::Index(retune_.size());
-    const auto L = choleskyL_.triangularView<Eigen::Lower>();
-    std::vector<Trial> trials;
-    // the re-tuned baseline absorbed part of the effect: switching it on, start the
-    // re-tuning from θ_b - s J⁺g (the linear response of the baseline to the effect)
-    const Eigen::VectorXd thetaPerSize = p > 0
-        ? Eigen::VectorXd(L.solve(base.J).colPivHouseholderQr().solve(L.solve(firstProbe)))
-        : Eigen::VectorXd();
+    const Effect& e = *expressible_[c];
+    const std::string& key = keys_[c];
+    const double base = model_.baseline(key);
+    const double lo = e.minimumSize(), hi = e.maximumSize();
+    const double h = std::abs(probeStep(c));
+    std::vector<std::pair<double, Fit>> trials = {{0.0, current}};
+    Eigen::VectorXd perSize = Eigen::VectorXd::Zero(Eigen::Index(free.size()));
 
-    // χ²(size) with the baseline re-tuned by Gauss-Newton
-    auto objective = [&](double size) -> double
+    // both sides of zero within the range, the probe's own side first
+    std::vector<double> sides;
+    const double first = probeStep(c) > 0.0 ? std::min(h, hi) : std::max(-h, lo);
+    const double second = probeStep(c) > 0.0 ? std::max(-h, lo) : std::min(h, hi);
+    if (first != 0.0) sides.push_back(first);
+    if (second != 0.0 && second*first < 0.0) sides.push_back(second);
+
+    // the free parameters' linear response to the effect, -s J⁺g, from one run of the
+    // effect alone: each trial starts from the nearest trial shifted by it, so that a
+    // large effect is fitted where the free parameters compensate it
+    if (!free.empty() && !sides.empty() && current.J.cols())
     {
-        const ParameterValues on = {{key, baseValue + size}};
-        const Eigen::VectorXd start = p > 0 ? clamp(base.theta - size*thetaPerSize) : base.theta;
-        ParameterValues v = values(start);
-        v[key] = baseValue + size;
-        const Retuned r = retune(start, evaluate(v), on, settings_.calibrationRetuneIterations);
-        const double value = chi2(r.model);
-        if (!std::isfinite(value)) return HUGE_VAL;
-        trials.push_back({size, r.theta, r.model, value});
-        return value;
+        const Eigen::VectorXd m = evaluate(values(free, current.x, {{key, base + sides.front()}}));
+        if (m.size())
+        {
+            const Eigen::VectorXd g = (m - current.model)/sides.front();
+            perSize = -whitenedColumns(current.J).colPivHouseholderQr().solve(
+                          Eigen::VectorXd(whitenedColumns(g)));
+        }
+    }
+    auto profile = [&](double s) -> double
+    {
+        const std::pair<double, Fit>* nearest = nullptr;
+        for (const auto& t : trials)
+        {
+            if (t.first == s) return t.second.chi2;
+            if (std::isfinite(t.second.chi2)
+             && (!nearest || std::abs(t.first - s) < std::abs(nearest->first - s))) nearest = &t;
+        }
+        const Eigen::VectorXd start = nearest->second.x + (s - nearest->first)*perSize;
+        Fit f = solve(free, start, {{key, base + s}}, settings_.candidateRetuneIterations);
+        trials.emplace_back(s, std::move(f));
+        return trials.back().second.chi2;
     };
+    auto chi2At = [&](double s) { return profile(s); };
 
-    double lo = std::min(0.2*linearSize, 3.0*linearSize), hi = std::max(0.2*linearSize, 3.0*linearSize);
-    lo = std::max(lo, effect.minimumSize());
-    hi = std::min(hi, effect.maximumSize());
-    if (!(hi > lo)) { lo = effect.minimumSize(); hi = effect.maximumSize(); }
-    SizeFit fit = SizeSearch(evaluations).minimise(objective, lo, hi, deltaChi2);
-    const auto bestTrial = std::min_element(trials.begin(), trials.end(),
-        [](const Trial& x, const Trial& y) { return x.chi2 < y.chi2; });
-    if (bestTrial != trials.end())
+    CandidateFit cf;
+    for (double s : sides) chi2At(s);
+    // signature from the first probe (re-fitted: its projection is the effect's own)
+    for (const auto& t : trials)
     {
-        fit.size = bestTrial->size;
-        fit.chi2 = bestTrial->chi2;
-        if (best) *best = *bestTrial;
+        if (t.first != 0.0 && t.second.model.size())
+        {
+            cf.signature = (t.second.model - current.model)/t.first;
+            break;
+        }
+    }
+    if (cf.signature.size() == 0) cf.signature = Eigen::VectorXd::Zero(measured_.size());
+
+    // expand the downhill side by doubling until χ² rises or the range ends
+    auto bestTrial = [&trials]()
+    {
+        return std::min_element(trials.begin(), trials.end(),
+            [](const auto& a, const auto& b) { return a.second.chi2 < b.second.chi2; })->first;
+    };
+    double best = bestTrial(), a = 0.0, b = 0.0;
+    if (best == 0.0)
+    {
+        a = std::max(-h, lo);
+        b = std::min(h, hi);
     }
     else
     {
-        fit.chi2 = HUGE_VAL;
+        double previous = 0.0, at = best;
+        bool rose = false;
+        for (int k = 0; k < settings_.bracketSteps; ++k)
+        {
+            const double next = std::clamp(2.0*at, lo, hi);
+            if (next == at) break;
+            if (chi2At(next) >= chi2At(at))
+            {
+                a = previous;
+                b = next;
+                rose = true;
+                break;
+            }
+            previous = at;
+            at = next;
+        }
+        if (!rose)
+        {
+            a = previous;
+            b = at;
+        }
     }
-    return fit;
+    if (a > b) std::swap(a, b);
+    // a one-sided effect that only raises χ² has nothing to refine
+    const bool nothing = best == 0.0 && e.oneSided();
+    if (refine >= 2 && b > a && !nothing)
+    {
+        SizeSearch(refine).minimise(chi2At, a, b, 1.0);
+    }
+
+    best = bestTrial();
+    for (const auto& t : trials)
+    {
+        cf.trials.trace.emplace_back(t.first, t.second.chi2);
+        if (t.first == best) { cf.size = best; cf.fit = t.second; cf.chi2 = t.second.chi2; }
+    }
+    cf.trials.evaluations = int(trials.size()) - 1;
+    cf.trials.size = cf.size;
+    cf.trials.chi2 = cf.chi2;
+    if (cf.size != 0.0 && cf.fit.model.size())
+    {
+        cf.signature = (cf.fit.model - current.model)/cf.size;
+    }
+
+    // a fit on a bound is never named: of the effect's range, or of a free parameter
+    std::ostringstream note;
+    if (cf.size != 0.0 && (atBound(cf.size, hi) || atBound(cf.size, lo)))
+    {
+        note << "fit on the bound of its range (" << cf.size << "): the effect would be larger";
+    }
+    for (std::size_t i = 0; i < free.size() && cf.size != 0.0; ++i)
+    {
+        const double x = cf.fit.x(Eigen::Index(i));
+        // a selected one-sided effect pushed to zero is made redundant, not bounded:
+        // backward elimination drops it
+        const bool toZero = i >= retune_.size() && atBound(x, free[i].minimum)
+                         && atBound(free[i].minimum, model_.baseline(free[i].key));
+        if (toZero) continue;
+        if (atBound(x, free[i].minimum) || atBound(x, free[i].maximum))
+        {
+            note << (note.tellp() > 0 ? "; " : "") << "pushes " << free[i].key << " onto its bound ("
+                 << x << ")";
+        }
+    }
+    cf.note = note.str();
+    return cf;
 }
 
 
-StudyReport MissingEffectStudy::run()
+Verdict MissingEffectStudy::selectionStep
+(
+    const std::vector<RetuneParameter>& free, const Fit& current, std::vector<std::size_t>& remaining,
+    std::vector<CandidateScore>& scores, CandidateFit& added, double& omnibus, double& structure
+)
 {
-    StudyReport report;
-    report.noise = covariance_;
-    runsAtStart_ = model_.runs();
-    const int runsAtStart = runsAtStart_;
-    const Eigen::Index n = measured_.size();
-    const Eigen::Index p = Eigen::Index(retune_.size());
-    const auto L = choleskyL_.triangularView<Eigen::Lower>();
-    // whitened columns (a matrix without columns stays as it is)
-    auto Ls = [&L](const Eigen::MatrixXd& X) -> Eigen::MatrixXd
+    const Eigen::MatrixXd S = structureBasis(fitLayout_, settings_.structureDegree);
+    std::vector<CandidateFit> fits;
+    Eigen::MatrixXd G(measured_.size(), Eigen::Index(remaining.size()));
+    std::vector<const Effect*> candidates;
+    std::vector<std::string> keys, vetoes;
+    for (std::size_t k = 0; k < remaining.size(); ++k)
     {
-        return X.cols() ? Eigen::MatrixXd(L.solve(X)) : X;
+        fits.push_back(fitCandidate(remaining[k], free, current, settings_.refineEvaluations));
+        G.col(Eigen::Index(k)) = fits.back().signature;
+        candidates.push_back(expressible_[remaining[k]]);
+        keys.push_back(keys_[remaining[k]]);
+        vetoes.push_back(fits.back().note);
+    }
+    const Eigen::MatrixXd Sw = fitCholeskyL_.triangularView<Eigen::Lower>().solve(S);
+    GapStatistics stats = GapStatistics::compute(whitenedResidual(current.model),
+                                                 whitenedColumns(current.J), Sw, whitenedColumns(G));
+    std::vector<double> linear = stats.size;
+    for (std::size_t k = 0; k < fits.size(); ++k)
+    {
+        // the joint fit replaces the linear one where it found a size (a size at zero
+        // keeps the linear one: its sign says whether the gap runs the effect backwards)
+        if (fits[k].size != 0.0 && std::isfinite(fits[k].chi2))
+        {
+            stats.deltaChi2[k] = std::max(0.0, current.chi2 - fits[k].chi2);
+            stats.size[k] = fits[k].size;
+        }
+    }
+    const Eigen::MatrixXd Jrows = current.J(fitRows_, Eigen::all);
+    const Eigen::MatrixXd Grows = G(fitRows_, Eigen::all);
+    const NullCalibration null(noise_, Jrows, S, Grows, settings_.nullSamples, settings_.seed,
+                               fitRows_);
+    // each candidate's fitted residual against the omnibus null (one dof less per fit)
+    std::vector<double> residualP;
+    for (const CandidateFit& f : fits)
+    {
+        const double dof = null.omnibus.dof;
+        residualP.push_back(std::isfinite(f.chi2) && dof > 1.0
+            ? ScaledChiSquared{null.omnibus.scale, dof - 1.0}.survival(f.chi2) : 0.0);
+    }
+    const Verdict v = EffectAttribution(settings_.attribution)
+        .decide(stats, null, candidates, keys, fitLayout_, scores, vetoes, residualP);
+    for (std::size_t k = 0; k < fits.size(); ++k)
+    {
+        scores[k].probeStep = probeStep(remaining[k]);
+        scores[k].linearSize = linear[k];
+        scores[k].trials = fits[k].trials.trace;
+    }
+    omnibus = stats.omnibus;
+    structure = stats.structure;
+    lastDof_ = {stats.omnibusDof, stats.structureDof};
+    lastStructuredGap_ = stats.structuredGap;
+    if (v.kind == "named" || v.kind == "ambiguous")   // the best, or the better of a pair
+    {
+        for (std::size_t k = 0; k < fits.size(); ++k)
+        {
+            if (candidates[k]->name() == v.effect) added = fits[k];
+        }
+    }
+    return v;
+}
+
+
+SelectedEffect MissingEffectStudy::calibrate(std::size_t c, const CandidateFit& cf, Selection& s)
+{
+    // refine the size inside the bracket around the best trial, the other free
+    // parameters re-fitted per trial; then add the effect to the free parameters
+    const std::string& key = keys_[c];
+    const double base = model_.baseline(key);
+    const Effect& e = *expressible_[c];
+    std::vector<std::pair<double, Fit>> trials = {{cf.size, cf.fit}};
+    std::vector<double> sizes;
+    for (const auto& [size, value] : cf.trials.trace) sizes.push_back(size);
+    std::sort(sizes.begin(), sizes.end());
+    const auto at = std::find(sizes.begin(), sizes.end(), cf.size);
+    const double a = at == sizes.begin() ? cf.size : *(at - 1);
+    const double b = at + 1 == sizes.end() ? cf.size : *(at + 1);
+    SizeFit fit = cf.trials;
+    auto profile = [&](double size) -> double
+    {
+        trials.emplace_back(size, solve(s.free, s.fit.x, {{key, base + size}},
+                                        settings_.candidateRetuneIterations));
+        fit.trace.emplace_back(size, trials.back().second.chi2);
+        return trials.back().second.chi2;
     };
-
-    // 1. baseline and re-tuning
-    Eigen::VectorXd theta0(p);
-    for (Eigen::Index i = 0; i < p; ++i) theta0(i) = model_.baseline(retune_[std::size_t(i)].key);
-    const Eigen::VectorXd original = evaluate(values(theta0));
-    const Retuned base = retune(theta0, original, {}, settings_.maxRetuneIterations);
-    report.retuned = values(base.theta);
-
-    // 2.-3. probes, statistics, null distributions, decision
-    const std::size_t K = expressible_.size();
-    Eigen::MatrixXd G(n, Eigen::Index(K));
-    for (std::size_t c = 0; c < K; ++c)
+    if (settings_.calibrationEvaluations >= 2 && b > a)
     {
-        ParameterValues v = report.retuned;
-        const double step = probeStep(c);
-        v[keys_[c]] = model_.baseline(keys_[c]) + step;
-        const Eigen::VectorXd m = evaluate(v);
-        G.col(Eigen::Index(c)) = m.size() ? Eigen::VectorXd((m - base.model)/step)
-                                          : Eigen::VectorXd::Zero(n);
+        SizeSearch(settings_.calibrationEvaluations).minimise(profile, a, b, 1.0);
     }
-    const Eigen::MatrixXd S = structureBasis(layout_, settings_.structureDegree);
-    const Eigen::VectorXd rw = L.solve(measured_ - base.model);
-    const Eigen::MatrixXd Jw0 = Ls(base.J), Sw0 = Ls(S);
+    const auto best = std::min_element(trials.begin(), trials.end(),
+        [](const auto& x, const auto& y) { return x.second.chi2 < y.second.chi2; });
+    fit.size = best->first;
+    fit.chi2 = best->second.chi2;
+    fit.evaluations = int(fit.trace.size());
+    // the 95 % interval: where a parabola through the three best trials rises by 3.84
+    // times the null scale of the omnibus statistic
+    parabolaInterval(fit, 3.84*omnibusScale_, e.minimumSize(), e.maximumSize());
 
-    // secant signatures: a second probe at the size the first one fits (with the
-    // baseline re-tuned by one chord step), when that is far from the probe step, so
-    // that an effect far beyond the probe is scored by what it does at its own size;
-    // a second pass when the fit moves again
-    const Eigen::MatrixXd firstProbes = G;
-    std::vector<double> secantSize(K, 0.0);
-    for (int pass = 0; settings_.secantProbes && pass < 2; ++pass)
+    Fit joined;
+    joined.x.resize(best->second.x.size() + 1);
+    joined.x << best->second.x, base + best->first;
+    joined.model = best->second.model;
+    joined.chi2 = best->second.chi2;
+    s.free.push_back(effectParameter(c));
+    joined.J = jacobian(s.free, joined, {});
+    s.fit = joined;
+    SelectedEffect selected;
+    selected.name = e.name();
+    selected.key = key;
+    selected.fit = fit;
+    return selected;
+}
+
+
+bool MissingEffectStudy::pairLookAhead
+(
+    StudyReport& report, Selection& s, const std::vector<CandidateScore>& scores,
+    std::vector<std::size_t>& remaining
+)
+{
+    // the two best significant candidates of valid sign (scores follow `remaining`)
+    std::vector<std::size_t> order;
+    for (std::size_t k = 0; k < scores.size(); ++k)
     {
-        const GapStatistics current = GapStatistics::compute(rw, Jw0, Sw0, Ls(G));
-        for (std::size_t c = 0; c < K; ++c)
+        if (scores[k].signOk && scores[k].significant && scores[k].size != 0.0) order.push_back(k);
+    }
+    if (order.size() < 2) return false;
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return scores[a].deltaChi2 > scores[b].deltaChi2; });
+    const std::size_t a = remaining[order[0]], b = remaining[order[1]];
+    std::vector<RetuneParameter> free = s.free;
+    Eigen::VectorXd x(Eigen::Index(free.size() + 2));
+    x.head(Eigen::Index(free.size())) = s.fit.x;
+    free.push_back(effectParameter(a));
+    free.push_back(effectParameter(b));
+    x(Eigen::Index(free.size() - 2)) = std::clamp(model_.baseline(keys_[a]) + scores[order[0]].size,
+                                                  free[free.size() - 2].minimum, free[free.size() - 2].maximum);
+    x(Eigen::Index(free.size() - 1)) = std::clamp(model_.baseline(keys_[b]) + scores[order[1]].size,
+                                                  free.back().minimum, free.back().maximum);
+    Fit f = solve(free, x, {}, 2*settings_.maxRetuneIterations);
+    if (!std::isfinite(f.chi2)) return false;
+    for (std::size_t i = 0; i < free.size(); ++i)
+    {
+        const double v = f.x(Eigen::Index(i));
+        if (atBound(v, free[i].minimum) || atBound(v, free[i].maximum)) return false;
+    }
+    // the pair must do clearly better than the better of the two alone (look-alikes
+    // fitted together explain no more than one of them) ...
+    const double single = s.fit.chi2 - scores[order[0]].deltaChi2;
+    const double level = settings_.attribution.significance/double(std::max<std::size_t>(1, expressible_.size()));
+    if (!(single - f.chi2 >= settings_.attribution.beatMargin)
+     || chiSquaredSurvival((single - f.chi2)/omnibusScale_, 1.0) >= level)
+    {
+        return false;
+    }
+    // ... and leave a residual the noise explains
+    const double dof = double(fitRows_.size()) - double(free.size());
+    if (ScaledChiSquared{omnibusScale_, dof}.survival(f.chi2) < 0.5*settings_.attribution.significance)
+    {
+        return false;
+    }
+    const double chi2Before = s.fit.chi2;
+    s.free = free;
+    s.fit = f;
+    for (std::size_t c : {a, b})
+    {
+        SelectedEffect e;
+        e.name = expressible_[c]->name();
+        e.key = keys_[c];
+        e.deltaChi2 = chi2Before - f.chi2;
+        report.effects.push_back(e);
+        remaining.erase(std::find(remaining.begin(), remaining.end(), c));
+    }
+    std::ostringstream note;
+    note << "no single candidate passed; " << report.effects[report.effects.size() - 2].name << " and "
+         << report.effects.back().name << " fitted together (χ² " << chi2Before << " -> " << f.chi2 << ")";
+    report.boundNotes.push_back(note.str());
+    return true;
+}
+
+
+void MissingEffectStudy::refitSelected(StudyReport& report, Selection& s)
+{
+    // a final joint fit of every free parameter; the effects' sizes and intervals from it
+    // (a trial-based interval is kept where the joint fit did not move the effect)
+    if (report.effects.empty()) return;
+    Fit f = solve(s.free, s.fit.x, {}, settings_.maxRetuneIterations, s.fit.model);
+    if (f.chi2 <= s.fit.chi2) s.fit = f;
+    if (s.fit.J.cols() != Eigen::Index(s.free.size())) s.fit.J = jacobian(s.free, s.fit, {});
+    const Eigen::MatrixXd Jw = whitenedColumns(s.fit.J);
+    const Eigen::MatrixXd cov = (Jw.transpose()*Jw).completeOrthogonalDecomposition().pseudoInverse();
+    const std::size_t p = retune_.size();
+    s.onBound.clear();
+    for (std::size_t i = 0; i < s.free.size(); ++i)
+    {
+        const double x = s.fit.x(Eigen::Index(i));
+        const bool zero = i >= p && atBound(s.free[i].minimum, model_.baseline(s.free[i].key));
+        if ((atBound(x, s.free[i].minimum) && !zero) || atBound(x, s.free[i].maximum))
         {
-            const Effect& e = *expressible_[c];
-            const double size = std::clamp(current.size[c], e.minimumSize(), e.maximumSize());
-            const double used = pass == 0 ? probeStep(c) : secantSize[c];
-            const bool sameSide = size*probeStep(c) > 0.0;
-            // a secant where the fit lies well away from the size the signature came from
-            if (!sameSide || std::abs(size) <= 0.25*std::abs(probeStep(c))
-             || std::abs(size - used) <= 0.3*std::abs(used)) continue;
-            ParameterValues v = report.retuned;
-            v[keys_[c]] = model_.baseline(keys_[c]) + size;
-            Eigen::VectorXd m = evaluate(v);
-            if (m.size() == 0) continue;
-            if (p > 0)
+            std::ostringstream m;
+            m << s.free[i].key << " is on its bound (" << x << ") in the final fit";
+            s.onBound.push_back(m.str());
+            report.boundNotes.push_back(m.str());
+        }
+    }
+    for (std::size_t k = 0; k < report.effects.size(); ++k)
+    {
+        SelectedEffect& e = report.effects[k];
+        const Eigen::Index i = Eigen::Index(p + k);
+        const double base = model_.baseline(e.key);
+        const double size = s.fit.x(i) - base;
+        const double half = 1.96*std::sqrt(std::max(0.0, omnibusScale_*cov(i, i)));   // 95 %
+        if (e.fit.trace.empty() || std::abs(size - e.fit.size) > 1e-12*(1.0 + std::abs(size))
+         || !(e.fit.upper > e.fit.lower))
+        {
+            e.fit.lower = std::max(s.free[p + k].minimum - base, size - half);
+            e.fit.upper = std::min(s.free[p + k].maximum - base, size + half);
+        }
+        e.fit.size = size;
+        e.fit.chi2 = s.fit.chi2;
+    }
+}
+
+
+void MissingEffectStudy::eliminate(StudyReport& report, Selection& s)
+{
+    // backward elimination: an effect that the others make redundant (its removal,
+    // with every other parameter re-fitted, does not raise χ² significantly at α/K)
+    // is dropped, the least needed first
+    const std::size_t p = retune_.size();
+    const double level = settings_.attribution.significance/double(std::max<std::size_t>(1, expressible_.size()));
+    while (report.effects.size() > 1)
+    {
+        double worstP = -1.0;
+        std::size_t worst = 0;
+        Fit without;
+        for (std::size_t k = 0; k < report.effects.size(); ++k)
+        {
+            std::vector<RetuneParameter> free;
+            Eigen::VectorXd x(Eigen::Index(s.free.size() - 1));
+            Eigen::Index j = 0;
+            for (std::size_t i = 0; i < s.free.size(); ++i)
             {
-                // one chord step of re-tuning with the effect on: the secant then
-                // holds only what re-tuning cannot absorb, also beyond linear order
-                const Eigen::VectorXd theta =
-                    clamp(base.theta + Jw0.colPivHouseholderQr().solve(L.solve(measured_ - m)));
-                v = values(theta);
-                v[keys_[c]] = model_.baseline(keys_[c]) + size;
-                const Eigen::VectorXd retunedModel = evaluate(v);
-                if (retunedModel.size()) m = retunedModel;
+                if (i == p + k) continue;
+                free.push_back(s.free[i]);
+                x(j++) = s.fit.x(Eigen::Index(i));
             }
-            G.col(Eigen::Index(c)) = (m - base.model)/size;
-            secantSize[c] = size;
+            const std::string& key = report.effects[k].key;
+            Fit f = solve(free, x, {{key, model_.baseline(key)}}, settings_.maxRetuneIterations);
+            const double rise = f.chi2 - s.fit.chi2;
+            const double pValue = std::isfinite(rise) ? chiSquaredSurvival(std::max(0.0, rise)/omnibusScale_, 1.0) : 0.0;
+            if (pValue > worstP)
+            {
+                worstP = pValue;
+                worst = k;
+                without = f;
+                without.J = Eigen::MatrixXd();
+                without.x = x;
+                if (f.x.size()) without.x = f.x;
+            }
         }
-    }
-    GapStatistics stats = GapStatistics::compute(rw, Jw0, Sw0, Ls(G));
-    const NullCalibration null(noise_, base.J, S, G, settings_.nullSamples, settings_.seed);
-
-    // candidates that pass the significance test with a valid sign are refined by a
-    // short nonlinear fit (re-tuned): Δχ² becomes the likelihood-ratio statistic
-    // χ²(baseline) - χ²(fitted), which a strongly nonlinear effect needs
-    const double chi2Base = chi2(base.model);
-    const double perCandidate = settings_.attribution.significance/double(std::max<std::size_t>(K, 1));
-    for (std::size_t c = 0; c < K && settings_.refineEvaluations > 0; ++c)
-    {
-        const Effect& e = *expressible_[c];
-        const double a = stats.size[c];
-        const bool signOk = e.oneSided() ? a > 0.0 : (a >= e.minimumSize() && a <= e.maximumSize());
-        if (!signOk || null.candidates[c].survival(stats.deltaChi2[c]) >= perCandidate) continue;
-        const SizeFit fit = fitEffect(c, base, firstProbes.col(Eigen::Index(c)), a,
-                                      settings_.refineEvaluations, 1.0, nullptr);
-        const double reduction = chi2Base - fit.chi2;
-        if (std::isfinite(reduction) && reduction > stats.deltaChi2[c])
+        if (worstP < level) break;
+        std::vector<RetuneParameter> free;
+        for (std::size_t i = 0; i < s.free.size(); ++i)
         {
-            stats.deltaChi2[c] = reduction;
-            stats.size[c] = fit.size;
+            if (i != p + worst) free.push_back(s.free[i]);
         }
+        s.free = free;
+        s.fit = without;
+        s.fit.J = jacobian(s.free, s.fit, {});
+        std::ostringstream note;
+        note << report.effects[worst].name << " dropped after the others were selected (removing it"
+             << " raises χ² with p = " << worstP << ")";
+        report.boundNotes.push_back(note.str());
+        report.effects.erase(report.effects.begin() + std::ptrdiff_t(worst));
     }
-    report.verdict = EffectAttribution(settings_.attribution)
-        .decide(stats, null, expressible_, keys_, layout_, report.candidates);
-    for (std::size_t c = 0; c < K; ++c) report.candidates[c].probeStep = probeStep(c);
-    report.omnibus = stats.omnibus;
-    report.omnibusDof = stats.omnibusDof;
-    report.structure = stats.structure;
-    report.structureDof = stats.structureDof;
-    report.structuredGap = stats.structuredGap;
-    for (const auto& e : effects_)
-    {
-        if (!e->expressibleBy(model_.kind()))
-        {
-            report.notExpressible.push_back(e->name());
-            CandidateScore s;
-            s.name = e->name();
-            s.note = "not expressible by this model (" + model_.kind() + ")";
-            report.candidates.push_back(s);
-        }
-    }
+}
 
-    // 4. calibration of the named effect, the baseline re-tuned at each trial size
-    Eigen::VectorXd after = base.model;
-    report.calibratedBaseline = report.retuned;
-    if (report.verdict.kind == "named")
+
+MissingEffectStudy::Selection MissingEffectStudy::select(StudyReport& report, const Fit& base)
+{
+    Selection s;
+    s.free = retune_;
+    s.fit = base;
+    std::vector<std::size_t> remaining;
+    for (std::size_t c = 0; c < expressible_.size(); ++c) remaining.push_back(c);
+    for (int step = 0; step < std::max(1, settings_.maxEffects); ++step)
     {
-        std::size_t c = 0;
-        while (expressible_[c]->name() != report.verdict.effect) ++c;
-        report.fittedKey = keys_[c];
-        Trial best;
-        report.fit = fitEffect(c, base, firstProbes.col(Eigen::Index(c)), report.candidates[c].size,
-                               settings_.calibrationEvaluations, null.omnibus.scale, &best);
-        if (best.model.size())
+        std::vector<CandidateScore> scores;
+        CandidateFit added;
+        double omnibus = 0.0, structure = 0.0;
+        const double chi2Before = s.fit.chi2;
+        const Verdict v = selectionStep(s.free, s.fit, remaining, scores, added, omnibus, structure);
+        report.steps.push_back(scores);
+        if (step == 0)
         {
-            after = best.model;
-            report.calibratedBaseline = values(best.theta);
-            report.calibratedBaseline[keys_[c]] = model_.baseline(keys_[c]) + best.size;
+            report.candidates = scores;
+            report.omnibus = omnibus;
+            report.structure = structure;
+            report.omnibusDof = lastDof_.first;
+            report.structureDof = lastDof_.second;
+            report.structuredGap = lastStructuredGap_;
+            report.verdict = v;
+        }
+        s.stopped = v;
+        // the residual matches the noise, or no candidate passes the gates
+        if (step > 0 && !v.detected) break;
+        // two candidates of different shape without a Δχ² lead: both may be there. The
+        // better one goes in tentatively; unless the other is selected after it, the
+        // verdict stays "ambiguous"
+        const bool tentative = step == 0 && v.kind == "ambiguous"
+                            && v.cosine < settings_.attribution.ambiguityCosine;
+        if (tentative)
+        {
+            s.rival = v;
+        }
+        else if (v.kind != "named" || remaining.empty())
+        {
+            // no single effect passes: two at once may (each alone pushed a parameter
+            // onto a bound, or left structure behind)
+            if (step == 0 && v.detected && pairLookAhead(report, s, scores, remaining)) continue;
+            break;
+        }
+        const std::size_t c = index(v.effect);
+        SelectedEffect e = calibrate(c, added, s);
+        e.deltaChi2 = chi2Before - s.fit.chi2;
+        report.effects.push_back(e);
+        remaining.erase(std::find(remaining.begin(), remaining.end(), c));
+        if (remaining.empty()) break;
+    }
+    eliminate(report, s);
+    refitSelected(report, s);
+    if (!s.rival.kind.empty())
+    {
+        // the rival was not needed after the first: either alone explains the gap
+        bool both = false;
+        for (const SelectedEffect& e : report.effects) both |= e.name == s.rival.alternative;
+        if (!both)
+        {
+            report.verdict = s.rival;
+            if (s.rival.boundedRival) report.verdict.kind = "unexplained";
+            report.effects.clear();
+            s.free = retune_;
+            s.fit = base;
+            std::vector<std::size_t> all;
+            for (std::size_t c = 0; c < expressible_.size(); ++c) all.push_back(c);
+            if (pairLookAhead(report, s, report.steps.front(), all))
+            {
+                s.rival = Verdict();
+                refitSelected(report, s);
+                return s;
+            }
+            report.effects.clear();
+            s.free = retune_;
+            s.fit = base;
         }
     }
-
-    // 5. confirmation: the gap per observable before and after
-    const Eigen::VectorXd wOriginal = original.size() ? Eigen::VectorXd(L.solve(measured_ - original))
-                                                      : Eigen::VectorXd::Constant(n, HUGE_VAL);
-    const Eigen::VectorXd wBefore = L.solve(measured_ - base.model);
-    const Eigen::VectorXd wAfter = L.solve(measured_ - after);
-    for (const ObservableBlock& b : layout_.blocks())
-    {
-        ObservableGap g;
-        g.name = b.name;
-        g.entries = int(b.size);
-        const Eigen::Index i0 = Eigen::Index(b.begin), m = Eigen::Index(b.size);
-        g.original = wOriginal.segment(i0, m).squaredNorm();
-        g.before = wBefore.segment(i0, m).squaredNorm();
-        g.after = wAfter.segment(i0, m).squaredNorm();
-        report.gaps.push_back(g);
-    }
-    report.measured = measured_;
-    report.modelOriginal = original;
-    report.modelBefore = base.model;
-    report.modelAfter = after;
-    report.chi2Before = wBefore.squaredNorm();
-    report.chi2After = wAfter.squaredNorm();
-    const Eigen::MatrixXd Jw = Ls(base.J), Sw = Ls(S);
-    const Eigen::MatrixXd none(n, 0);
-    report.structureBefore = GapStatistics::compute(wBefore, Jw, Sw, none).structure;
-    report.structureAfter = GapStatistics::compute(wAfter, Jw, Sw, none).structure;
-    report.runs = model_.runs() - runsAtStart;
-    return report;
+    return s;
 }
 
 } // namespace gf

@@ -2,32 +2,43 @@
 Description
     gf::MissingEffectStudy: the findMissingEffect workflow on a gf::Model.
 
-    1. Baseline: run the model case; re-tune the baseline parameters (e.g.
-       μ_s) by Gauss–Newton on the whitened gap, so that what re-tuning can
-       absorb is not mistaken for a missing effect.
-    2. Gap: r = W (y - m), whitened by the noise model's covariance, per
-       observable and overall.
-    3. Detection and naming: one probe run per candidate the model can
-       express gives its signature (when the fitted size is beyond the probe,
-       a secant from a second probe at that size, re-tuned by one chord
-       step); the re-tuning directions are projected out; a candidate that
-       is significant with a valid sign is refined by a short nonlinear fit
-       (its Δχ² becomes the drop of the gap χ² when it is fitted); gf::EffectAttribution decides, with p-values from
-       gf::NullCalibration.
-    4. Calibration: for a named effect, a 1-D search of its size with real
-       runs (gf::SizeSearch), the baseline re-tuned at each trial size.
-    5. Confirmation: the gap per observable before and after.
+    1. Baseline: run the model case; fit the nuisance parameters (`retune`,
+       e.g. μ_s) by bounded Gauss–Newton on the whitened gap.
+    2. Forward selection, one step per effect added:
+       a. detection: omnibus and structure tests of the current residual
+          (the free parameters' directions projected out), p-values from
+          gf::NullCalibration; no detection ends the selection;
+       b. joint fit of each remaining candidate: its size by a bracketing
+          search with real runs on both sides of zero (within its range),
+          expanded by doubling until χ² rises, refined by golden section,
+          every trial with the nuisance parameters and the effects already
+          selected re-fitted (profile χ²); Δχ² = the drop of the gap χ²;
+       c. gf::EffectAttribution decides (significance α/K, share of the
+          structured gap, sign, look-alikes); a candidate whose fit lies on a
+          bound of its range, or that pushes a nuisance parameter onto its
+          bound, is never named;
+       d. the named candidate joins the free parameters and all are re-fitted.
+    3. Confirmation gate: the final residual must pass the same omnibus and
+       structure tests overall and per observable, and every held-out
+       observable (measured but not fitted) must agree with the fitted model
+       within its noise and the fit's uncertainty. Verdicts: "named" (the
+       set passes), "partly" (explained in part: residual structure remains
+       in the observables listed), "unexplained" (nothing named, or the
+       closest effect contradicted by a held-out observable), "ambiguous"
+       (detected, two look-alikes), "none" (nothing detected).
 
     Errors in the set-up (unknown effect, budget too small for the
     candidates, no candidate the model can express while candidates were
-    asked for) are thrown before any run. A study that reaches its run
-    budget stops with an error (a case-tree model keeps its finished runs).
+    asked for, an unknown held-out observable) are thrown before any run. A
+    study that reaches its run budget stops with an error (a case-tree model
+    keeps its finished runs).
 
 Usage
     gf::MissingEffectStudy study(model, layout, measured, noise, retune, {"rollingResistance",
         "sidewallFriction", "pivSpatialAveraging"}, settings);
     gf::StudyReport report = study.run();
-    report.verdict.kind;   // named, ambiguous, unexplained, none
+    report.verdict.kind;   // named, partly, ambiguous, unexplained, none
+    report.effects;        // the selected set, in the order added
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -45,6 +56,8 @@ Usage
 namespace gf
 {
 
+//- A free parameter of a fit: a nuisance parameter (re-tuned baseline entry) or
+//  a selected effect's entry, by absolute value
 struct RetuneParameter
 {
     std::string key;          //!< dictionary path
@@ -59,11 +72,14 @@ struct StudySettings
     int nullSamples = 300;
     unsigned seed = 1;
     int runBudget = 400;              //!< runs allowed; a study that needs more stops
-    int maxRetuneIterations = 5;
-    int calibrationEvaluations = 14;
-    int calibrationRetuneIterations = 2;   //!< Gauss-Newton steps per trial size
-    bool secantProbes = true;         //!< second probe at the fitted size, re-tuned
-    int refineEvaluations = 6;        //!< nonlinear refinement of significant candidates
+    int maxRetuneIterations = 5;      //!< Gauss-Newton steps of the baseline and final fits
+    int candidateRetuneIterations = 3;   //!< Gauss-Newton steps per trial size
+    int bracketSteps = 6;             //!< doublings of the bracket beyond the first probe
+    int refineEvaluations = 6;        //!< golden-section trials inside each candidate's bracket
+    int calibrationEvaluations = 8;   //!< further trials for the interval of a selected effect
+    int maxEffects = 3;               //!< forward selection stops after this many
+    //- Observables measured and checked in the confirmation, but not fitted
+    std::vector<std::string> heldOut;
     //- Probe sizes instead of the effects' own (by effect name): a model with
     //  sampling noise of its own needs probes well above that noise
     std::map<std::string, double> probeSteps;
@@ -75,19 +91,37 @@ struct ObservableGap
     int entries = 0;
     double original = 0.0;   //!< χ² of the model case as given
     double before = 0.0;     //!< χ² after re-tuning the baseline
-    double after = 0.0;      //!< χ² with the calibrated effect (= before when none)
+    double after = 0.0;      //!< χ² with the calibrated effect(s) (= before when none)
+    bool heldOut = false;    //!< measured but not fitted
+    //- Confirmation of the final fit: p of the block's χ² and structure tests
+    //  (held out: of its predictive χ²); passed at α/2 over the blocks
+    double pAfter = 1.0, structurePAfter = 1.0;
+    bool passed = true;
+};
+
+//- A selected effect and its calibration
+struct SelectedEffect
+{
+    std::string name, key;
+    SizeFit fit;              //!< size, interval (lower, upper) and trials
+    double deltaChi2 = 0.0;   //!< drop of the gap χ² when it was added
 };
 
 struct StudyReport
 {
     Verdict verdict;
-    std::vector<CandidateScore> candidates;      //!< expressible ones first, then the others
+    std::vector<CandidateScore> candidates;      //!< of the first step: expressible ones first
+    std::vector<std::vector<CandidateScore>> steps;   //!< the scores of every selection step
     std::vector<std::string> notExpressible;
+    std::vector<SelectedEffect> effects;         //!< the selected set, in the order added
+    std::vector<std::string> boundNotes;         //!< parameters on a bound, effects dropped
     ParameterValues retuned;                     //!< baseline after re-tuning
-    ParameterValues calibratedBaseline;          //!< baseline re-tuned with the effect on
+    ParameterValues calibratedBaseline;          //!< baseline re-tuned with the effect(s) on
     double omnibus = 0.0, structure = 0.0, structuredGap = 0.0;
     int omnibusDof = 0, structureDof = 0;
-    SizeFit fit;                                 //!< of the named effect
+    //- Of the final residual (after the selected effects)
+    double omnibusPAfter = 1.0, structurePAfter = 1.0;
+    SizeFit fit;                                 //!< of the first selected effect
     std::string fittedKey;
     std::vector<ObservableGap> gaps;
     double structureBefore = 0.0, structureAfter = 0.0;
@@ -107,43 +141,97 @@ public:
         const std::vector<std::string>& candidates, StudySettings settings = StudySettings()
     );
 
-    //- Runs needed at least (baseline, one re-tuning step, the probes, a short
-    //  calibration and the confirmation)
+    //- Runs needed at least (baseline, one re-tuning step, two probes per
+    //  candidate and the confirmation)
     int minimumRuns() const;
 
     StudyReport run();
 
 private:
-    struct Retuned { Eigen::VectorXd theta; Eigen::VectorXd model; Eigen::MatrixXd J; };
-    struct Trial { double size = 0.0; Eigen::VectorXd theta, model; double chi2 = HUGE_VAL; };
+    //- A model fitted with some parameters free (absolute values x) and others held
+    struct Fit
+    {
+        Eigen::VectorXd x, model;     //!< model: stacked, every row
+        Eigen::MatrixXd J;            //!< d model / d x, every row
+        double chi2 = HUGE_VAL;       //!< on the fitted rows
+    };
+    //- One candidate fitted with the free parameters of the current step
+    struct CandidateFit
+    {
+        double size = 0.0, chi2 = HUGE_VAL;
+        Fit fit;
+        SizeFit trials;               //!< every trial size and its χ²
+        Eigen::VectorXd signature;    //!< (model - current)/size, every row
+        std::string note;             //!< why it cannot be named ("" when it can)
+    };
+    struct Selection
+    {
+        std::vector<RetuneParameter> free;   //!< nuisance parameters, then effects
+        Fit fit;
+        Verdict stopped;                     //!< the decision that ended the selection
+        Verdict rival;                       //!< an ambiguous step taken tentatively
+        std::vector<std::string> onBound;    //!< parameters of the final fit on a bound
+    };
 
-    //- 1-D fit of candidate c's size with the baseline re-tuned at each trial
-    SizeFit fitEffect(std::size_t c, const Retuned& base, const Eigen::VectorXd& firstProbe,
-                      double linearSize, int evaluations, double deltaChi2, Trial* best);
+    //- Bounded Gauss-Newton on the free parameters, `fixed` values held
+    Fit solve(const std::vector<RetuneParameter>& free, const Eigen::VectorXd& start,
+              const ParameterValues& fixed, int maxIterations, Eigen::VectorXd startModel = {});
+    Eigen::MatrixXd jacobian(const std::vector<RetuneParameter>& free, const Fit& at,
+                             const ParameterValues& fixed);
+    //- Bracketing search of candidate c's size, the free parameters re-fitted per trial
+    CandidateFit fitCandidate(std::size_t c, const std::vector<RetuneParameter>& free,
+                              const Fit& current, int refine);
+    //- One forward-selection step: scores and decision; the named candidate's fit in `added`
+    Verdict selectionStep(const std::vector<RetuneParameter>& free, const Fit& current,
+                          std::vector<std::size_t>& remaining, std::vector<CandidateScore>& scores,
+                          CandidateFit& added, double& omnibus, double& structure);
+    Selection select(StudyReport& report, const Fit& base);
+    //- Backward elimination of selected effects that the others make redundant
+    void eliminate(StudyReport& report, Selection& s);
+    //- The two best candidates fitted together when no single one passes; true when
+    //  the pair leaves a residual the noise explains (both are then selected)
+    bool pairLookAhead(StudyReport& report, Selection& s, const std::vector<CandidateScore>& scores,
+                       std::vector<std::size_t>& remaining);
+    //- The final joint fit of the selected set and their sizes and intervals
+    void refitSelected(StudyReport& report, Selection& s);
+    //- The confirmation gate: per observable (fitted and held out) and overall
+    void confirm(StudyReport& report, const Selection& s);
+    //- The verdict of a non-empty selection: named, partly or unexplained (contradicted)
+    void decideSelected(StudyReport& report, const Selection& s);
+    //- Refines a named candidate's size and adds it to the free parameters
+    SelectedEffect calibrate(std::size_t c, const CandidateFit& cf, Selection& s);
+    RetuneParameter effectParameter(std::size_t c) const;
 
-    ParameterValues values(const Eigen::VectorXd& theta) const;
-    Eigen::VectorXd clamp(const Eigen::VectorXd& theta) const;
+    ParameterValues values(const std::vector<RetuneParameter>& free, const Eigen::VectorXd& x,
+                           const ParameterValues& fixed) const;
+    Eigen::VectorXd clamp(const std::vector<RetuneParameter>& free, Eigen::VectorXd x) const;
     //- Stacked observables, or an empty vector when the model has no solution
     Eigen::VectorXd evaluate(const ParameterValues& values);
+    //- Whitened residual on the fitted rows
+    Eigen::VectorXd whitenedResidual(const Eigen::VectorXd& m) const;
+    //- Whitened columns on the fitted rows
+    Eigen::MatrixXd whitenedColumns(const Eigen::MatrixXd& A) const;
     double chi2(const Eigen::VectorXd& m) const;
-    //- Gauss-Newton on the re-tuned parameters, `fixed` values (an effect) held
-    Retuned retune(const Eigen::VectorXd& start, const Eigen::VectorXd& startModel,
-                   const ParameterValues& fixed, int maxIterations);
     void checkBudget() const;
     double probeStep(std::size_t c) const;
+    std::size_t index(const std::string& effect) const;
 
     Model& model_;
-    ObservableLayout layout_;
+    ObservableLayout layout_, fitLayout_;
+    std::vector<Eigen::Index> fitRows_;          //!< rows of layout_ that are fitted
     Eigen::VectorXd measured_;
     const NoiseModel& noise_;
     NoiseCovariance covariance_;
-    Eigen::MatrixXd choleskyL_;
+    Eigen::MatrixXd choleskyL_, fitCholeskyL_;
     std::vector<RetuneParameter> retune_;
     std::vector<std::unique_ptr<Effect>> effects_;
     std::vector<const Effect*> expressible_;
     std::vector<std::string> keys_;
     StudySettings settings_;
     int runsAtStart_ = 0;
+    double omnibusScale_ = 1.0;                  //!< null scale of the omnibus statistic
+    std::pair<int, int> lastDof_{0, 0};          //!< of the last step's omnibus, structure
+    double lastStructuredGap_ = 0.0;
 };
 
 } // namespace gf

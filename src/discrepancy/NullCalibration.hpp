@@ -10,6 +10,11 @@ Description
     survival function gives the p-values. With an exactly known noise this
     reduces to the plain χ² tests.
 
+    `rows` restricts the noise to the fitted entries (held-out observables
+    left out; empty: all); J, S and G are then given on those rows. With a
+    `layout` of the fitted rows, the per-block χ² and structure statistics
+    (gf::blockGaps) are calibrated too, for the confirmation of a fit.
+
 Usage
     gf::NullCalibration null(noise, Jraw, Sraw, Graw, 300, seed);
     double p = null.omnibus.survival(stats.omnibus);
@@ -30,10 +35,13 @@ public:
     NullCalibration
     (
         const NoiseModel& noise, const Eigen::MatrixXd& Jraw, const Eigen::MatrixXd& Sraw,
-        const Eigen::MatrixXd& Graw, int samples, unsigned seed
+        const Eigen::MatrixXd& Graw, int samples, unsigned seed,
+        const std::vector<Eigen::Index>& rows = {}, const ObservableLayout* layout = nullptr,
+        int structureDegree = 3
     );
 
     ScaledChiSquared omnibus, structure;
+    std::vector<ScaledChiSquared> blockOmnibus, blockStructure;   //!< per block of `layout`
     double structuredGapMean = 0.0;     //!< E[structured gap] under the null
     std::vector<ScaledChiSquared> candidates;
 };

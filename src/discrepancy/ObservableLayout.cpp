@@ -63,7 +63,8 @@ double binMean(const std::vector<double>& z, const std::vector<double>& f, doubl
 const std::vector<std::string>& ObservableLayout::validObservables()
 {
     static const std::vector<std::string> names =
-        {"boundaryTrace", "flowHeight", "surfaceVelocity", "temperature", "velocity"};
+        {"boundaryTrace", "flowHeight", "holdup", "solidFraction", "surfaceVelocity", "temperature",
+         "velocity"};
     return names;
 }
 
@@ -95,7 +96,8 @@ ObservableLayout::ObservableLayout
         ObservableBlock b;
         b.name = name;
         b.begin = size_;
-        b.profile = name == "velocity" || name == "temperature" || name == "boundaryTrace";
+        b.profile = name == "velocity" || name == "temperature" || name == "solidFraction"
+                 || name == "boundaryTrace";
         b.size = name == "boundaryTrace" ? traceTime_.size() : b.profile ? binZ_.size() : 1;
         if (b.profile && b.size < 4)
         {
@@ -169,6 +171,12 @@ ChuteObservables ObservableLayout::unstack(const Eigen::VectorXd& v) const
             else if (b.name == "temperature") o.T[k] = x;
             else if (b.name == "flowHeight") o.flowHeight = x;
             else if (b.name == "surfaceVelocity") o.surfaceVelocity = x;
+            else if (b.name == "holdup") o.holdup = x;
+            else if (b.name == "solidFraction")
+            {
+                if (o.phi.empty()) o.phi.assign(o.z.size(), 0.0);
+                o.phi[k] = x;
+            }
             else if (b.name == "boundaryTrace") o.erosionDepth[k] = x;
         }
     }
@@ -181,6 +189,15 @@ Eigen::VectorXd ObservableLayout::stack(const ChuteObservables& o) const
     for (const ObservableBlock& b : blocks_)
     {
         if (b.name == "flowHeight") v(b.begin) = o.flowHeight;
+        else if (b.name == "holdup")
+        {
+            if (!std::isfinite(o.holdup))
+            {
+                throw Error("observable 'holdup': not given (a `# holdup H [m]` comment of the"
+                            " profiles table, or a model that computes it)");
+            }
+            v(b.begin) = o.holdup;
+        }
         else if (b.name == "surfaceVelocity") v(b.begin) = o.surfaceVelocity;
         else if (b.name == "boundaryTrace")
         {
@@ -195,9 +212,16 @@ Eigen::VectorXd ObservableLayout::stack(const ChuteObservables& o) const
         }
         else
         {
-            const bool points = !o.pointZ.empty();
+            const bool phi = b.name == "solidFraction";
+            if (phi && o.phi.empty() && o.pointPhi.empty())
+            {
+                throw Error("observable 'solidFraction': no solid fraction given (a `phi` column"
+                            " of the profiles table, or a model that computes it)");
+            }
+            const bool points = !o.pointZ.empty() && (!phi || !o.pointPhi.empty());
             const std::vector<double>& f = b.name == "velocity" ? (points ? o.pointU : o.u)
-                                                                : (points ? o.pointT : o.T);
+                                         : phi ? (points ? o.pointPhi : o.phi)
+                                         : (points ? o.pointT : o.T);
             const double binHeight = binZ_.size() > 1 ? binZ_[1] - binZ_[0] : 2.0*binZ_[0];
             for (std::size_t k = 0; k < b.size; ++k)
             {

@@ -52,7 +52,7 @@ public:
         double surfaceMargin = 0.0
     );
 
-    //- boundaryTrace, flowHeight, surfaceVelocity, temperature, velocity
+    //- boundaryTrace, flowHeight, holdup, solidFraction, surfaceVelocity, temperature, velocity
     static const std::vector<std::string>& validObservables();
 
     Eigen::VectorXd stack(const ChuteObservables& o) const;

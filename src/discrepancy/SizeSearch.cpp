@@ -12,6 +12,35 @@ Description
 namespace gf
 {
 
+void parabolaInterval(SizeFit& fit, double deltaChi2, double lower, double upper)
+{
+    auto points = fit.trace;
+    std::sort(points.begin(), points.end(),
+              [](const auto& p, const auto& q) { return p.second < q.second; });
+    fit.lower = lower;
+    fit.upper = upper;
+    std::vector<std::pair<double, double>> best;
+    for (const auto& p : points)
+    {
+        if (!std::isfinite(p.second)) continue;
+        bool distinct = true;
+        for (const auto& q : best) distinct &= std::abs(p.first - q.first) > 1e-12*(1.0 + std::abs(p.first));
+        if (distinct) best.push_back(p);
+        if (best.size() == 3) break;
+    }
+    if (best.size() < 3) return;
+    const double xa = best[0].first, xb = best[1].first, xc = best[2].first;
+    const double ya = best[0].second, yb = best[1].second, yc = best[2].second;
+    const double curvature = 2.0*((yb - ya)/(xb - xa) - (yc - ya)/(xc - xa))/(xb - xc);
+    if (curvature > 0.0)
+    {
+        const double halfWidth = std::sqrt(2.0*deltaChi2/curvature);
+        fit.lower = std::max(lower, fit.size - halfWidth);
+        fit.upper = std::min(upper, fit.size + halfWidth);
+    }
+}
+
+
 SizeFit SizeSearch::minimise
 (
     const std::function<double(double)>& chi2, double lower, double upper, double deltaChi2
@@ -55,30 +84,7 @@ SizeFit SizeSearch::minimise
     fit.size = points.front().first;
     fit.chi2 = points.front().second;
 
-    // parabola through the three best distinct points
-    fit.lower = lower;
-    fit.upper = upper;
-    std::vector<std::pair<double, double>> best;
-    for (const auto& p : points)
-    {
-        if (!std::isfinite(p.second)) continue;
-        bool distinct = true;
-        for (const auto& q : best) distinct &= std::abs(p.first - q.first) > 1e-12*(1.0 + std::abs(p.first));
-        if (distinct) best.push_back(p);
-        if (best.size() == 3) break;
-    }
-    if (best.size() == 3)
-    {
-        const double xa = best[0].first, xb = best[1].first, xc = best[2].first;
-        const double ya = best[0].second, yb = best[1].second, yc = best[2].second;
-        const double curvature = 2.0*((yb - ya)/(xb - xa) - (yc - ya)/(xc - xa))/(xb - xc);
-        if (curvature > 0.0)
-        {
-            const double halfWidth = std::sqrt(2.0*deltaChi2/curvature);
-            fit.lower = std::max(lower, fit.size - halfWidth);
-            fit.upper = std::min(upper, fit.size + halfWidth);
-        }
-    }
+    parabolaInterval(fit, deltaChi2, lower, upper);
     return fit;
 }
 

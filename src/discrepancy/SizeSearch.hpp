@@ -25,6 +25,11 @@ struct SizeFit
     std::vector<std::pair<double, double>> trace;   //!< (size, χ²) evaluated
 };
 
+//- fit.lower/upper: where a parabola through the three best distinct finite points of
+//  fit.trace rises by deltaChi2 above its minimum at fit.size, within [lower, upper]
+//  (left at the bounds when the three points are not convex)
+void parabolaInterval(SizeFit& fit, double deltaChi2, double lower, double upper);
+
 class SizeSearch
 {
 public:

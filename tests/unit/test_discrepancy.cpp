@@ -20,6 +20,8 @@ Description
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <random>
 
@@ -86,6 +88,36 @@ TEST(ChiSquared, KnownValues)
 }
 
 
+TEST(ChiSquared, EstimatedNoiseGivesTheHeavierTailOfAnF)
+{
+    // I_x(a, b): I_0.5(2, 3) = 11/16; F(4, 10) > 3.478 with probability 0.05
+    EXPECT_NEAR(betaIncomplete(2.0, 3.0, 0.5), 11.0/16.0, 1e-12);
+    ScaledChiSquared f;
+    f.scale = 1.0/4.0;
+    f.dof = 4.0;
+    f.denominatorDof = 10.0;
+    EXPECT_NEAR(f.survival(3.47805), 0.05, 2e-5);
+
+    // 10 · χ²_8/(χ²_12/12): the plain two-moment χ² puts its 0.1 % point far too low,
+    // the F match finds it
+    std::mt19937_64 rng(5);
+    std::chi_squared_distribution<double> num(8.0), den(12.0);
+    std::vector<double> samples;
+    for (int i = 0; i < 40000; ++i) samples.push_back(10.0*num(rng)/(den(rng)/12.0));
+    std::vector<double> sorted = samples;
+    std::sort(sorted.begin(), sorted.end());
+    const double q999 = sorted[std::size_t(0.999*sorted.size())];
+    const ScaledChiSquared heavy = ScaledChiSquared::matchWithEstimatedNoise(samples, 8.0);
+    EXPECT_NEAR(heavy.denominatorDof, 12.0, 1.5);
+    EXPECT_NEAR(heavy.survival(q999), 0.001, 0.0004);
+    EXPECT_LT(ScaledChiSquared::match(samples).survival(q999), 0.0004);
+    // samples no wider than a χ²_8: the plain match
+    std::vector<double> plain;
+    for (int i = 0; i < 20000; ++i) plain.push_back(3.0*num(rng));
+    EXPECT_EQ(ScaledChiSquared::matchWithEstimatedNoise(plain, 8.0).denominatorDof, 0.0);
+}
+
+
 TEST(ObservableLayout, StackingOrderAndNames)
 {
     const ChuteObservables o = synthetic(8, 0.0);
@@ -101,7 +133,7 @@ TEST(ObservableLayout, StackingOrderAndNames)
 
     const std::string e = errorOf([&] { ObservableLayout({"velocity", "bedShear"}, o.z); });
     EXPECT_NE(e.find("unknown observable 'bedShear'; valid observables: boundaryTrace flowHeight "
-                     "surfaceVelocity temperature velocity"), std::string::npos) << e;
+                     "holdup solidFraction surfaceVelocity temperature velocity"), std::string::npos) << e;
     // bins whose centre is within 1.5 d of the surface (7.5 d) are left out
     EXPECT_EQ(ObservableLayout::forMeasured({"velocity"}, o, 1.5*d).size(), 7u);
 }

@@ -144,6 +144,7 @@ Outcome runStudy(const Truth& truth, unsigned seed, const std::vector<std::strin
     ContinuumModel model(chute());
     StudySettings settings;
     settings.nullSamples = 200;
+    settings.runBudget = 4000;   // in-process: the budget guards case-tree models
     settings.seed = seed;
     MissingEffectStudy study(model, layout, measured, noise,
                              {{key("muS"), 0.002, 0.2, 0.46}}, candidates, settings);
@@ -303,9 +304,18 @@ TEST(BlindReplicates, ConfoundedPairIsAmbiguous)
     const Rates r = replicate("pivSpatialAveraging with restitution as a candidate",
                               {{{key("pivTemperatureLoss"), size}}, {}}, "pivSpatialAveraging",
                               candidates, 1, &outcomes);
-    EXPECT_GE(r.ambiguous, (9*r.n + 9)/10);
+    // ambiguous while restitution can mimic the T scale inside its range; lowering e
+    // from 0.6 to 0 lowers T by 36 % at most, so a larger hidden share is PIV averaging
+    // alone (the restitution fit sits on its bound, e = 0, and is never named)
+    EXPECT_GE(r.ambiguous + r.right, (9*r.n + 9)/10);
+    EXPECT_GE(r.ambiguous, r.n/4);
+    EXPECT_EQ(r.wrong, 0);
     for (const Outcome& o : outcomes)
     {
+        if (o.report.verdict.kind == "named")
+        {
+            EXPECT_GT(o.report.fit.size, 0.34) << "named at a share restitution could mimic";
+        }
         if (o.report.verdict.kind != "ambiguous") continue;
         const std::string pair = o.report.verdict.effect + "|" + o.report.verdict.alternative;
         EXPECT_TRUE(pair == "pivSpatialAveraging|restitution" || pair == "restitution|pivSpatialAveraging")

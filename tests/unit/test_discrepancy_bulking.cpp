@@ -118,7 +118,7 @@ Outcome runStudy(double hiddenRate, unsigned seed)
     return o;
 }
 
-struct Rates { int right = 0, wrong = 0, none = 0, ambiguous = 0, unexplained = 0, fell = 0, n = 0; };
+struct Rates { int right = 0, wrong = 0, none = 0, ambiguous = 0, unexplained = 0, partly = 0, fell = 0, n = 0; };
 
 Rates replicate(const std::string& name, double hiddenRate, unsigned firstSeed,
                 std::vector<Outcome>* outcomes = nullptr)
@@ -150,13 +150,15 @@ Rates replicate(const std::string& name, double hiddenRate, unsigned firstSeed,
             (v.effect == "debulking" && hiddenRate > 0.0 ? r.right : r.wrong)++;
             if (o.fallOfStructuredGap >= 0.5) ++r.fell;
         }
+        else if (v.kind == "partly" && v.effect == "debulking" && hiddenRate > 0.0) ++r.partly;
         else if (v.kind == "none") ++r.none;
         else if (v.kind == "ambiguous") ++r.ambiguous;
         else ++r.unexplained;
     }
     std::cout << "RATE " << name << ": named right " << r.right << "/" << r.n
               << ", wrong " << r.wrong << ", none " << r.none << ", ambiguous " << r.ambiguous
-              << ", unexplained " << r.unexplained << "; gap fell >= 50 % in " << r.fell
+              << ", unexplained " << r.unexplained << ", partly debulking " << r.partly
+              << "; gap fell >= 50 % in " << r.fell
               << "/" << r.right + r.wrong << " named" << std::endl;
     return r;
 }
@@ -238,7 +240,11 @@ TEST(BulkingBlindReplicates, DebulkingAtOneAndTwiceItsDetectableSize)
     for (double factor : {1.0, 2.0})
     {
         const Rates r = replicate("debulking at " + std::to_string(factor).substr(0, 3) + "x", factor*size, 1);
-        EXPECT_GE(r.right, (9*r.n + 9)/10) << "at " << factor << "x";
+        // the confirmation gate: where the calibrated trace still leaves structure (the
+        // model is driven by the measured, noisy flow series, the truth by the exact
+        // one), the verdict is "partly explained by debulking", never a plain name
+        EXPECT_GE(r.right, (8*r.n + 9)/10) << "at " << factor << "x";
+        EXPECT_GE(r.right + r.partly, (9*r.n + 9)/10) << "at " << factor << "x";
         EXPECT_EQ(r.wrong, 0);
         // at 1x the structured gap left after the fit is of the size of the noise's own
         // (AR(1) rho 0.8 along 121 frames): one named seed in 20 may fall short of half

@@ -158,13 +158,12 @@ TEST(MissingEffectStudy, ProbeStepsOfTheStudy)
                         "must not be zero");
 
     // the report carries the probe used; without re-tuning a study of one candidate
-    // needs baseline + probe + calibration + 1 runs
+    // needs baseline + a probe on each side of zero + 1 runs
     s.probeSteps = {{"sidewallFriction", 0.03}};
-    s.secantProbes = false;
     s.calibrationEvaluations = 4;
     s.refineEvaluations = 0;
     MissingEffectStudy study(model, layout, measured, noise, {}, {"sidewallFriction"}, s);
-    EXPECT_EQ(study.minimumRuns(), 1 + 1 + 4 + 1);
+    EXPECT_EQ(study.minimumRuns(), 1 + 2 + 1);
     const StudyReport r = study.run();
     ASSERT_FALSE(r.candidates.empty());
     EXPECT_DOUBLE_EQ(r.candidates.front().probeStep, 0.03);

@@ -50,6 +50,7 @@ Usage
 #include "discrepancy/ReplicateNoiseModel.hpp"
 
 #include <algorithm>
+#include <tuple>
 #include <cstdlib>
 #include <memory>
 
@@ -251,13 +252,39 @@ int main(int argc, char** argv)
         settings.attribution.detectionMargin = dict.lookupOrDefault<double>("detectionMargin", 2.5);
         settings.nullSamples = dict.lookupOrDefault<int>("nullSamples", 300);
         settings.seed = unsigned(dict.lookupOrDefault<int>("seed", 1));
-        settings.secantProbes = dict.lookupOrDefault<bool>("secantProbes", settings.secantProbes);
+        settings.bracketSteps = dict.lookupOrDefault<int>("bracketSteps", settings.bracketSteps);
         settings.calibrationEvaluations =
             dict.lookupOrDefault<int>("calibrationEvaluations", settings.calibrationEvaluations);
         settings.refineEvaluations = dict.lookupOrDefault<int>("refineEvaluations", settings.refineEvaluations);
-        if (settings.calibrationEvaluations < 3)
+        settings.maxEffects = dict.lookupOrDefault<int>("maxEffects", settings.maxEffects);
+        for (const auto& [key, value, least] : {std::tuple<const char*, int, int>
+                 {"bracketSteps", settings.bracketSteps, 0},
+                 {"calibrationEvaluations", settings.calibrationEvaluations, 0},
+                 {"refineEvaluations", settings.refineEvaluations, 0},
+                 {"maxEffects", settings.maxEffects, 1}})
         {
-            throw dict.error("calibrationEvaluations must be at least 3", "calibrationEvaluations");
+            if (value < least)
+            {
+                throw dict.error(std::string(key) + " must be at least " + std::to_string(least)
+                                 + " (got " + std::to_string(value) + ")", key);
+            }
+        }
+        if (dict.found("secantProbes"))
+        {
+            throw dict.error("secantProbes is gone: every candidate's size is now found by a"
+                             " bracketing search (bracketSteps, refineEvaluations)", "secantProbes");
+        }
+        if (dict.found("heldOut"))
+        {
+            settings.heldOut = dict.lookup<std::vector<std::string>>("heldOut");
+            for (const std::string& h : settings.heldOut)
+            {
+                if (std::find(observables.begin(), observables.end(), h) == observables.end())
+                {
+                    throw dict.error("heldOut: '" + h + "' is not in observables; a held-out"
+                                     " observable must be compared too", "heldOut");
+                }
+            }
         }
         const Dictionary probeSteps = dict.subOrEmptyDict("probeSteps");
         for (const Entry& e : probeSteps.entries())

@@ -1,0 +1,509 @@
+/*---------------------------------------------------------------------------*\
+Description
+    Blind replicate tests of findMissingEffect beyond the sizes it was tuned
+    on (issue 15), with a generator and seeds of their own: the continuum
+    model at 27°, 18 d43 deep between walls 12 d43 apart, a mis-tuned μ_s
+    (0.386 against the model's 0.38), two views whose noise is 1.5× that of
+    test_discrepancy_blind (AR(1) along depth, ρ = 0.5). Classes, 10 seeds
+    each (GF_BLIND_SEEDS overrides; the null case twice as many):
+      - every catalogue effect at 1×, 2×, 3×, 5× its detectable size (as the
+        study reports it on null data) where its range allows, restitution
+        raised and lowered (two-sided): right name in >= 90 %;
+      - 0.5×: no wrong name; null: "none" in >= 90 %, never "ambiguous";
+      - two catalogue effects at once: both named in >= 70 %, no wrong name;
+      - seven kinds outside the catalogue (holdup, grain size, basal slip,
+        dilatancy, slope, restitution when it is not a candidate, a
+        non-local temperature): never a name ("unexplained", "partly" or
+        "none");
+      - whenever named: the structured gap falls by >= 50 % and the final
+        residual passes the noise tests (>= 90 %); wrong names over all
+        classes <= 1 %.
+    RATE lines give each class's outcome, the fitted size against the truth
+    and the gap before and after, for docs/validation.md.
+\*---------------------------------------------------------------------------*/
+#include "caseDict/Error.hpp"
+#include "discrepancy/ContinuumModel.hpp"
+#include "discrepancy/EffectRegistry.hpp"
+#include "discrepancy/MissingEffectStudy.hpp"
+#include "discrepancy/ReplicateNoiseModel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <random>
+#include <set>
+#include <sstream>
+
+using namespace gf;
+
+namespace
+{
+constexpr double pi = 3.14159265358979323846;
+constexpr double d = 8.754e-4;
+const int seeds = std::getenv("GF_BLIND_SEEDS") ? std::atoi(std::getenv("GF_BLIND_SEEDS")) : 10;
+constexpr double modelMuS = 0.38;
+constexpr double truthMuS = 0.386;
+constexpr double noiseScale = 1.5;
+
+// the solid fraction per bin and the holdup are measured (as a DEM record or a weighed
+// flow gives them) but held out: the confirmation checks them, the naming does not use them
+const std::vector<std::string> observables =
+    {"velocity", "temperature", "flowHeight", "surfaceVelocity", "solidFraction", "holdup"};
+const std::vector<std::string> heldOut = {"solidFraction", "holdup"};
+const std::vector<std::string> frictionsAndPiv =
+    {"rollingResistance", "sidewallFriction", "pivSpatialAveraging", "cohesion", "basalRoughness"};
+const std::vector<std::string> frictionsAndRestitution =
+    {"rollingResistance", "sidewallFriction", "restitution"};
+
+MuIProperties chute()
+{
+    MuIProperties p;
+    p.slope = 27*pi/180;
+    p.particleDiameter = d;
+    p.flowHeight = 18*d;
+    p.dilatancy = 0.2;
+    p.channelWidth = 12*d;
+    p.muS = modelMuS;
+    return p;
+}
+
+std::string key(const std::string& k) { return "constant/muIProperties/" + k; }
+
+Eigen::MatrixXd viewCovariance(const ObservableLayout& layout, const Eigen::VectorXd& truth)
+{
+    Eigen::VectorXd sigma(truth.size());
+    std::map<std::string, double> rho;
+    for (const ObservableBlock& b : layout.blocks())
+    {
+        const auto seg = truth.segment(Eigen::Index(b.begin), Eigen::Index(b.size));
+        for (std::size_t k = 0; k < b.size; ++k)
+        {
+            const double v = seg(Eigen::Index(k));
+            double s = 0;
+            if (b.name == "velocity") s = 0.02*v + 0.004*seg.maxCoeff();
+            if (b.name == "temperature") s = 0.08*v + 0.02*seg.maxCoeff();
+            if (b.name == "flowHeight") s = 0.15*d;
+            if (b.name == "surfaceVelocity") s = 0.02*v;
+            if (b.name == "solidFraction") s = 0.006;
+            if (b.name == "holdup") s = 0.005*v;
+            sigma(Eigen::Index(b.begin + k)) = noiseScale*s;
+        }
+        if (b.profile) rho[b.name] = 0.5;
+    }
+    return NoiseCovariance::build(layout, sigma, rho).matrix;
+}
+
+struct Truth
+{
+    ParameterValues hidden;                              //!< muIProperties keyword -> value
+    std::function<void(ChuteObservables&)> outside;      //!< applied to the exact observables
+};
+
+//- Does the truth flow (a steady solution with a moving surface)?
+bool flows(const Truth& truth)
+{
+    MuIProperties t = chute();
+    t.muS = truthMuS;
+    for (const auto& [k, v] : truth.hidden) t.set(k, v);
+    try
+    {
+        return MuIChuteSolver().solve(t).surfaceVelocity > 0.0;
+    }
+    catch (const Error&)
+    {
+        return false;
+    }
+}
+
+struct Outcome
+{
+    StudyReport report;
+    double structuredFall = 0.0;
+};
+
+Outcome study(const Truth& truth, unsigned seed, const std::vector<std::string>& candidates)
+{
+    MuIProperties t = chute();
+    t.muS = truthMuS;
+    for (const auto& [k, v] : truth.hidden) t.set(k, v);
+    ChuteObservables exact = ContinuumModel::observables(MuIChuteSolver().solve(t));
+    if (truth.outside) truth.outside(exact);
+
+    std::vector<std::string> obs = observables;
+    if (std::getenv("GF_NO_HELDOUT")) obs.resize(4);
+    const ObservableLayout layout = ObservableLayout::forMeasured(obs, exact, 1.5*d);
+    const Eigen::VectorXd y = layout.stack(exact);
+    const Eigen::MatrixXd L = Eigen::LLT<Eigen::MatrixXd>(viewCovariance(layout, y)).matrixL();
+    // one random stream per view
+    auto view = [&](unsigned stream)
+    {
+        std::mt19937_64 rng(77000 + 31*seed + 1000003*stream);
+        std::normal_distribution<double> normal;
+        Eigen::VectorXd z(y.size());
+        for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = normal(rng);
+        return layout.unstack(y + L*z);
+    };
+    const ChuteObservables sv1 = view(1), sv2 = view(2);
+    NoiseSettings noise;
+    noise.scalarResolution = {{"flowHeight", noiseScale*0.15*d/std::sqrt(2.0)/(exact.flowHeight)},
+                              {"surfaceVelocity", noiseScale*0.02/std::sqrt(2.0)},
+                              {"holdup", noiseScale*0.005/std::sqrt(2.0)}};
+    const ReplicateNoiseModel replicates(layout, sv1, sv2, noise);
+
+    if (std::getenv("GF_NOISE_DEBUG"))
+    {
+        const Eigen::VectorXd est = replicates.estimate().sigma;
+        const Eigen::MatrixXd cov = viewCovariance(layout, y)/2.0;
+        const ObservableBlock& b = layout.block("temperature");
+        double ratio = 0;
+        for (std::size_t k = 0; k < b.size; ++k)
+            ratio += est(Eigen::Index(b.begin + k))/std::sqrt(cov(Eigen::Index(b.begin + k), Eigen::Index(b.begin + k)))/b.size;
+        std::cout << "NOISE T ratio " << ratio << " rho " << replicates.estimate().correlation.at("temperature") << std::endl;
+    }
+    ContinuumModel model(chute());
+    StudySettings settings;
+    settings.nullSamples = 150;
+    settings.seed = seed;
+    settings.runBudget = 4000;
+    if (!std::getenv("GF_NO_HELDOUT")) settings.heldOut = heldOut;
+    // μ_s known to ±0.04 (about 10 %): the nuisance's range is what the user knows of
+    // it; a range that lets it absorb anything lets it absorb a missing effect too
+    MissingEffectStudy s(model, layout, layout.unstack(replicates.mean()), replicates,
+                         {{key("muS"), 0.002, modelMuS - 0.04, modelMuS + 0.04}}, candidates, settings);
+    Outcome o;
+    o.report = s.run();
+    o.structuredFall = 1.0 - o.report.structureAfter/o.report.structureBefore;
+    return o;
+}
+
+struct Rates
+{
+    int n = 0, right = 0, wrong = 0, partly = 0, ambiguous = 0, unexplained = 0, none = 0;
+    int named = 0, fell = 0, passed = 0;
+    std::vector<double> sizeRatio;       //!< fitted / true size of the right names
+    double gapBefore = 0.0, gapAfter = 0.0, runs = 0.0;
+};
+
+int wrongNamesOverall = 0, studiesOverall = 0;
+
+//- A named (or partly named) set is right when it is `expected`, wrong when it holds an
+//  effect that is not there; a subset of `expected` under "partly" is neither
+Rates replicate(const std::string& name, const Truth& truth, const std::set<std::string>& expected,
+                const std::vector<std::string>& candidates, unsigned firstSeed,
+                const std::map<std::string, double>& trueSizes = {},
+                std::vector<Outcome>* outcomes = nullptr, int seedFactor = 1)
+{
+    Rates r;
+    // GF_BLIND_ONLY=text: only the classes whose name holds it (to look at one class)
+    const char* only = std::getenv("GF_BLIND_ONLY");
+    if (only && name.find(only) == std::string::npos && name.rfind("null", 0) != 0) return r;
+    for (int k = 0; k < seedFactor*seeds; ++k)
+    {
+        const Outcome o = study(truth, firstSeed + unsigned(k), candidates);
+        if (outcomes) outcomes->push_back(o);
+        const Verdict& v = o.report.verdict;
+        ++r.n;
+        r.gapBefore += o.report.chi2Before/(seedFactor*seeds);
+        r.gapAfter += o.report.chi2After/(seedFactor*seeds);
+        r.runs += double(o.report.runs)/(seedFactor*seeds);
+        const std::set<std::string> set(v.effects.begin(), v.effects.end());
+        // a wrong name: a confident one ("named") holding an effect that is not there;
+        // "partly explained by X" names nothing for sure
+        bool wrong = false;
+        if (v.kind == "named")
+        {
+            for (const std::string& e : set) wrong |= !expected.count(e);
+        }
+        if (v.kind == "ambiguous")
+        {
+            wrong = !expected.count(v.effect) && !expected.count(v.alternative);
+            wrong |= expected.empty();
+        }
+        if (std::getenv("GF_DEBUG"))
+        {
+            std::cout << "  " << name << " seed " << k << ": " << v.kind << " | " << v.message << "\n";
+            for (const ObservableGap& g : o.report.gaps)
+            {
+                std::cout << "    gap " << g.name << " " << g.entries << ": " << g.original << " -> "
+                          << g.before << " -> " << g.after << " p " << g.pAfter << "/" << g.structurePAfter
+                          << (g.heldOut ? " held out" : "") << "\n";
+            }
+            for (const auto& [k, x] : o.report.calibratedBaseline) std::cout << "    " << k << " = " << x << "\n";
+            for (const auto& step : o.report.steps)
+            {
+                for (const CandidateScore& c : step)
+                {
+                    std::cout << "    " << c.name << " size " << c.size << " linear " << c.linearSize
+                              << " dchi2 " << c.deltaChi2 << " p " << c.pValue << " share " << c.share
+                              << " eligible " << c.eligible << " " << c.note << "\n     ";
+                    for (const auto& [size, chi2] : c.trials) std::cout << " " << size << ":" << chi2;
+                    std::cout << "\n";
+                }
+                std::cout << "    --\n";
+            }
+        }
+        if (v.kind == "named")
+        {
+            ++r.named;
+            if (o.structuredFall >= 0.5) ++r.fell;
+            const double alpha = 0.5*AttributionSettings().significance;
+            if (o.report.omnibusPAfter >= alpha && o.report.structurePAfter >= alpha) ++r.passed;
+            if (!wrong && set == expected)
+            {
+                ++r.right;
+                for (const SelectedEffect& e : o.report.effects)
+                {
+                    const auto t = trueSizes.find(e.name);
+                    if (t != trueSizes.end()) r.sizeRatio.push_back(e.fit.size/t->second);
+                }
+            }
+        }
+        else if (v.kind == "partly") ++r.partly;
+        else if (v.kind == "ambiguous") ++r.ambiguous;
+        else if (v.kind == "unexplained") ++r.unexplained;
+        else ++r.none;
+        if (wrong) ++r.wrong;
+    }
+    wrongNamesOverall += r.wrong;
+    studiesOverall += r.n;
+    std::sort(r.sizeRatio.begin(), r.sizeRatio.end());
+    std::cout << "RATE " << name << ": right " << r.right << "/" << r.n << ", wrong " << r.wrong
+              << ", partly " << r.partly << ", ambiguous " << r.ambiguous << ", unexplained "
+              << r.unexplained << ", none " << r.none << "; named " << r.named << " (gap fell >= 50 % in "
+              << r.fell << ", residual passed in " << r.passed << ")";
+    if (!r.sizeRatio.empty())
+    {
+        std::cout << "; fitted/true size median " << std::setprecision(3)
+                  << r.sizeRatio[r.sizeRatio.size()/2] << " (" << r.sizeRatio.front() << " … "
+                  << r.sizeRatio.back() << ")";
+    }
+    std::cout << std::setprecision(4) << "; mean gap χ² " << r.gapBefore << " -> " << r.gapAfter
+              << "; " << r.runs << " runs per study" << std::endl;
+    return r;
+}
+
+void expectNamedAreClean(const Rates& r, const std::string& what)
+{
+    EXPECT_GE(r.fell, (9*r.named + 9)/10) << what << ": named, but the structured gap did not halve";
+    EXPECT_GE(r.passed, (9*r.named + 9)/10) << what << ": named, but the residual failed the noise test";
+}
+
+//- The null case once: its rates and the detectable size the study reports (median)
+struct NullRuns
+{
+    Rates rates;
+    std::map<std::string, double> detectable;
+};
+
+const NullRuns& nullRuns()
+{
+    static const NullRuns runs = []
+    {
+        NullRuns n;
+        std::vector<Outcome> outcomes;
+        std::vector<std::string> all = frictionsAndPiv;
+        all.push_back("restitution");
+        // restitution's detectable size from the restitution candidate set
+        n.rates = replicate("null", {}, {}, frictionsAndPiv, 500, {}, &outcomes, 2);
+        const Rates again = replicate("null (restitution a candidate)", {}, {}, frictionsAndRestitution,
+                                      600, {}, &outcomes, 2);
+        n.rates.n += again.n;
+        n.rates.none += again.none;
+        n.rates.right += again.right;
+        n.rates.wrong += again.wrong;
+        n.rates.ambiguous += again.ambiguous;
+        n.rates.partly += again.partly;
+        n.rates.unexplained += again.unexplained;
+        std::map<std::string, std::vector<double>> reported;
+        for (const Outcome& o : outcomes)
+            for (const CandidateScore& c : o.report.candidates)
+                if (c.expressible) reported[c.name].push_back(std::abs(c.detectableSize));
+        for (auto& [name, v] : reported)
+        {
+            std::sort(v.begin(), v.end());
+            n.detectable[name] = v[v.size()/2];
+            std::cout << "DETECTABLE " << name << " " << n.detectable[name] << std::endl;
+        }
+        return n;
+    }();
+    return runs;
+}
+
+const std::map<std::string, std::string> keyword =
+    {{"rollingResistance", "rollingResistance"}, {"sidewallFriction", "wallFriction"},
+     {"pivSpatialAveraging", "pivTemperatureLoss"}, {"restitution", "restitution"}};
+
+//- The detectable size in one direction: the size whose exact signal (the truth's
+//  observables moved by the effect, μ_s projected out, whitened by the true noise of
+//  the mean) is as large as the linear signal at the reported detectable size. A
+//  two-sided effect acts nonlinearly (T ∝ 1/(1 - e²)): lowering e moves T less than
+//  raising it by as much, so one linear size would test the two directions at
+//  different power.
+double directionalSize(const std::string& effect, double sign, double linearSize)
+{
+    MuIProperties t = chute();
+    t.muS = truthMuS;
+    ContinuumModel model(t);
+    const ChuteObservables exact = model.run({});
+    const ObservableLayout all = ObservableLayout::forMeasured(observables, exact, 1.5*d);
+    std::vector<std::string> fitted;
+    for (const ObservableBlock& b : all.blocks())
+        if (std::find(heldOut.begin(), heldOut.end(), b.name) == heldOut.end()) fitted.push_back(b.name);
+    const ObservableLayout layout(fitted, all.binZ());
+    const Eigen::VectorXd y = layout.stack(exact);
+    const Eigen::MatrixXd L = Eigen::LLT<Eigen::MatrixXd>(viewCovariance(layout, y)/2.0).matrixL();
+    const std::string k = key(keyword.at(effect));
+    const Eigen::VectorXd j = L.triangularView<Eigen::Lower>().solve(
+        (layout.stack(model.run({{key("muS"), truthMuS + 0.002}})) - y)/0.002);
+    auto signal = [&](double s)
+    {
+        Eigen::VectorXd g = L.triangularView<Eigen::Lower>().solve(
+            Eigen::VectorXd(layout.stack(model.run({{k, model.baseline(k) + s}})) - y));
+        return (g - j*(j.dot(g)/j.squaredNorm())).norm();
+    };
+    const double h = 1e-3*linearSize;
+    const double target = signal(h)/h*linearSize;
+    const auto e = EffectRegistry::instance().create(effect);
+    double a = 0.0, b = sign > 0 ? e->maximumSize() : -e->minimumSize();
+    if (signal(sign*b) < target) return sign*b;
+    for (int it = 0; it < 50; ++it)
+    {
+        const double m = 0.5*(a + b);
+        (signal(sign*m) < target ? a : b) = m;
+    }
+    return sign*0.5*(a + b);
+}
+
+//- One effect at 1×, 2×, 3×, 5× (and 0.5×) its detectable size, `sign` +1 raised, -1 lowered
+void effectAtSizes(const std::string& effect, const std::vector<std::string>& candidates, double sign,
+                   unsigned firstSeed)
+{
+    const bool twoSided = !EffectRegistry::instance().create(effect)->oneSided();
+    const double linear = nullRuns().detectable.at(effect);
+    const double size = twoSided ? directionalSize(effect, sign, linear) : sign*linear;
+    std::cout << "SIZE " << effect << (sign > 0 ? " raised" : " lowered") << " 1x = " << size
+              << " (linear " << sign*linear << ")" << std::endl;
+    const auto e = EffectRegistry::instance().create(effect);
+    const double base = chute().get(keyword.at(effect));
+    int tried = 0;
+    for (double factor : {1.0, 2.0, 3.0, 5.0})
+    {
+        const double s = factor*size;
+        // inside the range: a size on its bound is never named, by design
+        if (!(s > e->minimumSize() && s < e->maximumSize()))
+        {
+            std::cout << "RATE " << effect << " " << factor << "x (" << s << "): beyond the effect's"
+                      << " range, not tried" << std::endl;
+            continue;
+        }
+        if (!flows({{{keyword.at(effect), base + s}}, {}}))
+        {
+            std::cout << "RATE " << effect << " " << factor << "x (" << s << "): the truth does not"
+                      << " flow there, not tried" << std::endl;
+            continue;
+        }
+        ++tried;
+        std::ostringstream name;
+        name << effect << (sign > 0 ? " raised " : " lowered ") << factor << "x (" << s << ")";
+        const Rates r = replicate(name.str(), {{{keyword.at(effect), base + s}}, {}}, {effect},
+                                  candidates, firstSeed + unsigned(100*factor), {{effect, s}});
+        EXPECT_GE(r.right, (9*r.n + 9)/10) << name.str();
+        EXPECT_EQ(r.wrong, 0) << name.str();
+        expectNamedAreClean(r, name.str());
+    }
+    if (tried == 0) std::cout << "RATE " << effect << ": no size of 1x or more inside its range" << std::endl;
+    const Rates half = replicate(effect + (sign > 0 ? " raised" : " lowered") + " 0.5x",
+                                 {{{keyword.at(effect), base + 0.5*size}}, {}}, {effect}, candidates,
+                                 firstSeed + 50, {{effect, 0.5*size}});
+    EXPECT_EQ(half.wrong, 0) << effect << " at 0.5x";
+}
+
+} // namespace
+
+
+TEST(BlindRange, NullCaseNamesNothingAndIsNeverAmbiguous)
+{
+    const Rates& r = nullRuns().rates;
+    EXPECT_GE(r.none, (9*r.n + 9)/10);
+    EXPECT_EQ(r.ambiguous, 0);
+    EXPECT_EQ(r.wrong, 0);
+}
+
+TEST(BlindRange, RollingResistance) { effectAtSizes("rollingResistance", frictionsAndPiv, 1, 1000); }
+TEST(BlindRange, SidewallFriction) { effectAtSizes("sidewallFriction", frictionsAndPiv, 1, 2000); }
+TEST(BlindRange, PivSpatialAveraging) { effectAtSizes("pivSpatialAveraging", frictionsAndPiv, 1, 3000); }
+TEST(BlindRange, RestitutionRaised) { effectAtSizes("restitution", frictionsAndRestitution, 1, 4000); }
+TEST(BlindRange, RestitutionLowered) { effectAtSizes("restitution", frictionsAndRestitution, -1, 5000); }
+
+
+TEST(BlindRange, TwoEffectsAtOnce)
+{
+    const auto& det = nullRuns().detectable;
+    const double mur = 2*det.at("rollingResistance"), muw = 2*det.at("sidewallFriction");
+    const double s = std::min(0.75, 1.5*det.at("pivSpatialAveraging"));
+    struct Pair { std::string a, b; double sa, sb; };
+    for (const Pair& p : {Pair{"rollingResistance", "sidewallFriction", mur, muw},
+                          Pair{"rollingResistance", "pivSpatialAveraging", mur, s},
+                          Pair{"sidewallFriction", "pivSpatialAveraging", muw, s}})
+    {
+        const std::string name = p.a + " + " + p.b;
+        const Rates r = replicate(name, {{{keyword.at(p.a), p.sa}, {keyword.at(p.b), p.sb}}, {}},
+                                  {p.a, p.b}, frictionsAndPiv, 6000, {{p.a, p.sa}, {p.b, p.sb}});
+        EXPECT_GE(r.right, (7*r.n + 9)/10) << name;
+        EXPECT_EQ(r.wrong, 0) << name;
+        expectNamedAreClean(r, name);
+    }
+}
+
+
+TEST(BlindRange, EffectsOutsideTheCatalogueAreNeverNamed)
+{
+    const MuIProperties c = chute();
+    struct Outside { std::string name; Truth truth; std::vector<std::string> candidates; };
+    auto slip = [](ChuteObservables& o)
+    {
+        const double u = 0.1*o.surfaceVelocity;
+        for (double& x : o.u) x += u;
+        for (double& x : o.pointU) x += u;
+        o.surfaceVelocity += u;
+    };
+    auto nonLocal = [](ChuteObservables& o)
+    {
+        const double floor = 0.25*(*std::max_element(o.T.begin(), o.T.end()));
+        for (double& T : o.T) T += floor;
+        for (double& T : o.pointT) T += floor;
+    };
+    const std::vector<Outside> kinds =
+    {
+        {"holdup +10 %", {{{"flowHeight", 1.1*c.flowHeight}}, {}}, frictionsAndPiv},
+        {"grain size +10 %", {{{"particleDiameter", 1.1*c.particleDiameter}}, {}}, frictionsAndPiv},
+        {"basal slip 10 % of the surface velocity", {{}, slip}, frictionsAndPiv},
+        {"dilatancy 0.2 -> 0.4", {{{"dilatancy", 0.4}}, {}}, frictionsAndPiv},
+        {"slope +0.5 deg", {{{"slope", c.slope + 0.5*pi/180}}, {}}, frictionsAndPiv},
+        {"restitution 0.6 -> 0.8, not a candidate", {{{"restitution", 0.8}}, {}}, frictionsAndPiv},
+        {"non-local temperature (+25 % of max T)", {{}, nonLocal}, frictionsAndPiv},
+    };
+    unsigned seed = 7000;
+    for (const Outside& k : kinds)
+    {
+        const Rates r = replicate("outside: " + k.name, k.truth, {}, k.candidates, seed += 100);
+        EXPECT_EQ(r.named, 0) << k.name;
+        EXPECT_EQ(r.ambiguous, 0) << k.name;
+        EXPECT_EQ(r.wrong, 0) << k.name;
+    }
+}
+
+
+TEST(BlindRange, WrongNamesOverTheWholeSetAtMostOnePercent)
+{
+    // runs last (gtest keeps the order of a file): the tally of every class above
+    std::cout << "RATE whole blind set: " << wrongNamesOverall << " wrong of " << studiesOverall
+              << std::endl;
+    EXPECT_LE(100*wrongNamesOverall, studiesOverall);
+}

@@ -646,8 +646,11 @@ void MissingEffectStudy::refitSelected(StudyReport& report, Selection& s)
     // a final joint fit of every free parameter; the effects' sizes and intervals from it
     // (a trial-based interval is kept where the joint fit did not move the effect)
     if (report.effects.empty()) return;
-    Fit f = solve(s.free, s.fit.x, {}, settings_.maxRetuneIterations, s.fit.model);
-    if (f.chi2 <= s.fit.chi2) s.fit = f;
+    if (settings_.refitIterations > 0)
+    {
+        Fit f = solve(s.free, s.fit.x, {}, settings_.refitIterations, s.fit.model);
+        if (f.chi2 <= s.fit.chi2) s.fit = f;
+    }
     if (s.fit.J.cols() != Eigen::Index(s.free.size())) s.fit.J = jacobian(s.free, s.fit, {});
     const Eigen::MatrixXd Jw = whitenedColumns(s.fit.J);
     const Eigen::MatrixXd cov = (Jw.transpose()*Jw).completeOrthogonalDecomposition().pseudoInverse();

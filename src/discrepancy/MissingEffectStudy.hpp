@@ -78,6 +78,7 @@ struct StudySettings
     int refineEvaluations = 6;        //!< golden-section trials inside each candidate's bracket
     int calibrationEvaluations = 8;   //!< further trials for the interval of a selected effect
     int maxEffects = 3;               //!< forward selection stops after this many
+    int refitIterations = 5;          //!< Gauss-Newton steps of the final joint fit (0: none)
     //- Observables measured and checked in the confirmation, but not fitted
     std::vector<std::string> heldOut;
     //- Probe sizes instead of the effects' own (by effect name): a model with

@@ -58,16 +58,26 @@ std::string StudyReportWriter::markdown() const
     m << "- model case: `" << context_.modelCase << "`\n";
     m << "- command: `" << context_.command << "`\n\n";
     m << "## Verdict\n\n**" << r.verdict.kind;
-    if (r.verdict.kind == "named") m << ": " << r.verdict.effect;
+    auto set = [&r]()
+    {
+        std::string names;
+        for (const SelectedEffect& e : r.effects) names += (names.empty() ? "" : " + ") + e.name;
+        return names;
+    };
+    if (r.verdict.kind == "named" || r.verdict.kind == "partly") m << ": " << set();
     if (r.verdict.kind == "ambiguous") m << ": " << r.verdict.effect << " or " << r.verdict.alternative;
     m << "**\n\n" << r.verdict.message << "\n\n";
+    for (const std::string& note : r.boundNotes) m << "- " << note << "\n";
+    if (!r.boundNotes.empty()) m << "\n";
 
     const std::string along = layout_.has("boundaryTrace") ? "time" : "depth";
     m << "## Detection\n\n| test | statistic | dof | p |\n| --- | --- | --- | --- |\n";
     m << "| omnibus χ² (after re-tuning) | " << r.omnibus << " | " << r.omnibusDof << " | "
       << r.verdict.omnibusP << " |\n";
     m << "| structure along " << along << " | " << r.structure << " | " << r.structureDof << " | "
-      << r.verdict.structureP << " |\n\n";
+      << r.verdict.structureP << " |\n";
+    m << "| omnibus χ² with the selected effects | | | " << r.omnibusPAfter << " |\n";
+    m << "| structure with the selected effects | | | " << r.structurePAfter << " |\n\n";
     m << "Significance α = " << context_.significance << " (α/2 per detection test, α/K per candidate).";
     m << " Noise: " << context_.noiseModel << " of the measured case";
     if (context_.modelNoise > 0.0)
@@ -90,29 +100,53 @@ std::string StudyReportWriter::markdown() const
           << 100.0*c.share << " % | " << c.size << " | " << c.detectableSize << " | "
           << (c.eligible ? "yes" : "no") << " | " << c.note << " |\n";
     }
+    for (std::size_t k = 1; k < r.steps.size(); ++k)
+    {
+        m << "\nSelection step " << k + 1 << " (with " << k << " effect(s) fitted):\n\n"
+          << "| effect | Δχ² | p | share | fitted size | eligible | note |\n| --- | --- | --- | --- | --- | --- | --- |\n";
+        for (const CandidateScore& c : r.steps[k])
+        {
+            m << "| " << c.name << " | " << c.deltaChi2 << " | " << c.pValue << " | " << 100.0*c.share
+              << " % | " << c.size << " | " << (c.eligible ? "yes" : "no") << " | " << c.note << " |\n";
+        }
+    }
     m << "\n## Re-tuned baseline\n\n";
     for (const auto& [k, v] : r.retuned) m << "- `" << k << "` = " << v << "\n";
-    if (r.verdict.kind == "named")
+    if (!r.effects.empty())
     {
-        m << "\n## Calibration\n\n`" << r.fittedKey << "`: fitted size " << r.fit.size
-          << " (interval " << r.fit.lower << " to " << r.fit.upper << ", "
-          << r.fit.evaluations << " trial sizes)\n\n";
-        m << "Calibrated model case: `" << context_.calibratedCase << "` with\n\n";
+        m << "\n## Calibration (joint fit of the selected set)\n\n";
+        for (const SelectedEffect& e : r.effects)
+        {
+            m << "- `" << e.key << "` (" << e.name << "): fitted size " << e.fit.size
+              << " (95 % interval " << e.fit.lower << " to " << e.fit.upper << ", "
+              << e.fit.evaluations << " trial sizes)\n";
+        }
+        if (r.verdict.kind == "named")
+        {
+            m << "\nCalibrated model case: `" << context_.calibratedCase << "` with\n\n";
+        }
+        else
+        {
+            m << "\nNot written as a calibrated case (the verdict is " << r.verdict.kind << "); the fit:\n\n";
+        }
         for (const auto& [k, v] : r.calibratedBaseline) m << "- `" << k << "` = " << v << "\n";
     }
-    m << "\n## Gap per observable (whitened χ²)\n\n| observable | entries | model case | re-tuned | with effect |\n"
-      << "| --- | --- | --- | --- | --- |\n";
+    m << "\n## Gap per observable (whitened χ²) and the confirmation gate\n\n"
+      << "| observable | entries | model case | re-tuned | with effect(s) | p after | structure p after | gate |\n"
+      << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const ObservableGap& g : r.gaps)
     {
-        m << "| " << g.name << " | " << g.entries << " | " << g.original << " | " << g.before
-          << " | " << g.after << " |\n";
+        m << "| " << g.name << (g.heldOut ? " (held out)" : "") << " | " << g.entries << " | "
+          << g.original << " | " << g.before << " | " << g.after << " | " << g.pAfter << " | "
+          << (g.heldOut ? std::string("") : [&g] { std::ostringstream x; x << g.structurePAfter; return x.str(); }())
+          << " | " << (g.passed ? "passed" : "failed") << " |\n";
     }
     m << "| all | | | " << r.chi2Before << " | " << r.chi2After << " |\n\n";
     m << "Structured gap (smooth part along " << along << "): " << r.structureBefore << " before, "
       << r.structureAfter << " after.\n\n";
     if (context_.inProcess)
     {
-        m << "## Runs\n\n" << r.runs << " model evaluations in-process (gf::BulkingModel, no case"
+        m << "## Runs\n\n" << r.runs << " model evaluations in-process (gf::BulkingModel or gf::ContinuumModel, no case"
           << " copies), budget " << context_.runBudget << ".\n";
     }
     else
@@ -132,11 +166,23 @@ std::string StudyReportWriter::json() const
       << ", \"effect\": " << quoted(r.verdict.effect)
       << ", \"alternative\": " << quoted(r.verdict.alternative)
       << ", \"separatingObservable\": " << quoted(r.verdict.separatingObservable)
-      << ", \"message\": " << quoted(r.verdict.message) << "},\n";
+      << ", \"message\": " << quoted(r.verdict.message) << ", \"effects\": [";
+    for (std::size_t i = 0; i < r.effects.size(); ++i)
+    {
+        const SelectedEffect& e = r.effects[i];
+        j << (i ? ", " : "") << "{\"name\": " << quoted(e.name) << ", \"key\": " << quoted(e.key)
+          << ", \"size\": " << number(e.fit.size) << ", \"lower\": " << number(e.fit.lower)
+          << ", \"upper\": " << number(e.fit.upper) << "}";
+    }
+    j << "], \"notes\": [";
+    for (std::size_t i = 0; i < r.boundNotes.size(); ++i) j << (i ? ", " : "") << quoted(r.boundNotes[i]);
+    j << "]},\n";
     j << "  \"detection\": {\"omnibus\": " << number(r.omnibus) << ", \"omnibusDof\": " << r.omnibusDof
       << ", \"omnibusP\": " << number(r.verdict.omnibusP) << ", \"structure\": " << number(r.structure)
       << ", \"structureDof\": " << r.structureDof << ", \"structureP\": " << number(r.verdict.structureP)
-      << ", \"detected\": " << (r.verdict.detected ? "true" : "false") << "},\n";
+      << ", \"detected\": " << (r.verdict.detected ? "true" : "false")
+      << ", \"omnibusPAfter\": " << number(r.omnibusPAfter) << ", \"structurePAfter\": "
+      << number(r.structurePAfter) << "},\n";
     j << "  \"candidates\": [";
     for (std::size_t i = 0; i < r.candidates.size(); ++i)
     {
@@ -172,7 +218,9 @@ std::string StudyReportWriter::json() const
         const ObservableGap& g = r.gaps[i];
         j << (i ? ", " : "") << "{\"observable\": " << quoted(g.name) << ", \"entries\": " << g.entries
           << ", \"original\": " << number(g.original) << ", \"before\": " << number(g.before)
-          << ", \"after\": " << number(g.after) << "}";
+          << ", \"after\": " << number(g.after) << ", \"heldOut\": " << (g.heldOut ? "true" : "false")
+          << ", \"pAfter\": " << number(g.pAfter) << ", \"structurePAfter\": " << number(g.structurePAfter)
+          << ", \"passed\": " << (g.passed ? "true" : "false") << "}";
     }
     j << "],\n  \"structuredGap\": {\"before\": " << number(r.structureBefore) << ", \"after\": "
       << number(r.structureAfter) << "},\n";

@@ -46,6 +46,7 @@ Usage
 #include "caseTree/Application.hpp"
 #include "caseTree/Gnuplot.hpp"
 #include "discrepancy/BlockBootstrapNoiseModel.hpp"
+#include "discrepancy/ContinuumModel.hpp"
 #include "discrepancy/EffectRegistry.hpp"
 #include "discrepancy/ReplicateNoiseModel.hpp"
 
@@ -156,6 +157,15 @@ int main(int argc, char** argv)
         }
         std::unique_ptr<CaseModel> caseModel;
         std::unique_ptr<BulkingCase> bulkingCase;
+        std::unique_ptr<ContinuumModel> continuum;
+        // muIChuteFoam in-process (no case copy and no shell per run): the model case's
+        // constant/muIProperties and system/controlDict, read once
+        const bool inProcess = kind == "muIChuteFoam" && modelDict.lookupOrDefault<bool>("inProcess", false);
+        if (modelDict.found("inProcess") && kind != "muIChuteFoam")
+        {
+            throw modelDict.error("model/inProcess: only a muIChuteFoam model runs in-process (this one is "
+                                  + kind + ")", "inProcess");
+        }
         std::vector<ChuteObservables> measured;
         if (trace)
         {
@@ -168,10 +178,21 @@ int main(int argc, char** argv)
         }
         else
         {
-            caseModel = std::make_unique<CaseModel>(modelDir, kind, wordOrList(modelDict, "profiles"),
-                            modelDict.lookupOrDefault<std::string>("velocity", "u"),
-                            modelDict.lookupOrDefault<std::string>("temperature", "T"));
-            caseModel->log = [&log](const std::string& line) { log.info(line); };
+            if (inProcess)
+            {
+                const MuIProperties properties = MuIProperties::read(modelCase.readDict("constant/muIProperties"));
+                continuum = std::make_unique<ContinuumModel>(properties,
+                    MuINumerics::read(modelCase.readDict("system/controlDict"), properties.particleDiameter));
+                log.info("model muIChuteFoam in-process (gf::ContinuumModel from "
+                         + modelCase.display(modelCase.root() / "constant/muIProperties") + ")");
+            }
+            else
+            {
+                caseModel = std::make_unique<CaseModel>(modelDir, kind, wordOrList(modelDict, "profiles"),
+                                modelDict.lookupOrDefault<std::string>("velocity", "u"),
+                                modelDict.lookupOrDefault<std::string>("temperature", "T"));
+                caseModel->log = [&log](const std::string& line) { log.info(line); };
+            }
             const std::string uColumn = measuredDict.lookupOrDefault<std::string>("velocity", "u");
             const std::string TColumn = measuredDict.lookupOrDefault<std::string>("temperature", "T");
             for (const std::string& v : views)
@@ -185,7 +206,8 @@ int main(int argc, char** argv)
                 measured.push_back(ChuteObservables::fromTable(DatTable::read(path), uColumn, TColumn));
             }
         }
-        Model& model = trace ? static_cast<Model&>(bulkingCase->model()) : *caseModel;
+        Model& model = trace ? static_cast<Model&>(bulkingCase->model())
+                     : continuum ? static_cast<Model&>(*continuum) : static_cast<Model&>(*caseModel);
 
         NoiseSettings noiseSettings;
         noiseSettings.halfWindow = measuredDict.lookupOrDefault<int>("halfWindow", noiseSettings.halfWindow);
@@ -257,11 +279,16 @@ int main(int argc, char** argv)
             dict.lookupOrDefault<int>("calibrationEvaluations", settings.calibrationEvaluations);
         settings.refineEvaluations = dict.lookupOrDefault<int>("refineEvaluations", settings.refineEvaluations);
         settings.maxEffects = dict.lookupOrDefault<int>("maxEffects", settings.maxEffects);
+        settings.refitIterations = dict.lookupOrDefault<int>("refitIterations", settings.refitIterations);
+        settings.candidateRetuneIterations =
+            dict.lookupOrDefault<int>("candidateRetuneIterations", settings.candidateRetuneIterations);
         for (const auto& [key, value, least] : {std::tuple<const char*, int, int>
                  {"bracketSteps", settings.bracketSteps, 0},
                  {"calibrationEvaluations", settings.calibrationEvaluations, 0},
                  {"refineEvaluations", settings.refineEvaluations, 0},
-                 {"maxEffects", settings.maxEffects, 1}})
+                 {"maxEffects", settings.maxEffects, 1},
+                 {"refitIterations", settings.refitIterations, 0},
+                 {"candidateRetuneIterations", settings.candidateRetuneIterations, 0}})
         {
             if (value < least)
             {
@@ -306,13 +333,15 @@ int main(int argc, char** argv)
         context.command = args.commandLine();
         context.runBudget = settings.runBudget;
         context.reusedRuns = caseModel ? caseModel->reused() : 0;
-        context.inProcess = trace;
+        context.inProcess = trace || inProcess;
         context.significance = settings.attribution.significance;
         context.noiseModel = noiseType;
         context.modelNoise = noiseSettings.modelNoise;
         if (report.verdict.kind == "named")
         {
-            const fs::path calibrated = modelDir.string() + ".with" + capitalised(report.verdict.effect);
+            std::string with;
+            for (const SelectedEffect& e : report.effects) with += (with.empty() ? "" : "And") + capitalised(e.name);
+            const fs::path calibrated = modelDir.string() + ".with" + with;
             fs::remove_all(calibrated);
             if (bulkingCase)
             {

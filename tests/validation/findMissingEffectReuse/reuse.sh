@@ -36,4 +36,29 @@ echo "after editing the density of the model case: $n2 runs, $reused2 reused, $s
 [ "$reused2" -eq 0 ] && [ "$n2" -eq $((n0 + reused1)) ] && [ "$stale" -ge "$reused1" ] \
     || { echo "FAIL: runs of an edited model case must be redone"; exit 1; }
 grep -q "density  *2651" "model/findMissingEffect/runs/$(printf %03d "$n0")/modelInputs" || { echo "FAIL: no modelInputs"; exit 1; }
+# the same studies on the in-process model (model { inProcess yes; }: gf::ContinuumModel, no
+# case copy, no shell per run) give the case-tree verdicts and sizes, and write no runs
+rm -rf modelInProcess && cp -r model modelInProcess && rm -rf modelInProcess/findMissingEffect || exit 1
+gfDictionary modelInProcess/system/findMissingEffectDict -entry model/inProcess -set yes || exit 1
+for name in rollingResistance sidewallFriction pivSpatialAveraging; do
+    cp "$name/postProcessing/findMissingEffect/report.json" "$name/caseTree.json" || exit 1
+    start=$(python3 -c 'import time; print(time.time())')
+    (cd "$name" && findMissingEffect -model ../modelInProcess > log.inProcess 2>&1) \
+        || { cat "$name/log.inProcess"; exit 1; }
+    end=$(python3 -c 'import time; print(time.time())')
+    python3 - "$name/caseTree.json" "$name/postProcessing/findMissingEffect/report.json" "$name" \
+        "$start" "$end" <<'PY' || exit 1
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+va, vb = a["verdict"], b["verdict"]
+sa = {e["name"]: e["size"] for e in va["effects"]}
+sb = {e["name"]: e["size"] for e in vb["effects"]}
+print(f"{sys.argv[3]}: case tree {va['kind']} {sa} ({a['runs']} runs), in-process {vb['kind']} {sb}"
+      f" ({b['runs']} evaluations, {float(sys.argv[5]) - float(sys.argv[4]):.2f} s)")
+ok = va["kind"] == vb["kind"] and sa.keys() == sb.keys() \
+     and all(abs(sa[k] - sb[k]) <= 0.02*abs(sa[k]) + 1e-9 for k in sa)
+sys.exit(0 if ok else 1)
+PY
+done
+[ ! -d modelInProcess/findMissingEffect/runs ] || { echo "FAIL: an in-process study wrote runs"; exit 1; }
 echo PASS

@@ -580,62 +580,74 @@ bool MissingEffectStudy::pairLookAhead
     std::vector<std::size_t>& remaining
 )
 {
-    // the two best significant candidates of valid sign (scores follow `remaining`)
+    if (settings_.maxEffects < 2) return false;
+    // the significant candidates of valid sign (scores follow `remaining`), best first
     std::vector<std::size_t> order;
     for (std::size_t k = 0; k < scores.size(); ++k)
     {
         if (scores[k].signOk && scores[k].significant && scores[k].size != 0.0) order.push_back(k);
     }
-    if (order.size() < 2) return false;
     std::sort(order.begin(), order.end(),
               [&](std::size_t a, std::size_t b) { return scores[a].deltaChi2 > scores[b].deltaChi2; });
-    const std::size_t a = remaining[order[0]], b = remaining[order[1]];
-    std::vector<RetuneParameter> free = s.free;
-    Eigen::VectorXd x(Eigen::Index(free.size() + 2));
-    x.head(Eigen::Index(free.size())) = s.fit.x;
-    free.push_back(effectParameter(a));
-    free.push_back(effectParameter(b));
-    x(Eigen::Index(free.size() - 2)) = std::clamp(model_.baseline(keys_[a]) + scores[order[0]].size,
-                                                  free[free.size() - 2].minimum, free[free.size() - 2].maximum);
-    x(Eigen::Index(free.size() - 1)) = std::clamp(model_.baseline(keys_[b]) + scores[order[1]].size,
-                                                  free.back().minimum, free.back().maximum);
-    Fit f = solve(free, x, {}, 2*settings_.maxRetuneIterations);
-    if (!std::isfinite(f.chi2)) return false;
-    for (std::size_t i = 0; i < free.size(); ++i)
-    {
-        const double v = f.x(Eigen::Index(i));
-        if (atBound(v, free[i].minimum) || atBound(v, free[i].maximum)) return false;
-    }
-    // the pair must do clearly better than the better of the two alone (look-alikes
-    // fitted together explain no more than one of them) ...
-    const double single = s.fit.chi2 - scores[order[0]].deltaChi2;
+    if (order.size() > 4) order.resize(4);
     const double level = settings_.attribution.significance/double(std::max<std::size_t>(1, expressible_.size()));
-    if (!(single - f.chi2 >= settings_.attribution.beatMargin)
-     || chiSquaredSurvival((single - f.chi2)/omnibusScale_, 1.0) >= level)
+    const double dof = double(fitRows_.size()) - double(s.free.size() + 2);
+    struct Pair { std::size_t a = 0, b = 0; Fit fit; std::vector<RetuneParameter> free; };
+    std::vector<Pair> passed;
+    for (std::size_t i = 0; i < order.size(); ++i)
     {
-        return false;
+        for (std::size_t j = i + 1; j < order.size(); ++j)
+        {
+            Pair pair{remaining[order[i]], remaining[order[j]], Fit(), s.free};
+            Eigen::VectorXd x(Eigen::Index(s.free.size() + 2));
+            x.head(Eigen::Index(s.free.size())) = s.fit.x;
+            for (std::size_t k : {i, j})
+            {
+                const std::size_t c = remaining[order[k]];
+                pair.free.push_back(effectParameter(c));
+                x(Eigen::Index(pair.free.size() - 1)) = std::clamp(model_.baseline(keys_[c]) + scores[order[k]].size,
+                    pair.free.back().minimum, pair.free.back().maximum);
+            }
+            pair.fit = solve(pair.free, x, {}, 2*settings_.maxRetuneIterations);
+            if (!std::isfinite(pair.fit.chi2)) continue;
+            bool bound = false;
+            for (std::size_t k = 0; k < pair.free.size(); ++k)
+            {
+                const double v = pair.fit.x(Eigen::Index(k));
+                bound |= atBound(v, pair.free[k].minimum) || atBound(v, pair.free[k].maximum);
+            }
+            // clearly better than the better of the two alone (look-alikes fitted together
+            // explain no more than one of them), and a residual the noise explains
+            const double single = s.fit.chi2 - std::max(scores[order[i]].deltaChi2, scores[order[j]].deltaChi2);
+            const double gain = single - pair.fit.chi2;
+            if (bound || !(gain >= settings_.attribution.beatMargin)
+             || chiSquaredSurvival(gain/omnibusScale_, 1.0) >= level
+             || ScaledChiSquared{omnibusScale_, dof}.survival(pair.fit.chi2) < 0.5*settings_.attribution.significance)
+            {
+                continue;
+            }
+            passed.push_back(std::move(pair));
+        }
     }
-    // ... and leave a residual the noise explains
-    const double dof = double(fitRows_.size()) - double(free.size());
-    if (ScaledChiSquared{omnibusScale_, dof}.survival(f.chi2) < 0.5*settings_.attribution.significance)
-    {
-        return false;
-    }
+    if (passed.empty()) return false;
+    const Pair& best = *std::min_element(passed.begin(), passed.end(),
+        [](const Pair& x, const Pair& y) { return x.fit.chi2 < y.fit.chi2; });
     const double chi2Before = s.fit.chi2;
-    s.free = free;
-    s.fit = f;
-    for (std::size_t c : {a, b})
+    s.free = best.free;
+    s.fit = best.fit;
+    for (std::size_t c : {best.a, best.b})
     {
         SelectedEffect e;
         e.name = expressible_[c]->name();
         e.key = keys_[c];
-        e.deltaChi2 = chi2Before - f.chi2;
+        e.deltaChi2 = chi2Before - best.fit.chi2;
         report.effects.push_back(e);
         remaining.erase(std::find(remaining.begin(), remaining.end(), c));
     }
     std::ostringstream note;
     note << "no single candidate passed; " << report.effects[report.effects.size() - 2].name << " and "
-         << report.effects.back().name << " fitted together (χ² " << chi2Before << " -> " << f.chi2 << ")";
+         << report.effects.back().name << " fitted together (χ² " << chi2Before << " -> " << best.fit.chi2
+         << ", the best of " << passed.size() << " pair(s) that passed)";
     report.boundNotes.push_back(note.str());
     return true;
 }

@@ -507,3 +507,38 @@ TEST(BlindRange, WrongNamesOverTheWholeSetAtMostOnePercent)
               << std::endl;
     EXPECT_LE(100*wrongNamesOverall, studiesOverall);
 }
+
+
+TEST(BlindRange, WhichObservablesEachEffectChanges)
+{
+    // docs/findMissingEffect.md, "Which observables each effect changes": the sign of the
+    // change of each observable (bin mean for profiles) when the effect is switched on at
+    // twice its probe, μ_s as in the model case; "0" below 0.1 % of the observable
+    ContinuumModel model(chute());
+    const ChuteObservables base = model.run({});
+    const ObservableLayout layout = ObservableLayout::forMeasured(observables, base, 1.5*d);
+    const Eigen::VectorXd y0 = layout.stack(base);
+    const std::map<std::string, std::string> expected =
+    {
+        {"rollingResistance",   "velocity - temperature - flowHeight + surfaceVelocity - solidFraction - holdup 0"},
+        {"sidewallFriction",    "velocity - temperature - flowHeight - surfaceVelocity - solidFraction + holdup 0"},
+        {"pivSpatialAveraging", "velocity 0 temperature - flowHeight 0 surfaceVelocity 0 solidFraction 0 holdup 0"},
+        {"restitution",         "velocity 0 temperature - flowHeight 0 surfaceVelocity 0 solidFraction 0 holdup 0"},
+    };
+    for (const auto& [effect, signs] : expected)
+    {
+        const auto e = EffectRegistry::instance().create(effect);
+        const std::string k = e->key("muIChuteFoam");
+        const Eigen::VectorXd y = layout.stack(model.run({{k, model.baseline(k) + 2.0*e->probeStep()}}));
+        std::string got;
+        for (const ObservableBlock& b : layout.blocks())
+        {
+            const double before = y0.segment(Eigen::Index(b.begin), Eigen::Index(b.size)).mean();
+            const double change = y.segment(Eigen::Index(b.begin), Eigen::Index(b.size)).mean() - before;
+            got += (got.empty() ? "" : " ") + b.name + " "
+                 + (std::abs(change) < 1e-3*std::abs(before) ? "0" : change > 0 ? "+" : "-");
+        }
+        std::cout << "SIGNS " << effect << " (+" << 2.0*e->probeStep() << "): " << got << std::endl;
+        EXPECT_EQ(got, signs) << effect;
+    }
+}

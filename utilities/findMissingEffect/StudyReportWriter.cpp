@@ -70,6 +70,12 @@ std::string StudyReportWriter::markdown() const
     for (const std::string& note : r.boundNotes) m << "- " << note << "\n";
     if (!r.boundNotes.empty()) m << "\n";
 
+    if (!context_.aPrioriMismatches.empty())
+    {
+        m << "## Before any run: the cases differ in what both state\n\n";
+        for (const std::string& x : context_.aPrioriMismatches) m << "- " << x << "\n";
+        m << "\nA gap from these is no missing effect: make the model case match first.\n\n";
+    }
     const std::string along = layout_.has("boundaryTrace") ? "time" : "depth";
     m << "## Detection\n\n| test | statistic | dof | p |\n| --- | --- | --- | --- |\n";
     m << "| omnibus χ² (after re-tuning) | " << r.omnibus << " | " << r.omnibusDof << " | "

@@ -33,6 +33,9 @@ struct ReportContext
     std::string noiseModel;       //!< replicates or blockBootstrap
     double modelNoise = 0.0;      //!< the model's own variance / the measured mean's
     bool inProcess = false;       //!< evaluated in-process (bulkingModels), not case runs
+    //- What the measured and the model case both state and differ in (slope, grain size,
+    //  density), found before any run
+    std::vector<std::string> aPrioriMismatches;
 };
 
 class StudyReportWriter

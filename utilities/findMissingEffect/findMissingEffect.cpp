@@ -51,6 +51,8 @@ Usage
 #include "discrepancy/ReplicateNoiseModel.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <tuple>
 #include <cstdlib>
 #include <memory>
@@ -97,6 +99,43 @@ void checkObservables(const Dictionary& dict, const std::vector<std::string>& ob
     }
 }
 
+//- Entries that both cases state (chute slope, grain size, density) and that differ by more
+//  than 0.1 %: reported before any run (a file or entry either case lacks, or cannot be
+//  read in these units, is skipped)
+std::vector<std::string> aPrioriMismatches(const CaseTree& measured, const CaseTree& model)
+{
+    struct Item { const char* file; const char* key; const char* unit; double toShown; const char* shown; };
+    static const Item items[] =
+    {
+        {"constant/chuteProperties", "slope", "rad", 180.0/3.14159265358979323846, "deg"},
+        {"constant/muIProperties", "slope", "rad", 180.0/3.14159265358979323846, "deg"},
+        {"constant/muIProperties", "particleDiameter", "m", 1e6, "um"},
+        {"constant/muIProperties", "density", "kg/m^3", 1.0, "kg/m^3"},
+        {"constant/granularProperties", "density", "kg/m^3", 1.0, "kg/m^3"},
+    };
+    std::vector<std::string> found;
+    for (const Item& item : items)
+    {
+        if (!fs::exists(measured.root() / item.file) || !fs::exists(model.root() / item.file)) continue;
+        try
+        {
+            const Dictionary a = measured.readDict(item.file), b = model.readDict(item.file);
+            if (!a.found(item.key) || !b.found(item.key)) continue;
+            const double x = a.lookup<double>(item.key, item.unit), y = b.lookup<double>(item.key, item.unit);
+            if (std::abs(x - y) <= 1e-3*std::max(std::abs(x), std::abs(y))) continue;
+            std::ostringstream m;
+            m << item.file << "/" << item.key << ": measured " << x*item.toShown << " " << item.shown
+              << ", model " << y*item.toShown << " " << item.shown;
+            found.push_back(m.str());
+        }
+        catch (const Error&)
+        {
+            continue;   // not comparable here (e.g. a size in d43 without a d43)
+        }
+    }
+    return found;
+}
+
 std::string capitalised(std::string s)
 {
     if (!s.empty()) s[0] = char(std::toupper(static_cast<unsigned char>(s[0])));
@@ -128,6 +167,11 @@ int main(int argc, char** argv)
         const fs::path modelDir = args.option("model");
         const CaseTree modelCase(modelDir);
         const Dictionary dict = modelCase.readDict("system/findMissingEffectDict");
+        const std::vector<std::string> mismatches = aPrioriMismatches(measuredCase, modelCase);
+        for (const std::string& m : mismatches)
+        {
+            log.warning("the measured and the model case differ before any run: " + m);
+        }
 
         // model
         const Dictionary& modelDict = dict.subDict("model");
@@ -334,6 +378,7 @@ int main(int argc, char** argv)
         context.runBudget = settings.runBudget;
         context.reusedRuns = caseModel ? caseModel->reused() : 0;
         context.inProcess = trace || inProcess;
+        context.aPrioriMismatches = mismatches;
         context.significance = settings.attribution.significance;
         context.noiseModel = noiseType;
         context.modelNoise = noiseSettings.modelNoise;

@@ -61,4 +61,12 @@ sys.exit(0 if ok else 1)
 PY
 done
 [ ! -d modelInProcess/findMissingEffect/runs ] || { echo "FAIL: an in-process study wrote runs"; exit 1; }
+# a measured case that states another slope than the model's: said before any run
+rm -rf stated && cp -r none stated && mkdir -p stated/constant && cp model/constant/muIProperties stated/constant/ || exit 1
+gfDictionary stated/constant/muIProperties -entry slope -set "26 [deg]" || exit 1
+(cd stated && findMissingEffect -model ../modelInProcess > log.stated 2>&1) || { cat stated/log.stated; exit 1; }
+grep -q "differ before any run: constant/muIProperties/slope: measured 26 deg, model 25 deg" stated/log.stated \
+    && grep -q "^## Before any run" stated/postProcessing/findMissingEffect/report.md \
+    || { echo "FAIL: the slope mismatch was not reported"; cat stated/log.stated; exit 1; }
+echo "a stated slope of 26 deg against the model's 25 deg is reported before any run"
 echo PASS

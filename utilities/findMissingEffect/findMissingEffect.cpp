@@ -154,6 +154,9 @@ int main(int argc, char** argv)
     spec.addOption("model", "DIR", "the model case (holds system/findMissingEffectDict)");
     spec.addDictionary("<model>/system/findMissingEffectDict");
     spec.addExample("findMissingEffect -case cases/hidden/rolling -model cases/muIChute");
+    spec.addExample("findMissingEffect -case cases/hidden/rolling -model cases/muIChute"
+                    "   (model { kind muIChuteFoam; inProcess yes; } heldOut (holdup solidFraction);"
+                    " maxEffects 3; -- joint fits, several effects, held-out checks)");
     spec.addExample("findMissingEffect -case erodibleMeasured -model erodibleModel"
                     "   (model { kind bulkingModels; }, observables (boundaryTrace);)");
 

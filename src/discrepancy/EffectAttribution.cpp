@@ -185,7 +185,7 @@ Verdict EffectAttribution::decide
         // a look-alike is an alternative only while its own fit leaves a residual the
         // noise can explain (secant signatures of two large fits are parallel by
         // construction: both point at the data)
-        const bool viable = scores[std::size_t(runner)].residualP >= 0.5*alpha;
+        const bool viable = !settings_.runnerMustFit || scores[std::size_t(runner)].residualP >= 0.5*alpha;
         ambiguous = (cosine >= settings_.ambiguityCosine
                   || b.deltaChi2 - scores[std::size_t(runner)].deltaChi2 < settings_.beatMargin)
                  && (viable || b.deltaChi2 - scores[std::size_t(runner)].deltaChi2 < settings_.beatMargin);

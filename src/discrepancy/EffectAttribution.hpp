@@ -51,6 +51,10 @@ struct AttributionSettings
     double beatMargin = 4.0;          //!< Δχ² lead over the runner-up
     double ambiguityCosine = 0.95;
     double detectionMargin = 2.5;     //!< z above the critical value for "detectable"
+    //- A runner-up whose own fit leaves a residual the noise cannot explain is no
+    //  alternative. Only for a deterministic model: the trial χ² of a model with sampling
+    //  noise of its own (the DEM chain) differ from run to run by more than Δχ² margins
+    bool runnerMustFit = true;
 };
 
 struct CandidateScore

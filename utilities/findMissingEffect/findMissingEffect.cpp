@@ -319,6 +319,9 @@ int main(int argc, char** argv)
         settings.attribution.beatMargin = dict.lookupOrDefault<double>("beatMargin", 4.0);
         settings.attribution.ambiguityCosine = dict.lookupOrDefault<double>("ambiguityCosine", 0.95);
         settings.attribution.detectionMargin = dict.lookupOrDefault<double>("detectionMargin", 2.5);
+        // a model with sampling noise of its own: one run per trial size, so a look-alike is
+        // judged by the shape of its signature, not by the χ² its one run happened to reach
+        settings.attribution.runnerMustFit = noiseSettings.modelNoise == 0.0;
         settings.nullSamples = dict.lookupOrDefault<int>("nullSamples", 300);
         settings.seed = unsigned(dict.lookupOrDefault<int>("seed", 1));
         settings.bracketSteps = dict.lookupOrDefault<int>("bracketSteps", settings.bracketSteps);

@@ -20,9 +20,32 @@ namespace gf
 namespace
 {
 
-//- p of a held-out block's predictive χ²: the measured residual d against the noise
-//  of the block and the uncertainty of the fitted parameters (from the fitted rows),
-//  both with the noise estimate redrawn as in gf::NullCalibration
+//- The predictive covariance of a held-out block, Σ_HH + J_H Cov J_Hᵀ with Cov the
+//  fitted parameters' covariance from the fitted rows, and (in `response`) the
+//  parameters' response to the noise of the fitted rows, δx = Cov J_Fwᵀ W e_F
+Eigen::MatrixXd predictiveCovariance
+(
+    const Eigen::MatrixXd& sigma, const Eigen::MatrixXd& J, const std::vector<Eigen::Index>& fitRows,
+    const std::vector<Eigen::Index>& rows, Eigen::MatrixXd* response
+)
+{
+    Eigen::MatrixXd C = sigma(rows, rows);
+    if (J.cols() == 0) return C;
+    const Eigen::MatrixXd JH = J(rows, Eigen::all);
+    const Eigen::LLT<Eigen::MatrixXd> llt(Eigen::MatrixXd(sigma(fitRows, fitRows)));
+    const Eigen::MatrixXd LJ = llt.matrixL().solve(Eigen::MatrixXd(J(fitRows, Eigen::all)));
+    const Eigen::MatrixXd cov = (LJ.transpose()*LJ).completeOrthogonalDecomposition().pseudoInverse();
+    C += JH*cov*JH.transpose();
+    if (response)
+    {
+        const Eigen::Index n = Eigen::Index(fitRows.size());
+        *response = cov*LJ.transpose()*Eigen::MatrixXd(llt.matrixL().solve(Eigen::MatrixXd::Identity(n, n)));
+    }
+    return C;
+}
+
+//- p of a held-out block's predictive χ² dᵀC⁻¹d, calibrated by redrawing the noise and
+//  its estimate as gf::NullCalibration does
 double heldOutP
 (
     const NoiseModel& noise, const NoiseCovariance& estimate, const Eigen::VectorXd& d,
@@ -30,42 +53,18 @@ double heldOutP
     const Eigen::MatrixXd& J, int samples, unsigned seed, double& chi2
 )
 {
-    auto statistic = [&](const Eigen::MatrixXd& sigma, const Eigen::VectorXd& residual,
-                         Eigen::MatrixXd* parameterMap)
-    {
-        const Eigen::MatrixXd JF = J(fitRows, Eigen::all), JH = J(rows, Eigen::all);
-        const Eigen::MatrixXd sigmaF = sigma(fitRows, fitRows);
-        Eigen::MatrixXd C = sigma(rows, rows);
-        if (J.cols() > 0)
-        {
-            const Eigen::LLT<Eigen::MatrixXd> llt(sigmaF);
-            const Eigen::MatrixXd LJ = llt.matrixL().solve(JF);
-            const Eigen::MatrixXd cov = (LJ.transpose()*LJ).completeOrthogonalDecomposition().pseudoInverse();
-            C += JH*cov*JH.transpose();
-            if (parameterMap)
-            {
-                // δx = cov Jwᵀ W e_F: the fitted parameters' response to the noise
-                *parameterMap = cov*LJ.transpose()*Eigen::MatrixXd(llt.matrixL().solve(
-                    Eigen::MatrixXd::Identity(sigmaF.rows(), sigmaF.cols())));
-            }
-        }
-        return residual.dot(C.ldlt().solve(residual));
-    };
-    chi2 = statistic(estimate.matrix, d, nullptr);
+    chi2 = d.dot(predictiveCovariance(estimate.matrix, J, fitRows, rows, nullptr).ldlt().solve(d));
     std::mt19937_64 rng(seed);
     std::vector<double> null;
     for (int s = 0; s < samples; ++s)
     {
         Eigen::VectorXd e;
         const NoiseCovariance again = noise.simulate(rng, e);
-        Eigen::MatrixXd map;
+        Eigen::MatrixXd response;
+        const Eigen::MatrixXd C = predictiveCovariance(again.matrix, J, fitRows, rows, &response);
         Eigen::VectorXd r = e(rows);
-        if (J.cols() > 0)
-        {
-            statistic(again.matrix, r, &map);
-            r -= J(rows, Eigen::all)*(map*Eigen::VectorXd(e(fitRows)));
-        }
-        null.push_back(statistic(again.matrix, r, nullptr));
+        if (J.cols() > 0) r -= J(rows, Eigen::all)*(response*Eigen::VectorXd(e(fitRows)));
+        null.push_back(r.dot(C.ldlt().solve(r)));
     }
     return ScaledChiSquared::matchWithEstimatedNoise(null, double(rows.size())).survival(chi2);
 }
@@ -149,23 +148,13 @@ StudyReport MissingEffectStudy::run()
     for (std::size_t i = 0; i < retune_.size(); ++i)
     {
         const double x = base.x(Eigen::Index(i));
-        if (std::abs(x - retune_[i].minimum) <= 1e-9*(1.0 + std::abs(x))
-         || std::abs(x - retune_[i].maximum) <= 1e-9*(1.0 + std::abs(x)))
+        if (onBound(retune_, i, x))
         {
             std::ostringstream m;
             m << retune_[i].key << " is on its bound (" << x << ") after re-tuning the baseline";
             report.boundNotes.push_back(m.str());
         }
     }
-    {
-        // the null scale of the omnibus statistic sets the calibration intervals
-        const Eigen::MatrixXd S = structureBasis(fitLayout_, settings_.structureDegree);
-        const NullCalibration null(noise_, base.J(fitRows_, Eigen::all), S,
-                                   Eigen::MatrixXd(Eigen::Index(fitRows_.size()), 0),
-                                   std::min(settings_.nullSamples, 100), settings_.seed, fitRows_);
-        omnibusScale_ = null.omnibus.scale;
-    }
-
     // 2. forward selection with joint fits
     for (const ObservableBlock& b : layout_.blocks())
     {

@@ -147,6 +147,14 @@ void MissingEffectStudy::checkBudget() const
 }
 
 
+bool MissingEffectStudy::onBound(const std::vector<RetuneParameter>& free, std::size_t i, double x) const
+{
+    const RetuneParameter& q = free[i];
+    const bool zeroEffect = i >= retune_.size() && atBound(q.minimum, model_.baseline(q.key));
+    return atBound(x, q.maximum) || (atBound(x, q.minimum) && !zeroEffect);
+}
+
+
 RetuneParameter MissingEffectStudy::effectParameter(std::size_t c) const
 {
     const Effect& e = *expressible_[c];
@@ -357,10 +365,8 @@ MissingEffectStudy::CandidateFit MissingEffectStudy::fitCandidate
         trials.emplace_back(s, std::move(f));
         return trials.back().second.chi2;
     };
-    auto chi2At = [&](double s) { return profile(s); };
-
     CandidateFit cf;
-    for (double s : sides) chi2At(s);
+    for (double s : sides) profile(s);
     // signature from the first probe (re-fitted: its projection is the effect's own)
     for (const auto& t : trials)
     {
@@ -392,7 +398,7 @@ MissingEffectStudy::CandidateFit MissingEffectStudy::fitCandidate
         {
             const double next = std::clamp(2.0*at, lo, hi);
             if (next == at) break;
-            if (chi2At(next) >= chi2At(at))
+            if (profile(next) >= profile(at))
             {
                 a = previous;
                 b = next;
@@ -413,7 +419,7 @@ MissingEffectStudy::CandidateFit MissingEffectStudy::fitCandidate
     const bool nothing = best == 0.0 && e.oneSided();
     if (refine >= 2 && b > a && !nothing)
     {
-        SizeSearch(refine).minimise(chi2At, a, b, 1.0);
+        SizeSearch(refine).minimise(profile, a, b, 1.0);
     }
 
     best = bestTrial();
@@ -439,12 +445,7 @@ MissingEffectStudy::CandidateFit MissingEffectStudy::fitCandidate
     for (std::size_t i = 0; i < free.size() && cf.size != 0.0; ++i)
     {
         const double x = cf.fit.x(Eigen::Index(i));
-        // a selected one-sided effect pushed to zero is made redundant, not bounded:
-        // backward elimination drops it
-        const bool toZero = i >= retune_.size() && atBound(x, free[i].minimum)
-                         && atBound(free[i].minimum, model_.baseline(free[i].key));
-        if (toZero) continue;
-        if (atBound(x, free[i].minimum) || atBound(x, free[i].maximum))
+        if (onBound(free, i, x))
         {
             note << (note.tellp() > 0 ? "; " : "") << "pushes " << free[i].key << " onto its bound ("
                  << x << ")";
@@ -492,6 +493,8 @@ Verdict MissingEffectStudy::selectionStep
     const Eigen::MatrixXd Grows = G(fitRows_, Eigen::all);
     const NullCalibration null(noise_, Jrows, S, Grows, settings_.nullSamples, settings_.seed,
                                fitRows_);
+    // the scale of the intervals and of the Δχ² tests that follow this step
+    omnibusScale_ = null.omnibus.scale;
     // each candidate's fitted residual against the omnibus null (one dof less per fit)
     std::vector<double> residualP;
     for (const CandidateFit& f : fits)
@@ -671,8 +674,7 @@ void MissingEffectStudy::refitSelected(StudyReport& report, Selection& s)
     for (std::size_t i = 0; i < s.free.size(); ++i)
     {
         const double x = s.fit.x(Eigen::Index(i));
-        const bool zero = i >= p && atBound(s.free[i].minimum, model_.baseline(s.free[i].key));
-        if ((atBound(x, s.free[i].minimum) && !zero) || atBound(x, s.free[i].maximum))
+        if (onBound(s.free, i, x))
         {
             std::ostringstream m;
             m << s.free[i].key << " is on its bound (" << x << ") in the final fit";
@@ -731,9 +733,6 @@ void MissingEffectStudy::eliminate(StudyReport& report, Selection& s)
                 worstP = pValue;
                 worst = k;
                 without = f;
-                without.J = Eigen::MatrixXd();
-                without.x = x;
-                if (f.x.size()) without.x = f.x;
             }
         }
         if (worstP < level) break;
@@ -744,7 +743,7 @@ void MissingEffectStudy::eliminate(StudyReport& report, Selection& s)
         }
         s.free = free;
         s.fit = without;
-        s.fit.J = jacobian(s.free, s.fit, {});
+        if (s.fit.J.cols() != Eigen::Index(s.free.size())) s.fit.J = jacobian(s.free, s.fit, {});
         std::ostringstream note;
         note << report.effects[worst].name << " dropped after the others were selected (removing it"
              << " raises χ² with p = " << worstP << ")";

@@ -203,6 +203,9 @@ private:
     SelectedEffect calibrate(std::size_t c, const CandidateFit& cf, Selection& s);
     RetuneParameter effectParameter(std::size_t c) const;
 
+    //- Free parameter i at value x lies on a bound (a one-sided effect at zero excepted:
+    //  it is redundant, which backward elimination handles)
+    bool onBound(const std::vector<RetuneParameter>& free, std::size_t i, double x) const;
     ParameterValues values(const std::vector<RetuneParameter>& free, const Eigen::VectorXd& x,
                            const ParameterValues& fixed) const;
     Eigen::VectorXd clamp(const std::vector<RetuneParameter>& free, Eigen::VectorXd x) const;

@@ -22,6 +22,7 @@ Description
     and the gap before and after, for docs/validation.md.
 \*---------------------------------------------------------------------------*/
 #include "caseDict/Error.hpp"
+#include "discrepancy/ChiSquared.hpp"
 #include "discrepancy/ContinuumModel.hpp"
 #include "discrepancy/EffectRegistry.hpp"
 #include "discrepancy/MissingEffectStudy.hpp"
@@ -125,6 +126,9 @@ struct Outcome
 {
     StudyReport report;
     double structuredFall = 0.0;
+    //- p of the final residual's χ² against the TRUE noise of the mean on the fitted
+    //  rows (the generator's, not the study's estimate): independent of the gate
+    double trueResidualP = 1.0;
 };
 
 Outcome study(const Truth& truth, unsigned seed, const std::vector<std::string>& candidates)
@@ -179,6 +183,17 @@ Outcome study(const Truth& truth, unsigned seed, const std::vector<std::string>&
     Outcome o;
     o.report = s.run();
     o.structuredFall = 1.0 - o.report.structureAfter/o.report.structureBefore;
+    std::vector<Eigen::Index> rows;
+    for (const ObservableBlock& b : layout.blocks())
+    {
+        if (std::find(settings.heldOut.begin(), settings.heldOut.end(), b.name) != settings.heldOut.end()) continue;
+        for (std::size_t k = 0; k < b.size; ++k) rows.push_back(Eigen::Index(b.begin + k));
+    }
+    const Eigen::MatrixXd trueMean = viewCovariance(layout, y)/2.0;
+    const Eigen::VectorXd r = o.report.measured(rows) - o.report.modelAfter(rows);
+    const double chi2 = r.dot(Eigen::MatrixXd(trueMean(rows, rows)).ldlt().solve(r));
+    const double fitted = 1.0 + double(o.report.effects.size());
+    o.trueResidualP = chiSquaredSurvival(chi2, double(rows.size()) - fitted);
     return o;
 }
 
@@ -203,9 +218,11 @@ Rates replicate(const std::string& name, const Truth& truth, const std::set<std:
     // GF_BLIND_ONLY=text: only the classes whose name holds it (to look at one class)
     const char* only = std::getenv("GF_BLIND_ONLY");
     if (only && name.find(only) == std::string::npos && name.rfind("null", 0) != 0) return r;
+    // GF_BLIND_SEED_OFFSET: the same classes on other noise seeds
+    const unsigned offset = std::getenv("GF_BLIND_SEED_OFFSET") ? unsigned(std::atoi(std::getenv("GF_BLIND_SEED_OFFSET"))) : 0u;
     for (int k = 0; k < seedFactor*seeds; ++k)
     {
-        const Outcome o = study(truth, firstSeed + unsigned(k), candidates);
+        const Outcome o = study(truth, firstSeed + offset + unsigned(k), candidates);
         if (outcomes) outcomes->push_back(o);
         const Verdict& v = o.report.verdict;
         ++r.n;
@@ -252,8 +269,8 @@ Rates replicate(const std::string& name, const Truth& truth, const std::set<std:
         {
             ++r.named;
             if (o.structuredFall >= 0.5) ++r.fell;
-            const double alpha = 0.5*AttributionSettings().significance;
-            if (o.report.omnibusPAfter >= alpha && o.report.structurePAfter >= alpha) ++r.passed;
+            // the residual judged by the true noise, not by the gate that named it
+            if (o.trueResidualP >= 0.5*AttributionSettings().significance) ++r.passed;
             if (!wrong && set == expected)
             {
                 ++r.right;
@@ -291,7 +308,7 @@ Rates replicate(const std::string& name, const Truth& truth, const std::set<std:
 void expectNamedAreClean(const Rates& r, const std::string& what)
 {
     EXPECT_GE(r.fell, (9*r.named + 9)/10) << what << ": named, but the structured gap did not halve";
-    EXPECT_GE(r.passed, (9*r.named + 9)/10) << what << ": named, but the residual failed the noise test";
+    EXPECT_GE(r.passed, (9*r.named + 9)/10) << what << ": named, but the residual fails the true noise";
 }
 
 //- The null case once: its rates and the detectable size the study reports (median)

@@ -33,9 +33,27 @@ MissingEffectStudy::MissingEffectStudy
     const std::vector<std::string>& candidates, StudySettings settings
 )
 :
+    MissingEffectStudy(model, layout, std::vector<ChuteObservables>{measured}, noise,
+                       std::move(retune), candidates, std::move(settings))
+{}
+
+
+MissingEffectStudy::MissingEffectStudy
+(
+    Model& model, const ObservableLayout& layout, const std::vector<ChuteObservables>& measured,
+    const NoiseModel& noise, std::vector<RetuneParameter> retune,
+    const std::vector<std::string>& candidates, StudySettings settings
+)
+:
     model_(model), layout_(layout), fitLayout_(layout), measured_(layout.stack(measured)),
     noise_(noise), retune_(std::move(retune)), settings_(settings)
 {
+    if (settings_.experiments.empty()) settings_.experiments.resize(layout_.experiments());
+    if (settings_.experiments.size() != layout_.experiments())
+    {
+        throw Error("the settings of " + std::to_string(settings_.experiments.size())
+                    + " experiments for a layout of " + std::to_string(layout_.experiments()));
+    }
     for (const std::string& name : candidates)
     {
         effects_.push_back(EffectRegistry::instance().create(name));
@@ -71,11 +89,26 @@ MissingEffectStudy::MissingEffectStudy
         }
     }
 
-    // the fitted observables: all but the held-out ones
+    // an experiment's entries are its conditions, not fitted
+    for (const ParameterValues& e : settings_.experiments)
+    {
+        for (const auto& [key, value] : e)
+        {
+            const bool fitted = std::find(keys_.begin(), keys_.end(), key) != keys_.end()
+                || std::any_of(retune_.begin(), retune_.end(), [&](const RetuneParameter& p) { return p.key == key; });
+            if (fitted)
+            {
+                throw Error("experiment entry '" + key + "' is also a candidate's or a re-tuned"
+                            " parameter: an experiment's conditions are set, not fitted");
+            }
+        }
+    }
+
+    // the fitted observables: all but the held-out ones (in every experiment)
     std::vector<std::string> fitted;
     for (const ObservableBlock& b : layout_.blocks())
     {
-        if (std::find(settings_.heldOut.begin(), settings_.heldOut.end(), b.name)
+        if (std::find(settings_.heldOut.begin(), settings_.heldOut.end(), b.observable)
             == settings_.heldOut.end())
         {
             fitted.push_back(b.name);
@@ -83,7 +116,8 @@ MissingEffectStudy::MissingEffectStudy
     }
     for (const std::string& h : settings_.heldOut)
     {
-        if (!layout_.has(h))
+        if (std::none_of(layout_.blocks().begin(), layout_.blocks().end(),
+                         [&h](const ObservableBlock& b) { return b.observable == h; }))
         {
             throw Error("heldOut: '" + h + "' is not one of the compared observables");
         }
@@ -92,7 +126,7 @@ MissingEffectStudy::MissingEffectStudy
     {
         throw Error("heldOut: every observable is held out; at least one must be fitted");
     }
-    fitLayout_ = ObservableLayout(fitted, layout_.binZ(), layout_.traceTime());
+    fitLayout_ = layout_.subset(fitted);
     for (const std::string& name : fitted)
     {
         const ObservableBlock& b = layout_.block(name);
@@ -116,7 +150,8 @@ int MissingEffectStudy::minimumRuns() const
     // baseline, one re-tuning step, a probe on each side of zero per candidate (each
     // with one re-tuning step), one run more
     const int p = int(retune_.size());
-    return 1 + (p > 0 ? 1 + p : 0) + int(expressible_.size())*2*(p > 0 ? 2 + p : 1) + 1;
+    return int(layout_.experiments())
+        *(1 + (p > 0 ? 1 + p : 0) + int(expressible_.size())*2*(p > 0 ? 2 + p : 1) + 1);
 }
 
 
@@ -187,14 +222,21 @@ Eigen::VectorXd MissingEffectStudy::clamp(const std::vector<RetuneParameter>& fr
 
 Eigen::VectorXd MissingEffectStudy::evaluate(const ParameterValues& values)
 {
-    if (model_.runs() - runsAtStart_ >= settings_.runBudget)
+    if (model_.runs() - runsAtStart_ + int(layout_.experiments()) > settings_.runBudget)
     {
         throw Error("run budget " + std::to_string(settings_.runBudget) + " exhausted: raise"
                     " runBudget (finished runs are kept and reused)");
     }
     try
     {
-        return layout_.stack(model_.run(values));
+        std::vector<ChuteObservables> observables;
+        for (const ParameterValues& conditions : settings_.experiments)
+        {
+            ParameterValues v = values;
+            for (const auto& [key, value] : conditions) v[key] = value;
+            observables.push_back(model_.run(v));
+        }
+        return layout_.stack(observables);
     }
     catch (const Error&)
     {

@@ -4,6 +4,9 @@ Description
 
     1. Baseline: run the model case; fit the nuisance parameters (`retune`,
        e.g. μ_s) by bounded Gauss–Newton on the whitened gap.
+       With several experiments (the same chute at another width, say:
+       ObservableLayout::combine, StudySettings::experiments), every trial
+       runs the model once per experiment and the gap stacks them all.
     2. Forward selection, one step per effect added:
        a. detection: omnibus and structure tests of the current residual
           (the free parameters' directions projected out), p-values from
@@ -84,6 +87,10 @@ struct StudySettings
     //- Probe sizes instead of the effects' own (by effect name): a model with
     //  sampling noise of its own needs probes well above that noise
     std::map<std::string, double> probeSteps;
+    //- Several experiments (a layout combined of several, ObservableLayout::combine): per
+    //  experiment, the entries set on top of every trial (e.g. the chute width of a
+    //  designed second experiment); empty for one experiment as the model case is
+    std::vector<ParameterValues> experiments;
 };
 
 struct ObservableGap
@@ -141,9 +148,17 @@ public:
         const NoiseModel& noise, std::vector<RetuneParameter> retune,
         const std::vector<std::string>& candidates, StudySettings settings = StudySettings()
     );
+    //- Several experiments: the measured observables of each (layout.experiments() of them,
+    //  settings.experiments their entries); each trial runs the model once per experiment
+    MissingEffectStudy
+    (
+        Model& model, const ObservableLayout& layout, const std::vector<ChuteObservables>& measured,
+        const NoiseModel& noise, std::vector<RetuneParameter> retune,
+        const std::vector<std::string>& candidates, StudySettings settings = StudySettings()
+    );
 
     //- Runs needed at least (baseline, one re-tuning step, two probes per
-    //  candidate and the confirmation)
+    //  candidate and the confirmation; times the experiments)
     int minimumRuns() const;
 
     StudyReport run();

@@ -92,4 +92,68 @@ NoiseCovariance NoiseModel::pooled
     return NoiseCovariance::build(layout_, std::sqrt(1.0 + settings_.modelNoise)*sigma, correlation);
 }
 
+
+
+ExperimentsNoiseModel::ExperimentsNoiseModel
+(
+    const ObservableLayout& layout, std::vector<std::unique_ptr<NoiseModel>> parts
+)
+:
+    NoiseModel(layout, parts.empty() ? NoiseSettings() : parts.front()->settings()),
+    parts_(std::move(parts))
+{
+    if (parts_.size() != layout.experiments())
+    {
+        throw Error("the noise of " + std::to_string(parts_.size()) + " experiments for a layout of "
+                    + std::to_string(layout.experiments()));
+    }
+    for (std::size_t i = 0; i < parts_.size(); ++i)
+    {
+        if (parts_[i]->layout().size() != layout.experiment(i).size())
+        {
+            throw Error("the noise model of experiment " + std::to_string(i) + " is on another layout");
+        }
+    }
+}
+
+
+NoiseCovariance ExperimentsNoiseModel::join(const std::vector<NoiseCovariance>& covariances) const
+{
+    Eigen::VectorXd sigma(Eigen::Index(layout_.size()));
+    std::map<std::string, double> correlation;
+    Eigen::Index at = 0;
+    for (std::size_t i = 0; i < covariances.size(); ++i)
+    {
+        sigma.segment(at, covariances[i].sigma.size()) = covariances[i].sigma;
+        at += covariances[i].sigma.size();
+        const std::string prefix = layout_.experimentName(i).empty() ? "" : layout_.experimentName(i) + "/";
+        for (const auto& [name, rho] : covariances[i].correlation) correlation[prefix + name] = rho;
+    }
+    return NoiseCovariance::build(layout_, sigma, correlation);
+}
+
+
+NoiseCovariance ExperimentsNoiseModel::estimate() const
+{
+    std::vector<NoiseCovariance> c;
+    for (const auto& p : parts_) c.push_back(p->estimate());
+    return join(c);
+}
+
+
+NoiseCovariance ExperimentsNoiseModel::simulate(std::mt19937_64& rng, Eigen::VectorXd& noiseOfMean) const
+{
+    std::vector<NoiseCovariance> c;
+    noiseOfMean.resize(Eigen::Index(layout_.size()));
+    Eigen::Index at = 0;
+    for (const auto& p : parts_)
+    {
+        Eigen::VectorXd e;
+        c.push_back(p->simulate(rng, e));
+        noiseOfMean.segment(at, e.size()) = e;
+        at += e.size();
+    }
+    return join(c);
+}
+
 } // namespace gf

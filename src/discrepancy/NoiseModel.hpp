@@ -23,6 +23,10 @@ Description
     same estimator would have produced from that draw's raw data. Null
     distributions so include the uncertainty of the noise estimate itself.
 
+    gf::ExperimentsNoiseModel joins the noise models of several experiments
+    (ObservableLayout::combine): independent measurements, so Σ is block
+    diagonal over the experiments, each estimated from its own data.
+
 Usage
     gf::NoiseCovariance cov = noise.estimate();
     Eigen::VectorXd e;
@@ -35,6 +39,7 @@ Usage
 #include <Eigen/Dense>
 
 #include <map>
+#include <memory>
 #include <random>
 #include <string>
 
@@ -92,6 +97,24 @@ protected:
 
     ObservableLayout layout_;
     NoiseSettings settings_;
+};
+
+
+class ExperimentsNoiseModel : public NoiseModel
+{
+public:
+    //- `layout` combines the layouts of `parts` in order
+    ExperimentsNoiseModel(const ObservableLayout& layout, std::vector<std::unique_ptr<NoiseModel>> parts);
+
+    std::string type() const override { return parts_.front()->type(); }
+    NoiseCovariance estimate() const override;
+    NoiseCovariance simulate(std::mt19937_64& rng, Eigen::VectorXd& noiseOfMean) const override;
+
+private:
+    //- One covariance of this layout from one per experiment
+    NoiseCovariance join(const std::vector<NoiseCovariance>& covariances) const;
+
+    std::vector<std::unique_ptr<NoiseModel>> parts_;
 };
 
 } // namespace gf

@@ -95,6 +95,7 @@ ObservableLayout::ObservableLayout
         }
         ObservableBlock b;
         b.name = name;
+        b.observable = name;
         b.begin = size_;
         b.profile = name == "velocity" || name == "temperature" || name == "solidFraction"
                  || name == "boundaryTrace";
@@ -151,8 +152,95 @@ const ObservableBlock& ObservableLayout::block(const std::string& name) const
 }
 
 
+ObservableLayout ObservableLayout::combine
+(
+    const std::vector<std::string>& names, const std::vector<ObservableLayout>& parts
+)
+{
+    if (parts.empty() || names.size() != parts.size())
+    {
+        throw Error("combine: one name per experiment layout");
+    }
+    if (parts.size() == 1 && names[0].empty()) return parts[0];
+    ObservableLayout all = parts[0];
+    all.blocks_.clear();
+    all.size_ = 0;
+    for (std::size_t i = 0; i < parts.size(); ++i)
+    {
+        if (!parts[i].parts_.empty())
+        {
+            throw Error("combine: experiment '" + names[i] + "' is itself combined");
+        }
+        if (i > 0 && (names[i].empty() || names[i].find('/') != std::string::npos
+                      || std::find(names.begin(), names.begin() + long(i), names[i]) != names.begin() + long(i)))
+        {
+            throw Error("experiment name '" + names[i] + "': a word, distinct from the others");
+        }
+        for (ObservableBlock b : parts[i].blocks_)
+        {
+            b.name = names[i].empty() ? b.observable : names[i] + "/" + b.observable;
+            b.experiment = i;
+            b.begin += all.size_;
+            all.blocks_.push_back(b);
+        }
+        all.size_ += parts[i].size_;
+    }
+    all.parts_ = parts;
+    all.names_ = names;
+    return all;
+}
+
+
+ObservableLayout ObservableLayout::subset(const std::vector<std::string>& blockNames) const
+{
+    for (const std::string& n : blockNames) block(n);   // throws for a name not compared
+    if (parts_.empty()) return ObservableLayout(blockNames, binZ_, traceTime_);
+    std::vector<std::string> names;
+    std::vector<ObservableLayout> parts;
+    for (std::size_t i = 0; i < parts_.size(); ++i)
+    {
+        std::vector<std::string> observables;
+        for (const ObservableBlock& b : blocks_)
+        {
+            if (b.experiment == i && std::find(blockNames.begin(), blockNames.end(), b.name) != blockNames.end())
+            {
+                observables.push_back(b.observable);
+            }
+        }
+        if (observables.empty()) continue;
+        names.push_back(names_[i]);
+        parts.push_back(ObservableLayout(observables, parts_[i].binZ_, parts_[i].traceTime_));
+    }
+    if (parts.empty()) throw Error("subset: no block");
+    return combine(names, parts);
+}
+
+
+Eigen::VectorXd ObservableLayout::stack(const std::vector<ChuteObservables>& o) const
+{
+    if (o.size() != experiments())
+    {
+        throw Error("observables of " + std::to_string(o.size()) + " experiments for a layout of "
+                    + std::to_string(experiments()));
+    }
+    if (parts_.empty()) return stack(o[0]);
+    Eigen::VectorXd v(size_);
+    Eigen::Index at = 0;
+    for (std::size_t i = 0; i < parts_.size(); ++i)
+    {
+        v.segment(at, Eigen::Index(parts_[i].size_)) = parts_[i].stack(o[i]);
+        at += Eigen::Index(parts_[i].size_);
+    }
+    return v;
+}
+
+
 ChuteObservables ObservableLayout::unstack(const Eigen::VectorXd& v) const
 {
+    if (!parts_.empty())
+    {
+        throw Error("unstack: a combined layout holds several experiments; unstack each");
+    }
     ChuteObservables o;
     o.z = binZ_;
     o.u.assign(o.z.size(), 0.0);
@@ -185,6 +273,11 @@ ChuteObservables ObservableLayout::unstack(const Eigen::VectorXd& v) const
 
 Eigen::VectorXd ObservableLayout::stack(const ChuteObservables& o) const
 {
+    if (!parts_.empty())
+    {
+        throw Error("a layout of " + std::to_string(parts_.size()) + " experiments needs the"
+                    " observables of each");
+    }
     Eigen::VectorXd v(size_);
     for (const ObservableBlock& b : blocks_)
     {

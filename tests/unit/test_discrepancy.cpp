@@ -139,6 +139,37 @@ TEST(ObservableLayout, StackingOrderAndNames)
 }
 
 
+TEST(ObservableLayout, CombinedExperimentsStackInOrderOnTheirOwnBins)
+{
+    // a designed second experiment: another flow (here 6 bins instead of 8), its blocks
+    // prefixed with its name, stacked after the first experiment's
+    const ChuteObservables a = synthetic(8, 0.0), b = synthetic(6, 0.0);
+    const ObservableLayout la = ObservableLayout::forMeasured({"velocity", "flowHeight"}, a);
+    const ObservableLayout lb = ObservableLayout::forMeasured({"velocity", "flowHeight"}, b);
+    const ObservableLayout both = ObservableLayout::combine({"", "wide"}, {la, lb});
+    ASSERT_EQ(both.size(), la.size() + lb.size());
+    ASSERT_EQ(both.experiments(), 2u);
+    EXPECT_EQ(both.experimentName(1), "wide");
+    EXPECT_EQ(both.block("wide/velocity").begin, la.size());
+    EXPECT_EQ(both.block("wide/velocity").observable, "velocity");
+    EXPECT_EQ(both.block("wide/flowHeight").experiment, 1u);
+    EXPECT_TRUE(both.has("velocity"));
+    EXPECT_EQ(both.experiment(1).binZ().size(), b.z.size());
+    const Eigen::VectorXd v = both.stack(std::vector<ChuteObservables>{a, b});
+    EXPECT_DOUBLE_EQ(v(Eigen::Index(la.size() - 1)), a.flowHeight);
+    EXPECT_DOUBLE_EQ(v(Eigen::Index(la.size())), b.u[0]);
+    EXPECT_DOUBLE_EQ(v(Eigen::Index(both.size() - 1)), b.flowHeight);
+    // the fitted part of a combined layout keeps each experiment's bins
+    const ObservableLayout velocities = both.subset({"velocity", "wide/velocity"});
+    EXPECT_EQ(velocities.size(), a.z.size() + b.z.size());
+    EXPECT_EQ(velocities.block("wide/velocity").begin, a.z.size());
+    // one experiment's observables for two, a repeated name: clear errors
+    EXPECT_NE(errorOf([&] { both.stack(a); }).find("needs the observables of each"), std::string::npos);
+    EXPECT_NE(errorOf([&] { ObservableLayout::combine({"", "wide", "wide"}, {la, lb, lb}); })
+              .find("distinct"), std::string::npos);
+}
+
+
 TEST(ObservableLayout, UnstackIsTheInverseOfStack)
 {
     const ChuteObservables o = synthetic(8, 0.0);

@@ -37,6 +37,7 @@ Description
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <random>
 #include <set>
 #include <sstream>
@@ -131,65 +132,110 @@ struct Outcome
     double trueResidualP = 1.0;
 };
 
-Outcome study(const Truth& truth, unsigned seed, const std::vector<std::string>& candidates)
+//- What is measured: the observables, and the further widths of a designed second
+//  experiment (the same chute between walls that far apart, measured alike)
+struct Design
 {
-    MuIProperties t = chute();
-    t.muS = truthMuS;
-    for (const auto& [k, v] : truth.hidden) t.set(k, v);
-    ChuteObservables exact = ContinuumModel::observables(MuIChuteSolver().solve(t));
-    if (truth.outside) truth.outside(exact);
+    std::vector<std::string> observables = ::observables;
+    std::vector<double> furtherWidths;
+};
 
-    std::vector<std::string> obs = observables;
-    if (std::getenv("GF_NO_HELDOUT")) obs.resize(4);
-    const ObservableLayout layout = ObservableLayout::forMeasured(obs, exact, 1.5*d);
-    const Eigen::VectorXd y = layout.stack(exact);
-    const Eigen::MatrixXd L = Eigen::LLT<Eigen::MatrixXd>(viewCovariance(layout, y)).matrixL();
-    // one random stream per view
-    auto view = [&](unsigned stream)
-    {
-        std::mt19937_64 rng(77000 + 31*seed + 1000003*stream);
-        std::normal_distribution<double> normal;
-        Eigen::VectorXd z(y.size());
-        for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = normal(rng);
-        return layout.unstack(y + L*z);
-    };
-    const ChuteObservables sv1 = view(1), sv2 = view(2);
-    NoiseSettings noise;
-    noise.scalarResolution = {{"flowHeight", noiseScale*0.15*d/std::sqrt(2.0)/(exact.flowHeight)},
-                              {"surfaceVelocity", noiseScale*0.02/std::sqrt(2.0)},
-                              {"holdup", noiseScale*0.005/std::sqrt(2.0)}};
-    const ReplicateNoiseModel replicates(layout, sv1, sv2, noise);
+Outcome study(const Truth& truth, unsigned seed, const std::vector<std::string>& candidates,
+              const Design& design = Design())
+{
+    std::vector<double> widths = {chute().channelWidth};
+    widths.insert(widths.end(), design.furtherWidths.begin(), design.furtherWidths.end());
+    std::vector<std::string> obs = design.observables;
+    if (std::getenv("GF_NO_HELDOUT")) obs.resize(std::min<std::size_t>(obs.size(), 4));
 
-    if (std::getenv("GF_NOISE_DEBUG"))
+    std::vector<std::string> names;
+    std::vector<ObservableLayout> parts;
+    std::vector<std::unique_ptr<NoiseModel>> noises;
+    std::vector<ChuteObservables> means;
+    std::vector<Eigen::MatrixXd> trueCovariances;
+    std::vector<ParameterValues> conditions;
+    for (std::size_t w = 0; w < widths.size(); ++w)
     {
-        const Eigen::VectorXd est = replicates.estimate().sigma;
-        const Eigen::MatrixXd cov = viewCovariance(layout, y)/2.0;
-        const ObservableBlock& b = layout.block("temperature");
-        double ratio = 0;
-        for (std::size_t k = 0; k < b.size; ++k)
-            ratio += est(Eigen::Index(b.begin + k))/std::sqrt(cov(Eigen::Index(b.begin + k), Eigen::Index(b.begin + k)))/b.size;
-        std::cout << "NOISE T ratio " << ratio << " rho " << replicates.estimate().correlation.at("temperature") << std::endl;
+        MuIProperties t = chute();
+        t.muS = truthMuS;
+        t.channelWidth = widths[w];
+        for (const auto& [k, v] : truth.hidden) t.set(k, v);
+        ChuteObservables exact = ContinuumModel::observables(MuIChuteSolver().solve(t));
+        if (truth.outside) truth.outside(exact);
+
+        const ObservableLayout layout = ObservableLayout::forMeasured(obs, exact, 1.5*d);
+        const Eigen::VectorXd y = layout.stack(exact);
+        const Eigen::MatrixXd L = Eigen::LLT<Eigen::MatrixXd>(viewCovariance(layout, y)).matrixL();
+        // one random stream per view (and width)
+        auto view = [&](unsigned stream)
+        {
+            std::mt19937_64 rng(77000 + 31*seed + 1000003*stream + 7919*unsigned(w));
+            std::normal_distribution<double> normal;
+            Eigen::VectorXd z(y.size());
+            for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = normal(rng);
+            return layout.unstack(y + L*z);
+        };
+        const ChuteObservables sv1 = view(1), sv2 = view(2);
+        NoiseSettings noise;
+        noise.scalarResolution = {{"flowHeight", noiseScale*0.15*d/std::sqrt(2.0)/(exact.flowHeight)},
+                                  {"surfaceVelocity", noiseScale*0.02/std::sqrt(2.0)},
+                                  {"holdup", noiseScale*0.005/std::sqrt(2.0)}};
+        auto replicates = std::make_unique<ReplicateNoiseModel>(layout, sv1, sv2, noise);
+        if (std::getenv("GF_NOISE_DEBUG"))
+        {
+            const Eigen::VectorXd est = replicates->estimate().sigma;
+            const Eigen::MatrixXd cov = viewCovariance(layout, y)/2.0;
+            const ObservableBlock& b = layout.block("temperature");
+            double ratio = 0;
+            for (std::size_t k = 0; k < b.size; ++k)
+                ratio += est(Eigen::Index(b.begin + k))/std::sqrt(cov(Eigen::Index(b.begin + k), Eigen::Index(b.begin + k)))/b.size;
+            std::cout << "NOISE T ratio " << ratio << " rho " << replicates->estimate().correlation.at("temperature") << std::endl;
+        }
+        means.push_back(layout.unstack(replicates->mean()));
+        trueCovariances.push_back(viewCovariance(layout, y)/2.0);
+        names.push_back(w == 0 ? "" : "width" + std::to_string(w + 1));
+        parts.push_back(layout);
+        noises.push_back(std::move(replicates));
+        conditions.push_back(w == 0 ? ParameterValues() : ParameterValues{{key("channelWidth"), widths[w]}});
     }
+    const ObservableLayout layout = ObservableLayout::combine(names, parts);
+    std::unique_ptr<NoiseModel> noise = widths.size() == 1 ? std::move(noises.front())
+        : std::make_unique<ExperimentsNoiseModel>(layout, std::move(noises));
+
     ContinuumModel model(chute());
     StudySettings settings;
     settings.nullSamples = 150;
     settings.seed = seed;
     settings.runBudget = 4000;
-    if (!std::getenv("GF_NO_HELDOUT")) settings.heldOut = heldOut;
+    settings.experiments = conditions;
+    for (const std::string& h : heldOut)
+    {
+        if (!std::getenv("GF_NO_HELDOUT") && std::find(obs.begin(), obs.end(), h) != obs.end())
+        {
+            settings.heldOut.push_back(h);
+        }
+    }
     // μ_s known to ±0.04 (about 10 %): the nuisance's range is what the user knows of
     // it; a range that lets it absorb anything lets it absorb a missing effect too
-    MissingEffectStudy s(model, layout, layout.unstack(replicates.mean()), replicates,
+    MissingEffectStudy s(model, layout, means, *noise,
                          {{key("muS"), 0.002, modelMuS - 0.04, modelMuS + 0.04}}, candidates, settings);
     Outcome o;
     o.report = s.run();
     o.structuredFall = 1.0 - o.report.structureAfter/o.report.structureBefore;
+    // the true noise of the mean: block diagonal over the widths
+    Eigen::MatrixXd trueMean = Eigen::MatrixXd::Zero(Eigen::Index(layout.size()), Eigen::Index(layout.size()));
+    Eigen::Index at = 0;
+    for (const Eigen::MatrixXd& c : trueCovariances)
+    {
+        trueMean.block(at, at, c.rows(), c.cols()) = c;
+        at += c.rows();
+    }
     std::vector<Eigen::Index> rows;
     for (const ObservableBlock& b : layout.blocks())
     {
-        if (std::find(settings.heldOut.begin(), settings.heldOut.end(), b.name) != settings.heldOut.end()) continue;
+        if (std::find(settings.heldOut.begin(), settings.heldOut.end(), b.observable) != settings.heldOut.end()) continue;
         for (std::size_t k = 0; k < b.size; ++k) rows.push_back(Eigen::Index(b.begin + k));
     }
-    const Eigen::MatrixXd trueMean = viewCovariance(layout, y)/2.0;
     const Eigen::VectorXd r = o.report.measured(rows) - o.report.modelAfter(rows);
     const double chi2 = r.dot(Eigen::MatrixXd(trueMean(rows, rows)).ldlt().solve(r));
     const double fitted = 1.0 + double(o.report.effects.size());
@@ -212,7 +258,8 @@ int wrongNamesOverall = 0, studiesOverall = 0;
 Rates replicate(const std::string& name, const Truth& truth, const std::set<std::string>& expected,
                 const std::vector<std::string>& candidates, unsigned firstSeed,
                 const std::map<std::string, double>& trueSizes = {},
-                std::vector<Outcome>* outcomes = nullptr, int seedFactor = 1)
+                std::vector<Outcome>* outcomes = nullptr, int seedFactor = 1,
+                const Design& design = Design())
 {
     Rates r;
     // GF_BLIND_ONLY=text: only the classes whose name holds it (to look at one class)
@@ -222,7 +269,7 @@ Rates replicate(const std::string& name, const Truth& truth, const std::set<std:
     const unsigned offset = std::getenv("GF_BLIND_SEED_OFFSET") ? unsigned(std::atoi(std::getenv("GF_BLIND_SEED_OFFSET"))) : 0u;
     for (int k = 0; k < seedFactor*seeds; ++k)
     {
-        const Outcome o = study(truth, firstSeed + offset + unsigned(k), candidates);
+        const Outcome o = study(truth, firstSeed + offset + unsigned(k), candidates, design);
         if (outcomes) outcomes->push_back(o);
         const Verdict& v = o.report.verdict;
         ++r.n;
@@ -476,6 +523,39 @@ TEST(BlindRange, TwoEffectsAtOnce)
         EXPECT_EQ(r.wrong, 0) << name;
         expectNamedAreClean(r, name);
     }
+}
+
+
+TEST(BlindRange, SecondWidthSeparatesTheFrictions)
+{
+    // item 5 of issue 15: measured by side views only (the velocity and temperature
+    // profiles), rolling resistance and sidewall friction look alike at one width; the same
+    // chute measured again between walls twice as far apart (a designed second experiment:
+    // the wall term scales with h/W, rolling resistance does not) separates them
+    const auto& det = nullRuns().detectable;
+    Design sideViews;
+    sideViews.observables = {"velocity", "temperature"};
+    Design twoWidths = sideViews;
+    twoWidths.furtherWidths = {2.0*chute().channelWidth};
+    const std::vector<std::string> frictions = {"rollingResistance", "sidewallFriction"};
+    unsigned seed = 8000;
+    for (const std::string& effect : frictions)
+    {
+        const double size = 2.0*det.at(effect);
+        std::ostringstream name;
+        name << effect << " 2x (" << size << "), side views";
+        const Truth truth = {{{keyword.at(effect), size}}, {}};
+        const Rates one = replicate(name.str() + ", one width", truth, {effect}, frictions, seed += 100,
+                                    {{effect, size}}, nullptr, 1, sideViews);
+        const Rates two = replicate(name.str() + ", two widths", truth, {effect}, frictions, seed += 100,
+                                    {{effect, size}}, nullptr, 1, twoWidths);
+        EXPECT_EQ(one.wrong + two.wrong, 0) << name.str();
+        EXPECT_GE(two.right, (9*two.n + 9)/10) << name.str() << ", two widths";
+        expectNamedAreClean(two, name.str() + ", two widths");
+    }
+    const Rates null = replicate("null, side views, two widths", {}, {}, frictions, 8500, {}, nullptr, 1, twoWidths);
+    EXPECT_GE(null.none, (9*null.n + 9)/10);
+    EXPECT_EQ(null.ambiguous + null.wrong, 0);
 }
 
 

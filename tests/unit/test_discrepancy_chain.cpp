@@ -22,6 +22,8 @@ Usage
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include <cmath>
 #include <random>
 
@@ -216,3 +218,33 @@ TEST(EffectAttribution, BackwardsLookAlikeIsUnexplained)
     EXPECT_EQ(v.kind, "unexplained") << v.message;
     EXPECT_TEXT(v.message, HasSubstr("rollingResistance with a size of the wrong sign"));
 }
+
+
+TEST(NoiseModel, TwoExperimentsAreIndependentBlocksEachOfItsOwnNoise)
+{
+    // the noise of a designed second experiment is estimated from its own views; the two
+    // measurements are independent, so Σ is block diagonal
+    const ChuteObservables a = ChuteObservables::fromTable(pivTable(1.0));
+    ChuteObservables b = a;
+    for (std::size_t k = 0; k < b.u.size(); ++k) b.u[k] *= 1.0 + 0.02*((k % 3) - 1.0);
+    ChuteObservables c = a, e = a;
+    for (std::size_t k = 0; k < e.u.size(); ++k) e.u[k] *= 1.0 + 0.2*((k % 2) - 0.5);
+    const ObservableLayout la = ObservableLayout::forMeasured({"velocity"}, a);
+    const ObservableLayout both = ObservableLayout::combine({"", "wide"}, {la, la});
+    std::vector<std::unique_ptr<NoiseModel>> parts;
+    parts.push_back(std::make_unique<ReplicateNoiseModel>(la, a, b, NoiseSettings()));
+    parts.push_back(std::make_unique<ReplicateNoiseModel>(la, c, e, NoiseSettings()));
+    const Eigen::MatrixXd first = parts[0]->estimate().matrix, second = parts[1]->estimate().matrix;
+    const ExperimentsNoiseModel joint(both, std::move(parts));
+    const NoiseCovariance cov = joint.estimate();
+    const Eigen::Index n = Eigen::Index(la.size());
+    EXPECT_NEAR((cov.matrix.topLeftCorner(n, n) - first).norm(), 0.0, 1e-15);
+    EXPECT_NEAR((cov.matrix.bottomRightCorner(n, n) - second).norm(), 0.0, 1e-15);
+    EXPECT_EQ(cov.matrix.topRightCorner(n, n).norm(), 0.0);
+    EXPECT_GT(second.trace(), 2.0*first.trace());   // the second pair differs more
+    std::mt19937_64 rng(5);
+    Eigen::VectorXd noise;
+    joint.simulate(rng, noise);
+    EXPECT_EQ(noise.size(), 2*n);
+}
+

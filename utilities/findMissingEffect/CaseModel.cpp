@@ -64,6 +64,22 @@ fs::path projectDirAbove(const fs::path& start)
 } // namespace
 
 
+std::string CaseModel::writtenUnit(const fs::path& path, const std::string& entry)
+{
+    if (!fs::exists(path)) return "";
+    const Dictionary dict = Dictionary::read(path.string());
+    const Entry* e = dict.findPath(entry);
+    if (!e || e->isDict() || e->tokens.size() < 4 || e->tokens[0].kind != Token::Kind::number
+        || e->tokens[1].text != "[")
+    {
+        return "";
+    }
+    std::string unit;
+    for (std::size_t k = 2; k < e->tokens.size() && e->tokens[k].text != "]"; ++k) unit += e->tokens[k].text;
+    return unit;
+}
+
+
 CaseModel::CaseModel
 (
     const fs::path& modelCase, std::string kind, std::vector<std::string> profiles,
@@ -139,8 +155,10 @@ void CaseModel::copyCase
         const auto [file, entry] = splitKey(key);
         const fs::path path = target / file;
         const auto unit = units.find(key);
-        const std::string text = formatNumber(value, 17)
-            + (unit == units.end() || unit->second.empty() ? std::string() : " [" + unit->second + "]");
+        // the unit of the value: the one listed, else the one the entry is written in
+        // (`width 6 [d43];` set to 12 stays in d43)
+        const std::string written = unit == units.end() ? CaseModel::writtenUnit(path, entry) : unit->second;
+        const std::string text = formatNumber(value, 17) + (written.empty() ? std::string() : " [" + written + "]");
         const std::string edited = setEntryInText(readTextFile(path), path.string(), entry, text);
         Dictionary::parse(edited, path.string());
         atomicWriteText(path, edited);

@@ -52,6 +52,10 @@ public:
     static void copyCase(const fs::path& source, const fs::path& target, const ParameterValues& values,
                          const std::map<std::string, std::string>& units = {});
 
+    //- The unit an entry's number is written in ("d43" for `width 6 [d43];`), "" when none
+    //  (or the file or entry does not exist); a run's value is written in it
+    static std::string writtenUnit(const fs::path& path, const std::string& entry);
+
     int reused() const { return reused_; }
     //- The inputs of a case (constant/, system/, top-level files but logs), path and text of
     //  each in path order: what a run's `modelInputs` must equal to be reused

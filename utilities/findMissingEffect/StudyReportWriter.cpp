@@ -76,6 +76,14 @@ std::string StudyReportWriter::markdown() const
         for (const std::string& x : context_.aPrioriMismatches) m << "- " << x << "\n";
         m << "\nA gap from these is no missing effect: make the model case match first.\n\n";
     }
+    if (!context_.experiments.empty())
+    {
+        m << "## Experiments\n\nThe gap stacks the measured case and " << context_.experiments.size()
+          << " further experiment(s), each compared with the model case run under its conditions"
+             " (its observables are named <experiment>/<observable> below):\n\n";
+        for (const std::string& x : context_.experiments) m << "- " << x << "\n";
+        m << "\n";
+    }
     const std::string along = layout_.has("boundaryTrace") ? "time" : "depth";
     m << "## Detection\n\n| test | statistic | dof | p |\n| --- | --- | --- | --- |\n";
     m << "| omnibus χ² (after re-tuning) | " << r.omnibus << " | " << r.omnibusDof << " | "
@@ -256,41 +264,50 @@ void StudyReportWriter::write(const fs::path& folder) const
 
 void StudyReportWriter::writeProfiles(const fs::path& folder, std::ostream& gp) const
 {
-    // measured against the model, per depth bin
-    std::vector<DatColumn> columns = {{"z", "m"}};
-    std::vector<const ObservableBlock*> profiles;
-    for (const ObservableBlock& b : layout_.blocks())
+    // measured against the model, per depth bin: profiles.dat, and profiles.<name>.dat for
+    // each further experiment (its own bins)
+    for (std::size_t x = 0; x < layout_.experiments(); ++x)
     {
-        if (!b.profile || b.name == "boundaryTrace") continue;
-        profiles.push_back(&b);
-        addEntryColumns(columns, b.name, b.name == "velocity" ? "m/s" : "m^2/s^2");
-    }
-    if (profiles.empty()) return;
-    DatTable table(columns);
-    table.addComment("findMissingEffect: measured and model profiles (Sigma: noise of the measurement)");
-    for (std::size_t k = 0; k < layout_.binZ().size(); ++k)
-    {
-        std::vector<double> row = {layout_.binZ()[k]};
-        for (const ObservableBlock* b : profiles) addEntry(row, Eigen::Index(b->begin + k));
-        table.addRow(row);
-    }
-    table.write(folder / "profiles.dat");
+        const std::string experiment = layout_.experimentName(x);
+        const std::vector<double>& binZ = layout_.experiment(x).binZ();
+        std::vector<DatColumn> columns = {{"z", "m"}};
+        std::vector<const ObservableBlock*> profiles;
+        for (const ObservableBlock& b : layout_.blocks())
+        {
+            if (b.experiment != x || !b.profile || b.observable == "boundaryTrace") continue;
+            profiles.push_back(&b);
+            addEntryColumns(columns, b.observable, b.observable == "velocity" ? "m/s" : "m^2/s^2");
+        }
+        if (profiles.empty()) continue;
+        const std::string file = x == 0 ? "profiles.dat" : "profiles." + experiment + ".dat";
+        DatTable table(columns);
+        table.addComment("findMissingEffect: measured and model profiles (Sigma: noise of the measurement)"
+                         + (x == 0 ? std::string() : ", experiment " + experiment));
+        for (std::size_t k = 0; k < binZ.size(); ++k)
+        {
+            std::vector<double> row = {binZ[k]};
+            for (const ObservableBlock* b : profiles) addEntry(row, Eigen::Index(b->begin + k));
+            table.addRow(row);
+        }
+        table.write(folder / file);
 
-    for (std::size_t p = 0; p < profiles.size(); ++p)
-    {
-        const int c0 = 2 + int(p)*columnsPerEntry;
-        const std::string& name = profiles[p]->name;
-        const std::string units = name == "velocity" ? "u [m/s]" : "T [m^2/s^2]";
-        gp << "set output '" << name << ".png'\nset multiplot layout 1,2 title '" << name << "'\n"
-           << "set xlabel '" << units << "'\nset ylabel 'z [m]'\n"
-           << "plot 'profiles.dat' u " << c0 << ":1:" << c0 + 4 << " w xerrorbars t 'measured', "
-           << "'' u " << c0 + 1 << ":1 w l dt 3 t 'model case', "
-           << "'' u " << c0 + 2 << ":1 w l t 're-tuned', "
-           << "'' u " << c0 + 3 << ":1 w l lw 2 t 'with effect'\n"
-           << "set xlabel 'whitened residual (measured - model)/sigma'\n"
-           << "plot 'profiles.dat' u " << c0 + 5 << ":1 w lp t 'before', '' u " << c0 + 6
-           << ":1 w lp t 'after', 0 w l lc 'black' notitle\n"
-           << "unset multiplot\n";
+        for (std::size_t p = 0; p < profiles.size(); ++p)
+        {
+            const int c0 = 2 + int(p)*columnsPerEntry;
+            const std::string& name = profiles[p]->observable;
+            const std::string plot = x == 0 ? name : experiment + "." + name;
+            const std::string units = name == "velocity" ? "u [m/s]" : "T [m^2/s^2]";
+            gp << "set output '" << plot << ".png'\nset multiplot layout 1,2 title '" << profiles[p]->name << "'\n"
+               << "set xlabel '" << units << "'\nset ylabel 'z [m]'\n"
+               << "plot '" << file << "' u " << c0 << ":1:" << c0 + 4 << " w xerrorbars t 'measured', "
+               << "'' u " << c0 + 1 << ":1 w l dt 3 t 'model case', "
+               << "'' u " << c0 + 2 << ":1 w l t 're-tuned', "
+               << "'' u " << c0 + 3 << ":1 w l lw 2 t 'with effect'\n"
+               << "set xlabel 'whitened residual (measured - model)/sigma'\n"
+               << "plot '" << file << "' u " << c0 + 5 << ":1 w lp t 'before', '' u " << c0 + 6
+               << ":1 w lp t 'after', 0 w l lc 'black' notitle\n"
+               << "unset multiplot\n";
+        }
     }
 }
 

@@ -36,6 +36,9 @@ struct ReportContext
     //- What the measured and the model case both state and differ in (slope, grain size,
     //  density), found before any run
     std::vector<std::string> aPrioriMismatches;
+    //- Further experiments (findMissingEffectDict experiments): one line each, its measured
+    //  case and the model entries it sets
+    std::vector<std::string> experiments;
 };
 
 class StudyReportWriter

@@ -16,6 +16,10 @@ Description
     by the boundary trace (erosion depth against time); its effect is
     debulking. Set-up errors (unknown effect or law, missing observable or
     column, budget too small) stop the study before any run.
+    Designed further experiments (`experiments`, e.g. the same chute at
+    another width, measured in a folder of the measured case): every trial
+    runs the model case once per experiment and the gap stacks them, each
+    with its own bins and noise (docs/dictionaries.md).
 
 Usage
     findMissingEffect -case cases/hidden/rolling -model cases/muIChute
@@ -136,6 +140,127 @@ std::vector<std::string> aPrioriMismatches(const CaseTree& measured, const CaseT
     return found;
 }
 
+//- The profiles of the measured views (measured/views, relative to the measured case)
+std::vector<ChuteObservables> measuredViews(const Dictionary& measuredDict, const CaseTree& measuredCase)
+{
+    const std::string uColumn = measuredDict.lookupOrDefault<std::string>("velocity", "u");
+    const std::string TColumn = measuredDict.lookupOrDefault<std::string>("temperature", "T");
+    std::vector<ChuteObservables> views;
+    for (const std::string& v : measuredDict.lookup<std::vector<std::string>>("views"))
+    {
+        const fs::path path = measuredCase.root() / v;
+        if (!fs::exists(path))
+        {
+            throw measuredDict.error("measured profile " + measuredCase.display(path)
+                                     + " does not exist", "views");
+        }
+        views.push_back(ChuteObservables::fromTable(DatTable::read(path), uColumn, TColumn));
+    }
+    return views;
+}
+
+//- A designed further experiment (experiments/<name>): its measured case, relative to the
+//  measured case of -case, and the model entries that make the model case that experiment
+struct Experiment
+{
+    std::string name;
+    fs::path measured;
+    ParameterValues set;            //!< in the model's own numbers (see experimentValue)
+    std::vector<std::string> shown; //!< "entry value [unit]" as the user wrote them
+};
+
+//- The number a model takes for an experiment's entry `e` (of dictionary `key`): a case-tree
+//  model writes the number in the unit the model case writes the entry in (a value in another
+//  unit is an error); the in-process continuum model reads constant/muIProperties with the
+//  entry set, so any unit it accepts is converted (d43 included)
+double experimentValue(const Dictionary& set, const Entry& e, const CaseTree& modelCase, bool inProcess)
+{
+    const std::string& key = e.keyword;
+    std::string text, unit;
+    for (std::size_t k = 0; k < e.tokens.size(); ++k)
+    {
+        const Token& t = e.tokens[k];
+        text += t.text == "]" || (k > 0 && e.tokens[k - 1].text == "[") ? t.text : (k ? " " : "") + t.text;
+        if (k > 1 && t.text != "]") unit += t.text;
+    }
+    if (e.tokens.empty() || e.tokens.front().kind != Token::Kind::number
+        || (e.tokens.size() > 1 && e.tokens[1].text != "["))
+    {
+        throw set.error("experiments: '" + key + "' needs a number, with its unit where it has one"
+                        " (e.g. 12 [d43])", key);
+    }
+    const std::size_t slash = key.find('/', key.find('/') + 1);
+    if (slash == std::string::npos)
+    {
+        throw set.error("experiments: '" + key + "' is not a dictionary path such as"
+                        " constant/chuteProperties/sizes/small/width", key);
+    }
+    const fs::path file = modelCase.root() / key.substr(0, slash);
+    const std::string entry = key.substr(slash + 1);
+    if (inProcess)
+    {
+        const std::string edited = setEntryInText(readTextFile(file), file.string(), entry, text);
+        return MuIProperties::read(Dictionary::parse(edited, file.string())).get(ContinuumModel::keyword(key));
+    }
+    const std::string written = CaseModel::writtenUnit(file, entry);
+    if (!unit.empty() && unit != written)
+    {
+        throw set.error("experiments: '" + key + "' is given in [" + unit + "], the model case writes it in "
+                        + (written.empty() ? std::string("no unit") : "[" + written + "]")
+                        + ": give it in that unit", key);
+    }
+    return e.tokens.front().number();
+}
+
+std::vector<Experiment> readExperiments(const Dictionary& dict, const CaseTree& measuredCase,
+                                        const CaseTree& modelCase, const Model& model, bool inProcess)
+{
+    std::vector<Experiment> experiments;
+    const Dictionary all = dict.subOrEmptyDict("experiments");
+    for (const Entry& e : all.entries())
+    {
+        if (!e.isDict())
+        {
+            throw all.error("experiments/" + e.keyword + ": a dictionary { measured DIR; set { ENTRY"
+                            " VALUE; } } is expected", e.keyword);
+        }
+        Experiment x;
+        x.name = e.keyword;
+        x.measured = measuredCase.root() / e.dict->lookup<std::string>("measured");
+        if (!fs::is_directory(x.measured))
+        {
+            throw e.dict->error("experiments/" + x.name + "/measured: " + measuredCase.display(x.measured)
+                                + " is not a directory (relative to the measured case "
+                                + measuredCase.display(measuredCase.root()) + ")", "measured");
+        }
+        const Dictionary& set = e.dict->subDict("set");
+        for (const Entry& s : set.entries())
+        {
+            try
+            {
+                model.baseline(s.keyword);
+                x.set[s.keyword] = experimentValue(set, s, modelCase, inProcess);
+            }
+            catch (const Error& error)
+            {
+                if (error.message().rfind("experiments:", 0) == 0) throw;
+                throw set.error("experiments/" + x.name + "/set/" + s.keyword + ": " + error.message(),
+                                s.keyword);
+            }
+            std::string shown;
+            for (const Token& t : s.tokens) shown += (shown.empty() || t.text == "]" || shown.back() == '[' ? "" : " ") + t.text;
+            x.shown.push_back("`" + s.keyword + " " + shown + "`");
+        }
+        if (x.set.empty())
+        {
+            throw e.dict->error("experiments/" + x.name + "/set: no entry; an experiment differs from"
+                                " the model case in at least one (e.g. the chute width)", "set");
+        }
+        experiments.push_back(std::move(x));
+    }
+    return experiments;
+}
+
 std::string capitalised(std::string s)
 {
     if (!s.empty()) s[0] = char(std::toupper(static_cast<unsigned char>(s[0])));
@@ -157,6 +282,10 @@ int main(int argc, char** argv)
     spec.addExample("findMissingEffect -case cases/hidden/rolling -model cases/muIChute"
                     "   (model { kind muIChuteFoam; inProcess yes; } heldOut (holdup solidFraction);"
                     " maxEffects 3; -- joint fits, several effects, held-out checks)");
+    spec.addExample("findMissingEffect -case sidewallFriction -model ../modelTwoWidths"
+                    "   (experiments { wide { measured wide; set { constant/muIProperties/channelWidth"
+                    " 20 [d43]; } } } -- a designed second experiment: the same chute twice as wide,"
+                    " measured in sidewallFriction/wide)");
     spec.addExample("findMissingEffect -case erodibleMeasured -model erodibleModel"
                     "   (model { kind bulkingModels; }, observables (boundaryTrace);)");
 
@@ -240,18 +369,7 @@ int main(int argc, char** argv)
                                 modelDict.lookupOrDefault<std::string>("temperature", "T"));
                 caseModel->log = [&log](const std::string& line) { log.info(line); };
             }
-            const std::string uColumn = measuredDict.lookupOrDefault<std::string>("velocity", "u");
-            const std::string TColumn = measuredDict.lookupOrDefault<std::string>("temperature", "T");
-            for (const std::string& v : views)
-            {
-                const fs::path path = measuredCase.root() / v;
-                if (!fs::exists(path))
-                {
-                    throw measuredDict.error("measured profile " + measuredCase.display(path)
-                                             + " does not exist", "views");
-                }
-                measured.push_back(ChuteObservables::fromTable(DatTable::read(path), uColumn, TColumn));
-            }
+            measured = measuredViews(measuredDict, measuredCase);
         }
         Model& model = trace ? static_cast<Model&>(bulkingCase->model())
                      : continuum ? static_cast<Model&>(*continuum) : static_cast<Model&>(*caseModel);
@@ -275,20 +393,42 @@ int main(int argc, char** argv)
         noiseSettings.scalarResolution["surfaceVelocity"] = resolution.lookupOrDefault<double>(
             "surfaceVelocity", noiseSettings.scalarResolution["surfaceVelocity"]);
 
-        const ChuteObservables mean = ChuteObservables::mean(measured);
-        const double binHeight = mean.z.size() > 1 ? mean.z[1] - mean.z[0] : mean.z.empty() ? 0.0 : 2.0*mean.z[0];
-        const ObservableLayout layout = ObservableLayout::forMeasured(
-            observables, mean, dict.lookupOrDefault<double>("surfaceMargin", 1.5)*binHeight);
-        std::unique_ptr<NoiseModel> noise;
-        if (noiseType == "replicates")
+        // the measured case, and the designed further experiments: each with its own bins and noise
+        const std::vector<Experiment> experiments = readExperiments(dict, measuredCase, modelCase, model, inProcess);
+        if (trace && !experiments.empty())
         {
-            noise = std::make_unique<ReplicateNoiseModel>(layout, measured[0], measured[1], noiseSettings);
+            throw dict.error("experiments: a bulkingModels study compares one boundary trace", "experiments");
         }
-        else
+        std::vector<std::string> names = {""};
+        std::vector<std::vector<ChuteObservables>> experimentViews = {measured};
+        for (const Experiment& x : experiments)
         {
-            noise = std::make_unique<BlockBootstrapNoiseModel>(layout, measured,
-                measuredDict.lookupOrDefault<int>("blockLength", 2), 200, 1, noiseSettings);
+            names.push_back(x.name);
+            experimentViews.push_back(measuredViews(measuredDict, CaseTree(x.measured)));
         }
+        const double surfaceMargin = dict.lookupOrDefault<double>("surfaceMargin", 1.5);
+        std::vector<ObservableLayout> parts;
+        std::vector<std::unique_ptr<NoiseModel>> noises;
+        std::vector<ChuteObservables> means;
+        for (const std::vector<ChuteObservables>& v : experimentViews)
+        {
+            const ChuteObservables mean = ChuteObservables::mean(v);
+            const double binHeight = mean.z.size() > 1 ? mean.z[1] - mean.z[0] : mean.z.empty() ? 0.0 : 2.0*mean.z[0];
+            parts.push_back(ObservableLayout::forMeasured(observables, mean, surfaceMargin*binHeight));
+            if (noiseType == "replicates")
+            {
+                noises.push_back(std::make_unique<ReplicateNoiseModel>(parts.back(), v[0], v[1], noiseSettings));
+            }
+            else
+            {
+                noises.push_back(std::make_unique<BlockBootstrapNoiseModel>(parts.back(), v,
+                    measuredDict.lookupOrDefault<int>("blockLength", 2), 200, 1, noiseSettings));
+            }
+            means.push_back(mean);
+        }
+        const ObservableLayout layout = ObservableLayout::combine(names, parts);
+        std::unique_ptr<NoiseModel> noise = experiments.empty() ? std::move(noises.front())
+            : std::make_unique<ExperimentsNoiseModel>(layout, std::move(noises));
 
         // baseline parameters to re-tune
         std::vector<RetuneParameter> retune;
@@ -369,10 +509,19 @@ int main(int argc, char** argv)
             settings.probeSteps[e.keyword] = probeSteps.lookup<double>(e.keyword);
         }
 
+        settings.experiments.push_back({});
+        for (const Experiment& x : experiments) settings.experiments.push_back(x.set);
+
         const auto candidates = dict.lookup<std::vector<std::string>>("candidates");
-        MissingEffectStudy study(model, layout, mean, *noise, retune, candidates, settings);
+        MissingEffectStudy study(model, layout, means, *noise, retune, candidates, settings);
+        std::string further;
+        for (const Experiment& x : experiments)
+        {
+            further += (further.empty() ? " and experiment " : ", ") + x.name + " ("
+                     + measuredCase.display(x.measured) + ")";
+        }
         log.info("comparing " + std::to_string(layout.size()) + " observable entries of "
-                 + measuredCase.display(measuredCase.root()) + " with " + modelDir.string()
+                 + measuredCase.display(measuredCase.root()) + further + " with " + modelDir.string()
                  + "; at least " + std::to_string(study.minimumRuns()) + " runs, budget "
                  + std::to_string(settings.runBudget));
         const StudyReport report = study.run();
@@ -385,6 +534,13 @@ int main(int argc, char** argv)
         context.reusedRuns = caseModel ? caseModel->reused() : 0;
         context.inProcess = trace || inProcess;
         context.aPrioriMismatches = mismatches;
+        for (const Experiment& x : experiments)
+        {
+            std::ostringstream line;
+            line << x.name << ": measured " << measuredCase.display(x.measured) << ", model case with";
+            for (const std::string& shown : x.shown) line << " " << shown;
+            context.experiments.push_back(line.str());
+        }
         context.significance = settings.attribution.significance;
         context.noiseModel = noiseType;
         context.modelNoise = noiseSettings.modelNoise;

@@ -38,12 +38,18 @@ echo "after editing the density of the model case: $n2 runs, $reused2 reused, $s
 grep -q "density  *2651" "model/findMissingEffect/runs/$(printf %03d "$n0")/modelInputs" || { echo "FAIL: no modelInputs"; exit 1; }
 # the same studies on the in-process model (model { inProcess yes; }: gf::ContinuumModel, no
 # case copy, no shell per run) give the case-tree verdicts and sizes, and write no runs
-rm -rf modelInProcess && cp -r model modelInProcess && rm -rf modelInProcess/findMissingEffect || exit 1
-gfDictionary modelInProcess/system/findMissingEffectDict -entry model/inProcess -set yes || exit 1
-for name in rollingResistance sidewallFriction pivSpatialAveraging; do
+# (the two-widths study too: its experiment's channelWidth 20 [d43] is written in d43 into the
+# case-tree runs and converted to metres in-process)
+for m in model modelTwoWidths; do
+    rm -rf ${m}InProcess && cp -r $m ${m}InProcess && rm -rf ${m}InProcess/findMissingEffect || exit 1
+    gfDictionary ${m}InProcess/system/findMissingEffectDict -entry model/inProcess -set yes || exit 1
+done
+for name in rollingResistance sidewallFriction pivSpatialAveraging sidewallFrictionTwoWidths; do
+    model=../modelInProcess
+    [ "$name" = sidewallFrictionTwoWidths ] && model=../modelTwoWidthsInProcess
     cp "$name/postProcessing/findMissingEffect/report.json" "$name/caseTree.json" || exit 1
     start=$(python3 -c 'import time; print(time.time())')
-    (cd "$name" && findMissingEffect -model ../modelInProcess > log.inProcess 2>&1) \
+    (cd "$name" && findMissingEffect -model $model > log.inProcess 2>&1) \
         || { cat "$name/log.inProcess"; exit 1; }
     end=$(python3 -c 'import time; print(time.time())')
     python3 - "$name/caseTree.json" "$name/postProcessing/findMissingEffect/report.json" "$name" \
@@ -61,6 +67,21 @@ sys.exit(0 if ok else 1)
 PY
 done
 [ ! -d modelInProcess/findMissingEffect/runs ] || { echo "FAIL: an in-process study wrote runs"; exit 1; }
+# the second experiment's runs carry the width in the model case's own unit
+grep -q "channelWidth *20 \[d43\]" modelTwoWidths/findMissingEffect/runs/*/constant/muIProperties \
+    || { echo "FAIL: no run of the 20 d43 wide experiment"; exit 1; }
+grep -q "^## Experiments" sidewallFrictionTwoWidths/postProcessing/findMissingEffect/report.md &&
+    [ -f sidewallFrictionTwoWidths/postProcessing/findMissingEffect/profiles.wide.dat ] \
+    || { echo "FAIL: the two-widths report lacks its experiment"; exit 1; }
+echo "the two-widths study: runs of the 20 d43 wide chute written in d43, report and profiles.wide.dat"
+# a second experiment given in another unit than the model case writes: refused, naming the entry
+gfDictionary modelTwoWidths/system/findMissingEffectDict -entry experiments/wide/set \
+    -set "{ constant/muIProperties/channelWidth 0.0175 [m]; }" || exit 1
+(cd sidewallFrictionTwoWidths && findMissingEffect -model ../modelTwoWidths > log.badUnit 2>&1) \
+    && { echo "FAIL: a width in [m] against the case's [d43] was accepted"; exit 1; }
+grep -q "findMissingEffectDict.*channelWidth.*\[m\].*\[d43\]" sidewallFrictionTwoWidths/log.badUnit \
+    || { echo "FAIL: unclear message for a width in another unit"; cat sidewallFrictionTwoWidths/log.badUnit; exit 1; }
+echo "a second experiment's width in [m] against the case's [d43]: $(head -1 sidewallFrictionTwoWidths/log.badUnit)"
 # a measured case that states another slope than the model's: said before any run
 rm -rf stated && cp -r none stated && mkdir -p stated/constant && cp model/constant/muIProperties stated/constant/ || exit 1
 gfDictionary stated/constant/muIProperties -entry slope -set "26 [deg]" || exit 1

@@ -14,6 +14,8 @@ Description
 #include <iomanip>
 #include <sstream>
 
+#include <sys/wait.h>
+
 namespace gf
 {
 
@@ -214,7 +216,8 @@ ChuteObservables CaseModel::evaluate(const ParameterValues& values)
         for (const fs::path& dir : dirs)
         {
             next = std::max(next, std::atoi(dir.filename().string().c_str()) + 1);
-            if (!fs::exists(dir / "changes") || !finished(dir)
+            const bool failedBefore = fs::exists(dir / "failed");
+            if (!fs::exists(dir / "changes") || (!finished(dir) && !failedBefore)
              || readTextFile(dir / "changes") != changes)
             {
                 continue;
@@ -226,6 +229,13 @@ ChuteObservables CaseModel::evaluate(const ParameterValues& values)
                 continue;
             }
             ++reused_;
+            if (failedBefore)
+            {
+                // the same inputs failed before (no flow there, say): not run again
+                if (log) log("run " + dir.filename().string() + " reused: it failed (its file failed)");
+                throw Error("model run " + dir.string() + " failed (see its log.Allrun and log.*;"
+                            " delete it to run it again)");
+            }
             if (log) log("run " + dir.filename().string() + " reused");
             return read(dir);
         }
@@ -248,6 +258,14 @@ ChuteObservables CaseModel::evaluate(const ParameterValues& values)
     const int status = std::system(command.c_str());
     if (status != 0 || !finished(dir))
     {
+        // a run that ended with an error is remembered (a later study does not run it again);
+        // one killed by a signal is not
+        if (status == 0 || (WIFEXITED(status) && WEXITSTATUS(status) != 0))
+        {
+            atomicWriteText(dir / "failed", "exit status " + std::to_string(WIFEXITED(status)
+                            ? WEXITSTATUS(status) : status) + "\n");
+        }
+        if (log) log("run " + name.str() + " failed");
         throw Error("model run " + dir.string() + " failed (see its log.Allrun and log.*)");
     }
     if (log) log("run " + name.str() + ": " + (values.empty() ? std::string("baseline") : [&]

@@ -20,6 +20,9 @@ Description
         classes <= 1 %.
     RATE lines give each class's outcome, the fitted size against the truth
     and the gap before and after, for docs/validation.md.
+    A designed second experiment (the same chute twice as wide, side views
+    only) is tested in SecondWidthSeparatesTheFrictions; GF_BLIND_SECOND_WIDTH=2
+    runs every class with one.
 \*---------------------------------------------------------------------------*/
 #include "caseDict/Error.hpp"
 #include "discrepancy/ChiSquared.hpp"
@@ -137,7 +140,9 @@ struct Outcome
 struct Design
 {
     std::vector<std::string> observables = ::observables;
-    std::vector<double> furtherWidths;
+    //- GF_BLIND_SECOND_WIDTH=F: every class with a second experiment F times as wide
+    std::vector<double> furtherWidths = std::getenv("GF_BLIND_SECOND_WIDTH")
+        ? std::vector<double>{std::atof(std::getenv("GF_BLIND_SECOND_WIDTH"))*12*d} : std::vector<double>{};
 };
 
 Outcome study(const Truth& truth, unsigned seed, const std::vector<std::string>& candidates,
@@ -534,6 +539,7 @@ TEST(BlindRange, SecondWidthSeparatesTheFrictions)
     // the wall term scales with h/W, rolling resistance does not) separates them
     const auto& det = nullRuns().detectable;
     Design sideViews;
+    sideViews.furtherWidths.clear();
     sideViews.observables = {"velocity", "temperature"};
     Design twoWidths = sideViews;
     twoWidths.furtherWidths = {2.0*chute().channelWidth};

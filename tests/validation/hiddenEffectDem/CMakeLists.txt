@@ -37,3 +37,16 @@ add_test(NAME hiddenEffectDem.full
           -- sidewallFriction=ambiguous:sidewallFriction rollingResistance=ambiguous:rollingResistance
              pivSpatialAveraging=pivSpatialAveraging none=none)
 set_tests_properties(hiddenEffectDem.full PROPERTIES LABELS "validation;dem;piv;long" TIMEOUT 14400)
+
+# the friction pair with a designed second experiment (issue 15, item 5): each hidden friction
+# measured in the 6 d43 chute and again 12 d43 wide, against modelTwoWidths (every trial runs
+# both widths). Measured 2026-12-18: still "ambiguous" with the truth one of the pair (signature
+# cosines 0.957 and 0.966, from 0.988 and 0.952 at one width): one chaotic DEM run per trial
+# does not resolve the difference that the measured gaps show. ~40 DEM runs, ~35 min wall.
+add_test(NAME hiddenEffectDem.twoWidths
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runStudies.sh ${PROJECT_SOURCE_DIR}/cases/hiddenEffect
+          ${studyDir}/twoWidths $<TARGET_FILE_DIR:findMissingEffect> ${PROJECT_SOURCE_DIR}
+          sidewallFrictionTwoWidths rollingResistanceTwoWidths
+          -- sidewallFrictionTwoWidths=ambiguous:sidewallFriction
+             rollingResistanceTwoWidths=ambiguous:rollingResistance)
+set_tests_properties(hiddenEffectDem.twoWidths PROPERTIES LABELS "validation;dem;piv;long" TIMEOUT 7200)

@@ -19,6 +19,7 @@ Usage
 #include "discrepancy/MissingEffectStudy.hpp"
 #include "discrepancy/NullCalibration.hpp"
 #include "discrepancy/ReplicateNoiseModel.hpp"
+#include "discrepancy/SeedAveragedModel.hpp"
 
 #include <gtest/gtest.h>
 
@@ -246,5 +247,56 @@ TEST(NoiseModel, TwoExperimentsAreIndependentBlocksEachOfItsOwnNoise)
     Eigen::VectorXd noise;
     joint.simulate(rng, noise);
     EXPECT_EQ(noise.size(), 2*n);
+}
+
+
+namespace
+{
+//- A model whose velocity is its seed entry plus a parameter: which runs a wrapper makes
+class SeedEcho : public Model
+{
+public:
+    std::string kind() const override { return "demChuteFoam"; }
+    double baseline(const std::string& key) const override
+    {
+        if (key == "system/controlDict/randomSeed") return 1001;
+        if (key == "constant/granularProperties/wallFriction") return 0.05;
+        throw Error("no entry " + key);
+    }
+    std::vector<ParameterValues> asked;
+
+protected:
+    ChuteObservables evaluate(const ParameterValues& values) override
+    {
+        asked.push_back(values);
+        const auto seed = values.find("system/controlDict/randomSeed");
+        ChuteObservables o;
+        o.z = {0.001, 0.002};
+        const double u = (seed == values.end() ? 1001.0 : seed->second) + values.at("constant/granularProperties/wallFriction");
+        o.u = {u, u};
+        o.T = {1.0, 1.0};
+        o.flowHeight = 0.0025;
+        return o;
+    }
+};
+} // namespace
+
+
+TEST(SeedAveragedModel, RunsEverySeedAndAveragesTheirObservables)
+{
+    SeedEcho inner;
+    SeedAveragedModel seeds(inner, "system/controlDict/randomSeed", {1001, 1003});
+    const ChuteObservables o = seeds.run({{"constant/granularProperties/wallFriction", 0.09}});
+    ASSERT_EQ(inner.asked.size(), 2u);
+    // the model case's own seed is not written: its runs are the runs made without seeds
+    EXPECT_EQ(inner.asked[0].count("system/controlDict/randomSeed"), 0u);
+    EXPECT_EQ(inner.asked[1].at("system/controlDict/randomSeed"), 1003.0);
+    EXPECT_DOUBLE_EQ(o.u[0], 1002.09);
+    EXPECT_EQ(seeds.runs(), 1);
+    EXPECT_EQ(inner.runs(), 2);
+    expectErrorMatching([&] { SeedAveragedModel(inner, "system/controlDict/randomSeed", {7, 7}); },
+                                  "listed twice");
+    expectErrorMatching([&] { SeedAveragedModel(inner, "system/controlDict/seed", {7}); },
+                                  "no entry");
 }
 

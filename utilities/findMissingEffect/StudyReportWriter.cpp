@@ -98,6 +98,11 @@ std::string StudyReportWriter::markdown() const
     {
         m << ", plus the model's own sampling noise, " << context_.modelNoise
           << " × the measured mean's (the gap's noise is " << 1.0 + context_.modelNoise << " Σ)";
+        if (context_.modelSeeds > 1)
+        {
+            m << "; the model is the mean of " << context_.modelSeeds << " runs with different seeds"
+                 " at every trial (modelNoise divided by " << context_.modelSeeds << ")";
+        }
     }
     m << ".\n\n";
 

@@ -32,6 +32,7 @@ struct ReportContext
     double significance = 0.0;
     std::string noiseModel;       //!< replicates or blockBootstrap
     double modelNoise = 0.0;      //!< the model's own variance / the measured mean's
+    int modelSeeds = 1;           //!< the model is the mean of this many seeded runs
     bool inProcess = false;       //!< evaluated in-process (bulkingModels), not case runs
     //- What the measured and the model case both state and differ in (slope, grain size,
     //  density), found before any run

@@ -53,6 +53,7 @@ Usage
 #include "discrepancy/ContinuumModel.hpp"
 #include "discrepancy/EffectRegistry.hpp"
 #include "discrepancy/ReplicateNoiseModel.hpp"
+#include "discrepancy/SeedAveragedModel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -371,8 +372,34 @@ int main(int argc, char** argv)
             }
             measured = measuredViews(measuredDict, measuredCase);
         }
-        Model& model = trace ? static_cast<Model&>(bulkingCase->model())
-                     : continuum ? static_cast<Model&>(*continuum) : static_cast<Model&>(*caseModel);
+        Model& single = trace ? static_cast<Model&>(bulkingCase->model())
+                      : continuum ? static_cast<Model&>(*continuum) : static_cast<Model&>(*caseModel);
+        // a model with sampling noise of its own run once per seed at every trial (the mean of
+        // N chaotic samples: its variance, modelNoise, is N times smaller)
+        std::unique_ptr<SeedAveragedModel> seeded;
+        if (modelDict.found("seeds"))
+        {
+            if (!caseModel)
+            {
+                throw modelDict.error("model/seeds: a " + kind + (inProcess ? " model in-process" : " model")
+                                      + " is deterministic; seeds are for a case-tree model with sampling"
+                                      " noise (the DEM chain)", "seeds");
+            }
+            const auto seeds = modelDict.lookup<std::vector<double>>("seeds");
+            const std::string entry =
+                modelDict.lookupOrDefault<std::string>("seedEntry", "system/controlDict/randomSeed");
+            try
+            {
+                seeded = std::make_unique<SeedAveragedModel>(single, entry, seeds);
+            }
+            catch (const Error& error)
+            {
+                throw modelDict.error("model/seeds: " + error.message() + " (seedEntry " + entry + ")", "seeds");
+            }
+            log.info("model run once per seed at every trial: " + std::to_string(seeds.size())
+                     + " seeds of " + entry);
+        }
+        Model& model = seeded ? static_cast<Model&>(*seeded) : single;
 
         NoiseSettings noiseSettings;
         noiseSettings.halfWindow = measuredDict.lookupOrDefault<int>("halfWindow", noiseSettings.halfWindow);
@@ -385,6 +412,7 @@ int main(int argc, char** argv)
         {
             throw dict.error("modelNoise must be >= 0", "modelNoise");
         }
+        if (seeded) noiseSettings.modelNoise /= double(seeded->seeds());
         noiseSettings.resolutionWeight =
             measuredDict.lookupOrDefault<double>("resolutionWeight", noiseSettings.resolutionWeight);
         const Dictionary resolution = measuredDict.subOrEmptyDict("resolution");
@@ -544,6 +572,7 @@ int main(int argc, char** argv)
         context.significance = settings.attribution.significance;
         context.noiseModel = noiseType;
         context.modelNoise = noiseSettings.modelNoise;
+        context.modelSeeds = seeded ? int(seeded->seeds()) : 1;
         if (report.verdict.kind == "named")
         {
             std::string with;

@@ -217,7 +217,9 @@ std::string StudyReportWriter::json() const
         }
         j << ", \"note\": " << quoted(c.note) << "}";
     }
-    j << "\n  ],\n  \"retuned\": {";
+    j << "\n  ],\n  \"experiments\": [";
+    for (std::size_t i = 0; i < context_.experiments.size(); ++i) j << (i ? ", " : "") << quoted(context_.experiments[i]);
+    j << "], \"modelSeeds\": " << context_.modelSeeds << ",\n  \"retuned\": {";
     bool first = true;
     for (const auto& [k, v] : r.retuned) { j << (first ? "" : ", ") << quoted(k) << ": " << number(v); first = false; }
     j << "},\n  \"fit\": ";

@@ -40,9 +40,9 @@ set_tests_properties(hiddenEffectDem.full PROPERTIES LABELS "validation;dem;piv;
 
 # the friction pair with a designed second experiment (issue 15, item 5): each hidden friction
 # measured in the 6 d43 chute and again 12 d43 wide, against modelTwoWidths (every trial runs
-# both widths). Measured 2026-12-18: still "ambiguous" with the truth one of the pair (signature
-# cosines 0.957 and 0.966, from 0.988 and 0.952 at one width): one chaotic DEM run per trial
-# does not resolve the difference that the measured gaps show. ~40 DEM runs, ~35 min wall.
+# both widths, each with two seeds). Measured 2026-12-18: still "ambiguous" with the truth one of
+# the pair (signature cosines 0.974 and 0.976; the truth leads by Δχ² 13 and 21 of ~1,100): the
+# narrow chute dominates the stacked signatures. ~40 DEM runs, ~45 min wall.
 add_test(NAME hiddenEffectDem.twoWidths
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runStudies.sh ${PROJECT_SOURCE_DIR}/cases/hiddenEffect
           ${studyDir}/twoWidths $<TARGET_FILE_DIR:findMissingEffect> ${PROJECT_SOURCE_DIR}

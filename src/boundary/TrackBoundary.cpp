@@ -8,13 +8,13 @@ Description
 #include "boundary/PivColumn.hpp"
 #include "boundary/ZoneClassifier.hpp"
 #include "caseDict/Error.hpp"
+#include "caseTree/VtkWriter.hpp"
 #include "dem/FrameFile.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <map>
-#include <regex>
 #include <sstream>
 
 namespace gf
@@ -27,27 +27,6 @@ constexpr double defaultColumnWidth = 23.0;   // d43, the paper's spatio-tempora
 constexpr double defaultBinHeight = 0.5;      // d43, as fine as the last PIV window
 constexpr long minProfilePoints = 4;          // what ZoneClassifier needs
 constexpr double frontFactor = 30.0;          // velocity maximum (x threshold) of the front
-
-// piv/<view>/piv.pvd: <DataSet timestep="t" ... file="NNNNNN.vti"/>
-std::vector<std::pair<double, std::string>> readPvd(const fs::path& pvd)
-{
-    const std::string text = readTextFile(pvd);
-    std::vector<std::pair<double, std::string>> entries;
-    const std::regex dataSet("<DataSet\\b([^>]*)>");
-    const std::regex timestep("timestep\\s*=\\s*\"([^\"]*)\"");
-    const std::regex file("file\\s*=\\s*\"([^\"]*)\"");
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), dataSet); it != std::sregex_iterator(); ++it)
-    {
-        const std::string attributes = (*it)[1];
-        std::smatch t, f;
-        if (!std::regex_search(attributes, t, timestep) || !std::regex_search(attributes, f, file))
-        {
-            throw Error("DataSet without timestep or file").at(pvd.string());
-        }
-        entries.emplace_back(std::stod(t[1]), f[1]);
-    }
-    return entries;
-}
 
 std::vector<fs::path> filesWithExtension(const fs::path& dir, const std::string& extension)
 {

@@ -16,6 +16,7 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <iomanip>
+#include <regex>
 #include <sstream>
 
 namespace gf
@@ -200,6 +201,33 @@ void writePvd(const std::filesystem::path& path,
     }
     out << "  </Collection>\n</VTKFile>\n";
     atomicWriteText(path, out.str());
+}
+
+std::vector<std::pair<double, std::string>> readPvd(const std::filesystem::path& path)
+{
+    const std::string text = readTextFile(path);
+    std::vector<std::pair<double, std::string>> entries;
+    const std::regex dataSet("<DataSet\\b([^>]*)>");
+    const std::regex timestep("timestep\\s*=\\s*\"([^\"]*)\"");
+    const std::regex file("file\\s*=\\s*\"([^\"]*)\"");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), dataSet); it != std::sregex_iterator(); ++it)
+    {
+        const std::string attributes = (*it)[1];
+        std::smatch t, f;
+        if (!std::regex_search(attributes, t, timestep) || !std::regex_search(attributes, f, file))
+        {
+            throw Error("DataSet without timestep or file").at(path.string());
+        }
+        try
+        {
+            entries.emplace_back(std::stod(t[1]), f[1]);
+        }
+        catch (const std::exception&)
+        {
+            throw Error("DataSet timestep '" + std::string(t[1]) + "' is not a number").at(path.string());
+        }
+    }
+    return entries;
 }
 
 

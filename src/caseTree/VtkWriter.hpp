@@ -11,6 +11,7 @@ Usage
     img.write(path);
     gf::VtpParticles p; p.setPoints(x, y, z); p.addField("d", d); p.write(path);
     gf::writePvd(dir / "piv.pvd", {{t0, "000001.vti"}, ...});
+    for (const auto& [time, file] : gf::readPvd(dir / "piv.pvd")) ...
     std::vector<float> u = gf::readVtiField(path, "u", &nx, &nz);  // one array
     gf::VtiData d = gf::readVti(path);           // geometry and every array, one read
     d.field("u"); d.origin[0]; d.spacing[1];
@@ -66,6 +67,8 @@ private:
 //- A ParaView time collection; file names are written relative to the .pvd
 void writePvd(const std::filesystem::path& path,
               const std::vector<std::pair<double, std::string>>& timesAndFiles);
+//- The (time, file) entries of a .pvd as writePvd writes them, in file order
+std::vector<std::pair<double, std::string>> readPvd(const std::filesystem::path& path);
 
 //- A .vti read back: the image in the x-z plane (as VtiImage writes it) and its point arrays
 struct VtiData

@@ -15,10 +15,12 @@ Description
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <limits>
+#include <map>
 #include <optional>
 #include <cstdlib>
 #include <sstream>
@@ -125,6 +127,104 @@ std::optional<T> cameraValue
     return std::nullopt;
 }
 
+//- The images to pair, as positions in the sequence: the options of the
+//  command line over pivDict frames { start; end; stride; }
+struct FrameRange
+{
+    long start = 0;
+    long end = -1;     //!< inclusive; -1: the last image
+    long stride = 1;
+};
+
+FrameRange frameRange(const Dictionary& frames, const PivCase::Options& options)
+{
+    FrameRange r;
+    r.start = options.start ? *options.start : frames.lookupOrDefault<long>("start", 0);
+    r.end = options.end ? *options.end : frames.lookupOrDefault<long>("end", -1);
+    r.stride = options.stride ? *options.stride : frames.lookupOrDefault<long>("stride", 1);
+    if (!options.start && r.start < 0)
+    {
+        throw frames.error("frames start " + std::to_string(r.start) + " must be 0 or more", "start");
+    }
+    if (!options.end && r.end < -1)
+    {
+        throw frames.error("frames end " + std::to_string(r.end) + " must be -1 (the last) or more", "end");
+    }
+    if (!options.stride && r.stride < 1)
+    {
+        throw frames.error("frames stride " + std::to_string(r.stride) + " must be 1 or more", "stride");
+    }
+    if (r.end >= 0 && r.start > r.end)
+    {
+        const std::string what = (options.start ? "option -start " : "frames start ")
+            + std::to_string(r.start) + " is after " + (options.end ? "option -end " : "frames end ")
+            + std::to_string(r.end) + ": the range would be empty";
+        throw frames.error(what, options.start ? "end" : "start");
+    }
+    return r;
+}
+
+//- NNNNNN.vti: the index of the pair's first image, -1 for other names
+long vtiIndex(const std::string& name)
+{
+    const std::size_t digits = name.size() >= 4 ? name.size() - 4 : 0;
+    if (digits < 6 || name.compare(digits, 4, ".vti") != 0) return -1;
+    for (std::size_t c = 0; c < digits; ++c)
+    {
+        if (!std::isdigit(static_cast<unsigned char>(name[c]))) return -1;
+    }
+    return std::stol(name.substr(0, digits));
+}
+
+//- The collection of every complete output of a view folder (this run's and
+//  earlier runs' over other frame ranges), by time. The time of a field is
+//  that of its first image in the sequence, else its time in the earlier
+//  piv.pvd; a field with neither is left out with a warning.
+std::vector<std::pair<double, std::string>> outputCollection
+(
+    const fs::path& outDir, const ImageSequence& seq, const std::vector<double>& times,
+    const PivCase::Warn& warn
+)
+{
+    std::map<long, double> timeOfIndex;
+    for (std::size_t p = 0; p < seq.size() && p < times.size(); ++p) timeOfIndex[seq.index(p)] = times[p];
+    std::map<std::string, double> earlier;
+    const fs::path pvd = outDir / "piv.pvd";
+    if (fs::exists(pvd))
+    {
+        try
+        {
+            for (const auto& [time, file] : readPvd(pvd)) earlier[file] = time;
+        }
+        catch (const Error&)
+        {
+            // an unreadable collection is rewritten from the folder
+        }
+    }
+    std::vector<std::pair<double, std::string>> collection;
+    for (const auto& e : fs::directory_iterator(outDir))
+    {
+        const std::string name = e.path().filename().string();
+        const long index = vtiIndex(name);
+        if (index < 0 || !e.is_regular_file()) continue;
+        if (const auto t = timeOfIndex.find(index); t != timeOfIndex.end())
+        {
+            collection.emplace_back(t->second, name);
+        }
+        else if (const auto t = earlier.find(name); t != earlier.end())
+        {
+            collection.emplace_back(t->second, name);
+        }
+        else
+        {
+            warn((outDir / name).lexically_normal().string() + ": image " + std::to_string(index)
+                 + " is not in the sequence and the field is not in piv.pvd: left out of piv.pvd");
+        }
+    }
+    std::sort(collection.begin(), collection.end());
+    return collection;
+}
+
 } // namespace
 
 PivCase::PivCase(const CaseTree& tree, const Options& options)
@@ -134,6 +234,26 @@ PivCase::PivCase(const CaseTree& tree, const Options& options)
     if (options_.ranks < 1 || options_.rank < 0 || options_.rank >= options_.ranks)
     {
         throw Error("rank " + std::to_string(options_.rank) + " of " + std::to_string(options_.ranks));
+    }
+    if (options_.start && *options_.start < 0)
+    {
+        throw Error("option -start " + std::to_string(*options_.start) + " must be 0 or more");
+    }
+    if (options_.end && *options_.end < 0)
+    {
+        throw Error("option -end " + std::to_string(*options_.end) + " must be 0 or more");
+    }
+    if (options_.stride && *options_.stride < 1)
+    {
+        throw Error("option -stride " + std::to_string(*options_.stride) + " must be 1 or more");
+    }
+    if (options_.start && options_.end && *options_.start > *options_.end)
+    {
+        throw Error
+        (
+            "option -start " + std::to_string(*options_.start) + " is after -end "
+          + std::to_string(*options_.end) + ": the range would be empty"
+        );
     }
 }
 
@@ -209,11 +329,8 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
     {
         throw Error("unknown pairing '" + pairing + "'; valid: pairwise timeResolved");
     }
-    const Dictionary frames = pivDict.subOrEmptyDict("frames");
-    const long start = options_.start >= 0 ? options_.start : frames.lookupOrDefault<long>("start", 0);
-    const long endOpt = options_.end >= 0 ? options_.end : frames.lookupOrDefault<long>("end", -1);
-    const long stride = options_.stride > 0 ? options_.stride : frames.lookupOrDefault<long>("stride", 1);
-    if (stride < 1) throw frames.error("frames stride must be >= 1", "stride");
+    const FrameRange range = frameRange(pivDict.subOrEmptyDict("frames"), options_);
+    const long start = range.start, endOpt = range.end, stride = range.stride;
 
     Summary summary;
     for (const std::string& view : views)
@@ -534,8 +651,8 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
         vs.seconds = since(viewStart);
         vs.validFraction = vs.computed ? validSum / vs.computed : 0.0;
 
-        // The collection lists every pair whose output exists; with several
-        // ranks, wait for the others' pairs first
+        // The collection lists every field in the folder; with several
+        // ranks, wait for the others' pairs of this range first
         for (const auto& [ia, ib] : allPairs)
         {
             collection.emplace_back
@@ -563,12 +680,7 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
                      "piv.pvd lists the pairs present (rerun pivFoam to complete it)");
             }
         }
-        std::vector<std::pair<double, std::string>> present;
-        for (const auto& entry : collection)
-        {
-            if (fs::exists(outDir / entry.second)) present.push_back(entry);
-        }
-        writePvd(outDir / "piv.pvd", present);
+        writePvd(outDir / "piv.pvd", outputCollection(outDir, seq, times, warn));
         summary.views.push_back(vs);
     }
     return summary;

@@ -5,7 +5,8 @@ Description
     constant/cameraProperties), forms the pairs, runs MultiPassPiv on each and
     writes piv/<view>/NNNNNN.vti (NNNNNN = index of the first image) and
     piv/<view>/piv.pvd. A pair whose .vti exists is skipped (resume) unless
-    `overwrite`; every file is written atomically. With several ranks each
+    `overwrite`; every file is written atomically. piv.pvd lists every
+    NNNNNN.vti of the folder, also those outside this run's frame range. With several ranks each
     process takes every ranks-th pair; each then waits for the others' files
     (up to twice its own time + 60 s) and writes the same piv.pvd.
 
@@ -38,6 +39,7 @@ Usage
 #include "caseTree/Progress.hpp"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,7 +56,9 @@ public:
     {
         std::vector<std::string> views;   //!< empty: pivDict `views`, else every view found
         bool overwrite = false;
-        long start = -1, end = -1, stride = 0;  //!< override pivDict frames (-1/0: keep)
+        //- Override pivDict frames (unset: keep); the constructor rejects
+        //  start < 0, end < 0, stride < 1 and start after end, naming the option
+        std::optional<long> start, end, stride;
         std::string pairing;                    //!< override: timeResolved | pairwise
         //- Frame-range split between processes (pivFoam -parallel under mpirun):
         //  this process computes the pairs p with p % ranks == rank

@@ -12,7 +12,8 @@ Description
             files, a multi-page TIFF or a video), viewInfo, times.dat,
             dem/chuteGeometry (flowD43, for windows in [d43])
     Writes  piv/<view>/NNNNNN.vti per pair (NNNNNN = first image) and
-            piv/<view>/piv.pvd. Pairs whose output exists are skipped.
+            piv/<view>/piv.pvd (every .vti of the folder, also those of other
+            ranges). Pairs whose output exists are skipped.
     pivDict quarterRule adapt: the first window is measured on 8 probe pairs
     and enlarged to 4x the largest displacement (paper section 2.4).
     Threads: OMP_NUM_THREADS over the windows; with -parallel under mpirun the
@@ -37,9 +38,9 @@ int main(int argc, char** argv)
 {
     ArgSpec spec("pivFoam", "Multi-pass window-deformation PIV of the image sequences of a case.");
     spec.addOption("view", "NAME", "process only this view (default: pivDict views, else all)");
-    spec.addOption("start", "N", "first image of the range (position in the sequence)");
-    spec.addOption("end", "N", "last image of the range (inclusive)");
-    spec.addOption("stride", "N", "use every N-th pair");
+    spec.addOption("start", "N", "first image of the range (position in the sequence, >= 0)");
+    spec.addOption("end", "N", "last image of the range (inclusive, not before -start)");
+    spec.addOption("stride", "N", "use every N-th pair (N >= 1)");
     spec.addOption("pairing", "MODE", "timeResolved (i, i+1) or pairwise (1-2, 3-4)");
     spec.addBoolOption("overwrite", "recompute pairs whose output exists");
     spec.allowParallel();

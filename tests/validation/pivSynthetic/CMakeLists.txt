@@ -61,6 +61,12 @@ rm -rf '${rangeDir}/piv' && '$<TARGET_FILE:pivFoam>' -case '${rangeDir}' -stride
 ls '${rangeDir}/piv/SV1' | tr '\\n' ' ' | grep -q '^000000.vti 000002.vti piv.pvd'")
 set_tests_properties(pivSynthetic.range PROPERTIES LABELS "${labels}" TIMEOUT 60)
 
+# issue 17: a run over part of the range keeps every field of the folder in piv.pvd; a start
+# after the end or a stride below 1 is an error naming the option (or pivDict line) and changes nothing
+add_test(NAME pivSynthetic.partialRange
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/partialRange.sh $<TARGET_FILE:makePivCase> $<TARGET_FILE:pivFoam> ${root}/partialRange)
+set_tests_properties(pivSynthetic.partialRange PROPERTIES LABELS "${labels}" TIMEOUT 120)
+
 # warnings of paper section 2.4: first window below 4 d43, and below 4x the largest displacement
 add_test(NAME pivSynthetic.warnD43
   COMMAND sh -c "rm -rf '${root}/warnD43' && cp -r '${root}/uniform' '${root}/warnD43' && rm -rf '${root}/warnD43/piv' && \

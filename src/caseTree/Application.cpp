@@ -1,6 +1,7 @@
 #include "caseTree/Application.hpp"
 
 #include "caseDict/Error.hpp"
+#include "caseTree/CaseTree.hpp"
 
 #include <atomic>
 #include <cstdio>
@@ -82,6 +83,15 @@ int runApplication(const ArgSpec& spec, int argc, char** argv,
         {
             std::cout << spec.executable() << " (" << versionString() << ")\n";
             return 0;
+        }
+        if (spec.hasCaseOption() && fs::is_directory(args.caseDir()))
+        {
+            // what a killed run of any stage left half written
+            for (const fs::path& p : CaseTree(args.caseDir()).removeStaleTemporaries())
+            {
+                log.info("removed " + p.lexically_normal().string() + ", left by process "
+                         + std::to_string(temporaryWriter(p)->pid) + " that no longer runs");
+            }
         }
         return body(args, log);
     }

@@ -3,7 +3,9 @@ Description
     The top of every executable: parse the command line, answer -help and
     -version, run the body, and turn any gf::Error (or other exception) into
     one message on stderr and exit status 1. This is the one place where
-    granularFoam prints on behalf of its libraries.
+    granularFoam prints on behalf of its libraries. Before the body, the
+    temporaries that killed runs left in the case (-case) are removed and
+    logged (caseTree removeStaleTemporaries).
 
 Usage
     int main(int argc, char** argv)

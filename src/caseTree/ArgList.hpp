@@ -37,6 +37,7 @@ public:
     void noCase() { caseOption_ = false; }
 
     const std::string& executable() const { return executable_; }
+    bool hasCaseOption() const { return caseOption_; }
     std::string usage() const;
 
 private:

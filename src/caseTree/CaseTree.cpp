@@ -1,7 +1,10 @@
 #include "caseTree/CaseTree.hpp"
 
+#include <cctype>
 #include <cerrno>
+#include <csignal>
 #include <cstring>
+#include <regex>
 #include <sstream>
 #include <unistd.h>
 
@@ -41,6 +44,16 @@ bool CaseTree::has(const fs::path& relative) const
     return fs::exists(root_ / relative);
 }
 
+std::vector<fs::path> CaseTree::removeStaleTemporaries() const
+{
+    std::vector<fs::path> removed = gf::removeStaleTemporaries(root_, false);
+    for (const char* folder : {"constant", "system", "dem", "images", "piv", "postProcessing"})
+    {
+        for (fs::path& p : gf::removeStaleTemporaries(root_ / folder)) removed.push_back(std::move(p));
+    }
+    return removed;
+}
+
 Dictionary CaseTree::readDict(const fs::path& relative) const
 {
     const fs::path path = root_ / relative;
@@ -54,13 +67,82 @@ Dictionary CaseTree::readDict(const fs::path& relative) const
 
 // * * * * * * * * * * * * * * * Atomic writes * * * * * * * * * * * * * * * //
 
+std::string shortHostName()
+{
+    char buffer[256] = {};
+    if (::gethostname(buffer, sizeof(buffer) - 1) != 0) return "localhost";
+    // up to the first dot, and only characters that cannot be mistaken for the extension
+    std::string host;
+    for (const char* c = buffer; *c && *c != '.'; ++c)
+    {
+        if (std::isalnum(static_cast<unsigned char>(*c)) || *c == '-') host += *c;
+    }
+    return host.empty() ? "localhost" : host;
+}
+
+bool processAlive(long pid)
+{
+    if (pid <= 0) return false;
+    return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+}
+
 fs::path temporaryPathFor(const fs::path& target)
 {
     // hidden (a leading '.') so that listings of finished outputs skip it, and the extension
-    // kept last so that writers which choose a format by it still work
+    // kept last so that writers which choose a format by it still work; the pid and host tell
+    // a later run whether the writer still runs (removeStaleTemporaries)
+    static const std::string host = shortHostName();
     std::ostringstream name;
-    name << '.' << target.stem().string() << ".tmp." << ::getpid() << target.extension().string();
+    name << '.' << target.stem().string() << ".tmp." << ::getpid() << '@' << host
+         << target.extension().string();
     return target.parent_path() / name.str();
+}
+
+std::optional<TemporaryWriter> temporaryWriter(const fs::path& path)
+{
+    static const std::regex pattern("\\..+\\.tmp\\.([0-9]+)(@([A-Za-z0-9-]+))?(\\.[^.]*)?");
+    const std::string name = path.filename().string();
+    std::smatch m;
+    if (!std::regex_match(name, m, pattern)) return std::nullopt;
+    TemporaryWriter writer;
+    try
+    {
+        writer.pid = std::stol(m[1]);
+    }
+    catch (const std::exception&)
+    {
+        return std::nullopt;
+    }
+    writer.host = m[3];
+    return writer;
+}
+
+std::vector<fs::path> removeStaleTemporaries(const fs::path& dir, bool recursive)
+{
+    std::vector<fs::path> removed;
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) return removed;
+    const std::string host = shortHostName();
+    std::vector<fs::path> stale;
+    for (auto it = fs::recursive_directory_iterator(dir, fs::directory_options::skip_permission_denied, ec);
+         !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+    {
+        std::error_code typeError;
+        const auto writer = temporaryWriter(it->path());
+        // a staging folder goes as a whole
+        if (!recursive || (writer && it->is_directory(typeError))) it.disable_recursion_pending();
+        if (writer && (writer->host.empty() || writer->host == host) && !processAlive(writer->pid))
+        {
+            stale.push_back(it->path());
+        }
+    }
+    for (const fs::path& p : stale)
+    {
+        std::error_code removeError;
+        // another stage starting at the same time may have removed it first
+        if (fs::remove_all(p, removeError) > 0 && !removeError) removed.push_back(p);
+    }
+    return removed;
 }
 
 void commitTemporary(const fs::path& temp, const fs::path& target)

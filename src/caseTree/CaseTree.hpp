@@ -4,7 +4,10 @@ Description
 
     Every stage writes through AtomicFile or atomicWrite*: the data go to a
     temporary name beside the target and are renamed into place on commit, so
-    an output is complete or absent, never half written.
+    an output is complete or absent, never half written. A writer killed
+    before its commit leaves the temporary; removeStaleTemporaries (run by
+    runApplication at the start of every stage) removes those of processes
+    that no longer run.
 
 Usage
     gf::CaseTree tree(args.caseDir());
@@ -18,7 +21,9 @@ Usage
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace gf
 {
@@ -44,6 +49,9 @@ public:
     std::string display(const fs::path& p) const;
 
     bool has(const fs::path& relative) const;
+    //- removeStaleTemporaries over the folders the stages write (constant,
+    //  system, dem, images, piv, postProcessing, and the case folder itself)
+    std::vector<fs::path> removeStaleTemporaries() const;
     //- Read constant/... or system/... ; the error names the path when missing
     Dictionary readDict(const fs::path& relative) const;
 
@@ -76,9 +84,30 @@ private:
 void atomicWriteText(const fs::path& target, const std::string& text);
 void atomicWriteBinary(const fs::path& target, const void* data, std::size_t bytes);
 //- A temporary path beside `target` for writers that take a file name (VTK, OpenCV);
-//  pair with commitTemporary(temp, target).
+//  pair with commitTemporary(temp, target). The name is hidden and names the
+//  writer: `.<stem>.tmp.<pid>@<host><extension>` (.000037.tmp.4711@node1.vti).
 fs::path temporaryPathFor(const fs::path& target);
 void commitTemporary(const fs::path& temp, const fs::path& target);
+
+//- The writer of a temporary file named by temporaryPathFor (host empty for
+//  names written before the host was part of them)
+struct TemporaryWriter
+{
+    long pid = 0;
+    std::string host;
+};
+std::optional<TemporaryWriter> temporaryWriter(const fs::path& path);
+
+//- This host's short name as temporary names carry it
+std::string shortHostName();
+//- Whether process `pid` runs on this host
+bool processAlive(long pid);
+
+//- Remove the temporaries (files or staging folders) in `dir` (and below it
+//  when `recursive`) left by a writer that was killed: written on this host
+//  (or with no host in the name) by a process that no longer runs. Returns
+//  what was removed; a missing `dir` is nothing to do.
+std::vector<fs::path> removeStaleTemporaries(const fs::path& dir, bool recursive = true);
 
 std::string readTextFile(const fs::path& path);
 

@@ -44,6 +44,9 @@ Usage
 #include <thread>
 #include <vector>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 namespace fs = std::filesystem;
 using namespace gf::test;
 
@@ -137,7 +140,82 @@ TEST(AtomicWrite, TemporaryNameIsHiddenAndKeepsTheExtensionBesideTheTarget)
     EXPECT_EQ(temp.extension(), ".vti");
     EXPECT_NE(temp, target);
     // hidden, so that listings of finished outputs by extension skip it
-    EXPECT_TEXT(temp.filename().string(), MatchesRegex("\\.000001\\.tmp\\.[0-9]+\\.vti"));
+    EXPECT_TEXT(temp.filename().string(), MatchesRegex("\\.000001\\.tmp\\.[0-9]+@[A-Za-z0-9-]+\\.vti"));
+    const auto writer = gf::temporaryWriter(temp);
+    ASSERT_TRUE(writer.has_value());
+    EXPECT_EQ(writer->pid, static_cast<long>(::getpid()));
+    EXPECT_EQ(writer->host, gf::shortHostName());
+}
+
+TEST(AtomicWrite, TemporaryWriterOfNamesOldAndNew)
+{
+    const auto staging = gf::temporaryWriter(".SV1.tmp.4711@node-1");
+    ASSERT_TRUE(staging.has_value());
+    EXPECT_EQ(staging->pid, 4711);
+    EXPECT_EQ(staging->host, "node-1");
+    const auto old = gf::temporaryWriter("piv/SV1/.000037.tmp.815.vti");   // no host: before issue 17
+    ASSERT_TRUE(old.has_value());
+    EXPECT_EQ(old->pid, 815);
+    EXPECT_EQ(old->host, "");
+    for (const char* name : {"000037.vti", ".000037.vti", "000037.tmp.815.vti", ".a.tmp.x.vti", "piv.pvd"})
+    {
+        EXPECT_FALSE(gf::temporaryWriter(name).has_value()) << name;
+    }
+}
+
+//- The pid of a process that has ended (a child that exited and was reaped)
+static long deadPid()
+{
+    const pid_t child = ::fork();
+    if (child == 0) ::_exit(0);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    return static_cast<long>(child);
+}
+
+TEST(AtomicWrite, StaleTemporariesOfEndedProcessesAreRemoved)
+{
+    const fs::path dir = testDir();
+    const long dead = deadPid();
+    ASSERT_FALSE(gf::processAlive(dead));
+    ASSERT_TRUE(gf::processAlive(::getpid()));
+    const std::string host = gf::shortHostName();
+    const std::string me = std::to_string(::getpid());
+    const std::string gone = std::to_string(dead);
+    const fs::path piv = dir / "piv" / "SV1";
+    writeFile(piv / "000036.vti", "complete");
+    writeFile(piv / (".000037.tmp." + gone + "@" + host + ".vti"), "half");   // killed writer
+    writeFile(piv / (".000038.tmp." + gone + ".vti"), "half");                // killed, old name
+    writeFile(piv / (".000039.tmp." + me + "@" + host + ".vti"), "being written");
+    writeFile(piv / (".000040.tmp." + gone + "@otherHost.vti"), "another host's writer");
+    writeFile(dir / "images" / (".SV2.tmp." + gone + "@" + host) / "img_000001.png", "staging");
+
+    std::vector<std::string> removed;
+    for (const fs::path& p : gf::removeStaleTemporaries(dir)) removed.push_back(p.filename().string());
+    std::sort(removed.begin(), removed.end());
+    EXPECT_EQ(removed, (std::vector<std::string>{
+        ".000037.tmp." + gone + "@" + host + ".vti", ".000038.tmp." + gone + ".vti",
+        ".SV2.tmp." + gone + "@" + host}));
+    EXPECT_EQ(filesIn(piv), (std::vector<std::string>{
+        ".000039.tmp." + me + "@" + host + ".vti", ".000040.tmp." + gone + "@otherHost.vti", "000036.vti"}));
+    EXPECT_TRUE(filesIn(dir / "images").empty());
+    EXPECT_TRUE(gf::removeStaleTemporaries(dir / "absent").empty());
+}
+
+TEST(AtomicWrite, RunApplicationRemovesTheStaleTemporariesOfTheCase)
+{
+    const fs::path dir = testDir();
+    const std::string stale = ".000037.tmp." + std::to_string(deadPid()) + "@" + gf::shortHostName() + ".vti";
+    writeFile(dir / "piv" / "SV1" / stale, "half");
+    writeFile(dir / "piv" / "SV1" / "000036.vti", "complete");
+    gf::ArgSpec spec("pivFoam", "PIV");
+    Argv a{"pivFoam", "-case", dir.string()};
+    testing::internal::CaptureStdout();
+    const int status = gf::runApplication(spec, a.argc(), a.argv(), [](const gf::ArgList&, gf::Log&) { return 0; });
+    const std::string out = testing::internal::GetCapturedStdout();
+    EXPECT_EQ(status, 0);
+    EXPECT_EQ(filesIn(dir / "piv" / "SV1"), std::vector<std::string>{"000036.vti"});
+    EXPECT_TEXT(out, HasSubstr("removed " + (dir / "piv" / "SV1" / stale).string() + ", left by process"));
 }
 
 TEST(AtomicWrite, UncommittedFileLeavesNothingAndTargetUntouched)

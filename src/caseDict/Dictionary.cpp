@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <map>
 #include <sstream>
 
 namespace gf
@@ -415,22 +416,77 @@ double Dictionary::d43() const
     return top().d43_;
 }
 
+std::vector<Error> Dictionary::keywordErrors(const std::vector<std::string>& known) const
+{
+    // The keywords valid here, and for each sub-dictionary the paths below it
+    std::vector<std::string> here;
+    std::map<std::string, std::vector<std::string>> below;
+    for (const std::string& path : known)
+    {
+        const std::size_t slash = path.find('/');
+        const std::string first = path.substr(0, slash);
+        if (std::find(here.begin(), here.end(), first) == here.end()) here.push_back(first);
+        if (slash != std::string::npos) below[first].push_back(path.substr(slash + 1));
+    }
+    // Where a keyword that is valid elsewhere belongs: "deformation/interpolation"
+    auto placesOf = [&known](const std::string& keyword)
+    {
+        std::vector<std::string> places;
+        for (const std::string& path : known)
+        {
+            const std::size_t slash = path.rfind('/');
+            if (slash != std::string::npos && path.compare(slash + 1, std::string::npos, keyword) == 0)
+            {
+                places.push_back(path);
+            }
+        }
+        return places;
+    };
+
+    std::vector<Error> errors;
+    for (const Entry& e : entries_)
+    {
+        if (std::find(here.begin(), here.end(), e.keyword) != here.end())
+        {
+            const auto sub = below.find(e.keyword);
+            if (e.isDict() && sub != below.end())
+            {
+                for (Error& inner : e.dict->keywordErrors(sub->second)) errors.push_back(std::move(inner));
+            }
+            continue;
+        }
+        std::string hint;
+        if (const std::vector<std::string> places = placesOf(e.keyword); !places.empty())
+        {
+            for (const std::string& place : places) hint += (hint.empty() ? "'" : "' or '") + place;
+            hint = " (did you mean " + hint + "'?)";
+        }
+        else if (const std::string nearest = closest(e.keyword, here); !nearest.empty())
+        {
+            hint = " (did you mean '" + nearest + "'?)";
+        }
+        else
+        {
+            hint = " (known: " + sortedList(here) + ")";
+        }
+        Error error("unknown keyword '" + e.keyword + "' in dictionary '" + path() + "'" + hint);
+        error.at(e.file, e.line).inDictionary(path()).forKeyword(e.keyword);
+        errors.push_back(std::move(error));
+    }
+    return errors;
+}
+
 std::vector<std::string> Dictionary::unknownKeywords(const std::vector<std::string>& known) const
 {
     std::vector<std::string> warnings;
-    for (const Entry& e : entries_)
-    {
-        if (std::find(known.begin(), known.end(), e.keyword) != known.end()) continue;
-        const std::string hint = closest(e.keyword, known);
-        warnings.push_back
-        (
-            Error("unknown keyword '" + e.keyword + "' in dictionary '" + path() + "'"
-                  + (hint.empty() ? std::string(" (known: " + sortedList(known) + ")")
-                                  : " (did you mean '" + hint + "'?)"))
-                .at(e.file, e.line).what()
-        );
-    }
+    for (const Error& e : keywordErrors(known)) warnings.push_back(e.what());
     return warnings;
+}
+
+void Dictionary::checkKeywords(const std::vector<std::string>& known) const
+{
+    const std::vector<Error> errors = keywordErrors(known);
+    if (!errors.empty()) throw errors.front();
 }
 
 Error Dictionary::error(const std::string& message, const std::string& key) const

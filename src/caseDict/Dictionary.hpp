@@ -23,6 +23,7 @@ Usage
     const gf::Dictionary& passes = dict.subDict("passes");
     for (const gf::Entry& e : dict.entries()) ...            // file order
     std::vector<std::string> w = dict.unknownKeywords({"a", "b"});  // warnings
+    piv.checkKeywords({"windowSizes", "deformation/interpolation"});  // throws
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -160,9 +161,18 @@ public:
 
     // Checks
 
-        //- Warnings "file: F at line L: unknown keyword 'x' in dictionary 'p'
-        //  (did you mean 'y'?)" for keywords not in `known`
+        //- One error per keyword not in `known`, the slash paths valid from
+        //  here ("windowSizes", "deformation/interpolation"); a sub-dictionary
+        //  with no path below it in `known` is not looked into. Each names
+        //  file, line and keyword and the nearest valid keyword at its level,
+        //  or where a keyword valid elsewhere belongs: "file: F at line L:
+        //  unknown keyword 'x' in dictionary 'p' (did you mean 'y'?)"
+        std::vector<Error> keywordErrors(const std::vector<std::string>& known) const;
+        //- keywordErrors as warning lines
         std::vector<std::string> unknownKeywords(const std::vector<std::string>& known) const;
+        //- Throws the first of keywordErrors (the one rule for dictionaries
+        //  read with checkKeywords: an unknown keyword is an error)
+        void checkKeywords(const std::vector<std::string>& known) const;
 
     // Edit (in memory) and write
 

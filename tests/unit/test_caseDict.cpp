@@ -817,6 +817,42 @@ TEST(DictionaryErrors, UnknownKeywordWarningWithSuggestion)
     EXPECT_TRUE(d.subDict("passes").unknownKeywords({"windowSize", "overlap", "colour"}).empty());
 }
 
+TEST(DictionaryErrors, KeywordErrorsOverSlashPathsNameTheLineAndTheNearestOrTheRightPlace)
+{
+    const gf::Dictionary d = parse
+    (
+        "windowSizes (64 32) [px];\n"
+        "windowSize 64;\n"                                   // a typo
+        "interpolation bicubic;\n"                           // valid only in deformation
+        "deformation { images second; interpolaton spline; }\n"
+        "fooBar 3;\n"
+        "mask { anything 1; }\n"                             // not looked into: no path below mask
+        "validation { normalisedMedian no; }\n"              // a value where a dictionary may be
+    );
+    const std::vector<std::string> known = {
+        "windowSizes", "deformation/interpolation", "deformation/images", "mask",
+        "validation/normalisedMedian/threshold"};
+    const std::vector<gf::Error> errors = d.keywordErrors(known);
+    ASSERT_EQ(errors.size(), 4u);
+    EXPECT_EQ(std::string(errors[0].what()), "file: system/pivDict at line 2: unknown keyword 'windowSize'"
+                                             " in dictionary 'pivDict' (did you mean 'windowSizes'?)");
+    EXPECT_EQ(errors[0].keyword(), "windowSize");
+    EXPECT_EQ(errors[0].line(), 2);
+    EXPECT_EQ(std::string(errors[1].what()), "file: system/pivDict at line 3: unknown keyword 'interpolation'"
+                                             " in dictionary 'pivDict' (did you mean 'deformation/interpolation'?)");
+    EXPECT_EQ(std::string(errors[2].what()), "file: system/pivDict at line 4: unknown keyword 'interpolaton'"
+                                             " in dictionary 'pivDict/deformation' (did you mean 'interpolation'?)");
+    EXPECT_EQ(std::string(errors[3].what()), "file: system/pivDict at line 5: unknown keyword 'fooBar'"
+                                             " in dictionary 'pivDict' (known: deformation, mask, validation,"
+                                             " windowSizes)");
+    EXPECT_GF_ERROR(d.checkKeywords(known), Eq(errors[0].what()));
+    EXPECT_NO_THROW(d.checkKeywords({"windowSizes", "windowSize", "interpolation", "deformation", "fooBar",
+                                     "mask", "validation"}));
+    // the warnings are the same lines
+    EXPECT_EQ(d.unknownKeywords(known).size(), 4u);
+    EXPECT_EQ(d.unknownKeywords(known)[1], errors[1].what());
+}
+
 TEST(DictionaryErrors, LookupChoiceListsValidNamesSorted)
 {
     const gf::Dictionary d = parse("subpixel gaus2x3;\ncorrelator fft;\nother zzzzzzzzzz;\n");

@@ -41,6 +41,15 @@ double pixels(const Dictionary& d, const std::string& key, double pixelSize, dou
 
 } // namespace
 
+std::vector<std::string> ImagePreprocessor::keywords()
+{
+    return {
+        "backgroundSubtraction/enabled", "backgroundSubtraction/frames",
+        "intensityCap/enabled", "intensityCap/n",
+        "clahe/enabled", "clahe/tileSize", "clahe/clipLimit",
+        "highPass/enabled", "highPass/size"};
+}
+
 ImagePreprocessor ImagePreprocessor::read(const Dictionary& pre, double pixelSize, double d43)
 {
     Settings s;

@@ -24,6 +24,9 @@ Usage
 
 #include <opencv2/core.hpp>
 
+#include <string>
+#include <vector>
+
 namespace gf
 {
 
@@ -49,6 +52,8 @@ public:
     explicit ImagePreprocessor(const Settings& s) : settings_(s) {}
 
     static ImagePreprocessor read(const Dictionary& preprocessing, double pixelSize, double d43);
+    //- The keywords of `preprocessing`, as slash paths (Dictionary::checkKeywords)
+    static std::vector<std::string> keywords();
 
     const Settings& settings() const { return settings_; }
     bool any() const

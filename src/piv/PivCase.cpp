@@ -257,6 +257,16 @@ PivCase::PivCase(const CaseTree& tree, const Options& options)
     }
 }
 
+std::vector<std::string> PivCase::pivDictKeywords()
+{
+    std::vector<std::string> keywords = {
+        "views", "d43", "pairing", "quarterRule", "frames/start", "frames/end", "frames/stride"};
+    for (const std::string& k : PivSettings::keywords()) keywords.push_back(k);
+    for (const std::string& k : ImagePreprocessor::keywords()) keywords.push_back("preprocessing/" + k);
+    for (const std::string& k : PivMaskBuilder::keywords()) keywords.push_back("mask/" + k);
+    return keywords;
+}
+
 std::pair<int, int> PivCase::launcherRank()
 {
     const char* pairs[][2] = {
@@ -274,6 +284,7 @@ std::pair<int, int> PivCase::launcherRank()
 PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& warn) const
 {
     const Dictionary pivDict = tree_.readDict("system/pivDict");
+    pivDict.checkKeywords(pivDictKeywords());
     std::optional<Dictionary> cam;
     if (tree_.has("constant/cameraProperties")) cam = tree_.readDict("constant/cameraProperties");
 
@@ -418,6 +429,18 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             lens = LensCalibration::fromDict(cam->subDict("lens"));
             vs.undistorted = true;
         }
+        // a window larger than the images is an error at windowSizes in pivDict
+        auto checkWindowsFit = [&](int width, int height)
+        {
+            try
+            {
+                settings.check(width, height);
+            }
+            catch (const Error& e)
+            {
+                throw PivSettings::located(e, pivDict);
+            }
+        };
         vs.windowSizes = settings.windowSizes;
         vs.pixelSize = g.pixelSize;
         vs.d43 = g.d43;
@@ -501,6 +524,7 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             }
             const int configured = settings.windowSizes[0];
             const int width = probes[0].image[0].width(), height = probes[0].image[0].height();
+            checkWindowsFit(width, height);
             for (int round = 0; round < 8; ++round)
             {
                 const double largest = probeDisplacement(settings, probes, masks);
@@ -572,6 +596,7 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
 
             if (vs.computed == 0)
             {
+                checkWindowsFit(a.width(), a.height());
                 const auto planStart = Clock::now();
                 piv.planTransforms();
                 vs.planSeconds = since(planStart);

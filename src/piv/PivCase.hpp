@@ -92,6 +92,9 @@ public:
 
     PivCase(const CaseTree& tree, const Options& options);
 
+    //- Every keyword of system/pivDict, as slash paths ("deformation/interpolation")
+    static std::vector<std::string> pivDictKeywords();
+
     //- rank and size from the launcher's environment (Open MPI, MPICH/PMI,
     //  MVAPICH, Slurm); (0, 1) when not launched by one
     static std::pair<int, int> launcherRank();

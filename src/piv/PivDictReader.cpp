@@ -17,12 +17,13 @@ Description
         }
         mask { maskedFraction 0.5; ... }
 
-    Window sizes in [d43] are converted with d43 and the pixel size, then
-    rounded to the nearest even number of pixels.
+    Window sizes in [px] must be even; in [d43] they are converted with d43
+    and the pixel size, then rounded to the nearest even number of pixels.
 \*---------------------------------------------------------------------------*/
 #include "piv/PivSettings.hpp"
 
 #include "caseDict/Dictionary.hpp"
+#include "caseTree/Format.hpp"
 
 #include <cmath>
 
@@ -48,6 +49,16 @@ std::string unitOf(const Entry& e)
 
 } // namespace
 
+std::vector<std::string> PivSettings::keywords()
+{
+    return {
+        "windowSizes", "overlap", "correlation", "subPixel", "disableAutocorrelation",
+        "deformation/interpolation", "deformation/images",
+        "validation/normalisedMedian/enabled", "validation/normalisedMedian/threshold",
+        "validation/normalisedMedian/epsilon", "validation/normalisedMedian/neighbourhood",
+        "validation/stdThreshold", "validation/peakRatioThreshold", "mask/maskedFraction"};
+}
+
 PivSettings PivSettings::read(const Dictionary& dict, double pixelSize, double d43)
 {
     PivSettings s;
@@ -62,6 +73,17 @@ PivSettings PivSettings::read(const Dictionary& dict, double pixelSize, double d
     if (unit.dimension == Unit::parse("px").dimension)
     {
         pixels = dict.lookup<std::vector<double>>("windowSizes", "px");
+        for (std::size_t p = 0; p < pixels.size(); ++p)
+        {
+            if (pixels[p] != 2.0 * std::round(0.5 * pixels[p]))
+            {
+                throw dict.error
+                (
+                    "keyword 'windowSizes': the window of pass " + std::to_string(p + 1) + ", "
+                  + formatNumber(pixels[p], 6) + " px, is not an even number of pixels", "windowSizes"
+                );
+            }
+        }
     }
     else
     {
@@ -137,7 +159,7 @@ PivSettings PivSettings::read(const Dictionary& dict, double pixelSize, double d
     }
     catch (const Error& e)
     {
-        throw dict.error(e.message(), "windowSizes");
+        throw located(e, dict);
     }
     return s;
 }

@@ -29,6 +29,11 @@ PivMaskBuilder::PivMaskBuilder(const Settings& s)
     }
 }
 
+std::vector<std::string> PivMaskBuilder::keywords()
+{
+    return {"static", "dynamic/enabled", "dynamic/threshold", "dynamic/kernel"};
+}
+
 PivMaskBuilder PivMaskBuilder::read
 (
     const Dictionary& mask, const std::filesystem::path& caseDir, double pixelSize, double d43

@@ -22,6 +22,8 @@ Usage
 #include <opencv2/core.hpp>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace gf
 {
@@ -46,6 +48,8 @@ public:
     (
         const Dictionary& mask, const std::filesystem::path& caseDir, double pixelSize, double d43
     );
+    //- The keywords of `mask` read here, as slash paths (Dictionary::checkKeywords)
+    static std::vector<std::string> keywords();
 
     bool any() const { return !staticMask_.empty() || settings_.dynamic; }
     const Settings& settings() const { return settings_; }

@@ -4,7 +4,9 @@ Description
 \*---------------------------------------------------------------------------*/
 #include "piv/PivSettings.hpp"
 
+#include "caseDict/Dictionary.hpp"
 #include "caseDict/Error.hpp"
+#include "caseTree/Format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,21 +17,22 @@ namespace gf
 
 void PivSettings::check() const
 {
-    if (windowSizes.empty()) throw Error("the pass list (windowSizes) is empty");
+    if (windowSizes.empty()) throw Error("the pass list (windowSizes) is empty").forKeyword("windowSizes");
     if (static_cast<int>(windowSizes.size()) > maxPasses)
     {
         throw Error
         (
             std::to_string(windowSizes.size()) + " passes given; at most "
           + std::to_string(maxPasses) + " are allowed"
-        );
+        ).forKeyword("windowSizes");
     }
     for (std::size_t p = 0; p < windowSizes.size(); ++p)
     {
         const int w = windowSizes[p];
         if (w < 4 || w % 2 != 0)
         {
-            throw Error("window size " + std::to_string(w) + " px must be even and at least 4 px");
+            throw Error("window size " + std::to_string(w) + " px must be even and at least 4 px")
+                .forKeyword("windowSizes");
         }
         if (p > 0 && w > windowSizes[p - 1])
         {
@@ -38,17 +41,17 @@ void PivSettings::check() const
                 "the pass list grows: pass " + std::to_string(p + 1) + " has window "
               + std::to_string(w) + " px after " + std::to_string(windowSizes[p - 1])
               + " px; windows must not grow from pass to pass"
-            );
+            ).forKeyword("windowSizes");
         }
     }
     if (!(overlap >= 0.0 && overlap < 1.0))
     {
-        throw Error("overlap " + std::to_string(overlap) + " is outside [0, 1)");
+        throw Error("overlap " + formatNumber(overlap, 6) + " is outside [0, 1)").forKeyword("overlap");
     }
     if (medianNeighbourhood != 3 && medianNeighbourhood != 5)
     {
-        throw Error("median neighbourhood " + std::to_string(medianNeighbourhood)
-                  + " is not one of 3, 5");
+        throw Error("median neighbourhood " + std::to_string(medianNeighbourhood) + " is not one of 3, 5")
+            .forKeyword("validation/normalisedMedian/neighbourhood");
     }
 }
 
@@ -63,9 +66,21 @@ void PivSettings::check(int width, int height) const
             (
                 "window size " + std::to_string(w) + " px is larger than the image ("
               + std::to_string(width) + "x" + std::to_string(height) + " px)"
-            );
+            ).forKeyword("windowSizes");
         }
     }
+}
+
+Error PivSettings::located(const Error& e, const Dictionary& pivDict)
+{
+    const Entry* entry = e.keyword().empty() ? nullptr : pivDict.findPath(e.keyword());
+    const std::string slash = e.keyword().rfind('/') == std::string::npos
+        ? std::string() : e.keyword().substr(0, e.keyword().rfind('/'));
+    Error out(entry ? "keyword '" + entry->keyword + "': " + e.message() : e.message());
+    out.at(entry ? entry->file : pivDict.file(), entry ? entry->line : 0)
+       .inDictionary(pivDict.path() + (slash.empty() ? "" : "/" + slash));
+    if (!e.keyword().empty()) out.forKeyword(entry ? entry->keyword : e.keyword());
+    return out;
 }
 
 int PivSettings::evenAtLeast(double px)

@@ -32,12 +32,14 @@ Usage
 #include "piv/ImageDeformer.hpp"
 #include "piv/SubPixelFit.hpp"
 
+#include <string>
 #include <vector>
 
 namespace gf
 {
 
 class Dictionary;
+class Error;
 
 struct PivSettings
 {
@@ -60,9 +62,14 @@ struct PivSettings
     double maskedFractionLimit = 0.5;
 
     //- Throws gf::Error for an empty, too long or growing pass list, odd or
-    //  too small windows, or a window larger than the image
+    //  too small windows, or a window larger than the image; the error's
+    //  keyword is the pivDict path of the offending setting ("overlap")
     void check(int width, int height) const;
     void check() const;
+
+    //- An error of check() placed at its keyword's file and line in pivDict
+    //  (the file alone for a setting left at its default)
+    static Error located(const Error& e, const Dictionary& pivDict);
 
     //- quarterRule adapt (paper §2.4): the first window becomes at least
     //  `first` px; each pass before the last two then at least half of the
@@ -76,6 +83,9 @@ struct PivSettings
 
     //- From a pivDict; window sizes in [px] or [d43] (needs d43 and pixelSize)
     static PivSettings read(const Dictionary& pivDict, double pixelSize, double d43);
+
+    //- The pivDict keywords read, as slash paths (Dictionary::checkKeywords)
+    static std::vector<std::string> keywords();
 };
 
 } // namespace gf

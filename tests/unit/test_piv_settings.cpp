@@ -5,6 +5,7 @@ Description
     image, dynamic intensity threshold).
 \*---------------------------------------------------------------------------*/
 #include "piv/ImagePreprocessor.hpp"
+#include "piv/PivCase.hpp"
 #include "piv/PivMaskBuilder.hpp"
 #include "piv/PivSettings.hpp"
 #include "caseDict/Dictionary.hpp"
@@ -111,6 +112,86 @@ TEST(PivSettingsRead, ErrorsNameTheDictionary)
                         "at most 4");
     expectErrorMatching([] { PivSettings::read(parse("windowSizes (32) [px]; subPixel parabola;"), 4e-5, 0.0); },
                         "centroid.*gauss2D.*gauss2x3");
+}
+
+// issue 17: each settings error at its own keyword and line, numbers printed compactly
+TEST(PivSettingsRead, EachErrorNamesItsOwnKeywordAndLine)
+{
+    expectErrorMatching([] { PivSettings::read(parse("windowSizes (64 32) [px];\noverlap 1e308;"), 4e-5, 0.0); },
+                        "^file: system/pivDict at line 3: keyword 'overlap': overlap 1e\\+308 is outside \\[0, 1\\)$");
+    expectErrorMatching([] { PivSettings::read(parse("windowSizes (64 32) [px];\n\noverlap -0.25;"), 4e-5, 0.0); },
+                        "^file: system/pivDict at line 4: keyword 'overlap': overlap -0.25 is outside");
+    expectErrorMatching([] { PivSettings::read(parse("windowSizes (64 32) [px];\nvalidation\n{\n"
+                                                     "normalisedMedian { neighbourhood 4; }\n}"), 4e-5, 0.0); },
+                        "^file: system/pivDict at line 5: keyword 'neighbourhood': median neighbourhood 4 is not"
+                        " one of 3, 5");
+    expectErrorMatching([] { PivSettings::read(parse("overlap 0.5;\nwindowSizes (32 64) [px];"), 4e-5, 0.0); },
+                        "^file: system/pivDict at line 3: keyword 'windowSizes': the pass list grows");
+}
+
+TEST(PivSettingsRead, OddWindowsInPixelsAreAnErrorWhileD43WindowsRoundToEven)
+{
+    expectErrorMatching([] { PivSettings::read(parse("overlap 0.5;\nwindowSizes (64 33 16) [px];"), 4e-5, 0.0); },
+                        "^file: system/pivDict at line 3: keyword 'windowSizes': the window of pass 2, 33 px,"
+                        " is not an even number of pixels$");
+    expectErrorMatching([] { PivSettings::read(parse("windowSizes (64 32.5) [px];"), 4e-5, 0.0); },
+                        "pass 2, 32.5 px, is not an even");
+    // 2 d43 of 0.875 mm at 0.04 mm/px = 43.75 px -> 44 (documented rounding)
+    const PivSettings d43 = PivSettings::read(parse("windowSizes (2 1) [d43];"), 4e-5, 0.875e-3);
+    EXPECT_EQ(d43.windowSizes, (std::vector<int>{44, 22}));
+}
+
+TEST(PivSettings, WindowLargerThanTheImageIsLocatedAtWindowSizes)
+{
+    const Dictionary dict = parse("overlap 0.5;\nwindowSizes (128 64) [px];");
+    const PivSettings s = PivSettings::read(dict, 4e-5, 0.0);
+    try
+    {
+        s.check(96, 200);
+        ADD_FAILURE() << "no error";
+    }
+    catch (const Error& e)
+    {
+        EXPECT_EQ(std::string(PivSettings::located(e, dict).what()),
+                  "file: system/pivDict at line 3: keyword 'windowSizes': window size 128 px is larger than"
+                  " the image (96x200 px)");
+    }
+}
+
+// issue 17: unknown and misplaced pivDict keywords are errors; every pivDict of the project passes
+TEST(PivDictKeywords, UnknownAndMisplacedKeywordsAreErrorsWithTheNearestValidOne)
+{
+    const std::vector<std::string> known = PivCase::pivDictKeywords();
+    expectErrorMatching([&] { parse("windowSize (64 32) [px];").checkKeywords(known); },
+                        "^file: system/pivDict at line 2: unknown keyword 'windowSize' in dictionary 'pivDict'"
+                        " \\(did you mean 'windowSizes'\\?\\)$");
+    expectErrorMatching([&] { parse("windowSizes (64 32) [px];\ninterpolation bicubic;").checkKeywords(known); },
+                        "at line 3: unknown keyword 'interpolation' .*did you mean 'deformation/interpolation'");
+    expectErrorMatching([&] { parse("windowSizes (64 32) [px];\nfooBar 3;").checkKeywords(known); },
+                        "at line 3: unknown keyword 'fooBar' in dictionary 'pivDict' \\(known: .*windowSizes");
+    expectErrorMatching([&] { parse("mask { dynamic { treshold 0.1; } }").checkKeywords(known); },
+                        "unknown keyword 'treshold' in dictionary 'pivDict/mask/dynamic' .*'threshold'");
+    EXPECT_NO_THROW(parse("windowSizes (4 2) [d43]; frames { start 0; end -1; stride 2; }\n"
+                          "validation { normalisedMedian no; stdThreshold 0; }\n"
+                          "preprocessing { clahe { tileSize 4 [d43]; } highPass yes; }\n"
+                          "mask { static \"m.png\"; maskedFraction 0.4; }").checkKeywords(known));
+}
+
+TEST(PivDictKeywords, EveryPivDictOfTheProjectIsValid)
+{
+    const std::filesystem::path top = GF_SOURCE_DIR;
+    int checked = 0;
+    for (const char* folder : {"cases", "tests"})
+    {
+        for (const auto& e : std::filesystem::recursive_directory_iterator(top / folder))
+        {
+            if (e.path().filename() != "pivDict") continue;
+            EXPECT_NO_THROW(Dictionary::read(e.path().string()).checkKeywords(PivCase::pivDictKeywords()))
+                << e.path();
+            ++checked;
+        }
+    }
+    EXPECT_GE(checked, 4);
 }
 
 TEST(PivPreprocessing, ClaheHighPassCapAndBackground)

@@ -120,9 +120,21 @@ gf_piv_expect_error(unreadable "echo garbage > images/SV1/img_000002.png" "img_0
 gf_piv_expect_error(sizes "'$<TARGET_FILE:makePivCase>' make other -width 128 -images 2 >/dev/null && cp other/images/SV1/img_000001.png images/SV1/img_000001.png"
   "img_000001.png.*128x192 px in a sequence of 256x192")
 gf_piv_expect_error(windowTooLarge "sed -i 's/(64 32 16)/(512 32 16)/' system/pivDict"
-  "window size 512 px is larger than the image")
+  "pivDict at line [0-9]+: keyword .windowSizes.: window size 512 px is larger than the image")
 gf_piv_expect_error(passesGrow "sed -i 's/(64 32 16)/(32 64 16)/' system/pivDict"
   "pivDict.*pass list grows")
+# issue 17: unknown, misplaced and odd entries are errors naming file, line and keyword (they
+# were ignored or rounded), and each settings error names its own keyword and line
+gf_piv_expect_error(unknownKeyword "sed -i 's/windowSizes/windowSize/' system/pivDict"
+  "pivDict at line [0-9]+: unknown keyword .windowSize. in dictionary .pivDict. [(]did you mean .windowSizes.[?][)]")
+gf_piv_expect_error(misplacedKeyword "echo 'interpolation bicubic;' >> system/pivDict"
+  "pivDict at line [0-9]+: unknown keyword .interpolation. .*did you mean .deformation/interpolation.")
+gf_piv_expect_error(fooBar "echo 'fooBar 3;' >> system/pivDict"
+  "pivDict at line [0-9]+: unknown keyword .fooBar. in dictionary .pivDict. [(]known: ")
+gf_piv_expect_error(oddWindow "sed -i 's/(64 32 16)/(64 33 16)/' system/pivDict"
+  "pivDict at line [0-9]+: keyword .windowSizes.: the window of pass 2, 33 px, is not an even number of pixels")
+gf_piv_expect_error(overlapLine "sed -i 's/^overlap 0.5;/overlap 1e308;/' system/pivDict && echo 'subPixel centroid;' >> system/pivDict"
+  "pivDict at line 10: keyword .overlap.: overlap 1e[+]308 is outside [[]0, 1[)]$")
 gf_piv_expect_error(windowUnits "sed -i 's/(64 32 16) \\[px\\]/(4 2 1) [d43]/' system/pivDict"
   "need d43")
 

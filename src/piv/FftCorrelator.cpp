@@ -30,6 +30,14 @@ namespace gf
 namespace
 {
 
+// Plans chosen by FFTW's heuristics, not by timing: FFTW_MEASURE times
+// candidate algorithms, and on a loaded machine picks different ones from run
+// to run (7 of 8 processes planned 176/88/44/22/10 differently here), whose
+// round-off differs, so two runs on the same images gave different vectors
+// (issue 17). The estimated plans cost no planning time; the chain's cost
+// with them is measured in docs/pivFoam.md.
+constexpr unsigned planFlags = FFTW_ESTIMATE;
+
 std::mutex& plannerMutex()
 {
     static std::mutex m;
@@ -69,8 +77,8 @@ struct Workspace
         {
             throw Error("FFTW could not allocate a " + std::to_string(P) + "^2 workspace");
         }
-        forward = fftwf_plan_dft_r2c_2d(P, P, real, specA, FFTW_MEASURE);
-        inverse = fftwf_plan_dft_c2r_2d(P, P, specA, real, FFTW_MEASURE);
+        forward = fftwf_plan_dft_r2c_2d(P, P, real, specA, planFlags);
+        inverse = fftwf_plan_dft_c2r_2d(P, P, specA, real, planFlags);
         if (!forward || !inverse)
         {
             throw Error("FFTW could not plan a " + std::to_string(P) + "^2 transform");
@@ -94,7 +102,7 @@ struct Workspace
         const int onembed[2] = {P, nc};
         forwardInPlace = fftwf_plan_many_dft_r2c
         (
-            2, n, 1, scratch, inembed, 1, 0, specA, onembed, 1, 0, FFTW_MEASURE
+            2, n, 1, scratch, inembed, 1, 0, specA, onembed, 1, 0, planFlags
         );
         fftwf_free(scratch);
         return forwardInPlace;
@@ -111,8 +119,8 @@ struct Workspace
             if (!*b) throw Error("FFTW could not allocate a " + std::to_string(P) + "^2 workspace");
         }
         mirrored.assign(4 * static_cast<std::size_t>(P), 0.0f);
-        complexForward = fftwf_plan_dft_2d(P, P, packed, spec0, FFTW_FORWARD, FFTW_MEASURE);
-        complexInverse = fftwf_plan_dft_2d(P, P, product, planes, FFTW_BACKWARD, FFTW_MEASURE);
+        complexForward = fftwf_plan_dft_2d(P, P, packed, spec0, FFTW_FORWARD, planFlags);
+        complexInverse = fftwf_plan_dft_2d(P, P, product, planes, FFTW_BACKWARD, planFlags);
         if (!complexForward || !complexInverse)
         {
             throw Error("FFTW could not plan a " + std::to_string(P) + "^2 complex transform");

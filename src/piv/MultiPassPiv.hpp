@@ -57,9 +57,9 @@ public:
     //- Validation + replacement as done between passes and at the end
     void validate(VectorField& field) const;
 
-    //- Make the FFTW plans of every pass on every OpenMP thread now (FFTW_MEASURE
-    //  times candidate transforms: a fraction of a second, once per run), so that
-    //  process() only executes them
+    //- Make the FFTW plans of every pass on every OpenMP thread now (FFTW_ESTIMATE:
+    //  milliseconds, and the same plans every run), so that process() only
+    //  executes them
     void planTransforms() const;
 
     //- The validated field of every pass of the last process() call

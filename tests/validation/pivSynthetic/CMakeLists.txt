@@ -75,6 +75,11 @@ add_test(NAME pivSynthetic.staleTemporary
 set_tests_properties(pivSynthetic.staleTemporary PROPERTIES LABELS "${labels}" TIMEOUT 60
   FIXTURES_REQUIRED pivSynthetic.uniform.output)
 
+# issue 17: the same images give the same bytes twice (FFTW plans that do not depend on timing)
+add_test(NAME pivSynthetic.reproducible
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reproducible.sh $<TARGET_FILE:makePivCase> $<TARGET_FILE:pivFoam> ${root}/reproducible)
+set_tests_properties(pivSynthetic.reproducible PROPERTIES LABELS "${labels}" TIMEOUT 120)
+
 # warnings of paper section 2.4: first window below 4 d43, and below 4x the largest displacement
 add_test(NAME pivSynthetic.warnD43
   COMMAND sh -c "rm -rf '${root}/warnD43' && cp -r '${root}/uniform' '${root}/warnD43' && rm -rf '${root}/warnD43/piv' && \

@@ -5,6 +5,7 @@ Description
 #include "piv/PivCase.hpp"
 
 #include "caseDict/Dictionary.hpp"
+#include "caseTree/Format.hpp"
 #include "caseTree/VtkWriter.hpp"
 #include "imaging/ImageSequence.hpp"
 #include "imaging/LensCalibration.hpp"
@@ -164,6 +165,22 @@ FrameRange frameRange(const Dictionary& frames, const PivCase::Options& options)
     return r;
 }
 
+//- validation/minValidFraction: a pair with a smaller share of valid vectors
+//  (flag 0 among all) is counted and warned about
+double validSharePerPair(const Dictionary& validation)
+{
+    const double share = validation.lookupOrDefault<double>("minValidFraction", 0.5);
+    if (!(share >= 0.0 && share <= 1.0))
+    {
+        throw validation.error
+        (
+            "keyword 'minValidFraction' is " + formatNumber(share, 6) + ", outside [0, 1]",
+            "minValidFraction"
+        );
+    }
+    return share;
+}
+
 //- NNNNNN.vti: the index of the pair's first image, -1 for other names
 long vtiIndex(const std::string& name)
 {
@@ -260,7 +277,8 @@ PivCase::PivCase(const CaseTree& tree, const Options& options)
 std::vector<std::string> PivCase::pivDictKeywords()
 {
     std::vector<std::string> keywords = {
-        "views", "d43", "pairing", "quarterRule", "frames/start", "frames/end", "frames/stride"};
+        "views", "d43", "pairing", "quarterRule", "frames/start", "frames/end", "frames/stride",
+        "validation/minValidFraction"};
     for (const std::string& k : PivSettings::keywords()) keywords.push_back(k);
     for (const std::string& k : ImagePreprocessor::keywords()) keywords.push_back("preprocessing/" + k);
     for (const std::string& k : PivMaskBuilder::keywords()) keywords.push_back("mask/" + k);
@@ -341,6 +359,7 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
         throw Error("unknown pairing '" + pairing + "'; valid: pairwise timeResolved");
     }
     const FrameRange range = frameRange(pivDict.subOrEmptyDict("frames"), options_);
+    const double minValidFraction = validSharePerPair(pivDict.subOrEmptyDict("validation"));
     const long start = range.start, endOpt = range.end, stride = range.stride;
 
     Summary summary;
@@ -554,6 +573,8 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
         PivImage cachedImage;
         bool displacementChecked = false;
         double validSum = 0.0;
+        double lowestValid = 1.0;
+        std::string lowestPair;
         const auto viewStart = Clock::now();
         std::vector<std::pair<double, std::string>> collection;
 
@@ -642,7 +663,14 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
                     if (fl == VectorFlag::valid) ++valid;
                 }
             }
-            validSum += count ? static_cast<double>(valid) / count : 0.0;
+            const double validShare = count ? static_cast<double>(valid) / count : 0.0;
+            validSum += validShare;
+            if (validShare < minValidFraction) ++vs.pairsBelowValid;
+            if (lowestPair.empty() || validShare < lowestValid)
+            {
+                lowestValid = validShare;
+                lowestPair = name;
+            }
             vs.nx = nx;
             vs.nz = nz;
             if (!displacementChecked && valid > 0)
@@ -675,6 +703,19 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
         progress.finish();
         vs.seconds = since(viewStart);
         vs.validFraction = vs.computed ? validSum / vs.computed : 0.0;
+        if (vs.pairsBelowValid > 0)
+        {
+            warn
+            (
+                "view " + view + ": " + std::to_string(vs.pairsBelowValid) + " of "
+              + std::to_string(vs.computed) + " pairs have fewer than "
+              + formatNumber(100.0 * minValidFraction, 3) + " % valid vectors (pivDict validation/"
+                "minValidFraction), " + formatNumber(100.0 * vs.validFraction, 3) + " % on average, "
+              + formatNumber(100.0 * lowestValid, 3) + " % in " + lowestPair
+              + ": blank or unseeded images, windows too small for the displacement, or a mask "
+                "covering the flow?"
+            );
+        }
 
         // The collection lists every field in the folder; with several
         // ranks, wait for the others' pairs of this range first

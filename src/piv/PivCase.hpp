@@ -15,6 +15,10 @@ Description
     images/<view>/viewInfo (pixelSize, origin, frameRate, flowD43) and
     times.dat when present, dem/chuteGeometry (flowD43) for [d43] windows.
 
+    A pair with fewer valid vectors (flag 0, of all) than pivDict
+    validation/minValidFraction (default 0.5) is counted, and a view with
+    such pairs warned about with the shares.
+
     quarterRule (pivDict): `warn` (default) warns when the first window is
     below 4x the largest displacement of the first pair; `adapt` first runs
     the chain on quarterRuleProbes pairs spread over the range and enlarges
@@ -80,6 +84,7 @@ public:
         double pivCpuSeconds = 0.0;             //!< CPU time of the chain (all threads)
         double planSeconds = 0.0;               //!< FFTW planning, once before the first pair
         double validFraction = 0.0;             //!< mean over computed pairs
+        long pairsBelowValid = 0;               //!< computed pairs below validation/minValidFraction
         bool undistorted = false;               //!< frames corrected with cameraProperties lens
     };
 

@@ -60,6 +60,26 @@ PivField PivField::read(const std::filesystem::path& path)
     {
         throw Error("arrays u, w, flag differ in size").at(path.string());
     }
+    // pivFoam writes NaN only with flag 2: a vector flagged valid without a
+    // finite velocity is a damaged field, not one to leave out quietly
+    long damaged = 0;
+    std::size_t first = 0;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        if (std::lround(f.flag[k]) == validFlag && !(std::isfinite(f.u[k]) && std::isfinite(f.w[k])))
+        {
+            if (damaged++ == 0) first = k;
+        }
+    }
+    if (damaged > 0)
+    {
+        throw Error
+        (
+            std::to_string(damaged) + " of " + std::to_string(n) + " vectors are flagged valid (0) "
+            "but have a non-finite u or w, the first at i = " + std::to_string(first % f.nx) + ", j = "
+          + std::to_string(first / f.nx) + ": a damaged field (rerun pivFoam -overwrite on its pair)"
+        ).at(path.string());
+    }
     return f;
 }
 

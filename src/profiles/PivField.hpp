@@ -6,7 +6,9 @@ Description
     vector (0 valid, 1 replaced by interpolation, 2 masked / no data).
 
     Only valid vectors (flag 0, finite u and w) become samples: interpolated
-    and masked vectors are not measurements.
+    and masked vectors are not measurements. read() refuses a field with a
+    vector flagged valid whose u or w is not finite (pivFoam never writes
+    one), naming the file, so that no profile is rebuilt from it.
 
 Usage
     gf::PivField f = gf::PivField::read(path);       // u, w, flag, origin, spacing

@@ -73,6 +73,30 @@ TEST(PivField, readsGridAndFlagsOfAVti)
     EXPECT_NEAR(s[3].x, 2e-3, 1e-12);
 }
 
+// issue 17: a vector flagged valid with a NaN velocity is a damaged field: an error naming the file
+// (profiles were rewritten without it silently); NaN with flag 2 (no data) is as pivFoam writes
+TEST(PivField, nanFlaggedValidIsAnErrorNamingTheFile)
+{
+    const fs::path dir = freshCase("vtiNan");
+    const float nan = std::nanf("");
+    VtiImage noData(2, 2, {0, 0}, {1e-3, 1e-3});
+    noData.addField("u", {1, nan, 3, 4});
+    noData.addField("w", {0, nan, 0, 0});
+    noData.addField("flag", {0, 2, 0, 0});
+    noData.write(dir/"000001.vti");
+    EXPECT_EQ(PivField::read(dir/"000001.vti").validSamples().size(), 3u);
+
+    VtiImage damaged(2, 2, {0, 0}, {1e-3, 1e-3});
+    damaged.addField("u", {1, 2, 3, 4});
+    damaged.addField("w", {0, 0, nan, 0});
+    damaged.addField("flag", {0, 0, 0, 0});
+    damaged.write(dir/"000002.vti");
+    EXPECT_EQ(expectError([&] { PivField::read(dir/"000002.vti"); }),
+              "file: " + (dir/"000002.vti").string() + ": 1 of 4 vectors are flagged valid (0) but have a"
+              " non-finite u or w, the first at i = 0, j = 1: a damaged field (rerun pivFoam -overwrite on"
+              " its pair)");
+}
+
 TEST(PivSeries, timesFromTimesDatAndClearErrors)
 {
     const fs::path dir = freshCase("series");

@@ -80,6 +80,19 @@ add_test(NAME pivSynthetic.reproducible
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reproducible.sh $<TARGET_FILE:makePivCase> $<TARGET_FILE:pivFoam> ${root}/reproducible)
 set_tests_properties(pivSynthetic.reproducible PROPERTIES LABELS "${labels}" TIMEOUT 120)
 
+# issue 17: blank images gave 0 % valid vectors, exit 0 and no word; now a warning with the shares
+# (exit 0), none with minValidFraction 0, and a share outside [0, 1] is an error at its line
+set(blankDir ${root}/blank)
+add_test(NAME pivSynthetic.blankImages
+  COMMAND sh -c "rm -rf '${blankDir}' && '$<TARGET_FILE:makePivCase>' make '${blankDir}' -surface 192 -images 3 >/dev/null && \
+out=$('$<TARGET_FILE:pivFoam>' -case '${blankDir}' 2>&1) && echo \"$out\" && \
+echo \"$out\" | grep -q 'pivFoam: warning: view SV1: 2 of 2 pairs have fewer than 50 % valid vectors (pivDict validation/minValidFraction), 0 % on average, 0 % in 000000.vti' && \
+echo 'validation { minValidFraction 0; }' >> '${blankDir}/system/pivDict' && \
+out=$('$<TARGET_FILE:pivFoam>' -case '${blankDir}' -overwrite 2>&1) && ! echo \"$out\" | grep -q 'valid vectors' && \
+sed -i 's/minValidFraction 0;/minValidFraction 1.5;/' '${blankDir}/system/pivDict' && \
+'${PROJECT_SOURCE_DIR}/tests/cli/expectError.sh' 'pivDict at line [0-9]+: keyword .minValidFraction. is 1.5, outside .0, 1.$' '$<TARGET_FILE:pivFoam>' -case '${blankDir}'")
+set_tests_properties(pivSynthetic.blankImages PROPERTIES LABELS "${labels}" TIMEOUT 60)
+
 # warnings of paper section 2.4: first window below 4 d43, and below 4x the largest displacement
 add_test(NAME pivSynthetic.warnD43
   COMMAND sh -c "rm -rf '${root}/warnD43' && cp -r '${root}/uniform' '${root}/warnD43' && rm -rf '${root}/warnD43/piv' && \

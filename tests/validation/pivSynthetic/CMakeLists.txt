@@ -69,9 +69,8 @@ set_tests_properties(pivSynthetic.partialRange PROPERTIES LABELS "${labels}" TIM
 
 # issue 17: a run killed during a write leaves a hidden temporary; the next run removes it (its
 # process no longer runs) and says so, and keeps a temporary of a process that still runs
-set(staleDir ${root}/staleTemporary)
 add_test(NAME pivSynthetic.staleTemporary
-  COMMAND sh -c "rm -rf '${staleDir}' && cp -r '${root}/uniform' '${staleDir}' && sh -c 'exit 0' & wait; dead=$!; host=$(hostname -s | tr -cd 'A-Za-z0-9-'); echo half > '${staleDir}/piv/SV1/.000037.tmp.'$dead@$host.vti && echo half > '${staleDir}/piv/SV1/.000038.tmp.'$dead.vti && echo live > '${staleDir}/piv/SV1/.000039.tmp.'$$@$host.vti && out=$('$<TARGET_FILE:pivFoam>' -case '${staleDir}') && echo "$out" && echo "$out" | grep -q 'removed .*piv/SV1/.000037.tmp.'$dead@$host'.vti, left by process '$dead' that no longer runs' && [ ! -e '${staleDir}/piv/SV1/.000037.tmp.'$dead@$host.vti ] && [ ! -e '${staleDir}/piv/SV1/.000038.tmp.'$dead.vti ] && [ -e '${staleDir}/piv/SV1/.000039.tmp.'$$@$host.vti ]")
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/staleTemporary.sh $<TARGET_FILE:pivFoam> ${root}/uniform ${root}/staleTemporary)
 set_tests_properties(pivSynthetic.staleTemporary PROPERTIES LABELS "${labels}" TIMEOUT 60
   FIXTURES_REQUIRED pivSynthetic.uniform.output)
 

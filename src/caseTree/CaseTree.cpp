@@ -6,6 +6,9 @@
 #include <cstring>
 #include <regex>
 #include <sstream>
+
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 namespace gf
@@ -215,6 +218,83 @@ void atomicWriteBinary(const fs::path& target, const void* data, std::size_t byt
     AtomicFile file(target, true);
     file.stream().write(static_cast<const char*>(data), static_cast<std::streamsize>(bytes));
     file.commit();
+}
+
+namespace
+{
+
+//- "pid 4711 on host node1" from a lock file's text, "" when it names no holder
+std::string holderOf(const std::string& text)
+{
+    std::istringstream in(text);
+    std::string key, value, pid, host;
+    while (in >> key >> value)
+    {
+        if (key == "pid") pid = value;
+        if (key == "host") host = value;
+    }
+    return pid.empty() ? std::string() : "pid " + pid + " on host " + (host.empty() ? "?" : host);
+}
+
+std::string readDescriptor(int fd)
+{
+    std::string text;
+    char buffer[256];
+    ::lseek(fd, 0, SEEK_SET);
+    for (ssize_t n; (n = ::read(fd, buffer, sizeof(buffer))) > 0;) text.append(buffer, static_cast<std::size_t>(n));
+    return text;
+}
+
+} // namespace
+
+RunLock::RunLock(const fs::path& lockFile)
+:
+    file_(lockFile)
+{
+    fd_ = ::open(file_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0)
+    {
+        throw Error(std::string("cannot open the lock file: ") + std::strerror(errno)).at(file_.string());
+    }
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0)
+    {
+        const int error = errno;
+        const std::string holder = holderOf(readDescriptor(fd_));
+        ::close(fd_);
+        fd_ = -1;
+        if (error == EWOULDBLOCK)
+        {
+            throw Error
+            (
+                "another run holds this case (" + (holder.empty() ? std::string("starting") : holder)
+              + "): wait for it to end, or stop it; a rerun then resumes"
+            ).at(file_.string());
+        }
+        throw Error(std::string("cannot lock: ") + std::strerror(error)).at(file_.string());
+    }
+    // the lock is ours: a holder named in the file has ended without releasing it
+    takenOver_ = holderOf(readDescriptor(fd_));
+    const std::string text = "pid " + std::to_string(::getpid()) + "\nhost " + shortHostName() + "\n";
+    if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, text.data(), text.size(), 0) != static_cast<ssize_t>(text.size()))
+    {
+        const int error = errno;
+        ::close(fd_);
+        fd_ = -1;
+        throw Error(std::string("cannot write the lock file: ") + std::strerror(error)).at(file_.string());
+    }
+}
+
+RunLock::~RunLock()
+{
+    if (fd_ < 0) return;
+    // emptied, not removed: a process that opened the file meanwhile then waits on the same
+    // file instead of locking a new one beside a running holder
+    if (::ftruncate(fd_, 0) != 0)
+    {
+        // released all the same; the next run then reports this pid as taken over
+    }
+    ::flock(fd_, LOCK_UN);
+    ::close(fd_);
 }
 
 std::string readTextFile(const fs::path& path)

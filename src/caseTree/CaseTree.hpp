@@ -111,4 +111,26 @@ std::vector<fs::path> removeStaleTemporaries(const fs::path& dir, bool recursive
 
 std::string readTextFile(const fs::path& path);
 
+//- One run at a time: an exclusive lock (flock) on `lockFile`, which names the
+//  holder ("pid 4711\nhost node1\n") while it runs and is emptied when the
+//  lock is released. A second RunLock on the file throws gf::Error naming the
+//  holder's pid and host. The kernel releases the lock of a killed process;
+//  the pid and host it left in the file are then reported by takenOver().
+class RunLock
+{
+public:
+    explicit RunLock(const fs::path& lockFile);
+    ~RunLock();
+    RunLock(const RunLock&) = delete;
+    RunLock& operator=(const RunLock&) = delete;
+
+    //- "pid 4711 on host node1" when the file named a holder that had ended, else ""
+    const std::string& takenOver() const { return takenOver_; }
+
+private:
+    fs::path file_;
+    int fd_ = -1;
+    std::string takenOver_;
+};
+
 } // namespace gf

@@ -202,6 +202,36 @@ TEST(AtomicWrite, StaleTemporariesOfEndedProcessesAreRemoved)
     EXPECT_TRUE(gf::removeStaleTemporaries(dir / "absent").empty());
 }
 
+TEST(RunLock, ASecondRunIsRefusedNamingTheHolderAndTheLockIsFreeAfterwards)
+{
+    const fs::path dir = testDir();
+    const fs::path file = dir / ".pivFoam.lock";
+    const std::string me = "pid " + std::to_string(::getpid()) + " on host " + gf::shortHostName();
+    {
+        const gf::RunLock first(file);
+        EXPECT_EQ(first.takenOver(), "");
+        EXPECT_EQ(gf::readTextFile(file), "pid " + std::to_string(::getpid()) + "\nhost " + gf::shortHostName() + "\n");
+        EXPECT_GF_ERROR(gf::RunLock second(file),
+                        Eq("file: " + file.string() + ": another run holds this case (" + me
+                           + "): wait for it to end, or stop it; a rerun then resumes"));
+    }
+    // released and emptied: the next run takes it over from nobody
+    EXPECT_EQ(gf::readTextFile(file), "");
+    const gf::RunLock again(file);
+    EXPECT_EQ(again.takenOver(), "");
+}
+
+TEST(RunLock, TheLockOfAKilledRunIsTakenOverNamingIt)
+{
+    const fs::path dir = testDir();
+    const fs::path file = dir / ".pivFoam.lock";
+    const long dead = deadPid();
+    writeFile(file, "pid " + std::to_string(dead) + "\nhost " + gf::shortHostName() + "\n");   // no flock held
+    const gf::RunLock lock(file);
+    EXPECT_EQ(lock.takenOver(), "pid " + std::to_string(dead) + " on host " + gf::shortHostName());
+    EXPECT_EQ(gf::readTextFile(file), "pid " + std::to_string(::getpid()) + "\nhost " + gf::shortHostName() + "\n");
+}
+
 TEST(AtomicWrite, RunApplicationRemovesTheStaleTemporariesOfTheCase)
 {
     const fs::path dir = testDir();

@@ -18,6 +18,8 @@ Description
     and enlarged to 4x the largest displacement (paper section 2.4).
     Threads: OMP_NUM_THREADS over the windows; with -parallel under mpirun the
     ranks split the pairs (no MPI library needed). See docs/pivFoam.md.
+    One run per case at a time: a second pivFoam on the case exits with a
+    message naming the holder's pid and host (<case>/.pivFoam.lock).
 
 Usage
     pivFoam -case cases/chuteFixed38
@@ -66,7 +68,14 @@ int main(int argc, char** argv)
                      + std::to_string(options.rank));
         }
 
-        const PivCase pivCase(CaseTree(args.caseDir()), options);
+        const CaseTree tree(args.caseDir());
+        const PivCase pivCase(tree, options);   // checks the options before the case is locked
+        const RunLock lock(PivCase::lockFile(tree, options.rank));
+        if (!lock.takenOver().empty())
+        {
+            log.warning("took over " + tree.display(PivCase::lockFile(tree, options.rank)) + " from "
+                        + lock.takenOver() + ", which no longer runs (a killed run: this one resumes it)");
+        }
         const PivCase::Summary s = pivCase.run
         (
             log.progressSink(), [&log](const std::string& w) { log.warning(w); }

@@ -79,6 +79,11 @@ add_test(NAME pivSynthetic.reproducible
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reproducible.sh $<TARGET_FILE:makePivCase> $<TARGET_FILE:pivFoam> ${root}/reproducible)
 set_tests_properties(pivSynthetic.reproducible PROPERTIES LABELS "${labels}" TIMEOUT 120)
 
+# issue 17: one run per case at a time (a lock naming pid and host); a killed run's lock is taken over
+add_test(NAME pivSynthetic.concurrentRuns
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/concurrentRuns.sh $<TARGET_FILE:makePivCase> $<TARGET_FILE:pivFoam> ${root}/concurrentRuns)
+set_tests_properties(pivSynthetic.concurrentRuns PROPERTIES LABELS "${labels}" TIMEOUT 180)
+
 # issue 17: blank images gave 0 % valid vectors, exit 0 and no word; now a warning with the shares
 # (exit 0), none with minValidFraction 0, and a share outside [0, 1] is an error at its line
 set(blankDir ${root}/blank)

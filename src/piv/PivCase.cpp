@@ -20,6 +20,8 @@ Description
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <exception>
+#include <functional>
 #include <limits>
 #include <map>
 #include <optional>
@@ -241,6 +243,36 @@ std::vector<std::pair<double, std::string>> outputCollection
     std::sort(collection.begin(), collection.end());
     return collection;
 }
+
+//- Rewrites piv.pvd from the folder when a view stops on an error, so that
+//  the pairs it finished are listed (the normal end writes it after waiting
+//  for the other ranks)
+class CollectionOnError
+{
+public:
+    explicit CollectionOnError(std::function<void()> write)
+    :
+        write_(std::move(write)), exceptions_(std::uncaught_exceptions())
+    {}
+    ~CollectionOnError()
+    {
+        if (std::uncaught_exceptions() <= exceptions_) return;
+        try
+        {
+            write_();
+        }
+        catch (...)
+        {
+            // the error that stopped the run is the one to report
+        }
+    }
+    CollectionOnError(const CollectionOnError&) = delete;
+    CollectionOnError& operator=(const CollectionOnError&) = delete;
+
+private:
+    std::function<void()> write_;
+    int exceptions_;
+};
 
 } // namespace
 
@@ -583,6 +615,10 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
         const auto viewStart = Clock::now();
         std::vector<std::pair<double, std::string>> collection;
 
+        const CollectionOnError listFinishedPairs([&]
+        {
+            writePvd(outDir / "piv.pvd", outputCollection(outDir, seq, times, [](const std::string&) {}));
+        });
         for (const auto& [ia, ib] : pairs)
         {
             const long firstIndex = seq.index(static_cast<std::size_t>(ia));

@@ -41,3 +41,12 @@ expectFailure "pivDict at line [0-9]+: option -start 3 is after frames end 2" -s
 after=$(cd "$dir/piv" && find . -type f | sort | xargs md5sum)
 [ "$before" = "$after" ] || fail "a rejected run changed piv/"
 echo "ok: piv.pvd keeps every field; bad ranges change nothing"
+
+# a run that stops on an error (a truncated image) still lists the pairs it finished
+rm -rf "$dir/piv"
+sed -i '/^frames { start 4; end 2; }$/d' "$dir/system/pivDict"
+head -c 300 "$dir/images/SV1/img_000003.png" > "$dir/truncated.png" && mv "$dir/truncated.png" "$dir/images/SV1/img_000003.png"
+err=$("$pivFoam" -case "$dir" 2>&1 >/dev/null) && fail "a truncated image did not stop pivFoam"
+printf '%s' "$err" | grep -q "img_000003.png" || fail "the error does not name the truncated image: $err"
+[ "$(datasets)" -eq 2 ] || fail "after the error piv.pvd lists $(datasets) fields, not the 2 finished"
+echo "ok: a run stopped by an error lists the 2 pairs it finished"

@@ -5,6 +5,7 @@ Description
 #include "piv/PivCase.hpp"
 
 #include "caseDict/Dictionary.hpp"
+#include "caseTree/Format.hpp"
 #include "caseTree/VtkWriter.hpp"
 #include "imaging/ImageSequence.hpp"
 #include "imaging/LensCalibration.hpp"
@@ -15,10 +16,14 @@ Description
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <exception>
+#include <functional>
 #include <limits>
+#include <map>
 #include <optional>
 #include <cstdlib>
 #include <sstream>
@@ -125,6 +130,150 @@ std::optional<T> cameraValue
     return std::nullopt;
 }
 
+//- The images to pair, as positions in the sequence: the options of the
+//  command line over pivDict frames { start; end; stride; }
+struct FrameRange
+{
+    long start = 0;
+    long end = -1;     //!< inclusive; -1: the last image
+    long stride = 1;
+};
+
+FrameRange frameRange(const Dictionary& frames, const PivCase::Options& options)
+{
+    FrameRange r;
+    r.start = options.start ? *options.start : frames.lookupOrDefault<long>("start", 0);
+    r.end = options.end ? *options.end : frames.lookupOrDefault<long>("end", -1);
+    r.stride = options.stride ? *options.stride : frames.lookupOrDefault<long>("stride", 1);
+    if (!options.start && r.start < 0)
+    {
+        throw frames.error("frames start " + std::to_string(r.start) + " must be 0 or more", "start");
+    }
+    if (!options.end && r.end < -1)
+    {
+        throw frames.error("frames end " + std::to_string(r.end) + " must be -1 (the last) or more", "end");
+    }
+    if (!options.stride && r.stride < 1)
+    {
+        throw frames.error("frames stride " + std::to_string(r.stride) + " must be 1 or more", "stride");
+    }
+    if (r.end >= 0 && r.start > r.end)
+    {
+        const std::string what = (options.start ? "option -start " : "frames start ")
+            + std::to_string(r.start) + " is after " + (options.end ? "option -end " : "frames end ")
+            + std::to_string(r.end) + ": the range would be empty";
+        throw frames.error(what, options.start ? "end" : "start");
+    }
+    return r;
+}
+
+//- validation/minValidFraction: a pair with a smaller share of valid vectors
+//  (flag 0 among all) is counted and warned about
+double validSharePerPair(const Dictionary& validation)
+{
+    const double share = validation.lookupOrDefault<double>("minValidFraction", 0.5);
+    if (!(share >= 0.0 && share <= 1.0))
+    {
+        throw validation.error
+        (
+            "keyword 'minValidFraction' is " + formatNumber(share, 6) + ", outside [0, 1]",
+            "minValidFraction"
+        );
+    }
+    return share;
+}
+
+//- NNNNNN.vti: the index of the pair's first image, -1 for other names
+long vtiIndex(const std::string& name)
+{
+    const std::size_t digits = name.size() >= 4 ? name.size() - 4 : 0;
+    if (digits < 6 || name.compare(digits, 4, ".vti") != 0) return -1;
+    for (std::size_t c = 0; c < digits; ++c)
+    {
+        if (!std::isdigit(static_cast<unsigned char>(name[c]))) return -1;
+    }
+    return std::stol(name.substr(0, digits));
+}
+
+//- The collection of every complete output of a view folder (this run's and
+//  earlier runs' over other frame ranges), by time. The time of a field is
+//  that of its first image in the sequence, else its time in the earlier
+//  piv.pvd; a field with neither is left out with a warning.
+std::vector<std::pair<double, std::string>> outputCollection
+(
+    const fs::path& outDir, const ImageSequence& seq, const std::vector<double>& times,
+    const PivCase::Warn& warn
+)
+{
+    std::map<long, double> timeOfIndex;
+    for (std::size_t p = 0; p < seq.size() && p < times.size(); ++p) timeOfIndex[seq.index(p)] = times[p];
+    std::map<std::string, double> earlier;
+    const fs::path pvd = outDir / "piv.pvd";
+    if (fs::exists(pvd))
+    {
+        try
+        {
+            for (const auto& [time, file] : readPvd(pvd)) earlier[file] = time;
+        }
+        catch (const Error&)
+        {
+            // an unreadable collection is rewritten from the folder
+        }
+    }
+    std::vector<std::pair<double, std::string>> collection;
+    for (const auto& e : fs::directory_iterator(outDir))
+    {
+        const std::string name = e.path().filename().string();
+        const long index = vtiIndex(name);
+        if (index < 0 || !e.is_regular_file()) continue;
+        if (const auto t = timeOfIndex.find(index); t != timeOfIndex.end())
+        {
+            collection.emplace_back(t->second, name);
+        }
+        else if (const auto t = earlier.find(name); t != earlier.end())
+        {
+            collection.emplace_back(t->second, name);
+        }
+        else
+        {
+            warn((outDir / name).lexically_normal().string() + ": image " + std::to_string(index)
+                 + " is not in the sequence and the field is not in piv.pvd: left out of piv.pvd");
+        }
+    }
+    std::sort(collection.begin(), collection.end());
+    return collection;
+}
+
+//- Rewrites piv.pvd from the folder when a view stops on an error, so that
+//  the pairs it finished are listed (the normal end writes it after waiting
+//  for the other ranks)
+class CollectionOnError
+{
+public:
+    explicit CollectionOnError(std::function<void()> write)
+    :
+        write_(std::move(write)), exceptions_(std::uncaught_exceptions())
+    {}
+    ~CollectionOnError()
+    {
+        if (std::uncaught_exceptions() <= exceptions_) return;
+        try
+        {
+            write_();
+        }
+        catch (...)
+        {
+            // the error that stopped the run is the one to report
+        }
+    }
+    CollectionOnError(const CollectionOnError&) = delete;
+    CollectionOnError& operator=(const CollectionOnError&) = delete;
+
+private:
+    std::function<void()> write_;
+    int exceptions_;
+};
+
 } // namespace
 
 PivCase::PivCase(const CaseTree& tree, const Options& options)
@@ -135,6 +284,42 @@ PivCase::PivCase(const CaseTree& tree, const Options& options)
     {
         throw Error("rank " + std::to_string(options_.rank) + " of " + std::to_string(options_.ranks));
     }
+    if (options_.start && *options_.start < 0)
+    {
+        throw Error("option -start " + std::to_string(*options_.start) + " must be 0 or more");
+    }
+    if (options_.end && *options_.end < 0)
+    {
+        throw Error("option -end " + std::to_string(*options_.end) + " must be 0 or more");
+    }
+    if (options_.stride && *options_.stride < 1)
+    {
+        throw Error("option -stride " + std::to_string(*options_.stride) + " must be 1 or more");
+    }
+    if (options_.start && options_.end && *options_.start > *options_.end)
+    {
+        throw Error
+        (
+            "option -start " + std::to_string(*options_.start) + " is after -end "
+          + std::to_string(*options_.end) + ": the range would be empty"
+        );
+    }
+}
+
+std::vector<std::string> PivCase::pivDictKeywords()
+{
+    std::vector<std::string> keywords = {
+        "views", "d43", "pairing", "quarterRule", "frames/start", "frames/end", "frames/stride",
+        "validation/minValidFraction"};
+    for (const std::string& k : PivSettings::keywords()) keywords.push_back(k);
+    for (const std::string& k : ImagePreprocessor::keywords()) keywords.push_back("preprocessing/" + k);
+    for (const std::string& k : PivMaskBuilder::keywords()) keywords.push_back("mask/" + k);
+    return keywords;
+}
+
+fs::path PivCase::lockFile(const CaseTree& tree, int rank)
+{
+    return tree.root() / (rank == 0 ? ".pivFoam.lock" : ".pivFoam.rank" + std::to_string(rank) + ".lock");
 }
 
 std::pair<int, int> PivCase::launcherRank()
@@ -154,6 +339,7 @@ std::pair<int, int> PivCase::launcherRank()
 PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& warn) const
 {
     const Dictionary pivDict = tree_.readDict("system/pivDict");
+    pivDict.checkKeywords(pivDictKeywords());
     std::optional<Dictionary> cam;
     if (tree_.has("constant/cameraProperties")) cam = tree_.readDict("constant/cameraProperties");
 
@@ -209,11 +395,9 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
     {
         throw Error("unknown pairing '" + pairing + "'; valid: pairwise timeResolved");
     }
-    const Dictionary frames = pivDict.subOrEmptyDict("frames");
-    const long start = options_.start >= 0 ? options_.start : frames.lookupOrDefault<long>("start", 0);
-    const long endOpt = options_.end >= 0 ? options_.end : frames.lookupOrDefault<long>("end", -1);
-    const long stride = options_.stride > 0 ? options_.stride : frames.lookupOrDefault<long>("stride", 1);
-    if (stride < 1) throw frames.error("frames stride must be >= 1", "stride");
+    const FrameRange range = frameRange(pivDict.subOrEmptyDict("frames"), options_);
+    const double minValidFraction = validSharePerPair(pivDict.subOrEmptyDict("validation"));
+    const long start = range.start, endOpt = range.end, stride = range.stride;
 
     Summary summary;
     for (const std::string& view : views)
@@ -301,6 +485,18 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             lens = LensCalibration::fromDict(cam->subDict("lens"));
             vs.undistorted = true;
         }
+        // a window larger than the images is an error at windowSizes in pivDict
+        auto checkWindowsFit = [&](int width, int height)
+        {
+            try
+            {
+                settings.check(width, height);
+            }
+            catch (const Error& e)
+            {
+                throw PivSettings::located(e, pivDict);
+            }
+        };
         vs.windowSizes = settings.windowSizes;
         vs.pixelSize = g.pixelSize;
         vs.d43 = g.d43;
@@ -384,6 +580,7 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             }
             const int configured = settings.windowSizes[0];
             const int width = probes[0].image[0].width(), height = probes[0].image[0].height();
+            checkWindowsFit(width, height);
             for (int round = 0; round < 8; ++round)
             {
                 const double largest = probeDisplacement(settings, probes, masks);
@@ -413,9 +610,15 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
         PivImage cachedImage;
         bool displacementChecked = false;
         double validSum = 0.0;
+        double lowestValid = 1.0;
+        std::string lowestPair;
         const auto viewStart = Clock::now();
         std::vector<std::pair<double, std::string>> collection;
 
+        const CollectionOnError listFinishedPairs([&]
+        {
+            writePvd(outDir / "piv.pvd", outputCollection(outDir, seq, times, [](const std::string&) {}));
+        });
         for (const auto& [ia, ib] : pairs)
         {
             const long firstIndex = seq.index(static_cast<std::size_t>(ia));
@@ -455,6 +658,7 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
 
             if (vs.computed == 0)
             {
+                checkWindowsFit(a.width(), a.height());
                 const auto planStart = Clock::now();
                 piv.planTransforms();
                 vs.planSeconds = since(planStart);
@@ -500,7 +704,14 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
                     if (fl == VectorFlag::valid) ++valid;
                 }
             }
-            validSum += count ? static_cast<double>(valid) / count : 0.0;
+            const double validShare = count ? static_cast<double>(valid) / count : 0.0;
+            validSum += validShare;
+            if (validShare < minValidFraction) ++vs.pairsBelowValid;
+            if (lowestPair.empty() || validShare < lowestValid)
+            {
+                lowestValid = validShare;
+                lowestPair = name;
+            }
             vs.nx = nx;
             vs.nz = nz;
             if (!displacementChecked && valid > 0)
@@ -533,9 +744,22 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
         progress.finish();
         vs.seconds = since(viewStart);
         vs.validFraction = vs.computed ? validSum / vs.computed : 0.0;
+        if (vs.pairsBelowValid > 0)
+        {
+            warn
+            (
+                "view " + view + ": " + std::to_string(vs.pairsBelowValid) + " of "
+              + std::to_string(vs.computed) + " pairs have fewer than "
+              + formatNumber(100.0 * minValidFraction, 3) + " % valid vectors (pivDict validation/"
+                "minValidFraction), " + formatNumber(100.0 * vs.validFraction, 3) + " % on average, "
+              + formatNumber(100.0 * lowestValid, 3) + " % in " + lowestPair
+              + ": blank or unseeded images, windows too small for the displacement, or a mask "
+                "covering the flow?"
+            );
+        }
 
-        // The collection lists every pair whose output exists; with several
-        // ranks, wait for the others' pairs first
+        // The collection lists every field in the folder; with several
+        // ranks, wait for the others' pairs of this range first
         for (const auto& [ia, ib] : allPairs)
         {
             collection.emplace_back
@@ -563,12 +787,7 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
                      "piv.pvd lists the pairs present (rerun pivFoam to complete it)");
             }
         }
-        std::vector<std::pair<double, std::string>> present;
-        for (const auto& entry : collection)
-        {
-            if (fs::exists(outDir / entry.second)) present.push_back(entry);
-        }
-        writePvd(outDir / "piv.pvd", present);
+        writePvd(outDir / "piv.pvd", outputCollection(outDir, seq, times, warn));
         summary.views.push_back(vs);
     }
     return summary;

@@ -5,7 +5,9 @@ Description
     constant/cameraProperties), forms the pairs, runs MultiPassPiv on each and
     writes piv/<view>/NNNNNN.vti (NNNNNN = index of the first image) and
     piv/<view>/piv.pvd. A pair whose .vti exists is skipped (resume) unless
-    `overwrite`; every file is written atomically. With several ranks each
+    `overwrite`; every file is written atomically. One run per case at a
+    time: pivFoam holds lockFile() (pid and host of the holder) while it runs. piv.pvd lists every
+    NNNNNN.vti of the folder, also those outside this run's frame range. With several ranks each
     process takes every ranks-th pair; each then waits for the others' files
     (up to twice its own time + 60 s) and writes the same piv.pvd.
 
@@ -13,6 +15,10 @@ Description
     (pixelSize, frameRate, views/<v>/{pixelSize frameRate footage}, lens),
     images/<view>/viewInfo (pixelSize, origin, frameRate, flowD43) and
     times.dat when present, dem/chuteGeometry (flowD43) for [d43] windows.
+
+    A pair with fewer valid vectors (flag 0, of all) than pivDict
+    validation/minValidFraction (default 0.5) is counted, and a view with
+    such pairs warned about with the shares.
 
     quarterRule (pivDict): `warn` (default) warns when the first window is
     below 4x the largest displacement of the first pair; `adapt` first runs
@@ -38,6 +44,7 @@ Usage
 #include "caseTree/Progress.hpp"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,7 +61,9 @@ public:
     {
         std::vector<std::string> views;   //!< empty: pivDict `views`, else every view found
         bool overwrite = false;
-        long start = -1, end = -1, stride = 0;  //!< override pivDict frames (-1/0: keep)
+        //- Override pivDict frames (unset: keep); the constructor rejects
+        //  start < 0, end < 0, stride < 1 and start after end, naming the option
+        std::optional<long> start, end, stride;
         std::string pairing;                    //!< override: timeResolved | pairwise
         //- Frame-range split between processes (pivFoam -parallel under mpirun):
         //  this process computes the pairs p with p % ranks == rank
@@ -76,6 +85,7 @@ public:
         double pivCpuSeconds = 0.0;             //!< CPU time of the chain (all threads)
         double planSeconds = 0.0;               //!< FFTW planning, once before the first pair
         double validFraction = 0.0;             //!< mean over computed pairs
+        long pairsBelowValid = 0;               //!< computed pairs below validation/minValidFraction
         bool undistorted = false;               //!< frames corrected with cameraProperties lens
     };
 
@@ -87,6 +97,13 @@ public:
     using Warn = std::function<void(const std::string&)>;
 
     PivCase(const CaseTree& tree, const Options& options);
+
+    //- Every keyword of system/pivDict, as slash paths ("deformation/interpolation")
+    static std::vector<std::string> pivDictKeywords();
+
+    //- The lock of pivFoam runs on a case (caseTree RunLock): <case>/.pivFoam.lock,
+    //  .pivFoam.rank<r>.lock for the other ranks of a -parallel run
+    static fs::path lockFile(const CaseTree& tree, int rank);
 
     //- rank and size from the launcher's environment (Open MPI, MPICH/PMI,
     //  MVAPICH, Slurm); (0, 1) when not launched by one

@@ -12,11 +12,14 @@ Description
             files, a multi-page TIFF or a video), viewInfo, times.dat,
             dem/chuteGeometry (flowD43, for windows in [d43])
     Writes  piv/<view>/NNNNNN.vti per pair (NNNNNN = first image) and
-            piv/<view>/piv.pvd. Pairs whose output exists are skipped.
+            piv/<view>/piv.pvd (every .vti of the folder, also those of other
+            ranges). Pairs whose output exists are skipped.
     pivDict quarterRule adapt: the first window is measured on 8 probe pairs
     and enlarged to 4x the largest displacement (paper section 2.4).
     Threads: OMP_NUM_THREADS over the windows; with -parallel under mpirun the
     ranks split the pairs (no MPI library needed). See docs/pivFoam.md.
+    One run per case at a time: a second pivFoam on the case exits with a
+    message naming the holder's pid and host (<case>/.pivFoam.lock).
 
 Usage
     pivFoam -case cases/chuteFixed38
@@ -37,9 +40,9 @@ int main(int argc, char** argv)
 {
     ArgSpec spec("pivFoam", "Multi-pass window-deformation PIV of the image sequences of a case.");
     spec.addOption("view", "NAME", "process only this view (default: pivDict views, else all)");
-    spec.addOption("start", "N", "first image of the range (position in the sequence)");
-    spec.addOption("end", "N", "last image of the range (inclusive)");
-    spec.addOption("stride", "N", "use every N-th pair");
+    spec.addOption("start", "N", "first image of the range (position in the sequence, >= 0)");
+    spec.addOption("end", "N", "last image of the range (inclusive, not before -start)");
+    spec.addOption("stride", "N", "use every N-th pair (N >= 1)");
     spec.addOption("pairing", "MODE", "timeResolved (i, i+1) or pairwise (1-2, 3-4)");
     spec.addBoolOption("overwrite", "recompute pairs whose output exists");
     spec.allowParallel();
@@ -65,7 +68,14 @@ int main(int argc, char** argv)
                      + std::to_string(options.rank));
         }
 
-        const PivCase pivCase(CaseTree(args.caseDir()), options);
+        const CaseTree tree(args.caseDir());
+        const PivCase pivCase(tree, options);   // checks the options before the case is locked
+        const RunLock lock(PivCase::lockFile(tree, options.rank));
+        if (!lock.takenOver().empty())
+        {
+            log.warning("took over " + tree.display(PivCase::lockFile(tree, options.rank)) + " from "
+                        + lock.takenOver() + ", which no longer runs (a killed run: this one resumes it)");
+        }
         const PivCase::Summary s = pivCase.run
         (
             log.progressSink(), [&log](const std::string& w) { log.warning(w); }

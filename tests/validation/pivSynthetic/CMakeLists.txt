@@ -61,6 +61,42 @@ rm -rf '${rangeDir}/piv' && '$<TARGET_FILE:pivFoam>' -case '${rangeDir}' -stride
 ls '${rangeDir}/piv/SV1' | tr '\\n' ' ' | grep -q '^000000.vti 000002.vti piv.pvd'")
 set_tests_properties(pivSynthetic.range PROPERTIES LABELS "${labels}" TIMEOUT 60)
 
+# issue 17: a run over part of the range keeps every field of the folder in piv.pvd; a start
+# after the end or a stride below 1 is an error naming the option (or pivDict line) and changes nothing
+add_test(NAME pivSynthetic.partialRange
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/partialRange.sh $<TARGET_FILE:makePivCase> $<TARGET_FILE:pivFoam> ${root}/partialRange)
+set_tests_properties(pivSynthetic.partialRange PROPERTIES LABELS "${labels}" TIMEOUT 120)
+
+# issue 17: a run killed during a write leaves a hidden temporary; the next run removes it (its
+# process no longer runs) and says so, and keeps a temporary of a process that still runs
+add_test(NAME pivSynthetic.staleTemporary
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/staleTemporary.sh $<TARGET_FILE:pivFoam> ${root}/uniform ${root}/staleTemporary)
+set_tests_properties(pivSynthetic.staleTemporary PROPERTIES LABELS "${labels}" TIMEOUT 60
+  FIXTURES_REQUIRED pivSynthetic.uniform.output)
+
+# issue 17: the same images give the same bytes twice (FFTW plans that do not depend on timing)
+add_test(NAME pivSynthetic.reproducible
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reproducible.sh $<TARGET_FILE:makePivCase> $<TARGET_FILE:pivFoam> ${root}/reproducible)
+set_tests_properties(pivSynthetic.reproducible PROPERTIES LABELS "${labels}" TIMEOUT 120)
+
+# issue 17: one run per case at a time (a lock naming pid and host); a killed run's lock is taken over
+add_test(NAME pivSynthetic.concurrentRuns
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/concurrentRuns.sh $<TARGET_FILE:makePivCase> $<TARGET_FILE:pivFoam> ${root}/concurrentRuns)
+set_tests_properties(pivSynthetic.concurrentRuns PROPERTIES LABELS "${labels}" TIMEOUT 180)
+
+# issue 17: blank images gave 0 % valid vectors, exit 0 and no word; now a warning with the shares
+# (exit 0), none with minValidFraction 0, and a share outside [0, 1] is an error at its line
+set(blankDir ${root}/blank)
+add_test(NAME pivSynthetic.blankImages
+  COMMAND sh -c "rm -rf '${blankDir}' && '$<TARGET_FILE:makePivCase>' make '${blankDir}' -surface 192 -images 3 >/dev/null && \
+out=$('$<TARGET_FILE:pivFoam>' -case '${blankDir}' 2>&1) && echo \"$out\" && \
+echo \"$out\" | grep -q 'pivFoam: warning: view SV1: 2 of 2 pairs have fewer than 50 % valid vectors (pivDict validation/minValidFraction), 0 % on average, 0 % in 000000.vti' && \
+echo 'validation { minValidFraction 0; }' >> '${blankDir}/system/pivDict' && \
+out=$('$<TARGET_FILE:pivFoam>' -case '${blankDir}' -overwrite 2>&1) && ! echo \"$out\" | grep -q 'valid vectors' && \
+sed -i 's/minValidFraction 0;/minValidFraction 1.5;/' '${blankDir}/system/pivDict' && \
+'${PROJECT_SOURCE_DIR}/tests/cli/expectError.sh' 'pivDict at line [0-9]+: keyword .minValidFraction. is 1.5, outside .0, 1.$' '$<TARGET_FILE:pivFoam>' -case '${blankDir}'")
+set_tests_properties(pivSynthetic.blankImages PROPERTIES LABELS "${labels}" TIMEOUT 60)
+
 # warnings of paper section 2.4: first window below 4 d43, and below 4x the largest displacement
 add_test(NAME pivSynthetic.warnD43
   COMMAND sh -c "rm -rf '${root}/warnD43' && cp -r '${root}/uniform' '${root}/warnD43' && rm -rf '${root}/warnD43/piv' && \
@@ -106,9 +142,21 @@ gf_piv_expect_error(unreadable "echo garbage > images/SV1/img_000002.png" "img_0
 gf_piv_expect_error(sizes "'$<TARGET_FILE:makePivCase>' make other -width 128 -images 2 >/dev/null && cp other/images/SV1/img_000001.png images/SV1/img_000001.png"
   "img_000001.png.*128x192 px in a sequence of 256x192")
 gf_piv_expect_error(windowTooLarge "sed -i 's/(64 32 16)/(512 32 16)/' system/pivDict"
-  "window size 512 px is larger than the image")
+  "pivDict at line [0-9]+: keyword .windowSizes.: window size 512 px is larger than the image")
 gf_piv_expect_error(passesGrow "sed -i 's/(64 32 16)/(32 64 16)/' system/pivDict"
   "pivDict.*pass list grows")
+# issue 17: unknown, misplaced and odd entries are errors naming file, line and keyword (they
+# were ignored or rounded), and each settings error names its own keyword and line
+gf_piv_expect_error(unknownKeyword "sed -i 's/windowSizes/windowSize/' system/pivDict"
+  "pivDict at line [0-9]+: unknown keyword .windowSize. in dictionary .pivDict. [(]did you mean .windowSizes.[?][)]")
+gf_piv_expect_error(misplacedKeyword "echo 'interpolation bicubic;' >> system/pivDict"
+  "pivDict at line [0-9]+: unknown keyword .interpolation. .*did you mean .deformation/interpolation.")
+gf_piv_expect_error(fooBar "echo 'fooBar 3;' >> system/pivDict"
+  "pivDict at line [0-9]+: unknown keyword .fooBar. in dictionary .pivDict. [(]known: ")
+gf_piv_expect_error(oddWindow "sed -i 's/(64 32 16)/(64 33 16)/' system/pivDict"
+  "pivDict at line [0-9]+: keyword .windowSizes.: the window of pass 2, 33 px, is not an even number of pixels")
+gf_piv_expect_error(overlapLine "sed -i 's/^overlap 0.5;/overlap 1e308;/' system/pivDict && echo 'subPixel centroid;' >> system/pivDict"
+  "pivDict at line 10: keyword .overlap.: overlap 1e[+]308 is outside [[]0, 1[)]$")
 gf_piv_expect_error(windowUnits "sed -i 's/(64 32 16) \\[px\\]/(4 2 1) [d43]/' system/pivDict"
   "need d43")
 

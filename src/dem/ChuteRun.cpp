@@ -96,10 +96,13 @@ RunState readState(const fs::path& path)
 
 struct ChuteRun::Impl
 {
-    Impl(CaseTree t, RunMessages m) : tree(std::move(t)), msg(std::move(m)) {}
+    Impl(CaseTree t, RunMessages m) : tree(std::move(t)), msg(std::move(m)), root(fs::absolute(tree.root())) {}
 
     CaseTree tree;
     RunMessages msg;
+    //- The case folder, absolute: execute() changes into it, so a relative -case no
+    //  longer names it from there (restarts were looked for in <case>/<case>/dem/restart)
+    fs::path root;
     std::optional<Material> material;
     std::optional<ChuteGeometry> chute;
     std::optional<DemControls> controls;
@@ -111,7 +114,7 @@ struct ChuteRun::Impl
     void info(const std::string& s) const { if (msg.info) msg.info(s); }
     void warn(const std::string& s) const { if (msg.warning) msg.warning(s); }
 
-    fs::path restartDir() const { return tree.dem() / "restart"; }
+    fs::path restartDir() const { return root / "dem" / "restart"; }
 
     RestartFiles restarts() const { return RestartFiles(restartDir()); }
 };

@@ -4,7 +4,7 @@
 #   0.05 s intervals so that it samples after ~0.2 s) is run twice: once uninterrupted (A), and
 #   once (B) killed with SIGKILL as soon as a restart has been written during sampling, then
 #   rerun, which must resume from the newest complete restart. The frames of A and B must be
-#   identical (compareFrames: every particle by id, bit for bit).
+#   identical (compareFrames: every particle by id, bit for bit). B is run by a relative -case.
 # Usage: resumeCase.sh SOURCE_CASE DEST BIN_DIR
 set -u
 src=$1; dest=$2; bin=$3
@@ -23,7 +23,10 @@ grep -E "grains, baseTop|steady at|wrote" "$dest/uninterrupted/log.demChuteFoam"
 
 echo "== interrupted run: killed after a restart written during sampling"
 caseB="$dest/interrupted"
-demChuteFoam -case "$caseB" > "$caseB/log.demChuteFoam.killed" 2>&1 &
+# the interrupted case by a relative -case (from its parent folder): the run changes into the
+# case, and once took the restart folder as <case>/<case>/dem/restart (LAMMPS aborted at the first
+# restart; a resume did not find its state file)
+(cd "$dest" && exec demChuteFoam -case interrupted) > "$caseB/log.demChuteFoam.killed" 2>&1 &
 pid=$!
 killed=no
 while kill -0 $pid 2> /dev/null; do
@@ -42,8 +45,9 @@ wait $pid 2> /dev/null
 echo "killed after $(ls "$caseB"/dem/restart); $(ls "$caseB/dem/frames" | wc -l) frames written"
 
 echo "== rerun"
-demChuteFoam -case "$caseB" > "$caseB/log.demChuteFoam" 2>&1 \
+(cd "$dest" && demChuteFoam -case interrupted) > "$caseB/log.demChuteFoam" 2>&1 \
     || { tail -n 5 "$caseB/log.demChuteFoam"; echo "FAIL: the rerun failed"; exit 1; }
+[ ! -e "$caseB/interrupted" ] || { echo "FAIL: a stray $caseB/interrupted"; exit 1; }
 grep -q "resuming from" "$caseB/log.demChuteFoam" \
     || { echo "FAIL: the rerun did not resume"; exit 1; }
 grep -E "resuming from|wrote" "$caseB/log.demChuteFoam"

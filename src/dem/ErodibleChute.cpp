@@ -122,6 +122,8 @@ ErodibleChute ErodibleChute::fromDict(Dictionary& dict, const Material& material
             + formatNumber(g.basePsd.maxDiameter()) + " m, wider than the chute ("
             + formatNumber(g.width) + " m)", "d43");
     }
+    ChuteGeometry::checkGrainCount(sub, "depth", (e.chuteLength*e.depth + e.releaseLength*e.releaseHeight)*g.width,
+                                   g.packingFraction, d43);
     for (const char* key : {"depth", "releaseHeight"})
     {
         if (!(sub.lookup<double>(key, "m") >= 2*dMax))

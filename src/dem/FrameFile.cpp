@@ -97,6 +97,15 @@ Frame parseHeader(const std::string& data, const std::filesystem::path& path, st
     {
         throw Error("unexpected field list in frame header").at(path.string());
     }
+    // a damaged header must not size the arrays: the particles must fit in the file
+    const std::uintmax_t bytes = std::filesystem::file_size(path);
+    const std::uintmax_t room = bytes > *headerBytes ? (bytes - *headerBytes)/(4*fieldCount) : 0;
+    if (count > room)
+    {
+        throw Error("frame header claims " + std::to_string(count) + " particles, the file ("
+                    + std::to_string(bytes) + " bytes) holds at most " + std::to_string(room)
+                    + ": a truncated or damaged frame file").at(path.string());
+    }
     frame.id.resize(count);   // only the count; callers resize fully when reading columns
     return frame;
 }

@@ -3,6 +3,7 @@
 #include "caseDict/Dictionary.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -54,6 +55,8 @@ ChuteGeometry ChuteGeometry::fromDict(Dictionary& dict, double flowD43, double m
     {
         throw dict.error("packingFraction must lie in (0.1, 0.74)", "packingFraction");
     }
+    const char* largest = g.depth >= std::max(g.length, g.width) ? "depth" : g.width >= g.length ? "width" : "length";
+    checkGrainCount(s, largest, g.length*g.width*g.depth, g.packingFraction, flowD43);
     g.periodic = dict.lookupOrDefault<bool>("periodic", true);
     if (!g.periodic)
     {
@@ -80,6 +83,25 @@ ChuteGeometry ChuteGeometry::fromDict(Dictionary& dict, double flowD43, double m
     }
     return g;
 }
+
+void ChuteGeometry::checkGrainCount
+(
+    const Dictionary& sizes, const std::string& key, double volume, double packingFraction, double d43
+)
+{
+    constexpr double pi = 3.14159265358979323846;
+    const double grains = packingFraction*volume/(pi/6.0*d43*d43*d43);
+    if (!(grains <= maxGrains))
+    {
+        std::ostringstream msg;
+        msg << std::setprecision(3) << "the domain would hold about " << grains << " grains (" << key
+            << " the largest size), more than " << maxGrains << " (the paper's domain holds ~1e4; a cluster"
+            << " run of LAMMPS ~1e8):"
+            << " is a size in [m] meant in [d43]?";
+        throw sizes.error(msg.str(), key);
+    }
+}
+
 
 std::string ChuteGeometry::dictionaryText
 (

@@ -42,6 +42,13 @@ public:
     //  `size` is set to the name chosen. Throws naming the missing sub-dictionary.
     static const Dictionary& sizeDict(const Dictionary& dict, std::string& size);
 
+    //- Refuse a domain that would hold more than maxGrains grains of size d43 at
+    //  packingFraction (a size meant in [d43] given in [m], say, or 1e9 [d43]): the error
+    //  names the entry `key` of `sizes`, the estimate and the limit
+    static void checkGrainCount(const Dictionary& sizes, const std::string& key, double volume,
+                                double packingFraction, double d43);
+    static constexpr double maxGrains = 1e9;
+
     //- dem/chuteGeometry (the interface read by the renderer and profiles)
     std::string dictionaryText
     (

@@ -97,6 +97,36 @@ TEST(FrameFile, truncatedFileIsAnErrorNamingTheFile)
     EXPECT_THROW(gf::readFrame(dir / "frame_000002.gfr"), gf::Error);
 }
 
+TEST(FrameFile, aHeaderClaimingMoreParticlesThanTheFileHoldsIsAnError)
+{
+    // a damaged count (2^62 particles) must not size the arrays (it threw std::length_error
+    // from vector::_M_default_append, naming no file)
+    const fs::path dir = tmpDir("hugeCount");
+    const fs::path p = dir / "frame_000003.gfr";
+    gf::writeFrame(p, sampleFrame(10));
+    {
+        std::fstream f(p, std::ios::in | std::ios::out | std::ios::binary);
+        const std::uint64_t huge = std::uint64_t(1) << 62;
+        f.seekp(32);
+        f.write(reinterpret_cast<const char*>(&huge), sizeof(huge));
+    }
+    for (auto read : {+[](const fs::path& q) { gf::readFrame(q); }, +[](const fs::path& q) { gf::readFrameHeader(q); }})
+    {
+        try
+        {
+            read(p);
+            FAIL() << "a frame claiming 2^62 particles was read";
+        }
+        catch (const gf::Error& e)
+        {
+            const std::string what = e.what();
+            EXPECT_NE(what.find("frame_000003.gfr"), std::string::npos) << what;
+            EXPECT_NE(what.find("claims 4611686018427387904 particles"), std::string::npos) << what;
+            EXPECT_NE(what.find("holds at most 10"), std::string::npos) << what;
+        }
+    }
+}
+
 TEST(FrameFile, listFramesSortsAndIgnoresOtherFiles)
 {
     const fs::path dir = tmpDir("list");

@@ -168,3 +168,21 @@ TEST(ChuteGeometry, basePsdLargerThanTheDomainIsAnError)
     expectErrorMatching([&] { gf::ChuteGeometry::fromDict(dict, 875.4e-6, 1.5e-3); },
                 "chuteProperties.*base size distribution.*larger than the domain");
 }
+
+TEST(ChuteGeometry, aDomainBeyondOneMachineIsAnErrorNamingItsLargestSize)
+{
+    // depth 1e9 [d43] was accepted and grew memory by ~100 MB/s; sizes in [m] meant as [d43]
+    // hold ~1e12 grains
+    for (const char* sizes : {"sizes { small { length 10 [d43]; width 10 [d43]; depth 1e9 [d43]; } }",
+                              "sizes { small { length 10 [m]; width 10 [m]; depth 15 [m]; } }"})
+    {
+        auto dict = gf::Dictionary::parse(std::string(chuteText) + sizes, "constant/chuteProperties");
+        expectErrorMatching([&] { gf::ChuteGeometry::fromDict(dict, 875.4e-6, 1.5e-3); },
+                            "chuteProperties.*about .* grains \\((depth|length) the largest size\\).*more than 1e\\+09");
+    }
+    // the paper's domain (93.57 x 10 x 15 d43, ~1.2e4 grains) and far larger ones pass
+    auto big = gf::Dictionary::parse(std::string(chuteText)
+        + "sizes { small { length 400 [d43]; width 100 [d43]; depth 50 [d43]; } }", "constant/chuteProperties");
+    EXPECT_NO_THROW(gf::ChuteGeometry::fromDict(big, 875.4e-6, 1.5e-3));
+}
+

@@ -79,6 +79,14 @@ ProfileSettings ProfileSettings::read(const CaseTree& tree, const std::string& s
     {
         throw p.error("binHeight must be positive", "binHeight");
     }
+    if (!(s.binHeight >= 0.01*s.d43))
+    {
+        // a bin of a hundredth of a grain holds no grain; 1e-12 [m] asked for 1e9 bins
+        std::ostringstream msg;
+        msg << "binHeight " << s.binHeight << " m is below 0.01 d43 (" << 0.01*s.d43
+            << " m): a bin must hold grains (1 d43 is the paper's)";
+        throw p.error(msg.str(), "binHeight");
+    }
     const Entry* windowEntry = p.findEntry("steadyWindow");
     if (windowEntry && windowEntry->tokens.size() == 1 && windowEntry->tokens[0].text == "all")
     {

@@ -173,6 +173,18 @@ TEST(ProfileSettings, unitsDefaultsAndSlices)
 
     atomicWriteText(dir/"system"/"postProcessDict", "FoamFile { object postProcessDict; }\nbinHeight 1 [s];\n");
     EXPECT_NE(expectError([&] { ProfileSettings::read(tree, "dem"); }).find("binHeight"), std::string::npos);
+    // a bin far below a grain: 1e-12 [m] asked for 1e9 bins (std::bad_alloc), 1e-9 [d43] for a
+    // negative count; now an error at the line of binHeight
+    for (const char* tiny : {"1e-12 [m]", "1e-9 [d43]", "0.005 [d43]"})
+    {
+        atomicWriteText(dir/"system"/"postProcessDict",
+                        std::string("FoamFile { object postProcessDict; }\nbinHeight ") + tiny + ";\n");
+        const std::string e = expectError([&] { ProfileSettings::read(tree, "dem"); });
+        EXPECT_NE(e.find("postProcessDict at line 2: binHeight"), std::string::npos) << e;
+        EXPECT_NE(e.find("below 0.01 d43"), std::string::npos) << e;
+    }
+    atomicWriteText(dir/"system"/"postProcessDict", "FoamFile { object postProcessDict; }\nbinHeight 0.01 [d43];\n");
+    EXPECT_NEAR(ProfileSettings::read(tree, "dem").binHeight, 0.01*8.754e-4, 1e-15);
 }
 
 TEST(ProfileTables, nanBinsStayNanAndEmptyTopIsTrimmed)

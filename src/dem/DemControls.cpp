@@ -66,6 +66,18 @@ DemControls DemControls::fromDicts
         }
         c.timeStep = framePeriod/c.stepsPerFrame;
         const double tr = material.rayleighTime(material.psd.minDiameter());
+        if (c.timeStep > tr)
+        {
+            // above T_R a contact lasts less than a step: grains pass through each other and
+            // LAMMPS loses atoms (1/frameRate, 52 x T_R, was accepted)
+            std::ostringstream msg;
+            msg.precision(4);
+            msg << "timeStep " << c.timeStep << " s is " << c.timeStep/tr << " x the Rayleigh time "
+                << tr << " s of the smallest grain (d = " << material.psd.minDiameter()
+                << " m): contacts are not resolved above 1 x (0.1-0.3 is usual); leave timeStep out"
+                   " and rayleighFraction (0.2) sets it";
+            throw dem.error(msg.str(), "timeStep");
+        }
         why << "time step " << c.timeStep << " s given in demDict (" << c.timeStep/tr
             << " x Rayleigh time " << tr << " s of the smallest grain, d = "
             << material.psd.minDiameter() << " m)";

@@ -154,6 +154,21 @@ TEST(DemControls, frameRateNotAMultipleOfTheTimeStepIsAnError)
     EXPECT_EQ(setup("", "timeStep 2.222222222222e-6 [s];").controls.stepsPerFrame, 250);
 }
 
+TEST(DemControls, aTimeStepAboveTheRayleighTimeIsAnError)
+{
+    // 1/frameRate (one step per frame, 52 x T_R here) was accepted; LAMMPS then lost atoms
+    expectErrorMatching([] { setup("", "timeStep 5.5555555555556e-4 [s];"); },
+                        "system/demDict.*timeStep.* x the Rayleigh time .*contacts are not resolved");
+    const ChuteSetup s = setup("", "");
+    const double tr = s.material.rayleighTime(s.material.psd.minDiameter());
+    // a step just below T_R that divides the frame period passes
+    const long steps = long(std::ceil((1.0/1800)/tr));
+    std::ostringstream ok;
+    ok.precision(17);
+    ok << "timeStep " << (1.0/1800)/steps << " [s];";
+    EXPECT_EQ(setup("", ok.str()).controls.stepsPerFrame, steps);
+}
+
 TEST(DemControls, badRunControlNamesFileAndKeyword)
 {
     expectErrorMatching([] { setup("", "", "sampleDuration 5 [s];"); }, "controlDict.*sampleDuration");

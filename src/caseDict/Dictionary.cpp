@@ -14,6 +14,24 @@
 namespace gf
 {
 
+namespace
+{
+//- The unit a "needs units" message suggests: the one the code reads in, but an angle in
+//  degrees (the code reads radians; a user writes `slope 38 [deg]`)
+std::string unitHint(const std::string& units)
+{
+    return units == "rad" ? "deg" : units;
+}
+
+std::string shortNumber(double value)
+{
+    std::ostringstream s;
+    s << value;
+    return s.str();
+}
+} // namespace
+
+
 // * * * * * * * * * * * * * * * Tokens and values * * * * * * * * * * * * * //
 
 double Token::number() const
@@ -123,8 +141,8 @@ double Quantity::in(const std::string& units, double d43) const
         {
             return value/target.toSI;
         }
-        throw Error("keyword '" + keyword + "' needs units, e.g. " + std::to_string(value)
-                    + " [" + units + "]").at(file, line).forKeyword(keyword);
+        throw Error("keyword '" + keyword + "' needs units, e.g. " + shortNumber(value)
+                    + " [" + unitHint(units) + "]").at(file, line).forKeyword(keyword);
     }
     try
     {
@@ -641,7 +659,7 @@ double unitFactor(const Dictionary& d, const Entry& e, const std::string& unitTe
     {
         if (expected->dimension.dimensionless() && expected->d43Power == 0) return 1.0/expected->toSI;
         throw Error("keyword '" + e.keyword + "' needs units, e.g. " + example + " ["
-                    + expected->text + "]").at(e.file, e.line).inDictionary(d.path()).forKeyword(e.keyword);
+                    + unitHint(expected->text) + "]").at(e.file, e.line).inDictionary(d.path()).forKeyword(e.keyword);
     }
     try
     {

@@ -21,8 +21,12 @@ add_test(NAME gfDictionary.undefinedKeyword COMMAND ${expectError}
   $<TARGET_FILE:gfDictionary> ${cliData}/undefinedKeyDict -entry passes/windowSizes -value)
 add_test(NAME gfDictionary.missingFile COMMAND ${expectError}
   "noSuchDict: file does not exist" $<TARGET_FILE:gfDictionary> ${cliData}/noSuchDict)
+# the first missing part of a path is named, not its last (nothere/x named 'x')
+add_test(NAME gfDictionary.missingPathPart COMMAND ${expectError}
+  "undefinedKeyDict at line 1: keyword 'nothere' is undefined in dictionary 'undefinedKeyDict'"
+  $<TARGET_FILE:gfDictionary> ${cliData}/undefinedKeyDict -entry nothere/x -value)
 set_tests_properties(gfDictionary.malformed gfDictionary.undefinedKeyword gfDictionary.missingFile
-  PROPERTIES LABELS "quick;cli")
+  gfDictionary.missingPathPart PROPERTIES LABELS "quick;cli")
 
 # plotCase on a case with nothing drawn yet, or a folder without scripts, says so
 add_test(NAME plotCase.noPostProcessing COMMAND ${expectError}

@@ -587,6 +587,16 @@ TEST(Units, D43ResolvedOnlyOnceTheMaterialIsKnown)
     EXPECT_DOUBLE_EQ(d.d43(), 1e-3);
 }
 
+TEST(Units, AnAngleWithoutUnitsIsHintedInDegrees)
+{
+    // the code reads angles in radians; the hint said "38 [rad]" for `slope 38;`
+    const gf::Dictionary d = parse("slope 38;\n");
+    EXPECT_GF_ERROR(d.lookup<double>("slope", "rad"),
+                    Eq("file: system/pivDict at line 1: keyword 'slope' needs units, e.g. 38 [deg]"));
+    EXPECT_GF_ERROR(d.lookupQuantity("slope").in("rad"), HasSubstr("needs units, e.g. 38 [deg]"));
+}
+
+
 TEST(Units, ListWithUnits)
 {
     const gf::Dictionary d = parse("origin (1.5 2) [mm];\nsizes (64 32) [px];\nplain (1 2);\n");

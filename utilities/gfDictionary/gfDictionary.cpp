@@ -80,11 +80,31 @@ int main(int argc, char** argv)
             const Entry* e = dict.findPath(path);
             if (!e)
             {
-                const std::size_t slash = path.rfind('/');
-                const Entry* parent = slash == std::string::npos ? nullptr : dict.findPath(path.substr(0, slash));
-                throw Error::undefinedKeyword(file, parent && parent->isDict() ? parent->line : 1,
-                    parent && parent->isDict() ? parent->dict->path() : dict.path(),
-                    slash == std::string::npos ? path : path.substr(slash + 1));
+                // name the first part of the path that is missing (nothere of nothere/x), in the
+                // dictionary that lacks it
+                const Dictionary* parent = &dict;
+                int line = 1;
+                std::string rest = path, missing = path;
+                while (true)
+                {
+                    const std::size_t slash = rest.find('/');
+                    const std::string head = rest.substr(0, slash);
+                    const Entry* part = parent->findEntry(head);
+                    if (!part || slash == std::string::npos)
+                    {
+                        missing = head;
+                        break;
+                    }
+                    if (!part->isDict())
+                    {
+                        throw Error("entry '" + head + "' of '" + path + "' is not a dictionary")
+                            .at(file, part->line);
+                    }
+                    line = part->line;
+                    parent = part->dict.get();
+                    rest = rest.substr(slash + 1);
+                }
+                throw Error::undefinedKeyword(file, line, parent->path(), missing);
             }
             if (args.found("keywords"))
             {

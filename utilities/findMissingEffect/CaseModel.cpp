@@ -258,12 +258,13 @@ ChuteObservables CaseModel::evaluate(const ParameterValues& values)
     const int status = std::system(command.c_str());
     if (status != 0 || !finished(dir))
     {
-        // a run that ended with an error is remembered (a later study does not run it again);
-        // one killed by a signal is not
-        if (status == 0 || (WIFEXITED(status) && WEXITSTATUS(status) != 0))
+        // a run that ended with an error of its own (exit 1-125) is remembered: a later study
+        // does not run it again; one whose program could not be run or was not found (126,
+        // 127: a binary being rebuilt) or that a signal ended (>= 128) is not
+        const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        if (status == 0 || (code > 0 && code < 126))
         {
-            atomicWriteText(dir / "failed", "exit status " + std::to_string(WIFEXITED(status)
-                            ? WEXITSTATUS(status) : status) + "\n");
+            atomicWriteText(dir / "failed", "exit status " + std::to_string(code) + "\n");
         }
         if (log) log("run " + name.str() + " failed");
         throw Error("model run " + dir.string() + " failed (see its log.Allrun and log.*)");

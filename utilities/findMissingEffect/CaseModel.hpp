@@ -7,8 +7,10 @@ Description
     `changes`, run by its own Allrun; the observables are read back from its
     profiles table. A run whose `changes` match and whose table exists is
     reused, so nothing is rerun needlessly and an interrupted study resumes;
-    a run whose Allrun ended with an error (no steady flow there, say) is
-    marked `failed` and reused as that failure (delete it to run it again);
+    a run whose Allrun ended with an error of its own (exit 1-125: no steady
+    flow there, say) is marked `failed` and reused as that failure (delete it
+    to run it again); one that could not run a program (126, 127) or that a
+    signal ended is not;
     but only while the model case's own inputs (constant/, system/ but the
     study's system/findMissingEffectDict, its top-level files; kept with each
     run as `modelInputs`) are what they were when the run was made: after an

@@ -109,13 +109,14 @@ MuIProperties MuIProperties::read(const Dictionary& source, std::vector<std::str
     {
         throw dict.error("wallFriction > 0 needs a positive channelWidth", "channelWidth");
     }
-    try
+    // out-of-range values: at the line of the first (all of them listed)
+    const auto problems = p.problems();
+    if (!problems.empty())
     {
-        p.check();
-    }
-    catch (const Error& e)
-    {
-        throw Error(e.message()).at(dict.file(), 0);
+        std::string text;
+        for (const auto& [key, message] : problems) text += (text.empty() ? "" : "; ") + message;
+        const std::string& key = problems.front().first;
+        throw dict.error(text, dict.found(key) ? key : "");
     }
     if (warnings)
     {
@@ -149,31 +150,37 @@ void MuIProperties::set(const std::string& key, double value)
 }
 
 
+std::vector<std::pair<std::string, std::string>> MuIProperties::problems() const
+{
+    std::vector<std::pair<std::string, std::string>> found;
+    if (!(particleDiameter > 0.0)) found.push_back({"particleDiameter", "particleDiameter must be positive"});
+    if (!(density > 0.0)) found.push_back({"density", "density must be positive"});
+    if (!(gravity > 0.0)) found.push_back({"gravity", "gravity must be positive"});
+    if (!(slope > 0.0 && slope < 1.5707963267948966)) found.push_back({"slope", "slope must be in (0, 90) deg"});
+    if (!(solidFraction > 0.0 && solidFraction < 1.0)) found.push_back({"solidFraction", "solidFraction must be in (0, 1)"});
+    if (!(dilatancy >= 0.0)) found.push_back({"dilatancy", "dilatancy must not be negative"});
+    if (!(flowHeight > 0.0)) found.push_back({"flowHeight", "flowHeight must be positive"});
+    if (!(rollingResistance >= 0.0)) found.push_back({"rollingResistance", "rollingResistance must not be negative"});
+    if (!(rollingDilation >= 0.0)) found.push_back({"rollingDilation", "rollingDilation must not be negative"});
+    if (!(solidFraction - rollingDilation*rollingResistance > 0.05))
+        found.push_back({"rollingDilation", "rollingDilation*rollingResistance leaves no solid fraction"});
+    if (!(wallFriction >= 0.0)) found.push_back({"wallFriction", "wallFriction must not be negative"});
+    if (wallFriction > 0.0 && !(channelWidth > 0.0)) found.push_back({"wallFriction", "wallFriction needs channelWidth"});
+    if (!(temperatureCoefficient >= 0.0)) found.push_back({"temperatureCoefficient", "temperatureCoefficient must not be negative"});
+    if (!(restitution >= 0.0 && restitution < 1.0)) found.push_back({"restitution", "restitution must be in [0, 1)"});
+    if (!(pivTemperatureLoss >= 0.0 && pivTemperatureLoss < 1.0))
+        found.push_back({"pivTemperatureLoss", "pivTemperatureLoss must be in [0, 1)"});
+    if (!(muS >= 0.0 && mu2 > muS && I0 > 0.0)) found.push_back({"muS", "need 0 <= muS < mu2 and I0 > 0"});
+    return found;
+}
+
+
 void MuIProperties::check() const
 {
-    std::ostringstream msg;
-    if (!(particleDiameter > 0.0)) msg << "particleDiameter must be positive; ";
-    if (!(density > 0.0)) msg << "density must be positive; ";
-    if (!(gravity > 0.0)) msg << "gravity must be positive; ";
-    if (!(slope > 0.0 && slope < 1.5707963267948966)) msg << "slope must be in (0, 90) deg; ";
-    if (!(solidFraction > 0.0 && solidFraction < 1.0)) msg << "solidFraction must be in (0, 1); ";
-    if (!(dilatancy >= 0.0)) msg << "dilatancy must not be negative; ";
-    if (!(flowHeight > 0.0)) msg << "flowHeight must be positive; ";
-    if (!(rollingResistance >= 0.0)) msg << "rollingResistance must not be negative; ";
-    if (!(rollingDilation >= 0.0)) msg << "rollingDilation must not be negative; ";
-    if (!(solidFraction - rollingDilation*rollingResistance > 0.05))
-        msg << "rollingDilation*rollingResistance leaves no solid fraction; ";
-    if (!(wallFriction >= 0.0)) msg << "wallFriction must not be negative; ";
-    if (wallFriction > 0.0 && !(channelWidth > 0.0)) msg << "wallFriction needs channelWidth; ";
-    if (!(temperatureCoefficient >= 0.0)) msg << "temperatureCoefficient must not be negative; ";
-    if (!(restitution >= 0.0 && restitution < 1.0)) msg << "restitution must be in [0, 1); ";
-    if (!(pivTemperatureLoss >= 0.0 && pivTemperatureLoss < 1.0))
-        msg << "pivTemperatureLoss must be in [0, 1); ";
-    if (!(muS >= 0.0 && mu2 > muS && I0 > 0.0)) msg << "need 0 <= muS < mu2 and I0 > 0; ";
-    std::string text = msg.str();
+    std::string text;
+    for (const auto& [key, message] : problems()) text += (text.empty() ? "" : "; ") + message;
     if (!text.empty())
     {
-        text.resize(text.size() - 2);
         throw Error("muIProperties: " + text);
     }
 }

@@ -86,6 +86,8 @@ public:
 
     //- Throws gf::Error for values outside their physical range
     void check() const;
+    //- The values out of range: (keyword, message) each, in the order check() lists them
+    std::vector<std::pair<std::string, std::string>> problems() const;
 };
 
 } // namespace gf

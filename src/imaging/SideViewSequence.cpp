@@ -100,9 +100,18 @@ int strideFor(double frameRate, double samplingRate, const std::string& camFile)
             valid += (listed ? ", " : "") + formatNumber(rate);
             ++listed;
         }
+        // at the line of frameRate in cameraProperties (the file alone when it is not there)
+        int line = 0;
+        try
+        {
+            if (const Entry* e = Dictionary::read(camFile).findEntry("frameRate")) line = e->line;
+        }
+        catch (const Error&)
+        {
+        }
         throw Error("frameRate " + formatNumber(frameRate) + " Hz does not divide the DEM sampling rate "
                     + formatNumber(samplingRate) + " Hz (valid rates: " + valid + ", ... Hz)")
-            .at(camFile).forKeyword("frameRate");
+            .at(camFile, line).forKeyword("frameRate");
     }
     return static_cast<int>(k);
 }

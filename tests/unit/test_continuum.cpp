@@ -216,3 +216,24 @@ TEST(MuIProperties, ReadWithUnitsAndKeywords)
         " I0 0.279; wallFriction 0.1;", "constant/muIProperties");
     EXPECT_THROW(MuIProperties::read(walls), Error);
 }
+
+
+TEST(MuIProperties, AValueOutOfRangeIsReportedAtItsLine)
+{
+    // the range errors named the file only ("at line 0"); now the line of the first, all listed
+    const Dictionary dict = Dictionary::parse(
+        "slope 25 [deg]; particleDiameter 0.8754 [mm]; flowHeight 12 [d43];\n"
+        "muS 0.38; mu2 0.64; I0 0.279;\nrestitution 1.5;\ndilatancy -1;\n", "constant/muIProperties");
+    try
+    {
+        MuIProperties::read(dict);
+        FAIL() << "restitution 1.5 was accepted";
+    }
+    catch (const Error& e)
+    {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("muIProperties at line 4"), std::string::npos) << what;
+        EXPECT_NE(what.find("dilatancy must not be negative"), std::string::npos) << what;
+        EXPECT_NE(what.find("restitution must be in [0, 1)"), std::string::npos) << what;
+    }
+}

@@ -15,6 +15,8 @@ Description
 #include "imaging/SideViewSequence.hpp"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <opencv2/imgcodecs.hpp>
 
 #include <cmath>
@@ -200,6 +202,9 @@ TEST(SideViewSequence, FrameRateMustDivideTheSamplingRate)
     const fs::path bad = makeCase("badRate", 6, 1800.0, camera + "frameRate 700 [Hz];\n");
     const std::string error = runError(bad);
     EXPECT_NE(error.find("cameraProperties"), std::string::npos) << error;
+    // at the line of frameRate (the error gave the file only)
+    const int line = int(std::count(camera.begin(), camera.end(), '\n')) + 1;
+    EXPECT_NE(error.find("cameraProperties at line " + std::to_string(line)), std::string::npos) << error;
     EXPECT_NE(error.find("frameRate 700 Hz does not divide the DEM sampling rate 1800 Hz"),
               std::string::npos) << error;
     EXPECT_FALSE(fs::exists(bad / "images"));

@@ -71,7 +71,7 @@ TrackBoundary::TrackBoundary(const CaseTree& tree, const TrackBoundaryOptions& o
             : boundary.lookupChoiceOrDefault("source", {"dem", "piv"}, "piv");
     if (source_ != "piv" && source_ != "dem")
     {
-        throw Error("trackBoundary: unknown source '" + source_ + "'; valid sources: dem piv");
+        throw Error("unknown source '" + source_ + "'; valid sources: dem piv");
     }
     view_ = !options.view.empty() ? options.view : boundary.lookupOrDefault<std::string>("view", "SV1");
 
@@ -118,7 +118,7 @@ TrackBoundary::TrackBoundary(const CaseTree& tree, const TrackBoundaryOptions& o
     }
     else
     {
-        throw Error("trackBoundary: no " + tree.display(viewInfo)
+        throw Error("no " + tree.display(viewInfo)
                     + " and no constant/cameraProperties to convert px/frame (pixelSize, frameRate)");
     }
 
@@ -126,7 +126,7 @@ TrackBoundary::TrackBoundary(const CaseTree& tree, const TrackBoundaryOptions& o
     if (source_ == "piv")
     {
         const fs::path dir = tree.piv(view_);
-        if (!fs::is_directory(dir)) throw Error("trackBoundary: no PIV folder " + tree.display(dir));
+        if (!fs::is_directory(dir)) throw Error("no PIV folder " + tree.display(dir));
         if (fs::exists(dir / "piv.pvd"))
         {
             for (const auto& [time, file] : readPvd(dir / "piv.pvd")) inputs_.push_back({time, dir / file});
@@ -136,7 +136,7 @@ TrackBoundary::TrackBoundary(const CaseTree& tree, const TrackBoundaryOptions& o
             const fs::path timesFile = tree.images(view_) / "times.dat";
             if (!fs::exists(timesFile))
             {
-                throw Error("trackBoundary: neither " + tree.display(dir / "piv.pvd") + " nor "
+                throw Error("neither " + tree.display(dir / "piv.pvd") + " nor "
                             + tree.display(timesFile) + " gives the times of the PIV fields");
             }
             const DatTable times = DatTable::read(timesFile);
@@ -146,7 +146,7 @@ TrackBoundary::TrackBoundary(const CaseTree& tree, const TrackBoundaryOptions& o
             for (const fs::path& f : filesWithExtension(dir, ".vti"))
             {
                 const long i = std::stol(f.stem().string());
-                if (!timeOf.count(i)) throw Error("trackBoundary: no time for image " + std::to_string(i)).at(timesFile.string());
+                if (!timeOf.count(i)) throw Error("no time for image " + std::to_string(i)).at(timesFile.string());
                 inputs_.push_back({timeOf[i], f});
             }
         }
@@ -155,7 +155,7 @@ TrackBoundary::TrackBoundary(const CaseTree& tree, const TrackBoundaryOptions& o
     {
         for (const fs::path& f : listFrames(tree.frames())) inputs_.push_back({readFrameHeader(f).time, f});
     }
-    if (inputs_.empty()) throw Error("trackBoundary: no " + source_ + " frames in the case");
+    if (inputs_.empty()) throw Error("no " + source_ + " frames in the case");
     std::sort(inputs_.begin(), inputs_.end(), [](const Input& a, const Input& b) { return a.time < b.time; });
 }
 
@@ -210,7 +210,7 @@ BoundaryTracker TrackBoundary::run(const std::function<void()>& tick, std::vecto
 
     if (frames.empty())
     {
-        throw Error("trackBoundary: no frame has a column profile of at least "
+        throw Error("no frame has a column profile of at least "
                     + std::to_string(minProfilePoints) + " heights with data");
     }
     // The erosion datum: given; else the median substrate top of the frames before the

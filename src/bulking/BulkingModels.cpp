@@ -71,7 +71,7 @@ BulkingModels::BulkingModels(const CaseTree& tree, const fs::path& zonesFile)
     const fs::path zones = zonesFile.empty() ? tree.postProcessing("trackBoundary") / "zones.dat" : zonesFile;
     if (!fs::exists(zones))
     {
-        throw Error("bulkingModels: no " + tree.display(zones) + " (run trackBoundary first)");
+        throw Error("no " + tree.display(zones) + " (run trackBoundary first)");
     }
     try
     {

@@ -28,6 +28,15 @@ add_test(NAME gfDictionary.missingPathPart COMMAND ${expectError}
 set_tests_properties(gfDictionary.malformed gfDictionary.undefinedKeyword gfDictionary.missingFile
   gfDictionary.missingPathPart PROPERTIES LABELS "quick;cli")
 
+# the utility's name once, not twice ("bulkingModels: bulkingModels: no ...", issue 17)
+add_test(NAME bulkingModels.noZones COMMAND ${expectError}
+  "^bulkingModels: no .*postProcessing/trackBoundary/zones.dat \\(run trackBoundary first\\)$"
+  $<TARGET_FILE:bulkingModels> -case ${cliData})
+add_test(NAME trackBoundary.unknownSource COMMAND ${expectError}
+  "^trackBoundary: [^:]*unknown source 'x'; valid sources: dem piv$"
+  $<TARGET_FILE:trackBoundary> -case ${cliData} -source x)
+set_tests_properties(bulkingModels.noZones trackBoundary.unknownSource PROPERTIES LABELS "quick;cli")
+
 # plotCase on a case with nothing drawn yet, or a folder without scripts, says so
 add_test(NAME plotCase.noPostProcessing COMMAND ${expectError}
   "no folder .*postProcessing: run the stages that write it first"

@@ -70,15 +70,20 @@ std::string CaseModel::writtenUnit(const fs::path& path, const std::string& entr
 {
     if (!fs::exists(path)) return "";
     const Dictionary dict = Dictionary::read(path.string());
-    const Entry* e = dict.findPath(entry);
-    if (!e || e->isDict() || e->tokens.size() < 4 || e->tokens[0].kind != Token::Kind::number
-        || e->tokens[1].text != "[")
+    const std::size_t slash = entry.rfind('/');
+    const Entry* parent = slash == std::string::npos ? nullptr : dict.findPath(entry.substr(0, slash));
+    const Dictionary* owner = slash == std::string::npos ? &dict : parent && parent->isDict() ? parent->dict.get() : nullptr;
+    const std::string key = slash == std::string::npos ? entry : entry.substr(slash + 1);
+    if (!owner || !owner->found(key)) return "";
+    try
     {
-        return "";
+        const Quantity q = owner->lookupQuantity(key);
+        return q.hasUnit ? q.unit.text : "";
     }
-    std::string unit;
-    for (std::size_t k = 2; k < e->tokens.size() && e->tokens[k].text != "]"; ++k) unit += e->tokens[k].text;
-    return unit;
+    catch (const Error&)
+    {
+        return "";   // not a number: nothing to keep
+    }
 }
 
 

@@ -177,19 +177,7 @@ struct Experiment
 double experimentValue(const Dictionary& set, const Entry& e, const CaseTree& modelCase, bool inProcess)
 {
     const std::string& key = e.keyword;
-    std::string text, unit;
-    for (std::size_t k = 0; k < e.tokens.size(); ++k)
-    {
-        const Token& t = e.tokens[k];
-        text += t.text == "]" || (k > 0 && e.tokens[k - 1].text == "[") ? t.text : (k ? " " : "") + t.text;
-        if (k > 1 && t.text != "]") unit += t.text;
-    }
-    if (e.tokens.empty() || e.tokens.front().kind != Token::Kind::number
-        || (e.tokens.size() > 1 && e.tokens[1].text != "["))
-    {
-        throw set.error("experiments: '" + key + "' needs a number, with its unit where it has one"
-                        " (e.g. 12 [d43])", key);
-    }
+    const Quantity q = set.lookupQuantity(key);   // a number, with its unit where it has one
     const std::size_t slash = key.find('/', key.find('/') + 1);
     if (slash == std::string::npos)
     {
@@ -200,9 +188,10 @@ double experimentValue(const Dictionary& set, const Entry& e, const CaseTree& mo
     const std::string entry = key.substr(slash + 1);
     if (inProcess)
     {
-        const std::string edited = setEntryInText(readTextFile(file), file.string(), entry, text);
+        const std::string edited = setEntryInText(readTextFile(file), file.string(), entry, e.valueText());
         return MuIProperties::read(Dictionary::parse(edited, file.string())).get(ContinuumModel::keyword(key));
     }
+    const std::string unit = q.hasUnit ? q.unit.text : "";
     const std::string written = CaseModel::writtenUnit(file, entry);
     if (!unit.empty() && unit != written)
     {
@@ -210,7 +199,7 @@ double experimentValue(const Dictionary& set, const Entry& e, const CaseTree& mo
                         + (written.empty() ? std::string("no unit") : "[" + written + "]")
                         + ": give it in that unit", key);
     }
-    return e.tokens.front().number();
+    return q.value;
 }
 
 std::vector<Experiment> readExperiments(const Dictionary& dict, const CaseTree& measuredCase,
@@ -248,9 +237,7 @@ std::vector<Experiment> readExperiments(const Dictionary& dict, const CaseTree& 
                 throw set.error("experiments/" + x.name + "/set/" + s.keyword + ": " + error.message(),
                                 s.keyword);
             }
-            std::string shown;
-            for (const Token& t : s.tokens) shown += (shown.empty() || t.text == "]" || shown.back() == '[' ? "" : " ") + t.text;
-            x.shown.push_back("`" + s.keyword + " " + shown + "`");
+            x.shown.push_back("`" + s.keyword + " " + s.valueText() + "`");
         }
         if (x.set.empty())
         {

@@ -68,9 +68,7 @@ BulkingModels::BulkingModels(const CaseTree& tree, const fs::path& zonesFile)
     }
 
     const double smoothing = bulking_.lookupOrDefault<double>("smoothingTime", "s", defaultSmoothingTime);
-    // the path only: CaseTree::postProcessing would create the folder of another stage
-    const fs::path zones = zonesFile.empty() ? tree.root() / "postProcessing" / "trackBoundary" / "zones.dat"
-                                             : zonesFile;
+    const fs::path zones = zonesFile.empty() ? tree.postProcessingPath("trackBoundary") / "zones.dat" : zonesFile;
     if (!fs::exists(zones))
     {
         throw Error("no " + tree.display(zones) + " (run trackBoundary first)");

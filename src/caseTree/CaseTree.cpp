@@ -24,10 +24,16 @@ CaseTree::CaseTree(const fs::path& caseDir)
     }
 }
 
-fs::path CaseTree::postProcessing(const std::string& utility, const std::string& subset) const
+fs::path CaseTree::postProcessingPath(const std::string& utility, const std::string& subset) const
 {
     fs::path dir = root_ / "postProcessing" / utility;
     if (!subset.empty()) dir /= subset;
+    return dir;
+}
+
+fs::path CaseTree::postProcessing(const std::string& utility, const std::string& subset) const
+{
+    const fs::path dir = postProcessingPath(utility, subset);
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec)

@@ -42,8 +42,10 @@ public:
     fs::path frames() const { return root_ / "dem" / "frames"; }
     fs::path images(const std::string& view) const { return root_ / "images" / view; }
     fs::path piv(const std::string& view) const { return root_ / "piv" / view; }
-    //- postProcessing/<utility>/<subset>/, created when missing
+    //- postProcessing/<utility>/<subset>/, created when missing (for a stage that writes there)
     fs::path postProcessing(const std::string& utility, const std::string& subset = "") const;
+    //- The same folder, not created (for a stage that reads another's output)
+    fs::path postProcessingPath(const std::string& utility, const std::string& subset = "") const;
 
     //- Path relative to the case as a user would type it (for messages)
     std::string display(const fs::path& p) const;

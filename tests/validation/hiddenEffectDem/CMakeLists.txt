@@ -42,7 +42,8 @@ set_tests_properties(hiddenEffectDem.full PROPERTIES LABELS "validation;dem;piv;
 # measured in the 6 d43 chute and again 12 d43 wide, against modelTwoWidths (every trial runs
 # both widths, each with two seeds). Measured 2026-12-18: still "ambiguous" with the truth one of
 # the pair (signature cosines 0.974 and 0.976; the truth leads by Δχ² 13 and 21 of ~1,100): the
-# narrow chute dominates the stacked signatures. ~40 DEM runs, ~45 min wall.
+# narrow chute dominates the stacked signatures. 38 DEM runs; made piecewise (19:15-20:11 UTC with
+# other jobs on the machine), not yet timed as one ctest run.
 add_test(NAME hiddenEffectDem.twoWidths
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runStudies.sh ${PROJECT_SOURCE_DIR}/cases/hiddenEffect
           ${studyDir}/twoWidths $<TARGET_FILE_DIR:findMissingEffect> ${PROJECT_SOURCE_DIR}

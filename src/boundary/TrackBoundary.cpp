@@ -8,6 +8,7 @@ Description
 #include "boundary/PivColumn.hpp"
 #include "boundary/ZoneClassifier.hpp"
 #include "caseDict/Error.hpp"
+#include "caseTree/ViewGeometry.hpp"
 #include "caseTree/VtkWriter.hpp"
 #include "dem/FrameFile.hpp"
 
@@ -39,11 +40,6 @@ std::vector<fs::path> filesWithExtension(const fs::path& dir, const std::string&
     return files;
 }
 
-double lookupScale(const Dictionary& d, const std::string& key, const std::string& units)
-{
-    return d.lookup<double>(key, units);
-}
-
 } // namespace
 
 
@@ -55,18 +51,6 @@ TrackBoundary::TrackBoundary(const CaseTree& tree, const TrackBoundaryOptions& o
     if (tree.has("system/postProcessDict")) postProcess = tree.readDict("system/postProcessDict");
     Dictionary boundary = postProcess.subOrEmptyDict("boundary");
 
-    // d43 for [d43] values: the DEM's sampled flow d43, else the dictionary
-    if (tree.has("dem/chuteGeometry"))
-    {
-        const Dictionary geometry = Dictionary::read((tree.dem() / "chuteGeometry").string());
-        d43_ = geometry.lookup<double>("flowD43", "m");
-        // an erodible-bed run measures the settled bed top before the gate opens
-        if (geometry.found("bedTop")) demBedTop_ = geometry.lookup<double>("bedTop", "m");
-        if (geometry.found("windowCentre")) windowCentre_ = geometry.lookup<double>("windowCentre", "m");
-    }
-    if (boundary.found("d43")) d43_ = boundary.lookup<double>("d43", "m");
-    if (d43_ > 0.0) boundary.setD43(d43_);
-
     source_ = !options.source.empty() ? options.source
             : boundary.lookupChoiceOrDefault("source", {"dem", "piv"}, "piv");
     if (source_ != "piv" && source_ != "dem")
@@ -74,6 +58,19 @@ TrackBoundary::TrackBoundary(const CaseTree& tree, const TrackBoundaryOptions& o
         throw Error("unknown source '" + source_ + "'; valid sources: dem piv");
     }
     view_ = !options.view.empty() ? options.view : boundary.lookupOrDefault<std::string>("view", "SV1");
+
+    if (tree.has("dem/chuteGeometry"))
+    {
+        const Dictionary geometry = Dictionary::read((tree.dem() / "chuteGeometry").string());
+        // an erodible-bed run measures the settled bed top before the gate opens
+        if (geometry.found("bedTop")) demBedTop_ = geometry.lookup<double>("bedTop", "m");
+        if (geometry.found("windowCentre")) windowCentre_ = geometry.lookup<double>("windowCentre", "m");
+    }
+    // d43 for [d43] values: boundary/d43, postProcessDict d43, else the case's (gf::ViewGeometry:
+    // the DEM's sampled flow d43, the view's viewInfo, cameraProperties)
+    const ViewGeometry geometry = ViewGeometry::resolve(tree, view_, {&boundary, &postProcess});
+    d43_ = geometry.d43;
+    if (d43_ > 0.0) boundary.setD43(d43_);
 
     thresholdPx_ = boundary.lookupOrDefault<double>("threshold", "px/frame", pivErrorFloor);
     if (!(thresholdPx_ > 0.0))
@@ -104,23 +101,8 @@ TrackBoundary::TrackBoundary(const CaseTree& tree, const TrackBoundaryOptions& o
     if (boundary.found("initialBedLevel")) initialBedLevel_ = boundary.lookup<double>("initialBedLevel", "m");
     if (source_ == "dem") binHeight_ = lengthInD43("binHeight", defaultBinHeight);
 
-    // px/frame -> m/s
-    const fs::path viewInfo = tree.images(view_) / "viewInfo";
-    if (fs::exists(viewInfo))
-    {
-        const Dictionary info = Dictionary::read(viewInfo.string());
-        velocityScale_ = lookupScale(info, "pixelSize", "m")*lookupScale(info, "frameRate", "Hz");
-    }
-    else if (tree.has("constant/cameraProperties"))
-    {
-        const Dictionary camera = tree.readDict("constant/cameraProperties");
-        velocityScale_ = lookupScale(camera, "pixelSize", "m")*lookupScale(camera, "frameRate", "Hz");
-    }
-    else
-    {
-        throw Error("no " + tree.display(viewInfo)
-                    + " and no constant/cameraProperties to convert px/frame (pixelSize, frameRate)");
-    }
+    // px/frame -> m/s: the view's pixel size and frame rate, as pivFoam and granularProfiles
+    velocityScale_ = geometry.velocityScale();
 
     // The frames and their times
     if (source_ == "piv")

@@ -6,6 +6,7 @@ Description
 
 #include "caseDict/Dictionary.hpp"
 #include "caseTree/Format.hpp"
+#include "caseTree/ViewGeometry.hpp"
 #include "caseTree/VtkWriter.hpp"
 #include "imaging/ImageSequence.hpp"
 #include "imaging/LensCalibration.hpp"
@@ -103,32 +104,6 @@ std::string str(double v, int digits = 4)
     return s.str();
 }
 
-struct ViewGeometry
-{
-    double pixelSize = 0.0;
-    double x0 = 0.0, z0 = 0.0;
-    double frameRate = 0.0;
-    double d43 = 0.0;
-    std::string pixelSizeFrom;
-};
-
-//- Value from the view's sub-dictionary of cameraProperties, else the top level
-template<class T>
-std::optional<T> cameraValue
-(
-    const std::optional<Dictionary>& cam, const std::string& view, const std::string& key,
-    const std::string& units
-)
-{
-    if (!cam) return std::nullopt;
-    const Dictionary views = cam->subOrEmptyDict("views");
-    if (views.isDict(view) && views.subDict(view).found(key))
-    {
-        return views.subDict(view).lookup<T>(key, units);
-    }
-    if (cam->found(key)) return cam->lookup<T>(key, units);
-    return std::nullopt;
-}
 
 //- The images to pair, as positions in the sequence: the options of the
 //  command line over pivDict frames { start; end; stride; }
@@ -381,13 +356,6 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
         ).at(tree_.display(tree_.root() / "images"));
     }
 
-    // d43: pivDict, else dem/chuteGeometry flowD43 (viewInfo flowD43 per view below)
-    double caseD43 = pivDict.lookupOrDefault<double>("d43", "m", 0.0);
-    if (!(caseD43 > 0.0) && tree_.has("dem/chuteGeometry"))
-    {
-        caseD43 = tree_.readDict("dem/chuteGeometry").lookupOrDefault<double>("flowD43", "m", 0.0);
-    }
-
     const std::string pairing = options_.pairing.empty()
         ? pivDict.lookupChoiceOrDefault("pairing", {"pairwise", "timeResolved"}, "timeResolved")
         : options_.pairing;
@@ -417,45 +385,9 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
         }
         ImageSequence seq = ImageSequence::open(source);
 
-        // Geometry: viewInfo (synthetic), else cameraProperties
-        ViewGeometry g;
-        const fs::path viewInfoPath = tree_.images(view) / "viewInfo";
-        std::optional<Dictionary> viewInfo;
-        if (fs::exists(viewInfoPath)) viewInfo = Dictionary::read(tree_.display(viewInfoPath));
-        if (viewInfo && viewInfo->found("pixelSize"))
-        {
-            g.pixelSize = viewInfo->lookup<double>("pixelSize", "m");
-        }
-        else if (auto p = cameraValue<double>(cam, view, "pixelSize", "m"))
-        {
-            g.pixelSize = *p;
-        }
-        if (!(g.pixelSize > 0.0))
-        {
-            throw Error
-            (
-                "no pixel size for view " + view + ": give 'pixelSize' in "
-                "constant/cameraProperties (or run calibrateCamera)"
-            ).at(tree_.display(tree_.constant() / "cameraProperties")).forKeyword("pixelSize");
-        }
-        if (viewInfo && viewInfo->found("origin"))
-        {
-            const auto o = viewInfo->lookup<std::vector<double>>("origin", "m");
-            if (o.size() == 2) { g.x0 = o[0]; g.z0 = o[1]; }
-        }
-        if (viewInfo && viewInfo->found("frameRate"))
-        {
-            g.frameRate = viewInfo->lookup<double>("frameRate", "Hz");
-        }
-        else if (auto f = cameraValue<double>(cam, view, "frameRate", "Hz"))
-        {
-            g.frameRate = *f;
-        }
-        g.d43 = caseD43;
-        if (!(g.d43 > 0.0) && viewInfo && viewInfo->found("flowD43"))
-        {
-            g.d43 = viewInfo->lookup<double>("flowD43", "m");
-        }
+        // Geometry: one precedence for every stage (gf::ViewGeometry)
+        const ViewGeometry g = ViewGeometry::resolve(tree_, view, {&pivDict});
+        g.requirePixelSize();
         const std::string quarterRule = pivDict.lookupChoiceOrDefault
         (
             "quarterRule", {"warn", "adapt"}, "warn"

@@ -1,6 +1,7 @@
 #include "profiles/ProfileSettings.hpp"
 
 #include "caseDict/Error.hpp"
+#include "caseTree/ViewGeometry.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -29,7 +30,10 @@ std::optional<Dictionary> readIfPresent(const CaseTree& tree, const fs::path& re
 } // namespace
 
 
-ProfileSettings ProfileSettings::read(const CaseTree& tree, const std::string& source)
+ProfileSettings ProfileSettings::read
+(
+    const CaseTree& tree, const std::string& source, const std::string& view
+)
 {
     ProfileSettings s;
     s.tree_ = &tree;
@@ -43,16 +47,14 @@ ProfileSettings ProfileSettings::read(const CaseTree& tree, const std::string& s
         s.yLow = geometry->lookup<double>("yLow", "m");
         s.yHigh = geometry->lookup<double>("yHigh", "m");
         s.baseTop = geometry->lookup<double>("baseTop", "m");
-        s.d43 = geometry->lookup<double>("flowD43", "m");
     }
-    if (post && post->found("d43"))
-    {
-        s.d43 = post->lookup<double>("d43", "m");
-    }
+    // postProcessDict d43, else dem/chuteGeometry, the view's viewInfo, cameraProperties
+    s.d43 = ViewGeometry::resolveD43(tree, view, {post ? &*post : nullptr}).first;
     if (!(s.d43 > 0))
     {
         throw Error("the flow d43 is unknown: no dem/chuteGeometry (run demChuteFoam) and no "
-                    "'d43' in system/postProcessDict").at(tree.display(tree.root()/"dem/chuteGeometry"));
+                    "'d43' in system/postProcessDict or constant/cameraProperties")
+            .at(tree.display(tree.root()/"dem/chuteGeometry"));
     }
     if (post)
     {
@@ -122,10 +124,6 @@ ProfileSettings ProfileSettings::read(const CaseTree& tree, const std::string& s
     }
 
     s.depthOfField = defaultDepthOfField*s.d43;
-    if (const auto camera = readIfPresent(tree, "constant/cameraProperties", s.d43))
-    {
-        s.depthOfField = camera->lookupOrDefault<double>("depthOfField", "m", s.depthOfField);
-    }
 
     if (tree.has("constant/pivCalibration"))
     {
@@ -157,34 +155,14 @@ ProfileSettings::Slice ProfileSettings::wholeDomain() const
 
 std::string ProfileSettings::wallOf(const std::string& view) const
 {
-    std::string wall = view == "SV2" ? "yHigh" : "yLow";
-    const fs::path info = fs::path("images")/view/"viewInfo";
-    for (const fs::path& file : {info, fs::path("constant/cameraProperties")})
+    const ViewGeometry g = geometry(view);
+    if (g.wallY)
     {
-        if (!tree_ || !tree_->has(file))
-        {
-            continue;
-        }
-        Dictionary d = Dictionary::read(tree_->display(tree_->root()/file));
-        const Entry* e = file == info ? d.findEntry("wall") : d.findPath("views/" + view + "/wall");
-        if (e && !e->tokens.empty())
-        {
-            const std::string& first = e->tokens.front().text;
-            if (first == "yLow" || first == "yHigh")
-            {
-                return first;
-            }
-            if (e->tokens.front().kind == Token::Kind::number)
-            {
-                // a coordinate: the nearer wall (a bare number is taken as metres)
-                const double y = e->tokens.front().number();
-                return std::abs(y - yLow) <= std::abs(y - yHigh) ? "yLow" : "yHigh";
-            }
-            throw Error("wall of view " + view + " must be yLow or yHigh, found '" + first + "'")
-                .at(e->file, e->line);
-        }
+        // a coordinate: the nearer wall
+        return std::abs(*g.wallY - yLow) <= std::abs(*g.wallY - yHigh) ? "yLow" : "yHigh";
     }
-    return wall;
+    if (!g.wall.empty()) return g.wall;
+    return view == "SV2" ? "yHigh" : "yLow";
 }
 
 
@@ -215,15 +193,9 @@ ProfileSettings::Slice ProfileSettings::viewSlice(const std::string& view) const
 {
     wholeDomain();
     const std::string wall = wallOf(view);
-    // the depth of field the renderer used for this view, when it says so
-    double depth = depthOfField;
-    const fs::path info = fs::path("images")/view/"viewInfo";
-    if (tree_ && tree_->has(info))
-    {
-        Dictionary d = Dictionary::read(tree_->display(tree_->root()/info));
-        d.setD43(d43);
-        depth = d.lookupOrDefault<double>("depthOfField", "m", depth);
-    }
+    // the depth of field the renderer used for this view (viewInfo), else cameraProperties
+    const ViewGeometry g = geometry(view);
+    const double depth = g.depthOfField > 0.0 ? g.depthOfField : depthOfField;
     Slice s;
     s.name = "dem" + view;
     if (wall == "yLow")
@@ -244,38 +216,23 @@ ProfileSettings::Slice ProfileSettings::viewSlice(const std::string& view) const
 }
 
 
-double ProfileSettings::cameraValue
-(
-    const std::string& view, const std::string& key, const std::string& units
-) const
+ViewGeometry ProfileSettings::geometry(const std::string& view) const
 {
-    const fs::path info = fs::path("images")/view/"viewInfo";
-    for (const fs::path& file : {info, fs::path("constant/cameraProperties")})
-    {
-        if (tree_->has(file))
-        {
-            Dictionary d = Dictionary::read(tree_->display(tree_->root()/file));
-            d.setD43(d43);
-            if (d.found(key))
-            {
-                return d.lookup<double>(key, units);
-            }
-        }
-    }
-    throw Error("keyword '" + key + "' is in neither " + tree_->display(tree_->root()/info)
-                + " nor constant/cameraProperties").forKeyword(key);
+    if (!tree_) throw Error("ProfileSettings: not read from a case");
+    // d43 as this stage resolved it (postProcessDict's override included)
+    return ViewGeometry::withD43(*tree_, view, d43);
 }
 
 
 double ProfileSettings::pixelSize(const std::string& view) const
 {
-    return cameraValue(view, "pixelSize", "m");
+    return geometry(view).requirePixelSize();
 }
 
 
 double ProfileSettings::frameRate(const std::string& view) const
 {
-    return cameraValue(view, "frameRate", "Hz");
+    return geometry(view).requireFrameRate();
 }
 
 } // namespace gf

@@ -13,9 +13,12 @@ Description
         steadyState     | {interval tolerance heightTolerance trendDuration minimumIntervals duration}
         transient       | {columnWidth regionWidth columnCentre}       | no       | 23, 10 [d43]; centre of the data
     constant/cameraProperties (optional)
-        depthOfField [d43 or m] (default 2 d43), pixelSize, frameRate,
+        depthOfField [d43 or m] (default 2 d43), pixelSize, frameRate, d43,
         views { SV1 { wall yLow; } SV2 { wall yHigh; } } (defaults SV1 yLow, SV2 yHigh)
-    images/<view>/viewInfo (optional, preferred for pixelSize, frameRate, depthOfField)
+    images/<view>/viewInfo (optional)
+        A view's pixelSize, frameRate, wall and depthOfField come from
+        gf::ViewGeometry (viewInfo, then cameraProperties views/<view>, then
+        its top level), as in every stage
     constant/pivCalibration (optional): temperatureFactor k
 
 Usage
@@ -27,6 +30,7 @@ Usage
 #pragma once
 
 #include "caseTree/CaseTree.hpp"
+#include "caseTree/ViewGeometry.hpp"
 #include "profiles/HeightBins.hpp"
 #include "profiles/SteadyWindowDetector.hpp"
 
@@ -57,7 +61,9 @@ public:
     };
 
     //- `source`: "dem" or "piv" (chooses the default steady-state tolerance)
-    static ProfileSettings read(const CaseTree& tree, const std::string& source);
+    //- view: the view of -source piv (its viewInfo may give d43), empty for DEM
+    static ProfileSettings read(const CaseTree& tree, const std::string& source,
+                                const std::string& view = "");
 
     double d43 = 0;
     double baseTop = 0;
@@ -86,13 +92,14 @@ public:
     //- The views of constant/cameraProperties (sub-dictionaries of `views`), else SV1 SV2
     std::vector<std::string> viewNames() const;
 
-    //- From images/<view>/viewInfo, else constant/cameraProperties; gf::Error when neither has it
+    //- The view's geometry (gf::ViewGeometry: viewInfo, then cameraProperties views/<view>,
+    //  then its top level), with this d43
+    ViewGeometry geometry(const std::string& view) const;
+    //- The view's pixel size and frame rate; gf::Error naming the files when none has it
     double pixelSize(const std::string& view) const;
     double frameRate(const std::string& view) const;
 
 private:
-    double cameraValue(const std::string& view, const std::string& key,
-                       const std::string& units) const;
 
     const CaseTree* tree_ = nullptr;
 };

@@ -417,7 +417,8 @@ int main(int argc, char** argv)
         {
             throw Error("-source must be one of: dem piv (got '" + source + "')");
         }
-        ProfileSettings settings = ProfileSettings::read(tree, source);
+        const std::string view = args.optionOrDefault("view", "SV1");
+        ProfileSettings settings = ProfileSettings::read(tree, source, source == "piv" ? view : "");
         if (args.found("allFrames"))
         {
             settings.steadyWindow = ProfileSettings::allFrames();
@@ -426,7 +427,7 @@ int main(int argc, char** argv)
         {
             return runDem(tree, settings, args.found("transient"), log);
         }
-        return runPiv(tree, settings, args.optionOrDefault("view", "SV1"), args.found("transient"),
+        return runPiv(tree, settings, view, args.found("transient"),
                       args.found("detectWindow"), log);
     });
 }

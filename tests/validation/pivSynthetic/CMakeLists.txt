@@ -181,3 +181,9 @@ echo \"$out\" | grep -q 'pivDict.*quarterRule' && echo \"$out\" | grep -Eq 'need
 set_tests_properties(pivSynthetic.bad.quarterRuleTooLarge PROPERTIES LABELS "${labels}" TIMEOUT 60)
 gf_piv_expect_error(quarterRuleValue "echo 'quarterRule always;' >> system/pivDict"
   "pivDict.*quarterRule.*(warn|adapt)")
+
+# issue 18 item 1: one view resolver: a pixel size given for the view only (footage without
+# viewInfo) gives the same m/s in pivFoam, granularProfiles and trackBoundary
+add_test(NAME pivSynthetic.perViewPixelSize
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/perViewPixelSize.sh $<TARGET_FILE:makePivCase> ${CMAKE_BINARY_DIR}/bin ${root}/perViewPixelSize)
+set_tests_properties(pivSynthetic.perViewPixelSize PROPERTIES LABELS "${labels}" TIMEOUT 120)

@@ -1,0 +1,279 @@
+#include "caseTree/ViewGeometry.hpp"
+
+#include "caseDict/Error.hpp"
+
+#include <cmath>
+
+namespace gf
+{
+
+namespace
+{
+
+ViewGeometry::Where where(const Entry& e)
+{
+    return {e.file, e.line};
+}
+
+//- The dictionaries of a view in precedence order: viewInfo, cameraProperties
+//  views/<view>, cameraProperties (each only when present)
+struct ViewSources
+{
+    std::optional<Dictionary> viewInfo, camera, cameraView;
+    std::string viewInfoFile, cameraFile;
+
+    ViewSources(const CaseTree& tree, const std::string& view)
+    {
+        cameraFile = tree.display(tree.constant() / "cameraProperties");
+        if (!view.empty())
+        {
+            viewInfoFile = tree.display(tree.images(view) / "viewInfo");
+            if (tree.has(std::filesystem::path("images") / view / "viewInfo"))
+            {
+                viewInfo = Dictionary::read(viewInfoFile);
+            }
+        }
+        if (tree.has("constant/cameraProperties"))
+        {
+            camera = Dictionary::read(cameraFile);
+            const Dictionary views = camera->subOrEmptyDict("views");
+            if (!view.empty() && views.isDict(view)) cameraView = views.subDict(view);
+        }
+    }
+
+    std::vector<const Dictionary*> inOrder() const
+    {
+        std::vector<const Dictionary*> out;
+        for (const auto* d : {&viewInfo, &cameraView, &camera})
+        {
+            if (*d) out.push_back(&**d);
+        }
+        return out;
+    }
+
+    void setD43(double d43)
+    {
+        if (!(d43 > 0.0)) return;
+        for (auto* d : {&viewInfo, &cameraView, &camera})
+        {
+            if (*d) (*d)->setD43(d43);
+        }
+    }
+
+    //- The first dictionary holding a value entry `key` (sub-dictionaries are
+    //  not values: viewInfo never holds one, cameraProperties' `views` is one)
+    const Dictionary* owner(const std::string& key) const
+    {
+        for (const Dictionary* d : inOrder())
+        {
+            const Entry* e = d->findEntry(key);
+            if (e && !e->isDict()) return d;
+        }
+        return nullptr;
+    }
+};
+
+//- A length or rate from the first owner, with where it came from
+bool lookupFirst
+(
+    const ViewSources& sources, const std::string& key, const std::string& units,
+    double& value, ViewGeometry::Where& from
+)
+{
+    const Dictionary* d = sources.owner(key);
+    if (!d) return false;
+    value = d->lookup<double>(key, units);
+    from = where(*d->findEntry(key));
+    return true;
+}
+
+} // namespace
+
+
+std::pair<double, ViewGeometry::Where> ViewGeometry::resolveD43
+(
+    const CaseTree& tree,
+    const std::string& view,
+    const std::vector<const Dictionary*>& d43Overrides
+)
+{
+    for (const Dictionary* d : d43Overrides)
+    {
+        if (d && d->found("d43"))
+        {
+            return {d->lookup<double>("d43", "m"), where(*d->findEntry("d43"))};
+        }
+    }
+    if (tree.has("dem/chuteGeometry"))
+    {
+        const Dictionary geometry = tree.readDict("dem/chuteGeometry");
+        if (const Entry* e = geometry.findEntry("flowD43"))
+        {
+            return {geometry.lookup<double>("flowD43", "m"), where(*e)};
+        }
+    }
+    const ViewSources sources(tree, view);
+    if (sources.viewInfo && sources.viewInfo->found("flowD43"))
+    {
+        return {sources.viewInfo->lookup<double>("flowD43", "m"),
+                where(*sources.viewInfo->findEntry("flowD43"))};
+    }
+    for (const auto* d : {&sources.cameraView, &sources.camera})
+    {
+        if (*d && (*d)->found("d43"))
+        {
+            return {(*d)->lookup<double>("d43", "m"), where(*(*d)->findEntry("d43"))};
+        }
+    }
+    return {0.0, {}};
+}
+
+
+ViewGeometry ViewGeometry::resolve
+(
+    const CaseTree& tree,
+    const std::string& view,
+    const std::vector<const Dictionary*>& d43Overrides
+)
+{
+    const auto [d43, from] = resolveD43(tree, view, d43Overrides);
+    return withD43(tree, view, d43, from);
+}
+
+
+ViewGeometry ViewGeometry::withD43
+(
+    const CaseTree& tree, const std::string& view, double d43, const Where& d43From
+)
+{
+    ViewGeometry g;
+    g.view = view;
+    g.d43 = d43;
+    g.d43From = d43From;
+
+    ViewSources sources(tree, view);
+    sources.setD43(g.d43);
+    g.viewInfoFile_ = sources.viewInfoFile;
+    g.cameraFile_ = sources.cameraFile;
+
+    lookupFirst(sources, "pixelSize", "m", g.pixelSize, g.pixelSizeFrom);
+    lookupFirst(sources, "frameRate", "Hz", g.frameRate, g.frameRateFrom);
+    lookupFirst(sources, "depthOfField", "m", g.depthOfField, g.depthOfFieldFrom);
+
+    if (const Dictionary* d = sources.owner("origin"))
+    {
+        const auto o = d->lookup<std::vector<double>>("origin", "m");
+        if (o.size() != 2)
+        {
+            throw d->error("origin must be (x0 z0) with a length unit", "origin");
+        }
+        g.hasOrigin = true;
+        g.x0 = o[0];
+        g.z0 = o[1];
+    }
+
+    if (const Dictionary* d = sources.owner("wall"))
+    {
+        const Entry& e = *d->findEntry("wall");
+        g.wallFrom = where(e);
+        if (e.tokens.empty())
+        {
+            throw Error("wall of view " + view + " is empty: give yLow, yHigh or a y coordinate")
+                .at(e.file, e.line).forKeyword("wall");
+        }
+        const Token& first = e.tokens.front();
+        if (first.text == "yLow" || first.text == "yHigh")
+        {
+            g.wall = first.text;
+        }
+        else if (first.kind == Token::Kind::number)
+        {
+            // a coordinate (a bare number is taken as metres)
+            g.wall = "y";
+            g.wallY = e.tokens.size() > 1 ? d->lookup<double>("wall", "m") : first.number();
+        }
+        else
+        {
+            throw Error("wall of view " + view + " must be yLow or yHigh, found '" + first.text + "'")
+                .at(e.file, e.line).forKeyword("wall");
+        }
+    }
+
+    if (g.pixelSizeFrom.given() && !(g.pixelSize > 0.0))
+    {
+        throw Error("pixelSize of view " + view + " must be > 0")
+            .at(g.pixelSizeFrom.file, g.pixelSizeFrom.line).forKeyword("pixelSize");
+    }
+    if (g.frameRateFrom.given() && !(g.frameRate > 0.0))
+    {
+        throw Error("frameRate of view " + view + " must be > 0")
+            .at(g.frameRateFrom.file, g.frameRateFrom.line).forKeyword("frameRate");
+    }
+    if (g.d43From.given() && !(g.d43 > 0.0))
+    {
+        throw Error("the flow d43 must be > 0").at(g.d43From.file, g.d43From.line).forKeyword("d43");
+    }
+    return g;
+}
+
+
+std::string ValueSource::text() const
+{
+    return line > 0 ? file + ":" + std::to_string(line) : file;
+}
+
+
+std::string ViewGeometry::searchedFiles() const
+{
+    return viewInfoFile_ + ", " + cameraFile_ + " (views/" + view + " or the top level)";
+}
+
+
+double ViewGeometry::requirePixelSize() const
+{
+    if (!(pixelSize > 0.0))
+    {
+        throw Error
+        (
+            "no pixel size for view " + view + ": give 'pixelSize' in " + searchedFiles()
+          + " (or run calibrateCamera)"
+        ).at(cameraFile_).forKeyword("pixelSize");
+    }
+    return pixelSize;
+}
+
+
+double ViewGeometry::requireFrameRate() const
+{
+    if (!(frameRate > 0.0))
+    {
+        throw Error
+        (
+            "no frame rate for view " + view + ": give 'frameRate' in " + searchedFiles()
+        ).at(cameraFile_).forKeyword("frameRate");
+    }
+    return frameRate;
+}
+
+
+double ViewGeometry::requireD43() const
+{
+    if (!(d43 > 0.0))
+    {
+        throw Error
+        (
+            "the flow d43 of view " + view + " is unknown: no dem/chuteGeometry (run demChuteFoam), "
+            "no flowD43 in " + viewInfoFile_ + " and no 'd43' in " + cameraFile_
+          + " or the stage's dictionary"
+        ).at(cameraFile_).forKeyword("d43");
+    }
+    return d43;
+}
+
+
+double ViewGeometry::velocityScale() const
+{
+    return requirePixelSize()*requireFrameRate();
+}
+
+} // namespace gf

@@ -1,11 +1,12 @@
 /*---------------------------------------------------------------------------*\
 Description
-    Column profiles of PIV fields (read with gf::readVti).
+    Column profiles of PIV fields (read with gf::PivField::read, the one
+    reader of pivFoam's fields, as granularProfiles).
 \*---------------------------------------------------------------------------*/
 #include "boundary/PivColumn.hpp"
 
 #include "caseDict/Error.hpp"
-#include "caseTree/VtkWriter.hpp"
+#include "profiles/PivField.hpp"
 
 #include <cmath>
 #include <limits>
@@ -14,44 +15,6 @@ Description
 namespace gf
 {
 
-namespace
-{
-
-struct PivField
-{
-    int nx = 0, nz = 0;
-    double x0 = 0, z0 = 0, dx = 0, dz = 0;
-    std::vector<double> u, w, flag;
-};
-
-std::vector<double> pointArray(const VtiData& data, const std::string& name, bool required)
-{
-    if (!data.has(name))
-    {
-        if (required) data.field(name);   // throws, naming the file and the array
-        return {};
-    }
-    const std::vector<float>& values = data.field(name);
-    return std::vector<double>(values.begin(), values.end());
-}
-
-PivField readField(const std::filesystem::path& file)
-{
-    const VtiData data = readVti(file);
-    PivField f;
-    f.nx = data.nx;
-    f.nz = data.nz;
-    f.x0 = data.origin[0];
-    f.z0 = data.origin[1];
-    f.dx = data.spacing[0];
-    f.dz = data.spacing[1];
-    f.u = pointArray(data, "u", true);
-    f.w = pointArray(data, "w", false);
-    f.flag = pointArray(data, "flag", false);
-    return f;
-}
-
-} // namespace
 
 
 PivColumn::PivColumn(double width, std::optional<double> centre, double velocityScale)
@@ -108,19 +71,13 @@ std::vector<int> columnIndices(const PivField& f, double width, const std::optio
     return indices;
 }
 
-// Only measured vectors (flag 0), as granularProfiles: a replaced vector (flag 1) is an
-// interpolation of its neighbours, not data
-bool valid(const PivField& f, std::size_t k)
-{
-    return std::isfinite(f.u[k]) && (f.flag.empty() || f.flag[k] < 0.5);
-}
 
 } // namespace
 
 
 VelocityProfile PivColumn::sample(const std::filesystem::path& vti) const
 {
-    const PivField f = readField(vti);
+    const PivField f = PivField::read(vti);
     const std::vector<int> columns = columnIndices(f, width_, centre_, vti);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const double s = velocityScale_;
@@ -131,8 +88,10 @@ VelocityProfile PivColumn::sample(const std::filesystem::path& vti) const
         for (int i : columns)
         {
             const std::size_t k = std::size_t(j)*f.nx + i;
-            if (!valid(f, k)) continue;
-            const double w = f.w.empty() ? 0.0 : f.w[k];
+            // only measured vectors (flag 0, finite), as granularProfiles: a replaced
+            // vector (flag 1) is an interpolation of its neighbours, not data
+            if (!f.valid(k)) continue;
+            const double w = f.w[k];
             n += 1; su += f.u[k]; suu += f.u[k]*f.u[k]; sw += w; sww += w*w;
         }
         p.z.push_back(f.z0 + j*f.dz);

@@ -21,6 +21,8 @@ Description
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cmath>
 #include <random>
 
@@ -203,6 +205,7 @@ TEST(TrackBoundary, pivColumnProfileAveragesTheValidVectorsOfTheColumn)
     for (int i = 0; i < nx; ++i) if (i != 50) flag[3*nx + i] = 2.0f;
     VtiImage image(nx, nz, {0.5*spacing, 0.5*spacing}, {spacing, spacing});
     image.addField("u", u);
+    image.addField("w", std::vector<float>(nx*nz, 0.0f));
     image.addField("flag", flag);
     image.write(dir / "f.vti");
     // 11 vectors (i = 45..55) around x = 50.5 spacing
@@ -231,12 +234,39 @@ TEST(TrackBoundary, pivColumnUsesOnlyMeasuredVectors)
     for (int i = 45; i <= 55; ++i) flag[4*nx + i] = 1.0f;   // row 4: only replaced vectors
     VtiImage image(nx, nz, {0.5*spacing, 0.5*spacing}, {spacing, spacing});
     image.addField("u", u);
+    image.addField("w", std::vector<float>(nx*nz, 0.0f));
     image.addField("flag", flag);
     image.write(dir / "f.vti");
     const VelocityProfile p = PivColumn(10.5*spacing, 50.5*spacing, scale).sample(dir / "f.vti");
     EXPECT_NEAR(p.u[2], 1.0*scale, 1e-9);      // 6 measured vectors of 1 px/frame, not (5*9 + 6)/11
     EXPECT_NEAR(p.T[2], 0.0, 1e-12);
     EXPECT_TRUE(std::isnan(p.u[4]));           // no measured vector: no data
+}
+
+TEST(TrackBoundary, pivColumnRefusesADamagedField)
+{
+    // the one PIV field reader (gf::PivField, as granularProfiles): a vector flagged valid
+    // without a finite velocity is a damaged field, named, not a quiet gap in the profile
+    const fs::path dir = fs::path(GF_TEST_TMP) / "pivColumnDamaged";
+    fs::create_directories(dir);
+    std::vector<float> u(nx*nz, 1.0f), w(nx*nz, 0.0f), flag(nx*nz, 0.0f);
+    u[3*nx + 50] = std::numeric_limits<float>::quiet_NaN();
+    VtiImage image(nx, nz, {0.5*spacing, 0.5*spacing}, {spacing, spacing});
+    image.addField("u", u);
+    image.addField("w", w);
+    image.addField("flag", flag);
+    image.write(dir / "f.vti");
+    try
+    {
+        PivColumn(10.5*spacing, 50.5*spacing, scale).sample(dir / "f.vti");
+        FAIL() << "no error for a NaN flagged valid";
+    }
+    catch (const Error& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("f.vti"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("flagged valid (0) but have a non-finite u or w, the first at "
+                                             "i = 50, j = 3"), std::string::npos) << e.what();
+    }
 }
 
 TEST(TrackBoundary, columnWiderThanTheImageIsAnError)
@@ -259,6 +289,7 @@ TEST(TrackBoundary, columnWiderThanTheImageIsAnError)
         std::vector<float> u(nx*nz, 0.0f), flag(nx*nz, 2.0f);
         VtiImage image(nx, nz, {0.5*spacing, 0.5*spacing}, {spacing, spacing});
         image.addField("u", u);
+        image.addField("w", u);
         image.addField("flag", flag);
         image.write(empty);
     }

@@ -6,6 +6,7 @@ Description
 
 #include "caseDict/Error.hpp"
 #include "caseTree/DatWriter.hpp"
+#include "caseTree/ViewGeometry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -32,12 +33,11 @@ Dictionary BulkingModels::bulkingDict(const CaseTree& tree)
 
 double BulkingModels::flowD43(const CaseTree& geometry, Dictionary& bulking)
 {
-    double d43 = 0.0;
-    if (geometry.has("dem/chuteGeometry"))
-    {
-        d43 = geometry.readDict("dem/chuteGeometry").lookup<double>("flowD43", "m");
-    }
-    if (bulking.found("d43")) d43 = bulking.lookup<double>("d43", "m");
+    // bulking/d43, postProcessDict d43, else the case's (gf::ViewGeometry: dem/chuteGeometry,
+    // cameraProperties), as trackBoundary resolves it
+    const Dictionary post = geometry.has("system/postProcessDict")
+                          ? geometry.readDict("system/postProcessDict") : Dictionary();
+    const double d43 = ViewGeometry::resolveD43(geometry, "", {&bulking, &post}).first;
     if (d43 > 0.0) bulking.setD43(d43);
     return d43;
 }

@@ -16,7 +16,7 @@ Usage
 #pragma once
 
 #include "boundary/VelocityProfile.hpp"
-#include "dem/FrameFile.hpp"
+#include "frames/FrameFile.hpp"
 
 #include <optional>
 

@@ -10,7 +10,7 @@ Description
 #include "caseDict/Error.hpp"
 #include "caseTree/ViewGeometry.hpp"
 #include "caseTree/VtkWriter.hpp"
-#include "dem/FrameFile.hpp"
+#include "frames/FrameFile.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-gf_add_library(dem DEPS gf_caseTree gf_granular PkgConfig::LAMMPS)
+gf_add_library(dem DEPS gf_caseTree gf_frames gf_granular PkgConfig::LAMMPS)
 if(GF_WITH_MPI)
   target_link_libraries(gf_dem PUBLIC MPI::MPI_CXX)
   target_compile_definitions(gf_dem PRIVATE GF_WITH_MPI)

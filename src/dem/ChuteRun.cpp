@@ -5,7 +5,7 @@
 #include "dem/ChutePacking.hpp"
 #include "dem/DemControls.hpp"
 #include "dem/FlowStatistics.hpp"
-#include "dem/FrameFile.hpp"
+#include "frames/FrameFile.hpp"
 #include "dem/LammpsInput.hpp"
 #include "dem/LammpsSession.hpp"
 #include "dem/RestartFiles.hpp"

@@ -7,7 +7,7 @@ Description
 #include "caseDict/Dictionary.hpp"
 #include "caseDict/Error.hpp"
 #include "caseTree/Format.hpp"
-#include "dem/FrameFile.hpp"
+#include "frames/FrameFile.hpp"
 #include "dem/LammpsInput.hpp"
 #include "dem/LammpsSession.hpp"
 #include "granular/Material.hpp"

@@ -21,7 +21,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "dem/FrameFile.hpp"
+#include "frames/FrameFile.hpp"
 
 #include <cstdint>
 #include <string>

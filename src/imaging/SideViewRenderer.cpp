@@ -1,7 +1,7 @@
 #include "imaging/SideViewRenderer.hpp"
 
 #include "caseDict/Error.hpp"
-#include "dem/FrameFile.hpp"
+#include "frames/FrameFile.hpp"
 
 #include <algorithm>
 #include <array>

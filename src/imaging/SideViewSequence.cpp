@@ -3,7 +3,7 @@
 
 #include "caseDict/Error.hpp"
 #include "caseTree/VtkWriter.hpp"
-#include "dem/FrameFile.hpp"
+#include "frames/FrameFile.hpp"
 #include "imaging/CameraProperties.hpp"
 #include "imaging/ChuteWalls.hpp"
 #include "imaging/SideViewRenderer.hpp"

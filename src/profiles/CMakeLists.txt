@@ -1,1 +1,1 @@
-gf_add_library(profiles DEPS gf_caseTree gf_dem Eigen3::Eigen)
+gf_add_library(profiles DEPS gf_caseTree gf_frames Eigen3::Eigen)

@@ -19,7 +19,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "dem/FrameFile.hpp"
+#include "frames/FrameFile.hpp"
 #include "profiles/ProfileAccumulator.hpp"
 
 #include <vector>

@@ -17,7 +17,7 @@ Description
 #include "caseTree/CaseTree.hpp"
 #include "caseTree/DatWriter.hpp"
 #include "caseTree/VtkWriter.hpp"
-#include "dem/FrameFile.hpp"
+#include "frames/FrameFile.hpp"
 
 #include <gtest/gtest.h>
 

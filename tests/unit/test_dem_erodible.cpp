@@ -11,7 +11,7 @@ Description
 #include "caseTree/Format.hpp"
 #include "dem/DemControls.hpp"
 #include "dem/ErodibleChute.hpp"
-#include "dem/FrameFile.hpp"
+#include "frames/FrameFile.hpp"
 #include "dem/LammpsInput.hpp"
 #include "dem/LammpsSession.hpp"
 #include "granular/Material.hpp"

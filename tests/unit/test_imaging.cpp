@@ -5,7 +5,7 @@ Description
     field cut at 2 d43, occlusion by the grain nearer the wall, and a
     translated frame set recovered by phase correlation.
 \*---------------------------------------------------------------------------*/
-#include "dem/FrameFile.hpp"
+#include "frames/FrameFile.hpp"
 #include "imaging/CameraView.hpp"
 #include "imaging/GrainTexture.hpp"
 #include "imaging/SideViewRenderer.hpp"

@@ -11,7 +11,7 @@ Description
 #include "caseTree/CaseTree.hpp"
 #include "caseTree/DatWriter.hpp"
 #include "caseTree/VtkWriter.hpp"
-#include "dem/FrameFile.hpp"
+#include "frames/FrameFile.hpp"
 #include "imaging/SideViewSequence.hpp"
 
 #include <gtest/gtest.h>

@@ -1,1 +1,1 @@
-gf_add_executable(calibrateCamera DEPS gf_imaging)
+gf_add_executable(calibrateCamera DEPS gf_footage)

@@ -21,8 +21,8 @@ Usage
 #include "caseDict/Dictionary.hpp"
 #include "caseTree/Application.hpp"
 #include "caseTree/CaseTree.hpp"
-#include "imaging/ImageSequence.hpp"
-#include "imaging/LensCalibration.hpp"
+#include "footage/ImageSequence.hpp"
+#include "footage/LensCalibration.hpp"
 
 #include <cstdio>
 #include <sstream>

@@ -35,7 +35,7 @@ Usage
 #include "caseTree/CaseTree.hpp"
 #include "caseTree/DatWriter.hpp"
 #include "caseTree/Gnuplot.hpp"
-#include "dem/FrameFile.hpp"
+#include "frames/FrameFile.hpp"
 #include "profiles/BagnoldFit.hpp"
 #include "profiles/DemProfile.hpp"
 #include "profiles/PivField.hpp"

@@ -6,7 +6,7 @@
 #   chuteErodible31.run / .check             CI: the 60 mm gate (2.4 mm), 0.3 s of flow
 #   chuteErodible31.run100 / .check100       long: the 100 mm gate (4 mm), the tutorial's 0.4 s
 add_executable(checkErodibleFlow checkErodibleFlow.cpp)
-target_link_libraries(checkErodibleFlow PRIVATE gf_dem)
+target_link_libraries(checkErodibleFlow PRIVATE gf_frames)
 target_compile_options(checkErodibleFlow PRIVATE ${GF_WARNINGS})
 
 set(script ${CMAKE_CURRENT_SOURCE_DIR}/runCase.sh)

@@ -27,7 +27,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 #include "caseDict/Dictionary.hpp"
 #include "caseTree/DatWriter.hpp"
-#include "dem/FrameFile.hpp"
+#include "frames/FrameFile.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -15,7 +15,7 @@ Usage
                    [-skip monotonic|bagnold|solidFraction]...
 \*---------------------------------------------------------------------------*/
 #include "caseDict/Dictionary.hpp"
-#include "dem/FrameFile.hpp"
+#include "frames/FrameFile.hpp"
 
 #include <algorithm>
 #include <cmath>

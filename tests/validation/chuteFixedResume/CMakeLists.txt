@@ -3,7 +3,7 @@
 # rerun; the rerun must resume from the newest restart and the two runs' frames must be
 # identical, particle by particle, bit for bit (compareFrames).
 add_executable(compareFrames compareFrames.cpp)
-target_link_libraries(compareFrames PRIVATE gf_dem)
+target_link_libraries(compareFrames PRIVATE gf_frames)
 target_compile_options(compareFrames PRIVATE ${GF_WARNINGS})
 
 add_test(NAME chuteFixedResume

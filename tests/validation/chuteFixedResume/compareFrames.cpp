@@ -19,7 +19,7 @@ Usage
     compareFrames DIR_A DIR_B [-tolerance X]
     compareFrames DIR_A DIR_B -statistics S
 \*---------------------------------------------------------------------------*/
-#include "dem/FrameFile.hpp"
+#include "frames/FrameFile.hpp"
 
 #include <algorithm>
 #include <array>

@@ -34,7 +34,7 @@ Usage
 #include "caseDict/Dictionary.hpp"
 #include "caseTree/CaseTree.hpp"
 #include "caseTree/VtkWriter.hpp"
-#include "imaging/ChessboardViews.hpp"
+#include "footage/ChessboardViews.hpp"
 #include "piv/DisplacementPredictor.hpp"
 #include "piv/ImageDeformer.hpp"
 #include "piv/MultiPassPiv.hpp"

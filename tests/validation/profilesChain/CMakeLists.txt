@@ -6,7 +6,7 @@
 # pivSensitivity.sh. Needs the render and PIV stages; skipped without them.
 if(TARGET renderSideViews AND TARGET pivFoam)
   add_executable(makeKinematicCase makeKinematicCase.cpp)
-  target_link_libraries(makeKinematicCase PRIVATE gf_caseTree gf_dem)
+  target_link_libraries(makeKinematicCase PRIVATE gf_caseTree gf_frames)
   target_compile_options(makeKinematicCase PRIVATE ${GF_WARNINGS})
 
   set(chainCase ${CMAKE_BINARY_DIR}/testTmp/profilesChain)

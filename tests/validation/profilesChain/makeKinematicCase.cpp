@@ -20,7 +20,7 @@ Usage
                                         k > 1 and R2(k) >= 0.9 (the issue's validation)
 \*---------------------------------------------------------------------------*/
 #include "caseTree/CaseTree.hpp"
-#include "dem/FrameFile.hpp"
+#include "frames/FrameFile.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 # then granularProfiles (dem, piv) and calibratePIV, checked against eqs 1-4 and the
 # factor built into the synthetic PIV. Also the bad-input messages.
 add_executable(makeProfilesCase makeProfilesCase.cpp)
-target_link_libraries(makeProfilesCase PRIVATE gf_caseTree gf_dem)
+target_link_libraries(makeProfilesCase PRIVATE gf_caseTree gf_frames)
 target_compile_options(makeProfilesCase PRIVATE ${GF_WARNINGS})
 
 set(caseDir ${CMAKE_BINARY_DIR}/testTmp/profilesSynthetic)

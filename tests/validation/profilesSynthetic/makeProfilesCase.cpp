@@ -22,7 +22,7 @@ Usage
 #include "caseTree/CaseTree.hpp"
 #include "caseTree/DatWriter.hpp"
 #include "caseTree/VtkWriter.hpp"
-#include "dem/FrameFile.hpp"
+#include "frames/FrameFile.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "dem/FrameFile.hpp"
+#include "frames/FrameFile.hpp"
 
 #include "caseDict/Error.hpp"
 #include "caseTree/CaseTree.hpp"

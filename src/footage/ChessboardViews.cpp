@@ -1,4 +1,4 @@
-#include "imaging/ChessboardViews.hpp"
+#include "footage/ChessboardViews.hpp"
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>

@@ -3,7 +3,7 @@ Description
     Unit tests of the DEM frame format (src/dem/FrameFile): round trip of every
     column and the header, truncated and foreign files rejected, sorted listing.
 \*---------------------------------------------------------------------------*/
-#include "dem/FrameFile.hpp"
+#include "frames/FrameFile.hpp"
 
 #include "caseDict/Error.hpp"
 

@@ -2,7 +2,7 @@
 Description
     gf::ImageSequence (see ImageSequence.hpp).
 \*---------------------------------------------------------------------------*/
-#include "imaging/ImageSequence.hpp"
+#include "footage/ImageSequence.hpp"
 
 #include "caseDict/Error.hpp"
 #include "caseTree/CaseTree.hpp"

@@ -21,7 +21,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "imaging/LensCalibration.hpp"
+#include "footage/LensCalibration.hpp"
 
 #include <opencv2/core.hpp>
 

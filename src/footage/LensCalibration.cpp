@@ -2,7 +2,7 @@
 Description
     gf::LensCalibration (see LensCalibration.hpp).
 \*---------------------------------------------------------------------------*/
-#include "imaging/LensCalibration.hpp"
+#include "footage/LensCalibration.hpp"
 
 #include "caseDict/Dictionary.hpp"
 

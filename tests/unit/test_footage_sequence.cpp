@@ -5,9 +5,9 @@ Description
     (unreadable/truncated file, a frame of another size) naming the file.
     gf::LensCalibration: a synthetic distorted chessboard is recovered.
 \*---------------------------------------------------------------------------*/
-#include "imaging/ChessboardViews.hpp"
-#include "imaging/ImageSequence.hpp"
-#include "imaging/LensCalibration.hpp"
+#include "footage/ChessboardViews.hpp"
+#include "footage/ImageSequence.hpp"
+#include "footage/LensCalibration.hpp"
 #include "caseDict/Error.hpp"
 
 #include "TestSupport.hpp"

@@ -1,0 +1,1 @@
+gf_add_library(frames DEPS gf_caseTree)

@@ -255,8 +255,9 @@ VectorField MultiPassPiv::process(const PivImage& a, const PivImage& b, const Pi
                 field = correlatePass(a, deformedB_, mask, settings_.windowSizes[p], predictor);
             }
         }
-        validate(field);
-        if (p + 1 < settings_.windowSizes.size())
+        const bool last = p + 1 == settings_.windowSizes.size();
+        if (!last || settings_.validateLastPass) validate(field);
+        if (!last)
         {
             predictor = DisplacementPredictor(field);
         }

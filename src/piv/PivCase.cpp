@@ -364,7 +364,10 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
         throw Error("unknown pairing '" + pairing + "'; valid: pairwise timeResolved");
     }
     const FrameRange range = frameRange(pivDict.subOrEmptyDict("frames"), options_);
-    const double minValidFraction = validSharePerPair(pivDict.subOrEmptyDict("validation"));
+    const double minValidFraction = validSharePerPair
+    (
+        pivDict.isDict("validation") ? pivDict.subDict("validation") : Dictionary("validation")
+    );
     const long start = range.start, endOpt = range.end, stride = range.stride;
 
     Summary summary;
@@ -430,6 +433,7 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             }
         };
         vs.windowSizes = settings.windowSizes;
+        vs.raw = !settings.validateLastPass;
         vs.pixelSize = g.pixelSize;
         vs.d43 = g.d43;
         if (g.d43 > 0.0 && settings.windowSizes[0] * g.pixelSize < 4.0 * g.d43 * (1 - 1e-9))

@@ -87,6 +87,7 @@ public:
         double validFraction = 0.0;             //!< mean over computed pairs
         long pairsBelowValid = 0;               //!< computed pairs below validation/minValidFraction
         bool undistorted = false;               //!< frames corrected with cameraProperties lens
+        bool raw = false;                       //!< `validation off;`: the last pass as correlated
     };
 
     struct Summary

@@ -9,6 +9,7 @@ Description
         subPixel    gauss2x3;              // gauss2x3 | gauss2D | centroid
         deformation { interpolation spline; images second; }
         disableAutocorrelation no;
+        validation off;                    // or: the last pass as correlated (raw)
         validation
         {
             normalisedMedian { threshold 2; epsilon 0.1 [px]; neighbourhood 3; }
@@ -134,7 +135,13 @@ PivSettings PivSettings::read(const Dictionary& dict, double pixelSize, double d
      == "symmetric";
     s.disableAutocorrelation = dict.lookupOrDefault<bool>("disableAutocorrelation", false);
 
-    const Dictionary validation = dict.subOrEmptyDict("validation");
+    // `validation off;`: the raw vectors of the last pass
+    if (dict.found("validation") && !dict.isDict("validation"))
+    {
+        s.validateLastPass = dict.lookup<bool>("validation");
+    }
+    const Dictionary validation = dict.isDict("validation") ? dict.subDict("validation")
+                                                            : Dictionary("validation");
     if (validation.found("normalisedMedian") && !validation.isDict("normalisedMedian"))
     {
         s.medianTest = validation.lookup<bool>("normalisedMedian");

@@ -53,6 +53,10 @@ struct PivSettings
     bool symmetricDeformation = false;
     bool disableAutocorrelation = false;
 
+    //- false (`validation off;`): the last pass is written as correlated: no test, no
+    //  replacement; a window whose correlation fails is no data. The passes before it are
+    //  still validated, as the predictor of the next pass needs a field without outliers
+    bool validateLastPass = true;
     bool medianTest = true;
     double medianThreshold = 2.0;
     double medianEpsilon = 0.1;            // px, Westerweel & Scarano 2005

@@ -245,3 +245,41 @@ TEST(PivMultiPass, ConfigurationErrorsAreClear)
     s.windowSizes = {32};
     expectError([&] { MultiPassPiv(s).process(a, c); }, "differ in size");
 }
+
+TEST(PivMultiPass, ValidationOffWritesTheLastPassAsCorrelated)
+{
+    // issue 17: `validation off;` replaces nothing. Noisy sparse images give outliers at 16 px
+    // that the default chain replaces; raw keeps them, and every vector the default chain kept
+    // valid is bit for bit the raw one (same passes before, same correlation in the last)
+    const auto truth = [](double, double) { return std::pair{2.6, -1.2}; };
+    SyntheticImages::Options o = particles(31);
+    o.density = 0.02;
+    o.noise = 0.25;
+    auto [a, b] = SyntheticImages(o).pair(192, 192, truth);
+    PivSettings s;
+    s.windowSizes = {48, 16};
+    const VectorField validated = MultiPassPiv(s).process(a, b);
+    s.validateLastPass = false;
+    const VectorField raw = MultiPassPiv(s).process(a, b);
+    ASSERT_EQ(raw.size(), validated.size());
+    std::size_t replaced = 0, rawReplaced = 0, same = 0, kept = 0, outliers = 0;
+    for (std::size_t k = 0; k < raw.size(); ++k)
+    {
+        replaced += validated.flag[k] == VectorFlag::replaced;
+        rawReplaced += raw.flag[k] == VectorFlag::replaced;
+        if (validated.flag[k] == VectorFlag::valid)
+        {
+            ++kept;
+            same += raw.flag[k] == VectorFlag::valid && raw.u[k] == validated.u[k] && raw.v[k] == validated.v[k];
+        }
+        if (validated.flag[k] == VectorFlag::replaced && raw.flag[k] == VectorFlag::valid
+            && std::hypot(raw.u[k] - 2.6, raw.v[k] + 1.2) > 1.0)
+        {
+            ++outliers;
+        }
+    }
+    EXPECT_GT(replaced, 5u) << "the images must give outliers for the test to mean anything";
+    EXPECT_EQ(rawReplaced, 0u);
+    EXPECT_EQ(same, kept);
+    EXPECT_GT(outliers, 0u) << "raw keeps the outliers the default chain replaced";
+}

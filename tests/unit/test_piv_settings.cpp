@@ -100,6 +100,18 @@ TEST(PivSettingsRead, ChoicesAndValidation)
     EXPECT_FALSE(off.medianTest);
 }
 
+TEST(PivSettingsRead, ValidationOffIsTheRawMode)
+{
+    EXPECT_TRUE(PivSettings::read(parse("windowSizes (32) [px];"), 4e-5, 0.0).validateLastPass);
+    EXPECT_TRUE(PivSettings::read(parse("windowSizes (32) [px]; validation { stdThreshold 5; }"), 4e-5, 0.0)
+                    .validateLastPass);
+    const PivSettings raw = PivSettings::read(parse("windowSizes (32) [px]; validation off;"), 4e-5, 0.0);
+    EXPECT_FALSE(raw.validateLastPass);
+    EXPECT_TRUE(raw.medianTest);          // the passes before the last keep their validation
+    expectErrorMatching([] { PivSettings::read(parse("windowSizes (32) [px];\nvalidation sometimes;"), 4e-5, 0.0); },
+                        "line 3: keyword .validation. expects a switch");
+}
+
 TEST(PivSettingsRead, ErrorsNameTheDictionary)
 {
     expectErrorMatching([] { PivSettings::read(parse("windowSizes (64 32);"), 4e-5, 0.0); },

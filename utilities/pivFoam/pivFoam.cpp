@@ -88,7 +88,8 @@ int main(int argc, char** argv)
                      + std::to_string(v.computed) + " computed, " + std::to_string(v.skipped)
                      + " already done), windows " + windows + " px, " + std::to_string(v.nx)
                      + " x " + std::to_string(v.nz) + " vectors, "
-                     + formatFixed(100.0 * v.validFraction, 1) + " % valid");
+                     + formatFixed(100.0 * v.validFraction, 1) + " % valid"
+                     + (v.raw ? " (validation off: the last pass as correlated, nothing replaced)" : ""));
             if (v.adaptedFrom > 0 && v.adaptedFrom != v.windowSizes[0])
             {
                 log.info("view " + v.name + ": quarterRule adapt: first window " + std::to_string(v.adaptedFrom)

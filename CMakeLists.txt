@@ -2,8 +2,8 @@
 #
 # Outline
 #   1. Project, language standard, warnings, output folders
-#   2. Options (GF_*)
-#   3. Dependencies: LAMMPS (pkg-config liblammps), FFTW3 single precision (pkg-config fftw3f),
+#   2. Options (GF_*: GF_BUILD_TESTS, GF_WITH_LAMMPS, GF_WITH_OPENMP, GF_WITH_MPI)
+#   3. Dependencies: LAMMPS (pkg-config liblammps; only with GF_WITH_LAMMPS), FFTW3 single precision (pkg-config fftw3f),
 #      Eigen3, OpenCV, VTK 9, OpenMP, MPI (optional), GoogleTest (tests only)
 #   4. Helper functions gf_add_library / gf_add_executable (cmake/GranularFoam.cmake)
 #   5. src/ libraries, solvers/, utilities/ (each folder with a CMakeLists.txt is picked up)
@@ -27,6 +27,9 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 find_package(MPI QUIET COMPONENTS CXX)
 option(GF_BUILD_TESTS "Build the unit, CLI and validation tests" ON)
+# OFF: everything but the DEM stage (gf_dem, demChuteFoam and the tests that run it), for a
+# user with only lab footage, on a machine without liblammps-dev
+option(GF_WITH_LAMMPS "Build the DEM stage (demChuteFoam) against LAMMPS" ON)
 option(GF_WITH_OPENMP "Thread PIV, rendering and profiles with OpenMP" ON)
 if(MPI_CXX_FOUND)
   option(GF_WITH_MPI "Build the MPI-parallel paths (LAMMPS domain decomposition, PIV frame split)" ON)
@@ -38,7 +41,9 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(GranularFoam)
 
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(LAMMPS REQUIRED IMPORTED_TARGET liblammps)
+if(GF_WITH_LAMMPS)
+  pkg_check_modules(LAMMPS REQUIRED IMPORTED_TARGET liblammps)
+endif()
 pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d)
@@ -50,9 +55,13 @@ if(GF_WITH_MPI AND NOT MPI_CXX_FOUND)
   message(FATAL_ERROR "GF_WITH_MPI is ON but no MPI was found (install libopenmpi-dev)")
 endif()
 
-# LAMMPS's pkg-config file points at /usr/include; its headers live one folder deeper.
-find_path(LAMMPS_LIBRARY_H library.h PATH_SUFFIXES lammps HINTS ${LAMMPS_INCLUDE_DIRS} REQUIRED)
-target_include_directories(PkgConfig::LAMMPS INTERFACE ${LAMMPS_LIBRARY_H})
+if(GF_WITH_LAMMPS)
+  # LAMMPS's pkg-config file points at /usr/include; its headers live one folder deeper.
+  find_path(LAMMPS_LIBRARY_H library.h PATH_SUFFIXES lammps HINTS ${LAMMPS_INCLUDE_DIRS} REQUIRED)
+  target_include_directories(PkgConfig::LAMMPS INTERFACE ${LAMMPS_LIBRARY_H})
+else()
+  message(STATUS "GF_WITH_LAMMPS is OFF: no gf_dem, no demChuteFoam, no test that runs the DEM")
+endif()
 
 gf_add_subdirectories(src)
 gf_add_subdirectories(solvers)

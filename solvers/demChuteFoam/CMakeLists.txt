@@ -1,1 +1,5 @@
+# the DEM stage: only with LAMMPS (GF_WITH_LAMMPS)
+if(NOT GF_WITH_LAMMPS)
+  return()
+endif()
 gf_add_executable(demChuteFoam DEPS gf_dem)

@@ -1,3 +1,7 @@
+# the DEM stage: only with LAMMPS (GF_WITH_LAMMPS)
+if(NOT GF_WITH_LAMMPS)
+  return()
+endif()
 gf_add_library(dem DEPS gf_caseTree gf_frames gf_granular PkgConfig::LAMMPS)
 if(GF_WITH_MPI)
   target_link_libraries(gf_dem PUBLIC MPI::MPI_CXX)

@@ -1,3 +1,7 @@
+# runs demChuteFoam: only with LAMMPS (GF_WITH_LAMMPS)
+if(NOT TARGET demChuteFoam)
+  return()
+endif()
 # Validation of the erodible-bed tutorial chuteErodible31 (issue 7), shortened: its Allrun runs
 # DEM -> render -> PIV SV1 -> transient profiles -> trackBoundary -> bulkingModels; then
 # checkErodibleFlow requires, after the front arrives, the PIV boundary below the initial bed

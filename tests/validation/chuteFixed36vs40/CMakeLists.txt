@@ -1,3 +1,7 @@
+# runs demChuteFoam: only with LAMMPS (GF_WITH_LAMMPS)
+if(NOT TARGET demChuteFoam)
+  return()
+endif()
 # Steeper is faster: chuteFixed36 and chuteFixed40, shortened, both reach a steady state, and
 # at the same height above the base the 40° flow is faster. Labelled long (not in CI): 36°
 # becomes steady at 2.0 s and 40° only at 2.75 s (trend 4.2 % of the 5 % allowed), measured

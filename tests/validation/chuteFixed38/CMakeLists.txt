@@ -1,3 +1,7 @@
+# runs demChuteFoam: only with LAMMPS (GF_WITH_LAMMPS)
+if(NOT TARGET demChuteFoam)
+  return()
+endif()
 # Validation of the tutorial chuteFixed38, shortened: its Allrun runs the whole chain (DEM ->
 # render -> PIV SV1 -> profiles -> calibratePIV); the DEM reaches a steady state (Allrun exits 0
 # only then); the calibration of PIV against DEM truth gives a in [0.95, 1.05] with R² >= 0.98 and

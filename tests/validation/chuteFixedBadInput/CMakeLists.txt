@@ -1,3 +1,7 @@
+# runs demChuteFoam: only with LAMMPS (GF_WITH_LAMMPS)
+if(NOT TARGET demChuteFoam)
+  return()
+endif()
 # demChuteFoam rejects bad input before anything reaches LAMMPS: exit 1, a message naming the
 # file and the keyword, nothing written.
 set(src ${PROJECT_SOURCE_DIR}/cases/chuteFixed38)

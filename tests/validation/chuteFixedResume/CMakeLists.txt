@@ -1,3 +1,7 @@
+# runs demChuteFoam: only with LAMMPS (GF_WITH_LAMMPS)
+if(NOT TARGET demChuteFoam)
+  return()
+endif()
 # Restart and resume (issue 3, item 6): a tiny chute (~270 grains, restarts every 0.05 s) run
 # uninterrupted, and run again killed (SIGKILL) after a restart written during sampling, then
 # rerun; the rerun must resume from the newest restart and the two runs' frames must be

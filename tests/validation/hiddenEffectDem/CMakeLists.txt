@@ -1,3 +1,7 @@
+# runs demChuteFoam: only with LAMMPS (GF_WITH_LAMMPS)
+if(NOT TARGET demChuteFoam)
+  return()
+endif()
 # Real-DEM hidden-effect studies of findMissingEffect (issue 8, cases/hiddenEffect):
 #   hiddenEffectDem.ci    the CI cases, each made from the tiny DEM chain (~520 grains:
 #                         demChuteFoam, renderSideViews, pivFoam SV1 SV2, granularProfiles) with

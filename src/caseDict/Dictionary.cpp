@@ -461,12 +461,17 @@ std::vector<Error> Dictionary::keywordErrors(const std::vector<std::string>& kno
         return places;
     };
 
+    // "*" stands for any keyword (sizes/*/width: any named size), checked as "*" below it
+    const bool anyName = std::find(here.begin(), here.end(), "*") != here.end();
+    here.erase(std::remove(here.begin(), here.end(), "*"), here.end());
+
     std::vector<Error> errors;
     for (const Entry& e : entries_)
     {
-        if (std::find(here.begin(), here.end(), e.keyword) != here.end())
+        const bool named = std::find(here.begin(), here.end(), e.keyword) != here.end();
+        if (named || anyName)
         {
-            const auto sub = below.find(e.keyword);
+            const auto sub = below.find(named ? e.keyword : "*");
             if (e.isDict() && sub != below.end())
             {
                 for (Error& inner : e.dict->keywordErrors(sub->second)) errors.push_back(std::move(inner));

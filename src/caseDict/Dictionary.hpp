@@ -167,6 +167,8 @@ public:
         //  file, line and keyword and the nearest valid keyword at its level,
         //  or where a keyword valid elsewhere belongs: "file: F at line L:
         //  unknown keyword 'x' in dictionary 'p' (did you mean 'y'?)"
+        //  A path component "*" stands for any keyword ("sizes/*/width": the
+        //  entries of every sub-dictionary of sizes are checked against width).
         std::vector<Error> keywordErrors(const std::vector<std::string>& known) const;
         //- keywordErrors as warning lines
         std::vector<std::string> unknownKeywords(const std::vector<std::string>& known) const;

@@ -138,11 +138,11 @@ void ChuteRun::prepare()
     dem.setD43(m.material->psd.d43());
     m.controls = DemControls::fromDicts(control, dem, *m.material);
 
-    for (const auto& w : granular.unknownKeywords(Material::keywords())) m.warn(w);
-    for (const auto& w : chuteDict.unknownKeywords({"slope", "size", "sizes", "packingFraction",
-         "periodic", "substrate"})) m.warn(w);
-    for (const auto& w : dem.unknownKeywords({"rayleighFraction", "timeStep", "neighbourSkin",
-         "fillFraction", "settleTime", "startVelocity", "statsRate", "steadyState"})) m.warn(w);
+    // an unknown keyword is an error (file, line, the nearest valid one), before any run
+    granular.checkKeywords(Material::keywords());
+    chuteDict.checkKeywords(ChuteGeometry::keywords());
+    control.checkKeywords(DemControls::controlKeywords());
+    dem.checkKeywords(DemControls::demKeywords(false));
 
     const DemControls& c = *m.controls;
     const double framePeriod = 1.0/c.frameRate;

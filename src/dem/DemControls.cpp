@@ -23,6 +23,27 @@ double positive(const Dictionary& d, const std::string& key, double v, bool allo
 
 } // namespace
 
+std::vector<std::string> DemControls::controlKeywords()
+{
+    return {"application", "endTime", "sampleDuration", "frameRate", "restartInterval",
+            "writeInterval", "randomSeed"};
+}
+
+
+std::vector<std::string> DemControls::demKeywords(bool erodible)
+{
+    std::vector<std::string> k{"rayleighFraction", "timeStep", "neighbourSkin", "fillFraction",
+        "settleTime", "startVelocity", "statsRate"};
+    if (erodible) k.push_back("relaxTime");
+    for (const char* s : {"interval", "tolerance", "intervals", "stdTolerance", "heightTolerance",
+                          "trendTolerance", "stoppedVelocity", "earliestTime"})
+    {
+        k.push_back(std::string("steadyState/") + s);
+    }
+    return k;
+}
+
+
 DemControls DemControls::fromDicts
 (
     const Dictionary& control, const Dictionary& dem, const Material& material

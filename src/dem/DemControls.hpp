@@ -37,6 +37,7 @@ Usage
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace gf
 {
@@ -59,6 +60,11 @@ struct SteadyStateCriteria
 class DemControls
 {
 public:
+    //- The keywords demChuteFoam reads: system/controlDict (`application` too, as in
+    //  OpenFOAM), system/demDict (an erodible bed adds relaxTime); for checkKeywords
+    static std::vector<std::string> controlKeywords();
+    static std::vector<std::string> demKeywords(bool erodible);
+
     static DemControls fromDicts(const Dictionary& controlDict, const Dictionary& demDict,
                                  const Material& material);
 

@@ -63,6 +63,19 @@ bool ErodibleChute::requested(const Dictionary& chuteDict)
 }
 
 
+std::vector<std::string> ErodibleChute::keywords()
+{
+    std::vector<std::string> k{"slope", "size", "sizes/*/length", "sizes/*/width", "sizes/*/depth",
+                               "packingFraction", "periodic"};
+    for (const char* s : {"type", "depth", "gateOpening", "lipHeight", "releaseLength",
+                          "releaseHeight", "outletLength", "psd"})
+    {
+        k.push_back(std::string("substrate/") + s);
+    }
+    return k;
+}
+
+
 ErodibleChute ErodibleChute::fromDict(Dictionary& dict, const Material& material)
 {
     constexpr double pi = 3.14159265358979323846;

@@ -66,6 +66,9 @@ public:
     //- `dict` is constant/chuteProperties (setD43 is applied)
     static ErodibleChute fromDict(Dictionary& dict, const Material& material);
 
+    //- The keywords of constant/chuteProperties for an erodible bed (psd not looked into)
+    static std::vector<std::string> keywords();
+
     //- True when chuteProperties asks for substrate { type erodible; }
     static bool requested(const Dictionary& chuteDict);
 

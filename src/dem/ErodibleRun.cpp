@@ -152,15 +152,11 @@ void ErodibleRun::prepare()
         throw dem.error("'relaxTime' must be >= 0", "relaxTime");
     }
 
-    for (const auto& w : granular.unknownKeywords(Material::keywords())) m.warn(w);
-    for (const auto& w : chuteDict.unknownKeywords({"slope", "size", "sizes", "packingFraction",
-         "periodic", "substrate"})) m.warn(w);
-    for (const auto& w : chuteDict.subDict("substrate").unknownKeywords({"type", "depth",
-         "gateOpening", "lipHeight", "releaseLength", "releaseHeight", "outletLength", "psd"}))
-        m.warn(w);
-    for (const auto& w : dem.unknownKeywords({"rayleighFraction", "timeStep", "neighbourSkin",
-         "fillFraction", "settleTime", "relaxTime", "startVelocity", "statsRate",
-         "steadyState"})) m.warn(w);
+    // an unknown keyword is an error (file, line, the nearest valid one), before any run
+    granular.checkKeywords(Material::keywords());
+    chuteDict.checkKeywords(ErodibleChute::keywords());
+    control.checkKeywords(DemControls::controlKeywords());
+    dem.checkKeywords(DemControls::demKeywords(true));
 
     const DemControls& c = *m.controls;
     const double framePeriod = 1.0/c.frameRate;

@@ -25,6 +25,13 @@ const Dictionary& ChuteGeometry::sizeDict(const Dictionary& dict, std::string& s
     return sizes.subDict(size);
 }
 
+std::vector<std::string> ChuteGeometry::keywords()
+{
+    return {"slope", "size", "sizes/*/length", "sizes/*/width", "sizes/*/depth", "packingFraction",
+            "periodic", "substrate/type", "substrate/psd"};
+}
+
+
 ChuteGeometry ChuteGeometry::fromDict(Dictionary& dict, double flowD43, double maxFlowDiameter)
 {
     constexpr double pi = 3.14159265358979323846;

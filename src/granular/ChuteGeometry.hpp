@@ -26,6 +26,7 @@ Usage
 #include "granular/ParticleSizeDistribution.hpp"
 
 #include <string>
+#include <vector>
 
 namespace gf
 {
@@ -37,6 +38,9 @@ class ChuteGeometry
 public:
     //- `dict` gets setD43(flowD43) so [d43] lengths resolve
     static ChuteGeometry fromDict(Dictionary& dict, double flowD43, double maxFlowDiameter);
+
+    //- The keywords of constant/chuteProperties for the fixed base (psd not looked into)
+    static std::vector<std::string> keywords();
 
     //- The `sizes` sub-dictionary chosen by `size` (small | paper, default small);
     //  `size` is set to the name chosen. Throws naming the missing sub-dictionary.

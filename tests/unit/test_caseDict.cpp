@@ -863,6 +863,22 @@ TEST(DictionaryErrors, KeywordErrorsOverSlashPathsNameTheLineAndTheNearestOrTheR
     EXPECT_EQ(d.unknownKeywords(known)[1], errors[1].what());
 }
 
+TEST(DictionaryErrors, KeywordErrorsWildcardStandsForAnyName)
+{
+    const gf::Dictionary d = parse
+    (
+        "size small;\n"
+        "sizes\n{\n    small { length 10; width 10; }\n    paper { length 40; widht 10; }\n}\n"
+    );
+    const std::vector<std::string> known = {"size", "sizes/*/length", "sizes/*/width", "sizes/*/depth"};
+    const std::vector<gf::Error> errors = d.keywordErrors(known);
+    ASSERT_EQ(errors.size(), 1u);
+    EXPECT_EQ(std::string(errors[0].what()), "file: system/pivDict at line 5: unknown keyword 'widht'"
+                                             " in dictionary 'pivDict/sizes/paper' (did you mean 'width'?)");
+    // "*" is not a name to suggest
+    EXPECT_EQ(parse("sizes { a { x 1; } }\nsiz 1;\n").keywordErrors({"size", "sizes/*/length"}).size(), 2u);
+}
+
 TEST(DictionaryErrors, LookupChoiceListsValidNamesSorted)
 {
     const gf::Dictionary d = parse("subpixel gaus2x3;\ncorrelator fft;\nother zzzzzzzzzz;\n");

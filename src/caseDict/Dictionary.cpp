@@ -647,15 +647,27 @@ std::vector<Token> valuePart(const Entry& e, std::string* unitText)
     return t;
 }
 
+//- The unit written in an entry, parsed; an unknown one is an error at the entry
+Unit entryUnit(const Dictionary& d, const Entry& e, const std::string& unitText)
+{
+    try
+    {
+        return Unit::parse(unitText);
+    }
+    catch (const Error& err)
+    {
+        throw Error("keyword '" + e.keyword + "': " + err.message())
+            .at(e.file, e.line).inDictionary(d.path()).forKeyword(e.keyword);
+    }
+}
+
 double unitFactor(const Dictionary& d, const Entry& e, const std::string& unitText,
                   const Unit* expected, const std::string& example)
 {
     if (!expected)
     {
         if (unitText.empty()) return 1.0;
-        Unit given;
-        try { given = Unit::parse(unitText); }
-        catch (const Error& err) { throw Error("keyword '" + e.keyword + "': " + err.message()).at(e.file, e.line).inDictionary(d.path()).forKeyword(e.keyword); }
+        const Unit given = entryUnit(d, e, unitText);
         if (given.dimension.dimensionless() && given.d43Power == 0) return given.toSI;
         throw Error("keyword '" + e.keyword + "' takes a plain number here, not one in ["
                     + unitText + "]").at(e.file, e.line).inDictionary(d.path()).forKeyword(e.keyword);
@@ -666,9 +678,9 @@ double unitFactor(const Dictionary& d, const Entry& e, const std::string& unitTe
         throw Error("keyword '" + e.keyword + "' needs units, e.g. " + example + " ["
                     + unitHint(expected->text) + "]").at(e.file, e.line).inDictionary(d.path()).forKeyword(e.keyword);
     }
+    const Unit given = entryUnit(d, e, unitText);
     try
     {
-        const Unit given = Unit::parse(unitText);
         return given.factorTo(*expected, d.d43());
     }
     catch (const Error& err)
@@ -862,4 +874,15 @@ void convert(const Dictionary& d, const Entry& e, std::vector<std::string>& v, c
 }
 
 } // namespace detail
+
+
+std::optional<Unit> Dictionary::lookupUnit(const std::string& key) const
+{
+    const Entry& e = lookupEntry(key);
+    std::string unitText;
+    detail::valuePart(e, &unitText);
+    if (unitText.empty()) return std::nullopt;
+    return detail::entryUnit(*this, e, unitText);
+}
+
 } // namespace gf

@@ -19,6 +19,7 @@ Usage
     int passes       = dict.lookupOrDefault<int>("passes", 4);
     auto sizes       = piv.lookup<std::vector<double>>("windowSizes", "px");
     gf::Quantity w   = piv.lookupQuantity("windowSize");  // value + its own unit
+    std::optional<gf::Unit> u = piv.lookupUnit("windowSizes");  // the unit of a list
     std::string law  = dict.lookupChoice("contactModel", {"hertz", "hooke"});
     const gf::Dictionary& passes = dict.subDict("passes");
     for (const gf::Entry& e : dict.entries()) ...            // file order
@@ -142,6 +143,10 @@ public:
 
         //- The number and the unit it was written in
         Quantity lookupQuantity(const std::string& key) const;
+
+        //- The unit written after the value of `key` (a number or a list), none when
+        //  there is no [unit]; an unknown unit is an error at the entry's file and line
+        std::optional<Unit> lookupUnit(const std::string& key) const;
 
         //- A word that must be one of `choices`; the error lists them sorted
         std::string lookupChoice

@@ -3,7 +3,7 @@ Description
     PivSettings::read: the correlation chain's part of system/pivDict
     (docs/dictionaries.md, section system/pivDict).
 
-        windowSizes (4 2 1 0.5) [d43];     // or (64 32 16 8) [px]
+        windowSizes (4 2 1 0.5) [d43];     // or (64 32 16 8) [px], (2.56 1.28) [mm]
         overlap     0.5;
         correlation circular;              // circular | linear
         subPixel    gauss2x3;              // gauss2x3 | gauss2D | centroid
@@ -18,8 +18,9 @@ Description
         }
         mask { maskedFraction 0.5; ... }
 
-    Window sizes in [px] must be even; in [d43] they are converted with d43
-    and the pixel size, then rounded to the nearest even number of pixels.
+    Window sizes in [px] must be even; in [d43] or a length ([mm], [m]) they
+    are converted with the pixel size (and d43), then rounded to the nearest
+    even number of pixels.
 \*---------------------------------------------------------------------------*/
 #include "piv/PivSettings.hpp"
 
@@ -27,28 +28,10 @@ Description
 #include "caseTree/Format.hpp"
 
 #include <cmath>
+#include <optional>
 
 namespace gf
 {
-
-namespace
-{
-
-//- The unit text written after a list value: "(64 32) [px]" -> "px"
-std::string unitOf(const Entry& e)
-{
-    std::string text;
-    bool inside = false;
-    for (const Token& t : e.tokens)
-    {
-        if (t.kind == Token::Kind::punctuation && t.text == "[") { inside = true; continue; }
-        if (t.kind == Token::Kind::punctuation && t.text == "]") break;
-        if (inside) text += t.text;
-    }
-    return text;
-}
-
-} // namespace
 
 std::vector<std::string> PivSettings::keywords()
 {
@@ -63,15 +46,15 @@ std::vector<std::string> PivSettings::keywords()
 PivSettings PivSettings::read(const Dictionary& dict, double pixelSize, double d43)
 {
     PivSettings s;
-    const Entry& sizes = dict.lookupEntry("windowSizes");
-    const std::string unitText = unitOf(sizes);
-    if (unitText.empty())
+    // an unknown unit is an error at windowSizes' line (Dictionary::lookupUnit)
+    const std::optional<Unit> unit = dict.lookupUnit("windowSizes");
+    if (!unit)
     {
         throw dict.error("keyword 'windowSizes' needs a unit: [px] or [d43]", "windowSizes");
     }
+    const std::string& unitText = unit->text;
     std::vector<double> pixels;
-    const Unit unit = Unit::parse(unitText);
-    if (unit.dimension == Unit::parse("px").dimension)
+    if (unit->dimension == Unit::parse("px").dimension)
     {
         pixels = dict.lookup<std::vector<double>>("windowSizes", "px");
         for (std::size_t p = 0; p < pixels.size(); ++p)
@@ -92,7 +75,7 @@ PivSettings PivSettings::read(const Dictionary& dict, double pixelSize, double d
         {
             throw dict.error("windowSizes in [" + unitText + "] need the pixel size", "windowSizes");
         }
-        if (unit.d43Power != 0 && !(d43 > 0.0))
+        if (unit->d43Power != 0 && !(d43 > 0.0))
         {
             throw dict.error
             (

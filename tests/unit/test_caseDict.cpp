@@ -21,6 +21,7 @@ Usage
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <optional>
 #include <regex>
 #include <string>
 #include <vector>
@@ -665,6 +666,51 @@ TEST(Units, Errors)
                     Eq("file: system/pivDict at line 6: keyword 'twoNumbers' expects one number, found '1 2'"));
     EXPECT_GF_ERROR(d.lookup<double>("sub"),
                     Eq("file: system/pivDict at line 7: keyword 'sub' expects a number, found a dictionary"));
+}
+
+// issue 17: an unknown unit is reported at the entry's file and line with its keyword by every
+// lookup that reads a unit, lists included (pivFoam said only "unit [furlong]: unknown unit")
+TEST(Units, UnknownUnitIsLocatedByEveryLookup)
+{
+    const gf::Dictionary d = parse
+    (
+        "windowSizes (32 16) [furlong];\n"
+        "sub\n{\n    size 4 [furlong];\n}\n"
+        "sizes (64 32) [px];\n"
+        "plain (1 2);\n"
+    );
+    const std::string at1 = "file: system/pivDict at line 1: keyword 'windowSizes': unit [furlong]:"
+                            " unknown unit 'furlong' (known units: ";
+    EXPECT_GF_ERROR(d.lookupUnit("windowSizes"), HasSubstr(at1));
+    EXPECT_GF_ERROR(d.lookup<std::vector<double>>("windowSizes", "px"), HasSubstr(at1));
+    EXPECT_GF_ERROR(d.lookup<std::vector<int>>("windowSizes", "px"), HasSubstr(at1));
+    EXPECT_GF_ERROR(d.lookup<std::vector<double>>("windowSizes"), HasSubstr(at1));
+    EXPECT_GF_ERROR(d.lookupOrDefault<std::vector<double>>("windowSizes", "m", {}), HasSubstr(at1));
+    const gf::Dictionary& sub = d.subDict("sub");
+    const std::string at4 = "file: system/pivDict at line 4: keyword 'size': unit [furlong]: unknown unit";
+    EXPECT_GF_ERROR(sub.lookupUnit("size"), HasSubstr(at4));
+    EXPECT_GF_ERROR(sub.lookup<int>("size", "px"), HasSubstr(at4));
+    EXPECT_GF_ERROR(sub.lookupOrDefault<double>("size", "m", 1.0), HasSubstr(at4));
+    EXPECT_GF_ERROR(sub.lookupQuantity("size"), HasSubstr(at4));
+    try
+    {
+        sub.lookupUnit("size");
+        ADD_FAILURE() << "no error";
+    }
+    catch (const gf::Error& e)
+    {
+        EXPECT_EQ(e.file(), "system/pivDict");
+        EXPECT_EQ(e.line(), 4);
+        EXPECT_EQ(e.keyword(), "size");
+        EXPECT_EQ(e.dictPath(), "pivDict/sub");
+    }
+    // a known unit, and none
+    const std::optional<gf::Unit> px = d.lookupUnit("sizes");
+    ASSERT_TRUE(px.has_value());
+    EXPECT_EQ(px->text, "px");
+    EXPECT_TRUE(px->dimension == gf::Unit::parse("px").dimension);
+    EXPECT_FALSE(d.lookupUnit("plain").has_value());
+    EXPECT_GF_ERROR(d.lookupUnit("missing"), HasSubstr("keyword 'missing' is undefined"));
 }
 
 TEST(Units, LookupQuantity)

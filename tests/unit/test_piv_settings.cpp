@@ -126,6 +126,15 @@ TEST(PivSettingsRead, ErrorsNameTheDictionary)
                         "centroid.*gauss2D.*gauss2x3");
 }
 
+// issue 17: an unknown unit of windowSizes is an error at its line, naming the keyword
+// (it was "unit [furlong]: unknown unit 'furlong'" with no file, line or keyword)
+TEST(PivSettingsRead, UnknownWindowUnitNamesFileLineAndKeyword)
+{
+    expectErrorMatching([] { PivSettings::read(parse("overlap 0.5;\nwindowSizes (32 16) [furlong];"), 4e-5, 0.0); },
+                        "^file: system/pivDict at line 3: keyword 'windowSizes': unit \\[furlong\\]: "
+                        "unknown unit 'furlong' \\(known units: ");
+}
+
 // issue 17: each settings error at its own keyword and line, numbers printed compactly
 TEST(PivSettingsRead, EachErrorNamesItsOwnKeywordAndLine)
 {

@@ -67,6 +67,16 @@ add_test(NAME pivSynthetic.partialRange
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/partialRange.sh $<TARGET_FILE:makePivCase> $<TARGET_FILE:pivFoam> ${root}/partialRange)
 set_tests_properties(pivSynthetic.partialRange PROPERTIES LABELS "${labels}" TIMEOUT 120)
 
+# issue 17 (bad-input corpus): pivDict, the image size, times.dat and the frame range are checked
+# before a pair is skipped or computed and before anything is written, also when every pair is
+# done; one line naming file, line and keyword (or the option), exit 1, every file unchanged
+foreach(scenario unknownUnit)
+  add_test(NAME pivSynthetic.inputsCheckedFirst.${scenario}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/inputsCheckedFirst.sh $<TARGET_FILE:makePivCase> $<TARGET_FILE:pivFoam>
+            ${root}/inputsCheckedFirst ${scenario})
+  set_tests_properties(pivSynthetic.inputsCheckedFirst.${scenario} PROPERTIES LABELS "${labels}" TIMEOUT 120)
+endforeach()
+
 # issue 17: a run killed during a write leaves a hidden temporary; the next run removes it (its
 # process no longer runs) and says so, and keeps a temporary of a process that still runs
 add_test(NAME pivSynthetic.staleTemporary

@@ -1,0 +1,48 @@
+#!/bin/bash
+# inputsCheckedFirst.sh MAKEPIVCASE PIVFOAM DIR SCENARIO
+# issue 17 (bad-input corpus, pivFoam): pivDict, the image size, times.dat and the frame range
+# are checked before any pair is skipped or computed and before anything is written, also when
+# every pair is done already. Each SCENARIO edits a fresh copy of a finished case (3 images of
+# 128 x 96 px, windows 32/16 px) and expects exit 1, one line naming the file, line and keyword
+# (or the option), and every file of the case unchanged:
+#   unknownUnit      windowSizes (32 16) [furlong]
+set -u
+makePivCase="$1"; pivFoam="$2"; root="$3"; scenario="$4"
+fail() { echo "FAIL ($scenario): $*"; exit 1; }
+fixture=$root/fixture.$scenario
+case=$root/$scenario
+
+rm -rf "$root/$scenario" "$fixture" && mkdir -p "$root" || fail "cannot make $root"
+"$makePivCase" make "$fixture" -windows "32 16" -images 3 -width 128 -height 96 >/dev/null || fail "makePivCase"
+firstRun=$("$pivFoam" -case "$fixture" 2>&1) || fail "the first run: $firstRun"
+cp -a "$fixture" "$case" || fail "cp"
+
+checksum() { (cd "$case" && find . -type f | LC_ALL=C sort | xargs -r -d '\n' md5sum); }
+
+# expectError REGEX ARGS...: exit 1, one "pivFoam:" line (warnings aside) matching REGEX,
+# no file of the case changed, no temporary left
+expectError() {
+    local regex="$1"; shift
+    local before after out rc lines
+    before=$(checksum)
+    out=$("$pivFoam" -case "$case" "$@" 2>&1); rc=$?
+    after=$(checksum)
+    [ $rc -eq 1 ] || fail "pivFoam $* exited $rc, not 1: $out"
+    lines=$(printf '%s\n' "$out" | grep '^pivFoam:' | grep -cv '^pivFoam: warning')
+    [ "$lines" -eq 1 ] || fail "pivFoam $*: $lines error lines, not 1: $out"
+    printf '%s\n' "$out" | grep -Eq -- "$regex" || fail "pivFoam $*: '$out' does not match /$regex/"
+    [ "$before" = "$after" ] || fail "pivFoam $* changed files: $(diff <(echo "$before") <(echo "$after") | grep '^[<>]' | head -4 | tr '\n' ' ')"
+    [ -z "$(find "$case" -name '*.tmp.*')" ] || fail "pivFoam $* left a temporary"
+    echo "ok: pivFoam $*: $(printf '%s\n' "$out" | grep '^pivFoam:' | grep -v '^pivFoam: warning')"
+}
+setWindows() { sed -i "s/^windowSizes (32 16) \[px\];/windowSizes $1;/" "$case/system/pivDict"; }
+
+case $scenario in
+unknownUnit)
+    setWindows "(32 16) [furlong]"
+    expectError "system/pivDict at line [0-9]+: keyword 'windowSizes': unit \[furlong\]: unknown unit 'furlong'"
+    expectError "system/pivDict at line [0-9]+: keyword 'windowSizes': unit \[furlong\]" -overwrite ;;
+*)
+    fail "unknown scenario" ;;
+esac
+echo "ok: $scenario"

@@ -6,6 +6,7 @@
 # 128 x 96 px, windows 32/16 px) and expects exit 1, one line naming the file, line and keyword
 # (or the option), and every file of the case unchanged:
 #   unknownUnit      windowSizes (32 16) [furlong]
+#   windowMm         windowSizes (1.28 0.64) [mm] is 32/16 px at 0.04 mm/px (exit 0)
 set -u
 makePivCase="$1"; pivFoam="$2"; root="$3"; scenario="$4"
 fail() { echo "FAIL ($scenario): $*"; exit 1; }
@@ -42,6 +43,12 @@ unknownUnit)
     setWindows "(32 16) [furlong]"
     expectError "system/pivDict at line [0-9]+: keyword 'windowSizes': unit \[furlong\]: unknown unit 'furlong'"
     expectError "system/pivDict at line [0-9]+: keyword 'windowSizes': unit \[furlong\]" -overwrite ;;
+windowMm)
+    setWindows "(1.28 0.64) [mm]"
+    out=$("$pivFoam" -case "$case" -overwrite 2>&1) || fail "windows in mm: $out"
+    printf '%s\n' "$out" | grep -q "windows 32/16 px" || fail "(1.28 0.64) [mm] is not 32/16 px: $out"
+    sed -i "s/^windowSizes (1.28 0.64) \[mm\];/windowSizes (1.28 0.64) [s];/" "$case/system/pivDict"
+    expectError "system/pivDict at line [0-9]+: keyword 'windowSizes': \[s\] \(s\) cannot be converted" ;;
 *)
     fail "unknown scenario" ;;
 esac

@@ -53,6 +53,33 @@ void PivSettings::check() const
         throw Error("median neighbourhood " + std::to_string(medianNeighbourhood) + " is not one of 3, 5")
             .forKeyword("validation/normalisedMedian/neighbourhood");
     }
+    checkValidation();
+}
+
+//- The validation values NormalisedMedianTest and the filters would refuse, checked with the
+//  rest of pivDict (before any pair, so that the error is located in pivDict, not at an image)
+void PivSettings::checkValidation() const
+{
+    if (medianTest && !(medianThreshold > 0.0 && std::isfinite(medianThreshold)))
+    {
+        throw Error("normalised median threshold " + formatNumber(medianThreshold, 6) + " must be > 0")
+            .forKeyword("validation/normalisedMedian/threshold");
+    }
+    if (medianTest && !(medianEpsilon >= 0.0 && std::isfinite(medianEpsilon)))
+    {
+        throw Error("normalised median epsilon " + formatNumber(medianEpsilon, 6) + " px must be >= 0")
+            .forKeyword("validation/normalisedMedian/epsilon");
+    }
+    if (!std::isfinite(stdThreshold))
+    {
+        throw Error("stdThreshold " + formatNumber(stdThreshold, 6) + " is not a finite number")
+            .forKeyword("validation/stdThreshold");
+    }
+    if (!std::isfinite(peakRatioThreshold))
+    {
+        throw Error("peakRatioThreshold " + formatNumber(peakRatioThreshold, 6) + " is not a finite number")
+            .forKeyword("validation/peakRatioThreshold");
+    }
 }
 
 void PivSettings::check(int width, int height) const

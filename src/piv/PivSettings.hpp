@@ -70,6 +70,9 @@ struct PivSettings
     //  keyword is the pivDict path of the offending setting ("overlap")
     void check(int width, int height) const;
     void check() const;
+    //- The validation part of check(): median threshold > 0, epsilon >= 0,
+    //  finite std and peak-ratio thresholds
+    void checkValidation() const;
 
     //- An error of check() placed at its keyword's file and line in pivDict
     //  (the file alone for a setting left at its default)

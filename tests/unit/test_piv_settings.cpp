@@ -16,6 +16,7 @@ Description
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <regex>
 
@@ -133,6 +134,30 @@ TEST(PivSettingsRead, UnknownWindowUnitNamesFileLineAndKeyword)
     expectErrorMatching([] { PivSettings::read(parse("overlap 0.5;\nwindowSizes (32 16) [furlong];"), 4e-5, 0.0); },
                         "^file: system/pivDict at line 3: keyword 'windowSizes': unit \\[furlong\\]: "
                         "unknown unit 'furlong' \\(known units: ");
+}
+
+// issue 17: the validation values the chain would refuse at the first pair (an error that
+// named the image) are errors of pivDict at their own line, found when pivDict is read
+TEST(PivSettingsRead, ValidationValuesAreCheckedWhenPivDictIsRead)
+{
+    const std::string sizes = "windowSizes (32 16) [px];\n";
+    expectErrorMatching([&] { PivSettings::read(parse(sizes + "validation { normalisedMedian { threshold -1; } }"), 4e-5, 0.0); },
+                        "^file: system/pivDict at line 3: keyword 'threshold': normalised median threshold -1 must be > 0$");
+    expectErrorMatching([&] { PivSettings::read(parse(sizes + "validation\n{\n normalisedMedian\n {\n  epsilon -0.1 [px];\n }\n}"), 4e-5, 0.0); },
+                        "^file: system/pivDict at line 7: keyword 'epsilon': normalised median epsilon -0.1 px must be >= 0$");
+    PivSettings filled;                          // settings filled in code: the keyword is named
+    filled.stdThreshold = std::nan("");
+    try
+    {
+        filled.check();
+        ADD_FAILURE() << "a NaN stdThreshold passed check()";
+    }
+    catch (const Error& e)
+    {
+        EXPECT_EQ(e.keyword(), "validation/stdThreshold");
+    }
+    // the median test switched off: its threshold is not used
+    EXPECT_NO_THROW(PivSettings::read(parse(sizes + "validation { normalisedMedian { enabled no; threshold -1; } }"), 4e-5, 0.0));
 }
 
 // issue 17: each settings error at its own keyword and line, numbers printed compactly

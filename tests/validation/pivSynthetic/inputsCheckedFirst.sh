@@ -7,6 +7,7 @@
 # (or the option), and every file of the case unchanged:
 #   unknownUnit      windowSizes (32 16) [furlong]
 #   windowMm         windowSizes (1.28 0.64) [mm] is 32/16 px at 0.04 mm/px (exit 0)
+#   threshold        validation { normalisedMedian { threshold -1; } }, pairs done and -overwrite
 set -u
 makePivCase="$1"; pivFoam="$2"; root="$3"; scenario="$4"
 fail() { echo "FAIL ($scenario): $*"; exit 1; }
@@ -49,6 +50,11 @@ windowMm)
     printf '%s\n' "$out" | grep -q "windows 32/16 px" || fail "(1.28 0.64) [mm] is not 32/16 px: $out"
     sed -i "s/^windowSizes (1.28 0.64) \[mm\];/windowSizes (1.28 0.64) [s];/" "$case/system/pivDict"
     expectError "system/pivDict at line [0-9]+: keyword 'windowSizes': \[s\] \(s\) cannot be converted" ;;
+threshold)
+    echo 'validation { normalisedMedian { threshold -1; } }' >> "$case/system/pivDict"
+    regex="system/pivDict at line [0-9]+: keyword 'threshold': normalised median threshold -1 must be > 0"
+    expectError "$regex"
+    expectError "$regex" -overwrite ;;
 *)
     fail "unknown scenario" ;;
 esac

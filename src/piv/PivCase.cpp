@@ -142,6 +142,38 @@ FrameRange frameRange(const Dictionary& frames, const PivCase::Options& options)
     return r;
 }
 
+//- The pairs of the range (positions in the sequence); a range that selects no pair is an
+//  error naming the option or the pivDict frames entry, and the number of images
+std::vector<std::pair<long, long>> rangePairs
+(
+    const FrameRange& r, const std::string& pairing, const ImageSequence& seq,
+    const std::string& view, const Dictionary& frames, const PivCase::Options& options
+)
+{
+    const long images = static_cast<long>(seq.size());
+    const long last = r.end < 0 ? images - 1 : std::min(r.end, images - 1);
+    const long step = pairing == "pairwise" ? 2 * r.stride : r.stride;
+    std::vector<std::pair<long, long>> pairs;
+    for (long i = r.start; i + 1 <= last; i += step) pairs.emplace_back(i, i + 1);
+    if (!pairs.empty()) return pairs;
+
+    const auto part = [&](const std::optional<long>& option, const std::string& key, long value)
+    {
+        if (option) return "option -" + key + " " + std::to_string(value);
+        return frames.found(key) ? "frames " + key + " " + std::to_string(value) : std::string();
+    };
+    std::string what = part(options.start, "start", r.start);
+    const std::string end = part(options.end, "end", r.end);
+    what += (what.empty() || end.empty() ? "" : ", ") + end;
+    const std::string counted = "view " + view + " has " + std::to_string(images) + " image"
+        + (images == 1 ? "" : "s") + (images > 1 ? " (positions 0.." + std::to_string(images - 1) + ")" : "");
+    if (what.empty()) throw Error(counted + ": no image pair to correlate").at(seq.source().string());
+    const std::string message = what + " selects no image pair: " + counted;
+    const bool fromDict = (!options.start && frames.found("start")) || (!options.end && frames.found("end"));
+    if (!fromDict) throw Error(message);
+    throw frames.error(message, !options.start && frames.found("start") ? "start" : "end");
+}
+
 //- validation/minValidFraction: a pair with a smaller share of valid vectors
 //  (flag 0 among all) is counted and warned about
 double validSharePerPair(const Dictionary& validation)
@@ -368,7 +400,7 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
     (
         pivDict.isDict("validation") ? pivDict.subDict("validation") : Dictionary("validation")
     );
-    const long start = range.start, endOpt = range.end, stride = range.stride;
+    const long start = range.start, endOpt = range.end;
 
     Summary summary;
     for (const std::string& view : views)
@@ -446,30 +478,18 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             );
         }
 
-        // Pairs over the selected frame range (positions in the sequence)
+        // Pairs over the selected frame range (positions in the sequence); a range without
+        // a pair is an error
         const long n = static_cast<long>(seq.size());
         const long last = endOpt < 0 ? n - 1 : std::min(endOpt, n - 1);
-        std::vector<std::pair<long, long>> pairs, allPairs;
-        const long step = pairing == "pairwise" ? 2 * stride : stride;
-        for (long i = start; i + 1 <= last; i += step) pairs.emplace_back(i, i + 1);
-        if (pairs.empty())
+        const std::vector<std::pair<long, long>> allPairs = rangePairs
+        (
+            range, pairing, seq, view, pivDict.subOrEmptyDict("frames"), options_
+        );
+        std::vector<std::pair<long, long>> pairs;
+        for (std::size_t p = 0; p < allPairs.size(); ++p)
         {
-            warn("view " + view + ": no image pairs in frames " + std::to_string(start) + ".."
-                 + std::to_string(last) + " of " + std::to_string(n));
-        }
-        if (options_.ranks > 1)
-        {
-            std::vector<std::pair<long, long>> mine;
-            for (std::size_t p = 0; p < pairs.size(); ++p)
-            {
-                if (static_cast<int>(p % options_.ranks) == options_.rank) mine.push_back(pairs[p]);
-            }
-            allPairs = pairs;
-            pairs.swap(mine);
-        }
-        else
-        {
-            allPairs = pairs;
+            if (static_cast<int>(p % options_.ranks) == options_.rank) pairs.push_back(allPairs[p]);
         }
         vs.pairs = static_cast<long>(pairs.size());
 

@@ -62,7 +62,8 @@ public:
         std::vector<std::string> views;   //!< empty: pivDict `views`, else every view found
         bool overwrite = false;
         //- Override pivDict frames (unset: keep); the constructor rejects
-        //  start < 0, end < 0, stride < 1 and start after end, naming the option
+        //  start < 0, end < 0, stride < 1 and start after end, naming the option;
+        //  run() a range that selects no pair of a view (naming its number of images)
         std::optional<long> start, end, stride;
         std::string pairing;                    //!< override: timeResolved | pairwise
         //- Frame-range split between processes (pivFoam -parallel under mpirun):

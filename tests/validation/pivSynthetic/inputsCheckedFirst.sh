@@ -8,6 +8,7 @@
 #   unknownUnit      windowSizes (32 16) [furlong]
 #   windowMm         windowSizes (1.28 0.64) [mm] is 32/16 px at 0.04 mm/px (exit 0)
 #   threshold        validation { normalisedMedian { threshold -1; } }, pairs done and -overwrite
+#   emptyRange       -start 50, -start 2 -end 2, frames { start 5; }: no pair selected
 set -u
 makePivCase="$1"; pivFoam="$2"; root="$3"; scenario="$4"
 fail() { echo "FAIL ($scenario): $*"; exit 1; }
@@ -55,6 +56,12 @@ threshold)
     regex="system/pivDict at line [0-9]+: keyword 'threshold': normalised median threshold -1 must be > 0"
     expectError "$regex"
     expectError "$regex" -overwrite ;;
+emptyRange)
+    expectError "option -start 50 selects no image pair: view SV1 has 3 images \(positions 0..2\)" -start 50
+    expectError "option -start 2, option -end 2 selects no image pair: view SV1 has 3 images" -start 2 -end 2
+    echo 'frames { start 5; }' >> "$case/system/pivDict"
+    expectError "system/pivDict at line [0-9]+: frames start 5 selects no image pair: view SV1 has 3 images"
+    out=$("$pivFoam" -case "$case" -start 1 2>&1) || fail "-start 1 over frames start 5: $out" ;;
 *)
     fail "unknown scenario" ;;
 esac

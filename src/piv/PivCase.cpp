@@ -174,6 +174,33 @@ std::vector<std::pair<long, long>> rangePairs
     throw frames.error(message, !options.start && frames.found("start") ? "start" : "end");
 }
 
+//- Every pair of the run must have a positive time interval; checked before anything is
+//  written (a failing run rewrote piv.pvd with the bad times)
+void checkPairIntervals
+(
+    const ImageSequence& seq, const std::vector<double>& times,
+    const std::vector<std::pair<long, long>>& pairs, const std::string& timesFile
+)
+{
+    for (const auto& [ia, ib] : pairs)
+    {
+        const auto a = static_cast<std::size_t>(ia), b = static_cast<std::size_t>(ib);
+        if (!(times[b] - times[a] > 0.0))
+        {
+            throw Error
+            (
+                "images " + seq.label(a) + " and " + seq.label(b) + " have no positive time interval"
+            ).at(timesFile);
+        }
+    }
+}
+
+//- times.dat beside the images of a sequence (a folder, or the folder of a video file)
+fs::path timesFile(const ImageSequence& seq)
+{
+    return (fs::is_directory(seq.source()) ? seq.source() : seq.source().parent_path()) / "times.dat";
+}
+
 //- validation/minValidFraction: a pair with a smaller share of valid vectors
 //  (flag 0 among all) is counted and warned about
 double validSharePerPair(const Dictionary& validation)
@@ -478,14 +505,15 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             );
         }
 
-        // Pairs over the selected frame range (positions in the sequence); a range without
-        // a pair is an error
+        // Pairs over the selected frame range (positions in the sequence); their times are
+        // checked before a pair is skipped or computed, and before anything is written
         const long n = static_cast<long>(seq.size());
         const long last = endOpt < 0 ? n - 1 : std::min(endOpt, n - 1);
         const std::vector<std::pair<long, long>> allPairs = rangePairs
         (
             range, pairing, seq, view, pivDict.subOrEmptyDict("frames"), options_
         );
+        checkPairIntervals(seq, times, allPairs, tree_.display(timesFile(seq)));
         std::vector<std::pair<long, long>> pairs;
         for (std::size_t p = 0; p < allPairs.size(); ++p)
         {
@@ -599,15 +627,7 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             cachedIndex = ib;
             cachedRaw = rawB;
             cachedImage = b;
-            const double dt = times[static_cast<std::size_t>(ib)] - t0;
-            if (!(dt > 0.0))
-            {
-                throw Error
-                (
-                    "images " + seq.label(static_cast<std::size_t>(ia)) + " and "
-                  + seq.label(static_cast<std::size_t>(ib)) + " have no positive time interval"
-                ).at(tree_.display(seq.source() / "times.dat"));
-            }
+            const double dt = times[static_cast<std::size_t>(ib)] - t0;   // > 0: checkPairIntervals
             vs.dt = dt;
             vs.width = a.width();
             vs.height = a.height();

@@ -258,6 +258,84 @@ cv::Mat ImageSequence::read(std::size_t i) const
     return {};
 }
 
+namespace
+{
+
+struct TimesRow
+{
+    long index;
+    double time;
+    int line;
+};
+
+bool byIndex(const TimesRow& row, long index) { return row.index < index; }
+
+//- The rows of times.dat ("# index time [s]" then "index time"), sorted by index
+std::vector<TimesRow> readTimesFile(const fs::path& file)
+{
+    std::ifstream in(file);
+    std::string line;
+    std::vector<TimesRow> rows;
+    int lineNo = 0;
+    while (std::getline(in, line))
+    {
+        ++lineNo;
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream s(line);
+        TimesRow row{0, 0.0, lineNo};
+        if (!(s >> row.index >> row.time))
+        {
+            throw Error("expected 'index time' on this line").at(file.string(), lineNo);
+        }
+        rows.push_back(row);
+    }
+    std::sort(rows.begin(), rows.end(), [](const TimesRow& a, const TimesRow& b)
+    {
+        return a.index != b.index ? a.index < b.index : a.time < b.time;
+    });
+    return rows;
+}
+
+//- The file image `index` of a numbered folder would have: the name of `model` with
+//  its last run of digits replaced by the index, zero-padded to the same width
+fs::path numberedLike(const fs::path& model, long index)
+{
+    const std::string stem = model.stem().string();
+    std::size_t end = stem.size();
+    while (end > 0 && !std::isdigit(static_cast<unsigned char>(stem[end - 1]))) --end;
+    std::size_t begin = end;
+    while (begin > 0 && std::isdigit(static_cast<unsigned char>(stem[begin - 1]))) --begin;
+    std::string digits = std::to_string(index);
+    if (digits.size() < end - begin) digits.insert(0, end - begin - digits.size(), '0');
+    return model.parent_path()
+         / (stem.substr(0, begin) + digits + stem.substr(end) + model.extension().string());
+}
+
+//- Every image listed in times.dat must be in the folder: a missing one is an error naming
+//  the file (named after its neighbour in the numbering) and its line of times.dat
+void requireListedImages
+(
+    const std::vector<fs::path>& files, const std::vector<long>& indices,
+    const std::vector<TimesRow>& rows, const fs::path& timesFile
+)
+{
+    if (files.empty()) return;
+    for (const TimesRow& row : rows)
+    {
+        const auto next = std::lower_bound(indices.begin(), indices.end(), row.index);
+        if (next != indices.end() && *next == row.index) continue;
+        const std::size_t model = next == indices.end() ? files.size() - 1
+                                                        : static_cast<std::size_t>(next - indices.begin());
+        throw Error
+        (
+            "image " + std::to_string(row.index) + " is listed here but "
+          + numberedLike(files[model], row.index).string() + " is missing"
+        ).at(timesFile.string(), row.line);
+    }
+}
+
+} // namespace
+
 std::vector<double> ImageSequence::times(double frameRate) const
 {
     const fs::path dir = fs::is_directory(source_) ? source_ : source_.parent_path();
@@ -265,35 +343,16 @@ std::vector<double> ImageSequence::times(double frameRate) const
     std::vector<double> t(size(), 0.0);
     if (fs::exists(file))
     {
-        std::ifstream in(file);
-        std::string line;
-        std::vector<std::pair<long, double>> rows;
-        int lineNo = 0;
-        while (std::getline(in, line))
-        {
-            ++lineNo;
-            if (line.empty() || line[0] == '#') continue;
-            std::istringstream s(line);
-            long index;
-            double time;
-            if (!(s >> index >> time))
-            {
-                throw Error("expected 'index time' on this line").at(file.string(), lineNo);
-            }
-            rows.emplace_back(index, time);
-        }
-        std::sort(rows.begin(), rows.end());
+        const std::vector<TimesRow> rows = readTimesFile(file);
+        if (kind_ == Kind::folder) requireListedImages(files_, indices_, rows, file);
         for (std::size_t i = 0; i < size(); ++i)
         {
-            auto it = std::lower_bound
-            (
-                rows.begin(), rows.end(), std::make_pair(indices_[i], -1e300)
-            );
-            if (it == rows.end() || it->first != indices_[i])
+            const auto it = std::lower_bound(rows.begin(), rows.end(), indices_[i], byIndex);
+            if (it == rows.end() || it->index != indices_[i])
             {
                 throw Error("no time for image " + std::to_string(indices_[i])).at(file.string());
             }
-            t[i] = it->second;
+            t[i] = it->time;
         }
         return t;
     }

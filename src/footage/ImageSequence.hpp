@@ -11,7 +11,10 @@ Description
     naming the file.
 
     times(): from `times.dat` beside the images (`# index time [s]` then one
-    line per image), else index / frameRate when a frame rate is given.
+    line per image), else index / frameRate when a frame rate is given. An
+    image listed in times.dat whose file is missing from the folder is an
+    error naming the file and the line of times.dat (img_000000 and
+    img_000002 would otherwise be paired as consecutive images).
 
 Usage
     gf::ImageSequence seq = gf::ImageSequence::open(tree.images("SV1"));

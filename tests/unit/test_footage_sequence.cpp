@@ -101,6 +101,27 @@ TEST(ImagingSequence, BadFilesAreErrorsNamingTheFile)
     expectErrorMatching([&] { ImageSequence::open(empty); }, "no images");
 }
 
+// issue 17: an image listed in times.dat but missing from the folder is an error naming the
+// file and the line of times.dat (img_000000 and img_000002 were paired as consecutive images)
+TEST(ImagingSequence, AnImageListedInTimesDatMustExist)
+{
+    const fs::path d = freshDir("missingListed");
+    cv::imwrite((d / "img_000000.png").string(), ramp(16, 8, CV_8U, 0));
+    cv::imwrite((d / "img_000002.png").string(), ramp(16, 8, CV_8U, 2));
+    std::ofstream(d / "times.dat") << "# index time [s]\n0 0\n1 0.001\n2 0.002\n";
+    const ImageSequence seq = ImageSequence::open(d);
+    ASSERT_EQ(seq.size(), 2u);
+    expectErrorMatching([&] { seq.times(); },
+                        "^file: .*imagingSequence/missingListed/times.dat at line 3: image 1 is listed here"
+                        " but .*imagingSequence/missingListed/img_000001.png is missing$");
+    // the last one missing: named after the last file
+    std::ofstream(d / "times.dat") << "# index time [s]\n0 0\n2 0.002\n3 0.003\n";
+    expectErrorMatching([&] { seq.times(); }, "times.dat at line 4: image 3 is listed here but .*/img_000003.png is missing$");
+    // every listed image present: the times, gaps in the numbering allowed
+    std::ofstream(d / "times.dat") << "# index time [s]\n0 0\n2 0.002\n";
+    EXPECT_EQ(seq.times(), (std::vector<double>{0.0, 0.002}));
+}
+
 TEST(ImagingSequence, MultiPageTiffAndVideo)
 {
     const fs::path d = freshDir("multi");

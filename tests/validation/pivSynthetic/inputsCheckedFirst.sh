@@ -8,6 +8,7 @@
 #   unknownUnit      windowSizes (32 16) [furlong]
 #   windowMm         windowSizes (1.28 0.64) [mm] is 32/16 px at 0.04 mm/px (exit 0)
 #   threshold        validation { normalisedMedian { threshold -1; } }, pairs done and -overwrite
+#   missingImage     img_000001.png removed while listed in times.dat
 #   timesDecreasing  times.dat 0.002 / 0.001 / 0.003: piv.pvd must not be rewritten
 #   emptyRange       -start 50, -start 2 -end 2, frames { start 5; }: no pair selected
 set -u
@@ -57,6 +58,11 @@ threshold)
     regex="system/pivDict at line [0-9]+: keyword 'threshold': normalised median threshold -1 must be > 0"
     expectError "$regex"
     expectError "$regex" -overwrite ;;
+missingImage)
+    rm "$case/images/SV1/img_000001.png"
+    regex="images/SV1/times.dat at line 3: image 1 is listed here but .*images/SV1/img_000001.png is missing"
+    expectError "$regex" -overwrite
+    expectError "$regex" ;;
 timesDecreasing)
     printf '# index time [s]\n0 0.002\n1 0.001\n2 0.003\n' > "$case/images/SV1/times.dat"
     regex="images/SV1/times.dat: images .*img_000000.png and .*img_000001.png have no positive time interval"

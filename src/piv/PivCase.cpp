@@ -29,6 +29,7 @@ Description
 #include <cstdlib>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 namespace gf
 {
@@ -199,6 +200,21 @@ void checkPairIntervals
 fs::path timesFile(const ImageSequence& seq)
 {
     return (fs::is_directory(seq.source()) ? seq.source() : seq.source().parent_path()) / "times.dat";
+}
+
+//- The grid of an existing field (for the summary of a run that computed no pair);
+//  0 x 0 when it cannot be read
+std::pair<int, int> fieldGrid(const fs::path& vti)
+{
+    try
+    {
+        const VtiData data = readVti(vti);
+        return {data.nx, data.nz};
+    }
+    catch (const Error&)
+    {
+        return {0, 0};
+    }
 }
 
 //- validation/minValidFraction: a pair with a smaller share of valid vectors
@@ -505,8 +521,9 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             );
         }
 
-        // Pairs over the selected frame range (positions in the sequence); their times are
-        // checked before a pair is skipped or computed, and before anything is written
+        // Pairs over the selected frame range (positions in the sequence); the times of the
+        // pairs and the windows against the image size are checked before a pair is skipped
+        // or computed, and before anything is written
         const long n = static_cast<long>(seq.size());
         const long last = endOpt < 0 ? n - 1 : std::min(endOpt, n - 1);
         const std::vector<std::pair<long, long>> allPairs = rangePairs
@@ -514,6 +531,12 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             range, pairing, seq, view, pivDict.subOrEmptyDict("frames"), options_
         );
         checkPairIntervals(seq, times, allPairs, tree_.display(timesFile(seq)));
+        {
+            const cv::Mat first = seq.read(static_cast<std::size_t>(allPairs.front().first));
+            vs.width = first.cols;
+            vs.height = first.rows;
+            checkWindowsFit(vs.width, vs.height);
+        }
         std::vector<std::pair<long, long>> pairs;
         for (std::size_t p = 0; p < allPairs.size(); ++p)
         {
@@ -634,7 +657,6 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
 
             if (vs.computed == 0)
             {
-                checkWindowsFit(a.width(), a.height());
                 const auto planStart = Clock::now();
                 piv.planTransforms();
                 vs.planSeconds = since(planStart);
@@ -718,6 +740,10 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             progress.advance();
         }
         progress.finish();
+        if (vs.computed == 0 && !pairs.empty())
+        {
+            std::tie(vs.nx, vs.nz) = fieldGrid(outDir / vtiName(seq.index(static_cast<std::size_t>(pairs.front().first))));
+        }
         vs.seconds = since(viewStart);
         vs.validFraction = vs.computed ? validSum / vs.computed : 0.0;
         if (vs.pairsBelowValid > 0)

@@ -20,6 +20,11 @@ Description
     validation/minValidFraction (default 0.5) is counted, and a view with
     such pairs warned about with the shares.
 
+    Before a view's first pair is skipped or computed, and before anything
+    is written: pivDict read and checked, the windows against the size of
+    the first image of the range, times.dat (every listed image present,
+    a positive interval for every pair) and a range with at least one pair.
+
     quarterRule (pivDict): `warn` (default) warns when the first window is
     below 4x the largest displacement of the first pair; `adapt` first runs
     the chain on quarterRuleProbes pairs spread over the range and enlarges

@@ -36,6 +36,28 @@ Usage
 
 using namespace gf;
 
+namespace
+{
+
+//- The summary of a view: pairs, windows, the grid (that of the existing fields when every
+//  pair was done already; left out when none can be read) and, of computed pairs, % valid
+std::string viewLine(const PivCase::ViewSummary& v)
+{
+    std::string windows;
+    for (int w : v.windowSizes) windows += (windows.empty() ? "" : "/") + std::to_string(w);
+    std::string line = "view " + v.name + ": " + std::to_string(v.pairs) + " pairs ("
+        + std::to_string(v.computed) + " computed, " + std::to_string(v.skipped)
+        + " already done), windows " + windows + " px";
+    if (v.nx > 0 && v.nz > 0)
+    {
+        line += ", " + std::to_string(v.nx) + " x " + std::to_string(v.nz) + " vectors";
+    }
+    if (v.computed > 0) line += ", " + formatFixed(100.0 * v.validFraction, 1) + " % valid";
+    return line + (v.raw ? " (validation off: the last pass as correlated, nothing replaced)" : "");
+}
+
+} // namespace
+
 int main(int argc, char** argv)
 {
     ArgSpec spec("pivFoam", "Multi-pass window-deformation PIV of the image sequences of a case.");
@@ -82,14 +104,7 @@ int main(int argc, char** argv)
         );
         for (const PivCase::ViewSummary& v : s.views)
         {
-            std::string windows;
-            for (int w : v.windowSizes) windows += (windows.empty() ? "" : "/") + std::to_string(w);
-            log.info("view " + v.name + ": " + std::to_string(v.pairs) + " pairs ("
-                     + std::to_string(v.computed) + " computed, " + std::to_string(v.skipped)
-                     + " already done), windows " + windows + " px, " + std::to_string(v.nx)
-                     + " x " + std::to_string(v.nz) + " vectors, "
-                     + formatFixed(100.0 * v.validFraction, 1) + " % valid"
-                     + (v.raw ? " (validation off: the last pass as correlated, nothing replaced)" : ""));
+            log.info(viewLine(v));
             if (v.adaptedFrom > 0 && v.adaptedFrom != v.windowSizes[0])
             {
                 log.info("view " + v.name + ": quarterRule adapt: first window " + std::to_string(v.adaptedFrom)

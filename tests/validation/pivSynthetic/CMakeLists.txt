@@ -70,7 +70,7 @@ set_tests_properties(pivSynthetic.partialRange PROPERTIES LABELS "${labels}" TIM
 # issue 17 (bad-input corpus): pivDict, the image size, times.dat and the frame range are checked
 # before a pair is skipped or computed and before anything is written, also when every pair is
 # done; one line naming file, line and keyword (or the option), exit 1, every file unchanged
-foreach(scenario unknownUnit windowMm threshold emptyRange timesDecreasing missingImage)
+foreach(scenario unknownUnit windowMm threshold emptyRange timesDecreasing missingImage windowLarger doneSummary)
   add_test(NAME pivSynthetic.inputsCheckedFirst.${scenario}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/inputsCheckedFirst.sh $<TARGET_FILE:makePivCase> $<TARGET_FILE:pivFoam>
             ${root}/inputsCheckedFirst ${scenario})

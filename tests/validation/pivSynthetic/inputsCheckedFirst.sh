@@ -7,6 +7,8 @@
 # (or the option), and every file of the case unchanged:
 #   unknownUnit      windowSizes (32 16) [furlong]
 #   windowMm         windowSizes (1.28 0.64) [mm] is 32/16 px at 0.04 mm/px (exit 0)
+#   windowLarger     windowSizes (256 128) [px] on 128 x 96 images, pairs done
+#   doneSummary      a run with every pair done reports the grid of the fields, not 0 x 0
 #   threshold        validation { normalisedMedian { threshold -1; } }, pairs done and -overwrite
 #   missingImage     img_000001.png removed while listed in times.dat
 #   timesDecreasing  times.dat 0.002 / 0.001 / 0.003: piv.pvd must not be rewritten
@@ -53,6 +55,17 @@ windowMm)
     printf '%s\n' "$out" | grep -q "windows 32/16 px" || fail "(1.28 0.64) [mm] is not 32/16 px: $out"
     sed -i "s/^windowSizes (1.28 0.64) \[mm\];/windowSizes (1.28 0.64) [s];/" "$case/system/pivDict"
     expectError "system/pivDict at line [0-9]+: keyword 'windowSizes': \[s\] \(s\) cannot be converted" ;;
+windowLarger)
+    setWindows "(256 128) [px]"
+    expectError "system/pivDict at line [0-9]+: keyword 'windowSizes': window size 256 px is larger than the image \(128x96 px\)"
+    expectError "system/pivDict at line [0-9]+: keyword 'windowSizes': window size 256 px" -overwrite ;;
+doneSummary)
+    grid=$(printf '%s\n' "$firstRun" | grep -o '[0-9]* x [0-9]* vectors') || fail "no grid in the first run: $firstRun"
+    [ "$grid" != "0 x 0 vectors" ] || fail "the first run has a 0 x 0 grid"
+    out=$("$pivFoam" -case "$case" 2>&1) || fail "the rerun: $out"
+    printf '%s\n' "$out" | grep -q "2 pairs (0 computed, 2 already done), windows 32/16 px, $grid$" \
+        || fail "the rerun does not report the grid of the fields ($grid): $out"
+    ! printf '%s\n' "$out" | grep -q "0 x 0 vectors\|% valid" || fail "the rerun reports 0 x 0 vectors or a % valid of no pair: $out" ;;
 threshold)
     echo 'validation { normalisedMedian { threshold -1; } }' >> "$case/system/pivDict"
     regex="system/pivDict at line [0-9]+: keyword 'threshold': normalised median threshold -1 must be > 0"

@@ -29,6 +29,7 @@ Description
 #include <cstdlib>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 namespace gf
 {
@@ -140,6 +141,80 @@ FrameRange frameRange(const Dictionary& frames, const PivCase::Options& options)
         throw frames.error(what, options.start ? "end" : "start");
     }
     return r;
+}
+
+//- The pairs of the range (positions in the sequence); a range that selects no pair is an
+//  error naming the option or the pivDict frames entry, and the number of images
+std::vector<std::pair<long, long>> rangePairs
+(
+    const FrameRange& r, const std::string& pairing, const ImageSequence& seq,
+    const std::string& view, const Dictionary& frames, const PivCase::Options& options
+)
+{
+    const long images = static_cast<long>(seq.size());
+    const long last = r.end < 0 ? images - 1 : std::min(r.end, images - 1);
+    const long step = pairing == "pairwise" ? 2 * r.stride : r.stride;
+    std::vector<std::pair<long, long>> pairs;
+    for (long i = r.start; i + 1 <= last; i += step) pairs.emplace_back(i, i + 1);
+    if (!pairs.empty()) return pairs;
+
+    const auto part = [&](const std::optional<long>& option, const std::string& key, long value)
+    {
+        if (option) return "option -" + key + " " + std::to_string(value);
+        return frames.found(key) ? "frames " + key + " " + std::to_string(value) : std::string();
+    };
+    std::string what = part(options.start, "start", r.start);
+    const std::string end = part(options.end, "end", r.end);
+    what += (what.empty() || end.empty() ? "" : ", ") + end;
+    const std::string counted = "view " + view + " has " + std::to_string(images) + " image"
+        + (images == 1 ? "" : "s") + (images > 1 ? " (positions 0.." + std::to_string(images - 1) + ")" : "");
+    if (what.empty()) throw Error(counted + ": no image pair to correlate").at(seq.source().string());
+    const std::string message = what + " selects no image pair: " + counted;
+    const bool fromDict = (!options.start && frames.found("start")) || (!options.end && frames.found("end"));
+    if (!fromDict) throw Error(message);
+    throw frames.error(message, !options.start && frames.found("start") ? "start" : "end");
+}
+
+//- Every pair of the run must have a positive time interval; checked before anything is
+//  written (a failing run rewrote piv.pvd with the bad times)
+void checkPairIntervals
+(
+    const ImageSequence& seq, const std::vector<double>& times,
+    const std::vector<std::pair<long, long>>& pairs, const std::string& timesFile
+)
+{
+    for (const auto& [ia, ib] : pairs)
+    {
+        const auto a = static_cast<std::size_t>(ia), b = static_cast<std::size_t>(ib);
+        if (!(times[b] - times[a] > 0.0))
+        {
+            throw Error
+            (
+                "images " + seq.label(a) + " and " + seq.label(b) + " have no positive time interval"
+            ).at(timesFile);
+        }
+    }
+}
+
+//- times.dat beside the images of a sequence (a folder, or the folder of a video file)
+fs::path timesFile(const ImageSequence& seq)
+{
+    return (fs::is_directory(seq.source()) ? seq.source() : seq.source().parent_path()) / "times.dat";
+}
+
+//- The grid of an existing field (for the summary of a run that computed no pair);
+//  0 x 0 when it cannot be read
+std::pair<int, int> fieldGrid(const fs::path& vti)
+{
+    try
+    {
+        const VtiData data = readVti(vti);
+        return {data.nx, data.nz};
+    }
+    catch (const Error&)
+    {
+        return {0, 0};
+    }
 }
 
 //- validation/minValidFraction: a pair with a smaller share of valid vectors
@@ -368,7 +443,7 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
     (
         pivDict.isDict("validation") ? pivDict.subDict("validation") : Dictionary("validation")
     );
-    const long start = range.start, endOpt = range.end, stride = range.stride;
+    const long start = range.start, endOpt = range.end;
 
     Summary summary;
     for (const std::string& view : views)
@@ -446,30 +521,26 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             );
         }
 
-        // Pairs over the selected frame range (positions in the sequence)
+        // Pairs over the selected frame range (positions in the sequence); the times of the
+        // pairs and the windows against the image size are checked before a pair is skipped
+        // or computed, and before anything is written
         const long n = static_cast<long>(seq.size());
         const long last = endOpt < 0 ? n - 1 : std::min(endOpt, n - 1);
-        std::vector<std::pair<long, long>> pairs, allPairs;
-        const long step = pairing == "pairwise" ? 2 * stride : stride;
-        for (long i = start; i + 1 <= last; i += step) pairs.emplace_back(i, i + 1);
-        if (pairs.empty())
+        const std::vector<std::pair<long, long>> allPairs = rangePairs
+        (
+            range, pairing, seq, view, pivDict.subOrEmptyDict("frames"), options_
+        );
+        checkPairIntervals(seq, times, allPairs, tree_.display(timesFile(seq)));
         {
-            warn("view " + view + ": no image pairs in frames " + std::to_string(start) + ".."
-                 + std::to_string(last) + " of " + std::to_string(n));
+            const cv::Mat first = seq.read(static_cast<std::size_t>(allPairs.front().first));
+            vs.width = first.cols;
+            vs.height = first.rows;
+            checkWindowsFit(vs.width, vs.height);
         }
-        if (options_.ranks > 1)
+        std::vector<std::pair<long, long>> pairs;
+        for (std::size_t p = 0; p < allPairs.size(); ++p)
         {
-            std::vector<std::pair<long, long>> mine;
-            for (std::size_t p = 0; p < pairs.size(); ++p)
-            {
-                if (static_cast<int>(p % options_.ranks) == options_.rank) mine.push_back(pairs[p]);
-            }
-            allPairs = pairs;
-            pairs.swap(mine);
-        }
-        else
-        {
-            allPairs = pairs;
+            if (static_cast<int>(p % options_.ranks) == options_.rank) pairs.push_back(allPairs[p]);
         }
         vs.pairs = static_cast<long>(pairs.size());
 
@@ -579,22 +650,13 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             cachedIndex = ib;
             cachedRaw = rawB;
             cachedImage = b;
-            const double dt = times[static_cast<std::size_t>(ib)] - t0;
-            if (!(dt > 0.0))
-            {
-                throw Error
-                (
-                    "images " + seq.label(static_cast<std::size_t>(ia)) + " and "
-                  + seq.label(static_cast<std::size_t>(ib)) + " have no positive time interval"
-                ).at(tree_.display(seq.source() / "times.dat"));
-            }
+            const double dt = times[static_cast<std::size_t>(ib)] - t0;   // > 0: checkPairIntervals
             vs.dt = dt;
             vs.width = a.width();
             vs.height = a.height();
 
             if (vs.computed == 0)
             {
-                checkWindowsFit(a.width(), a.height());
                 const auto planStart = Clock::now();
                 piv.planTransforms();
                 vs.planSeconds = since(planStart);
@@ -678,6 +740,10 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             progress.advance();
         }
         progress.finish();
+        if (vs.computed == 0 && !pairs.empty())
+        {
+            std::tie(vs.nx, vs.nz) = fieldGrid(outDir / vtiName(seq.index(static_cast<std::size_t>(pairs.front().first))));
+        }
         vs.seconds = since(viewStart);
         vs.validFraction = vs.computed ? validSum / vs.computed : 0.0;
         if (vs.pairsBelowValid > 0)

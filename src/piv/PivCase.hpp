@@ -20,6 +20,11 @@ Description
     validation/minValidFraction (default 0.5) is counted, and a view with
     such pairs warned about with the shares.
 
+    Before a view's first pair is skipped or computed, and before anything
+    is written: pivDict read and checked, the windows against the size of
+    the first image of the range, times.dat (every listed image present,
+    a positive interval for every pair) and a range with at least one pair.
+
     quarterRule (pivDict): `warn` (default) warns when the first window is
     below 4x the largest displacement of the first pair; `adapt` first runs
     the chain on quarterRuleProbes pairs spread over the range and enlarges
@@ -62,7 +67,8 @@ public:
         std::vector<std::string> views;   //!< empty: pivDict `views`, else every view found
         bool overwrite = false;
         //- Override pivDict frames (unset: keep); the constructor rejects
-        //  start < 0, end < 0, stride < 1 and start after end, naming the option
+        //  start < 0, end < 0, stride < 1 and start after end, naming the option;
+        //  run() a range that selects no pair of a view (naming its number of images)
         std::optional<long> start, end, stride;
         std::string pairing;                    //!< override: timeResolved | pairwise
         //- Frame-range split between processes (pivFoam -parallel under mpirun):

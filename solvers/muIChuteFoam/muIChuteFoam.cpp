@@ -39,10 +39,7 @@ int main(int argc, char** argv)
     return runApplication(spec, argc, argv, [](const ArgList& args, Log& log)
     {
         const CaseTree tree(args.caseDir());
-        std::vector<std::string> warnings;
-        const MuIProperties properties =
-            MuIProperties::read(tree.readDict("constant/muIProperties"), &warnings);
-        for (const std::string& w : warnings) log.warning(w);
+        const MuIProperties properties = MuIProperties::read(tree.readDict("constant/muIProperties"));
         const MuINumerics numerics =
             MuINumerics::read(tree.readDict("system/controlDict"), properties.particleDiameter);
 

@@ -50,6 +50,9 @@ TrackBoundary::TrackBoundary(const CaseTree& tree, const TrackBoundaryOptions& o
     Dictionary postProcess;
     if (tree.has("system/postProcessDict")) postProcess = tree.readDict("system/postProcessDict");
     Dictionary boundary = postProcess.subOrEmptyDict("boundary");
+    boundary.checkKeywords({"source", "view", "threshold", "persistence", "minBufferPoints",
+                            "weightBySigma", "columnWidth", "columnCentre", "binHeight",
+                            "initialBedLevel", "d43"});
 
     source_ = !options.source.empty() ? options.source
             : boundary.lookupChoiceOrDefault("source", {"dem", "piv"}, "piv");
@@ -137,7 +140,12 @@ TrackBoundary::TrackBoundary(const CaseTree& tree, const TrackBoundaryOptions& o
     {
         for (const fs::path& f : listFrames(tree.frames())) inputs_.push_back({readFrameHeader(f).time, f});
     }
-    if (inputs_.empty()) throw Error("no " + source_ + " frames in the case");
+    if (inputs_.empty())
+    {
+        const fs::path dir = source_ == "piv" ? tree.piv(view_) : tree.frames();
+        throw Error("no " + source_ + " frames in " + tree.display(dir)
+                    + (source_ == "piv" ? " (run pivFoam first)" : " (run demChuteFoam first)"));
+    }
     std::sort(inputs_.begin(), inputs_.end(), [](const Input& a, const Input& b) { return a.time < b.time; });
 }
 

@@ -43,11 +43,31 @@ double BulkingModels::flowD43(const CaseTree& geometry, Dictionary& bulking)
 }
 
 
+std::vector<std::string> BulkingModels::keywords()
+{
+    // the coefficients of the built-in laws, in bulking or in <law>Coeffs
+    std::vector<std::string> coefficients{"fit", "entrainmentDistance", "lambda", "vs", "fermi",
+        "debulkingRate", "rho", "rhoS", "rhoMax", "rho0", "rhoAir"};
+    for (const char* d : {"rho", "rhoS", "rhoMax", "rho0", "rhoAir"})
+    {
+        coefficients.push_back(std::string("densities/") + d);
+    }
+    std::vector<std::string> k{"models", "smoothingTime", "d43"};
+    for (const std::string& c : coefficients) k.push_back(c);
+    for (const std::string& law : ErosionLaw::names())
+    {
+        for (const std::string& c : coefficients) k.push_back(law + "Coeffs/" + c);
+    }
+    return k;
+}
+
+
 BulkingModels::BulkingModels(const CaseTree& tree, const fs::path& zonesFile)
 :
     tree_(tree)
 {
     bulking_ = bulkingDict(tree);
+    bulking_.checkKeywords(keywords());
     d43_ = flowD43(tree, bulking_);
 
     models_ = bulking_.found("models") ? bulking_.lookup<std::vector<std::string>>("models")
@@ -68,6 +88,11 @@ BulkingModels::BulkingModels(const CaseTree& tree, const fs::path& zonesFile)
     }
 
     const double smoothing = bulking_.lookupOrDefault<double>("smoothingTime", "s", defaultSmoothingTime);
+    if (!(smoothing >= 0.0) || !std::isfinite(smoothing))
+    {
+        throw bulking_.error("bulking: smoothingTime " + std::to_string(smoothing)
+                             + " s must be >= 0 (0: no smoothing)", "smoothingTime");
+    }
     const fs::path zones = zonesFile.empty() ? tree.postProcessingPath("trackBoundary") / "zones.dat" : zonesFile;
     if (!fs::exists(zones))
     {

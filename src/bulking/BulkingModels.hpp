@@ -56,6 +56,10 @@ public:
 
     //- The `bulking` sub-dictionary of a case's system/postProcessDict (empty when absent)
     static Dictionary bulkingDict(const CaseTree& tree);
+    //- The keywords of postProcessDict bulking: models, smoothingTime, d43 and the built-in laws'
+    //  coefficients, in bulking or in <law>Coeffs of every registered law (an unknown one is an
+    //  error; a registered law with coefficients of other names reads them from its own case)
+    static std::vector<std::string> keywords();
     //- The flow d43 [m]: `d43` of `bulking`, else flowD43 of `geometry`'s
     //  dem/chuteGeometry, else 0; when found, set in `bulking` for its [d43] units
     static double flowD43(const CaseTree& geometry, Dictionary& bulking);

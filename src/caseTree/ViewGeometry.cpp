@@ -109,7 +109,12 @@ std::pair<double, ViewGeometry::Where> ViewGeometry::resolveD43
         const Dictionary geometry = tree.readDict("dem/chuteGeometry");
         if (const Entry* e = geometry.findEntry("flowD43"))
         {
-            return {geometry.lookup<double>("flowD43", "m"), where(*e)};
+            const double d43 = geometry.lookup<double>("flowD43", "m");
+            if (!(d43 > 0.0) || !std::isfinite(d43))
+            {
+                throw geometry.error("flowD43 must be > 0 (rerun demChuteFoam)", "flowD43");
+            }
+            return {d43, where(*e)};
         }
     }
     const ViewSources sources(tree, view);

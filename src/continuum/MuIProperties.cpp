@@ -5,6 +5,7 @@ Description
 #include "continuum/MuIProperties.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -13,6 +14,10 @@ namespace gf
 
 namespace
 {
+
+// deeper than any chute flow the model is for; 1e308 d43 gave NaN heights and an empty table
+constexpr double maxFlowHeight = 10000.0;
+
 
 using Member = double MuIProperties::*;
 
@@ -69,6 +74,16 @@ MuINumerics MuINumerics::read(const Dictionary& controlDict, double particleDiam
     n.gridPoints = dict.lookupOrDefault<int>("gridPoints", 800);
     n.tolerance = dict.lookupOrDefault<double>("tolerance", 1e-12);
     n.maxIterations = dict.lookupOrDefault<int>("maxIterations", 200);
+    dict.checkKeywords({"application", "binHeight", "gridPoints", "tolerance", "maxIterations"});
+    if (!(n.tolerance > 0.0 && n.tolerance < 1.0))
+    {
+        throw dict.error("tolerance must be in (0, 1) (the relative change that ends the iteration)",
+                         "tolerance");
+    }
+    if (n.maxIterations < 1)
+    {
+        throw dict.error("maxIterations must be at least 1", "maxIterations");
+    }
     if (n.binHeight <= 0.0)
     {
         throw dict.error("binHeight must be positive", "binHeight");
@@ -81,11 +96,18 @@ MuINumerics MuINumerics::read(const Dictionary& controlDict, double particleDiam
 }
 
 
-MuIProperties MuIProperties::read(const Dictionary& source, std::vector<std::string>* warnings)
+MuIProperties MuIProperties::read(const Dictionary& source)
 {
     Dictionary dict = source;
+    dict.checkKeywords(keywords());
     MuIProperties p;
     p.particleDiameter = dict.lookup<double>("particleDiameter", "m");
+    if (!(p.particleDiameter > 0.0) || !std::isfinite(p.particleDiameter))
+    {
+        // before any [d43] value is converted with it
+        throw dict.error("particleDiameter must be positive (it is the d43 of [d43] values)",
+                         "particleDiameter");
+    }
     dict.setD43(p.particleDiameter);
     p.slope = dict.lookup<double>("slope", "rad");
     p.density = dict.lookupOrDefault<double>("density", "kg/m^3", p.density);
@@ -117,10 +139,6 @@ MuIProperties MuIProperties::read(const Dictionary& source, std::vector<std::str
         for (const auto& [key, message] : problems) text += (text.empty() ? "" : "; ") + message;
         const std::string& key = problems.front().first;
         throw dict.error(text, dict.found(key) ? key : "");
-    }
-    if (warnings)
-    {
-        *warnings = dict.unknownKeywords(keywords());
     }
     return p;
 }
@@ -159,7 +177,11 @@ std::vector<std::pair<std::string, std::string>> MuIProperties::problems() const
     if (!(slope > 0.0 && slope < 1.5707963267948966)) found.push_back({"slope", "slope must be in (0, 90) deg"});
     if (!(solidFraction > 0.0 && solidFraction < 1.0)) found.push_back({"solidFraction", "solidFraction must be in (0, 1)"});
     if (!(dilatancy >= 0.0)) found.push_back({"dilatancy", "dilatancy must not be negative"});
-    if (!(flowHeight > 0.0)) found.push_back({"flowHeight", "flowHeight must be positive"});
+    if (!(flowHeight > 0.0 && flowHeight <= maxFlowHeight*particleDiameter))
+    {
+        found.push_back({"flowHeight", "flowHeight must be positive and at most "
+                                       + std::to_string(int(maxFlowHeight)) + " d43"});
+    }
     if (!(rollingResistance >= 0.0)) found.push_back({"rollingResistance", "rollingResistance must not be negative"});
     if (!(rollingDilation >= 0.0)) found.push_back({"rollingDilation", "rollingDilation must not be negative"});
     if (!(solidFraction - rollingDilation*rollingResistance > 0.05))

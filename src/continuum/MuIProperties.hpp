@@ -76,7 +76,8 @@ public:
     double pivTemperatureLoss = 0.0;
 
     //- Read constant/muIProperties; unknown keywords are returned in `warnings`
-    static MuIProperties read(const Dictionary& dict, std::vector<std::string>* warnings = nullptr);
+    //- An unknown keyword or a value out of range is an error at its line
+    static MuIProperties read(const Dictionary& dict);
 
     //- The scalar keywords that get/set accept, sorted
     static std::vector<std::string> keywords();

@@ -23,6 +23,22 @@ const Dictionary& owner(const Dictionary& view, const Dictionary& top, const std
 } // namespace
 
 
+std::vector<std::string> CameraProperties::keywords()
+{
+    // a view's own keys (also those the analysis stages read: gf::ViewGeometry), the top
+    // level's (the lens of calibrateCamera not looked into), render's
+    std::vector<std::string> k{"pixelSize", "depthOfField", "origin", "resolution", "surfaceMargin",
+        "frameRate", "d43", "imageFormat", "truth", "lens"};
+    for (const char* v : {"wall", "pixelSize", "depthOfField", "origin", "resolution", "surfaceMargin",
+                          "frameRate", "d43", "footage"})
+    {
+        k.push_back(std::string("views/*/") + v);
+    }
+    for (const std::string& r : RenderOptions::keywords()) k.push_back("render/" + r);
+    return k;
+}
+
+
 CameraProperties CameraProperties::read(const std::filesystem::path& path, const ChuteWalls& walls)
 {
     CameraProperties cam;
@@ -40,12 +56,9 @@ CameraProperties CameraProperties::read(const std::filesystem::path& path, const
     cam.imageFormat_ = dict.lookupChoiceOrDefault("imageFormat", {"png16", "png8", "tiff16"}, "png8");
     cam.truth_ = dict.lookupOrDefault<bool>("truth", false);
 
+    dict.checkKeywords(keywords());
     const Dictionary render = dict.subOrEmptyDict("render");
     cam.render_ = RenderOptions::read(render, walls.flowD43);
-    for (const std::string& w : render.unknownKeywords(RenderOptions::keywords()))
-    {
-        cam.warnings_.push_back(w);
-    }
 
     std::vector<std::pair<std::string, Dictionary>> viewDicts;
     if (dict.found("views"))
@@ -121,11 +134,6 @@ CameraProperties CameraProperties::read(const std::filesystem::path& path, const
             v.nx = r[0];
             v.nz = r[1];
             spec.hasResolution = true;
-        }
-        for (const std::string& w : view.unknownKeywords(
-                 {"depthOfField", "footage", "origin", "pixelSize", "resolution", "surfaceMargin", "wall"}))
-        {
-            cam.warnings_.push_back(w);
         }
         cam.views_.push_back(spec);
     }

@@ -63,6 +63,9 @@ public:
     //- Warnings for unknown keywords in `render` and the views
     const std::vector<std::string>& warnings() const { return warnings_; }
 
+    //- The keywords of constant/cameraProperties (an unknown one is an error at read)
+    static std::vector<std::string> keywords();
+
 private:
     std::vector<ViewSpec> views_;
     double frameRate_ = 0.0;

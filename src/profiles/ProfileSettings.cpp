@@ -30,6 +30,22 @@ std::optional<Dictionary> readIfPresent(const CaseTree& tree, const fs::path& re
 } // namespace
 
 
+std::vector<std::string> ProfileSettings::keywords()
+{
+    std::vector<std::string> k{"binHeight", "baseTop", "d43", "steadyWindow", "boundary", "bulking"};
+    for (const char* s : {"interval", "tolerance", "heightTolerance", "trendDuration",
+                          "minimumIntervals", "duration"})
+    {
+        k.push_back(std::string("steadyState/") + s);
+    }
+    for (const char* s : {"columnWidth", "regionWidth", "columnCentre"})
+    {
+        k.push_back(std::string("transient/") + s);
+    }
+    return k;
+}
+
+
 ProfileSettings ProfileSettings::read
 (
     const CaseTree& tree, const std::string& source, const std::string& view
@@ -40,6 +56,7 @@ ProfileSettings ProfileSettings::read
 
     const auto geometry = readIfPresent(tree, "dem/chuteGeometry", 0.0);
     auto post = readIfPresent(tree, "system/postProcessDict", 0.0);
+    if (post) post->checkKeywords(keywords());
     if (geometry)
     {
         s.hasGeometry = true;
@@ -52,9 +69,10 @@ ProfileSettings ProfileSettings::read
     s.d43 = ViewGeometry::resolveD43(tree, view, {post ? &*post : nullptr}).first;
     if (!(s.d43 > 0))
     {
-        throw Error("the flow d43 is unknown: no dem/chuteGeometry (run demChuteFoam) and no "
-                    "'d43' in system/postProcessDict or constant/cameraProperties")
-            .at(tree.display(tree.root()/"dem/chuteGeometry"));
+        throw Error(std::string("the flow d43 is unknown: ")
+                    + (geometry ? "dem/chuteGeometry has no flowD43" : "no dem/chuteGeometry (run demChuteFoam)")
+                    + " and no 'd43' in system/postProcessDict or constant/cameraProperties")
+            .at(tree.display(tree.root()/"dem/chuteGeometry")).forKeyword("flowD43");
     }
     if (post)
     {

@@ -61,6 +61,10 @@ public:
     };
 
     //- `source`: "dem" or "piv" (chooses the default steady-state tolerance)
+    //- The keywords of system/postProcessDict granularProfiles checks (boundary and bulking are
+    //  trackBoundary's and bulkingModels': they check them); an unknown one is an error
+    static std::vector<std::string> keywords();
+
     //- view: the view of -source piv (its viewInfo may give d43), empty for DEM
     static ProfileSettings read(const CaseTree& tree, const std::string& source,
                                 const std::string& view = "");

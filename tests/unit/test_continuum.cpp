@@ -188,15 +188,25 @@ TEST(MuIProperties, ReadWithUnitsAndKeywords)
 {
     const Dictionary dict = Dictionary::parse(
         "slope 25 [deg]; particleDiameter 0.8754 [mm]; flowHeight 12 [d43];\n"
-        "muS 0.38; mu2 0.64; I0 0.279; wallFriction 0.1; channelWidth 10 [d43]; typo 3;\n",
+        "muS 0.38; mu2 0.64; I0 0.279; wallFriction 0.1; channelWidth 10 [d43];\n",
         "constant/muIProperties");
-    std::vector<std::string> warnings;
-    const MuIProperties p = MuIProperties::read(dict, &warnings);
+    const MuIProperties p = MuIProperties::read(dict);
     EXPECT_NEAR(p.slope, 25*pi/180, 1e-12);
     EXPECT_NEAR(p.flowHeight, 12*d, 1e-12);
     EXPECT_NEAR(p.channelWidth, 10*d, 1e-12);
-    ASSERT_EQ(warnings.size(), 1u);
-    EXPECT_NE(warnings[0].find("typo"), std::string::npos);
+    // an unknown keyword is an error at its line, with the nearest valid one
+    try
+    {
+        MuIProperties::read(Dictionary::parse("slope 25 [deg]; particleDiameter 1 [mm];\nflowHieght 12 [d43];",
+                                              "constant/muIProperties"));
+        FAIL() << "flowHieght was accepted";
+    }
+    catch (const Error& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("line 2: unknown keyword 'flowHieght' in dictionary "
+                                             "'muIProperties' (did you mean 'flowHeight'?)"), std::string::npos)
+            << e.what();
+    }
 
     MuIProperties q = p;
     q.set("muS", 0.4);

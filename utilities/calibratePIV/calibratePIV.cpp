@@ -65,7 +65,15 @@ int main(int argc, char** argv)
     {
         const CaseTree tree(args.caseDir());
         PivCalibration calibration;
-        if (args.found("minSolidFraction")) calibration.minSolidFraction = args.optionDouble("minSolidFraction");
+        if (args.found("minSolidFraction"))
+        {
+            calibration.minSolidFraction = args.optionDouble("minSolidFraction");
+            if (!(calibration.minSolidFraction >= 0.0 && calibration.minSolidFraction < 1.0))
+            {
+                throw Error("-minSolidFraction must be in [0, 1) (a solid fraction; got '"
+                            + args.option("minSolidFraction") + "')");
+            }
+        }
         if (args.found("resamples")) calibration.resamples = args.optionInt("resamples");
 
         std::vector<std::string> cases;

@@ -48,6 +48,7 @@ Usage
 #include "StudyReportWriter.hpp"
 
 #include "caseTree/Application.hpp"
+#include "caseTree/Format.hpp"
 #include "caseTree/Gnuplot.hpp"
 #include "discrepancy/BlockBootstrapNoiseModel.hpp"
 #include "discrepancy/ContinuumModel.hpp"
@@ -258,6 +259,45 @@ std::string capitalised(std::string s)
 } // namespace
 
 
+//- A number of the dictionary inside its range (closed: ends allowed, else open), else an
+//  error at its line naming the range
+void checkRange(const Dictionary& dict, const std::string& key, double value, double low, double high,
+                bool closed)
+{
+    const bool inside = closed ? (value >= low && value <= high) : (value > low && value < high);
+    if (!inside || !std::isfinite(value))
+    {
+        throw dict.error(key + " " + formatNumber(value, 6) + " is outside " + (closed ? "[" : "(")
+                         + formatNumber(low, 6) + ", " + (std::isinf(high) ? "inf" : formatNumber(high, 6))
+                         + (closed ? "]" : ")"), key);
+    }
+}
+
+
+//- The keywords of system/findMissingEffectDict (docs/dictionaries.md): an unknown one is an
+//  error before any run (probeSteps, measured/resolution and experiments/*/set hold names of
+//  candidates, observables and model entries, not looked into)
+std::vector<std::string> dictKeywords()
+{
+    std::vector<std::string> k{"observables", "candidates", "retune", "runBudget", "significance",
+        "shareThreshold", "beatMargin", "ambiguityCosine", "detectionMargin", "surfaceMargin",
+        "nullSamples", "seed", "modelNoise", "probeSteps", "bracketSteps", "refineEvaluations",
+        "calibrationEvaluations", "candidateRetuneIterations", "maxEffects", "refitIterations",
+        "secantProbes", "heldOut", "experiments/*/measured", "experiments/*/set"};
+    for (const char* m : {"kind", "profiles", "law", "velocity", "temperature", "inProcess", "seeds",
+                          "seedEntry"})
+    {
+        k.push_back(std::string("model/") + m);
+    }
+    for (const char* m : {"noiseModel", "views", "velocity", "temperature", "halfWindow", "profileFloor",
+                          "resolution", "resolutionWeight", "blockLength"})
+    {
+        k.push_back(std::string("measured/") + m);
+    }
+    return k;
+}
+
+
 int main(int argc, char** argv)
 {
     ArgSpec spec("findMissingEffect",
@@ -287,6 +327,7 @@ int main(int argc, char** argv)
         const fs::path modelDir = args.option("model");
         const CaseTree modelCase(modelDir);
         const Dictionary dict = modelCase.readDict("system/findMissingEffectDict");
+        dict.checkKeywords(dictKeywords());
         const std::vector<std::string> mismatches = aPrioriMismatches(measuredCase, modelCase);
         for (const std::string& m : mismatches)
         {
@@ -487,7 +528,14 @@ int main(int argc, char** argv)
         settings.refitIterations = dict.lookupOrDefault<int>("refitIterations", settings.refitIterations);
         settings.candidateRetuneIterations =
             dict.lookupOrDefault<int>("candidateRetuneIterations", settings.candidateRetuneIterations);
+        checkRange(dict, "significance", settings.attribution.significance, 0.0, 1.0, false);
+        checkRange(dict, "shareThreshold", settings.attribution.shareThreshold, 0.0, 1.0, true);
+        checkRange(dict, "beatMargin", settings.attribution.beatMargin, 0.0, HUGE_VAL, true);
+        checkRange(dict, "ambiguityCosine", settings.attribution.ambiguityCosine, 0.0, 1.0, true);
+        checkRange(dict, "detectionMargin", settings.attribution.detectionMargin, 0.0, HUGE_VAL, true);
         for (const auto& [key, value, least] : {std::tuple<const char*, int, int>
+                 {"nullSamples", settings.nullSamples, 10},
+                 {"runBudget", settings.runBudget, 1},
                  {"bracketSteps", settings.bracketSteps, 0},
                  {"calibrationEvaluations", settings.calibrationEvaluations, 0},
                  {"refineEvaluations", settings.refineEvaluations, 0},

@@ -21,6 +21,7 @@ Usage
 #include "caseTree/Application.hpp"
 #include "caseTree/Gnuplot.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
@@ -44,7 +45,15 @@ int main(int argc, char** argv)
         TrackBoundaryOptions options;
         options.source = args.optionOrDefault("source", "");
         options.view = args.optionOrDefault("view", "");
-        if (args.found("x")) options.columnCentre = args.optionDouble("x");
+        if (args.found("x"))
+        {
+            options.columnCentre = args.optionDouble("x");
+            if (!std::isfinite(*options.columnCentre))
+            {
+                throw Error("-x must be a finite x of the column centre in metres (got '"
+                            + args.option("x") + "')");
+            }
+        }
         const TrackBoundary stage(tree, options);
 
         std::ostringstream what;

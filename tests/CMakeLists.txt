@@ -30,6 +30,7 @@ endforeach()
 
 add_subdirectory(cli)
 gf_add_subdirectories(validation)
+add_subdirectory(badInput)
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME check-docs COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/checkDocs.py ${PROJECT_SOURCE_DIR})

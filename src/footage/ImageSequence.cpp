@@ -6,6 +6,7 @@ Description
 
 #include "caseDict/Error.hpp"
 #include "caseTree/CaseTree.hpp"
+#include "footage/PngCheck.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -214,6 +215,18 @@ cv::Mat ImageSequence::toFloat(const cv::Mat& raw, const std::string& what) cons
     return out;
 }
 
+cv::Mat ImageSequence::decode(const fs::path& file)
+{
+    std::string extension = file.extension().string();
+    for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (extension != ".png") return cv::imread(file.string(), cv::IMREAD_UNCHANGED);
+    // a damaged PNG: one message of ours, not libpng's line on stderr before it
+    const std::vector<unsigned char> bytes = readFileBytes(file);
+    if (const std::string why = pngDamage(bytes); !why.empty()) throw Error(why).at(file.string());
+    return cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+}
+
+
 cv::Mat ImageSequence::read(std::size_t i) const
 {
     if (i >= size())
@@ -227,7 +240,7 @@ cv::Mat ImageSequence::read(std::size_t i) const
         {
             const std::string what = files_[i].string();
             if (!fs::exists(files_[i])) throw Error("the image has disappeared").at(what);
-            return toFloat(cv::imread(what, cv::IMREAD_UNCHANGED), what);
+            return toFloat(decode(files_[i]), what);
         }
         case Kind::multiPage:
         {

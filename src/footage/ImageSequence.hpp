@@ -70,6 +70,8 @@ private:
     struct Video;
 
     cv::Mat toFloat(const cv::Mat& raw, const std::string& what) const;
+    //- One image file, a PNG checked first (gf::pngDamage)
+    static cv::Mat decode(const std::filesystem::path& file);
 
     Kind kind_ = Kind::folder;
     std::filesystem::path source_;

@@ -8,6 +8,7 @@ Description
 #include "footage/ChessboardViews.hpp"
 #include "footage/ImageSequence.hpp"
 #include "footage/LensCalibration.hpp"
+#include "footage/PngCheck.hpp"
 #include "caseDict/Error.hpp"
 
 #include "TestSupport.hpp"
@@ -95,7 +96,7 @@ TEST(ImagingSequence, BadFilesAreErrorsNamingTheFile)
     ImageSequence seq = ImageSequence::open(d);
     seq.read(0);
     expectErrorMatching([&] { seq.read(1); }, "img_000001.png.*20x8 px in a sequence of 16x8 px");
-    expectErrorMatching([&] { seq.read(2); }, "img_000002.png.*unreadable or truncated");
+    expectErrorMatching([&] { seq.read(2); }, "img_000002.png: truncated PNG");
     expectErrorMatching([&] { ImageSequence::open(d / "missing"); }, "does not exist");
     const fs::path empty = freshDir("empty");
     expectErrorMatching([&] { ImageSequence::open(empty); }, "no images");
@@ -187,4 +188,31 @@ TEST(ImagingLens, RecoversASyntheticDistortedChessboard)
     const double before = bow(images[0]), after = bow(r.lens.undistort(images[0]));
     EXPECT_GT(before, 1.0) << "px: the distorted board is bowed";
     EXPECT_LT(after, 0.3 * before) << "px from straight after undistortion (before: " << before << ")";
+}
+
+TEST(ImagingSequence, ADamagedPngIsOneMessageNamingWhere)
+{
+    // libpng printed "libpng error: Read Error" before our message; gf::pngDamage says what and
+    // where first, so a truncated or corrupt PNG gives one line
+    cv::Mat image(16, 24, CV_16U, cv::Scalar(1000));
+    std::vector<unsigned char> png;
+    ASSERT_TRUE(cv::imencode(".png", image, png));
+    EXPECT_EQ(gf::pngDamage(png), "");
+    std::vector<unsigned char> truncated(png.begin(), png.begin() + long(png.size()) / 2);
+    EXPECT_NE(gf::pngDamage(truncated).find("truncated PNG: chunk IDAT"), std::string::npos)
+        << gf::pngDamage(truncated);
+    std::vector<unsigned char> flipped = png;
+    flipped[png.size() / 2] ^= 0x55;                                  // inside IDAT
+    EXPECT_NE(gf::pngDamage(flipped).find("corrupt PNG: the CRC of chunk IDAT"), std::string::npos)
+        << gf::pngDamage(flipped);
+    EXPECT_EQ(gf::pngDamage({'G', 'I', 'F', '8'}), "not a PNG file (no PNG signature)");
+
+    const fs::path dir = test::testDir("footage");
+    fs::create_directories(dir / "SV1");
+    for (int k = 0; k < 2; ++k) ASSERT_TRUE(cv::imwrite((dir / "SV1" / ("img_00000" + std::to_string(k) + ".png")).string(), image));
+    std::ofstream(dir / "SV1" / "img_000001.png", std::ios::binary | std::ios::trunc)
+        .write(reinterpret_cast<const char*>(truncated.data()), std::streamsize(truncated.size()));
+    const ImageSequence seq = ImageSequence::open(dir / "SV1");
+    EXPECT_NO_THROW(seq.read(0));
+    test::expectErrorMatching([&] { seq.read(1); }, "img_000001.png: truncated PNG: chunk IDAT at byte");
 }

@@ -141,13 +141,13 @@ function(gf_piv_expect_error name setup regex)
   set(dir ${root}/bad_${name})
   add_test(NAME pivSynthetic.bad.${name}
     COMMAND sh -c "rm -rf '${dir}' && cp -r '${root}/uniform' '${dir}' && rm -rf '${dir}/piv' && cd '${dir}' && ${setup} && \
-out=$('$<TARGET_FILE:pivFoam>' -case '${dir}' 2>&1); rc=$?; echo \"$out\"; [ $rc -eq 1 ] && echo \"$out\" | grep -Eq -e '${regex}'")
+out=$('$<TARGET_FILE:pivFoam>' -case '${dir}' 2>&1); rc=$?; echo \"$out\"; [ $rc -eq 1 ] && echo \"$out\" | grep -Eq -e '${regex}' && ! echo \"$out\" | grep -q libpng")
   set_tests_properties(pivSynthetic.bad.${name} PROPERTIES LABELS "${labels}" TIMEOUT 60
     FIXTURES_REQUIRED pivSynthetic.uniform.case)
 endfunction()
 
 gf_piv_expect_error(truncated "head -c 300 images/SV1/img_000001.png > t && mv t images/SV1/img_000001.png"
-  "img_000001.png.*(unreadable or truncated)")
+  "img_000001.png: truncated PNG: chunk")   # one line: libpng's own is not printed
 gf_piv_expect_error(unreadable "echo garbage > images/SV1/img_000002.png" "img_000002.png")
 gf_piv_expect_error(sizes "'$<TARGET_FILE:makePivCase>' make other -width 128 -images 2 >/dev/null && cp other/images/SV1/img_000001.png images/SV1/img_000001.png"
   "img_000001.png.*128x192 px in a sequence of 256x192")

@@ -1,11 +1,14 @@
 #include "caseTree/Gnuplot.hpp"
 
+#include "caseTree/CaseTree.hpp"
+
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <regex>
+#include <sstream>
 #include <sys/wait.h>
 
 namespace gf
@@ -73,6 +76,41 @@ std::string firstErrorLine(const std::string& output)
     return last;
 }
 
+//- A copy of a script (a hidden temporary beside it) whose `set output` names are temporaries
+struct DrawScript
+{
+    fs::path script;
+    std::vector<std::pair<fs::path, fs::path>> outputs;   //!< (final, temporary)
+};
+
+DrawScript temporaryOutputs(const fs::path& script)
+{
+    static const std::regex output(R"(^(\s*set\s+(?:o|ou|out|outp|outpu|output)\s+['"])([^'"]+)(['"].*)$)");
+    const fs::path dir = script.has_parent_path() ? script.parent_path() : fs::path(".");
+    DrawScript d;
+    d.script = temporaryPathFor(dir / script.filename());
+    std::ifstream in(script);
+    std::ostringstream text;
+    std::string line;
+    std::smatch m;
+    while (std::getline(in, line))
+    {
+        if (std::regex_match(line, m, output))
+        {
+            const fs::path name = m[2].str();
+            const fs::path final = name.is_absolute() ? name : dir / name;
+            const fs::path temp = temporaryPathFor(final);
+            d.outputs.emplace_back(final, temp);
+            // the temporary relative to the script's folder, where gnuplot runs
+            line = m[1].str() + (name.is_absolute() ? temp : name.parent_path() / temp.filename()).string()
+                 + m[3].str();
+        }
+        text << line << '\n';
+    }
+    atomicWriteText(d.script, text.str());
+    return d;
+}
+
 } // namespace
 
 std::vector<fs::path> gnuplotOutputs(const fs::path& script)
@@ -113,17 +151,28 @@ GnuplotRun runGnuplot(const fs::path& script)
         return r;
     }
     const fs::path dir = script.has_parent_path() ? script.parent_path() : fs::path(".");
-    const auto started = fs::file_time_type::clock::now() - std::chrono::seconds(1);
+    // gnuplot draws into temporaries (caseTree's names, removed as stale when this process is
+    // killed), renamed when it succeeds: a killed or failed plot leaves the earlier PNG or none
+    const DrawScript draw = temporaryOutputs(script);
     std::string output;
-    const int status = capture("cd " + quoted(dir) + " && gnuplot " + quoted(script.filename()) + " 2>&1", output);
-    for (const fs::path& name : gnuplotOutputs(script))
+    const int status = capture("cd " + quoted(dir) + " && gnuplot " + quoted(draw.script.filename()) + " 2>&1",
+                               output);
+    std::error_code ec;
+    fs::remove(draw.script, ec);
+    // gnuplot's messages name the script it ran: the user's
+    const std::string ran = draw.script.filename().string();
+    for (std::size_t at = output.find(ran); at != std::string::npos; at = output.find(ran, at))
     {
-        const fs::path file = name.is_absolute() ? name : dir / name;
-        std::error_code ec;
-        if (fs::exists(file, ec) && fs::last_write_time(file, ec) >= started)
+        output.replace(at, ran.size(), script.filename().string());
+    }
+    for (const auto& [final, temp] : draw.outputs)
+    {
+        if (status == 0 && fs::exists(temp, ec))
         {
-            r.images.push_back(file);
+            fs::rename(temp, final, ec);
+            if (!ec) r.images.push_back(final);
         }
+        fs::remove(temp, ec);
     }
     r.ok = status == 0;
     if (!r.ok)

@@ -78,12 +78,21 @@ TEST(Gnuplot, AFailingScriptIsNamedWithGnuplotsErrorAndStaleImagesAreNotReported
     const GnuplotRun r = runGnuplot(dir / "bad.gp");
     EXPECT_FALSE(r.ok);
     EXPECT_TEXT(r.message, AllOf(HasSubstr("bad.gp"), HasSubstr("noSuchData.dat")));
-    // gnuplot opens (truncates) the output before failing on the data; whatever it left is
-    // reported only if it was written now, never the hour-old file
-    for (const fs::path& image : r.images)
+    // gnuplot draws into a temporary, renamed only when it succeeds: the earlier image is left
+    // as it was (it truncated it before), nothing is reported, no temporary is left
+    EXPECT_TRUE(r.images.empty());
+    std::ifstream old(dir / "old.png");
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(old), {}), "stale");
+    for (const auto& e : fs::directory_iterator(dir))
     {
-        EXPECT_GE(fs::last_write_time(image), fs::file_time_type::clock::now() - std::chrono::minutes(5));
+        EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
     }
+    // and a script that works replaces it
+    test::writeFile(dir / "good.gp", "set terminal png\nset output 'old.png'\nplot x\n");
+    const GnuplotRun g = runGnuplot(dir / "good.gp");
+    ASSERT_TRUE(g.ok) << g.message;
+    ASSERT_EQ(g.images.size(), 1u);
+    EXPECT_TRUE(isPng(dir / "old.png"));
 }
 
 TEST(Gnuplot, AMissingScriptIsAnErrorNamingIt)

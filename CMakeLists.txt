@@ -37,6 +37,14 @@ else()
   option(GF_WITH_MPI "Build the MPI-parallel paths (LAMMPS domain decomposition, PIV frame split)" OFF)
 endif()
 
+# ccache (Debian's, installed by Allwmake) when present: the build without LAMMPS that CI makes
+# after the full one compiles the same files with the same flags, and gets them from the cache
+find_program(GF_CCACHE ccache)
+if(GF_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${GF_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${GF_CCACHE})
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(GranularFoam)
 

@@ -6,6 +6,7 @@ Description
 
 #include "caseDict/Error.hpp"
 #include "caseTree/DatWriter.hpp"
+#include "caseTree/Format.hpp"
 #include "caseTree/ViewGeometry.hpp"
 
 #include <algorithm>
@@ -90,7 +91,7 @@ BulkingModels::BulkingModels(const CaseTree& tree, const fs::path& zonesFile)
     const double smoothing = bulking_.lookupOrDefault<double>("smoothingTime", "s", defaultSmoothingTime);
     if (!(smoothing >= 0.0) || !std::isfinite(smoothing))
     {
-        throw bulking_.error("bulking: smoothingTime " + std::to_string(smoothing)
+        throw bulking_.error("bulking: smoothingTime " + formatNumber(smoothing, 6)
                              + " s must be >= 0 (0: no smoothing)", "smoothingTime");
     }
     const fs::path zones = zonesFile.empty() ? tree.postProcessingPath("trackBoundary") / "zones.dat" : zonesFile;

@@ -15,14 +15,17 @@ ViewGeometry::Where where(const Entry& e)
     return {e.file, e.line};
 }
 
+} // namespace
+
+
 //- The dictionaries of a view in precedence order: viewInfo, cameraProperties
 //  views/<view>, cameraProperties (each only when present)
-struct ViewSources
+struct ViewGeometry::Sources
 {
     std::optional<Dictionary> viewInfo, camera, cameraView;
     std::string viewInfoFile, cameraFile;
 
-    ViewSources(const CaseTree& tree, const std::string& view)
+    Sources(const CaseTree& tree, const std::string& view)
     {
         cameraFile = tree.display(tree.constant() / "cameraProperties");
         if (!view.empty())
@@ -73,10 +76,14 @@ struct ViewSources
     }
 };
 
+
+namespace
+{
+
 //- A length or rate from the first owner, with where it came from
 bool lookupFirst
 (
-    const ViewSources& sources, const std::string& key, const std::string& units,
+    const ViewGeometry::Sources& sources, const std::string& key, const std::string& units,
     double& value, ViewGeometry::Where& from
 )
 {
@@ -90,11 +97,17 @@ bool lookupFirst
 } // namespace
 
 
-std::pair<double, ViewGeometry::Where> ViewGeometry::resolveD43
+namespace
+{
+
+//- The flow d43 by its precedence; `sources` (the view's viewInfo and cameraProperties) read
+//  only when the stage and dem/chuteGeometry do not give it, and kept for the caller
+std::pair<double, ValueSource> d43Of
 (
     const CaseTree& tree,
     const std::string& view,
-    const std::vector<const Dictionary*>& d43Overrides
+    const std::vector<const Dictionary*>& d43Overrides,
+    std::optional<ViewGeometry::Sources>& sources
 )
 {
     for (const Dictionary* d : d43Overrides)
@@ -117,13 +130,13 @@ std::pair<double, ViewGeometry::Where> ViewGeometry::resolveD43
             return {d43, where(*e)};
         }
     }
-    const ViewSources sources(tree, view);
-    if (sources.viewInfo && sources.viewInfo->found("flowD43"))
+    if (!sources) sources.emplace(tree, view);
+    if (sources->viewInfo && sources->viewInfo->found("flowD43"))
     {
-        return {sources.viewInfo->lookup<double>("flowD43", "m"),
-                where(*sources.viewInfo->findEntry("flowD43"))};
+        return {sources->viewInfo->lookup<double>("flowD43", "m"),
+                where(*sources->viewInfo->findEntry("flowD43"))};
     }
-    for (const auto* d : {&sources.cameraView, &sources.camera})
+    for (const auto* d : {&sources->cameraView, &sources->camera})
     {
         if (*d && (*d)->found("d43"))
         {
@@ -131,6 +144,20 @@ std::pair<double, ViewGeometry::Where> ViewGeometry::resolveD43
         }
     }
     return {0.0, {}};
+}
+
+} // namespace
+
+
+std::pair<double, ViewGeometry::Where> ViewGeometry::resolveD43
+(
+    const CaseTree& tree,
+    const std::string& view,
+    const std::vector<const Dictionary*>& d43Overrides
+)
+{
+    std::optional<ViewGeometry::Sources> sources;
+    return d43Of(tree, view, d43Overrides, sources);
 }
 
 
@@ -141,8 +168,10 @@ ViewGeometry ViewGeometry::resolve
     const std::vector<const Dictionary*>& d43Overrides
 )
 {
-    const auto [d43, from] = resolveD43(tree, view, d43Overrides);
-    return withD43(tree, view, d43, from);
+    std::optional<ViewGeometry::Sources> sources;
+    const auto [d43, from] = d43Of(tree, view, d43Overrides, sources);
+    if (!sources) sources.emplace(tree, view);
+    return fromSources(view, *sources, d43, from);
 }
 
 
@@ -151,12 +180,20 @@ ViewGeometry ViewGeometry::withD43
     const CaseTree& tree, const std::string& view, double d43, const Where& d43From
 )
 {
+    return fromSources(view, ViewGeometry::Sources(tree, view), d43, d43From);
+}
+
+
+ViewGeometry ViewGeometry::fromSources
+(
+    const std::string& view, ViewGeometry::Sources sources, double d43, const Where& d43From
+)
+{
     ViewGeometry g;
     g.view = view;
     g.d43 = d43;
     g.d43From = d43From;
 
-    ViewSources sources(tree, view);
     sources.setD43(g.d43);
     g.viewInfoFile_ = sources.viewInfoFile;
     g.cameraFile_ = sources.cameraFile;

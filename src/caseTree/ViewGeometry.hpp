@@ -109,7 +109,13 @@ struct ViewGeometry
     //- The files searched for a view value, for messages
     std::string searchedFiles() const;
 
+    //- The view's viewInfo and cameraProperties, read once per resolve (ViewGeometry.cpp)
+    struct Sources;
+
 private:
+    static ViewGeometry fromSources(const std::string& view, Sources sources, double d43,
+                                    const Where& d43From);
+
     std::string viewInfoFile_, cameraFile_;
 };
 

@@ -12,6 +12,7 @@ Description
         steadyWindow    | (t0 t1), or all: skip detection, use this window | no    | detected          | time
         steadyState     | {interval tolerance heightTolerance trendDuration minimumIntervals duration}
         transient       | {columnWidth regionWidth columnCentre}       | no       | 23, 10 [d43]; centre of the data
+        crossSlope      | {binWidth surfaceLayer}: the free surface across the chute (DEM) | no | 1, 2 [d43] | length
     constant/cameraProperties (optional)
         depthOfField [d43 or m] (default 2 d43), pixelSize, frameRate, d43,
         views { SV1 { wall yLow; } SV2 { wall yHigh; } } (defaults SV1 yLow, SV2 yHigh)
@@ -52,6 +53,7 @@ public:
     static constexpr double defaultColumnWidth = 23.0;
     static constexpr double defaultRegionWidth = 10.0;
     static constexpr double defaultDepthOfField = 2.0;
+    static constexpr double defaultSurfaceLayer = 2.0;
 
     struct Slice
     {
@@ -75,6 +77,8 @@ public:
     bool hasGeometry = false;
     double xLength = 0, yLow = 0, yHigh = 0;
     double depthOfField = 0;
+    //- gf::CrossSlopeProfile: bin width across the chute and the surface layer's depth [m]
+    double crossSlopeBinWidth = 0, surfaceLayer = 0;
     std::optional<std::pair<double, double>> steadyWindow;   //!< given in postProcessDict
 
     //- The window `steadyWindow all;` stands for: every frame of the record (for records

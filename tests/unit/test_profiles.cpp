@@ -6,6 +6,7 @@ Description
     solid fraction, transient maps.
 \*---------------------------------------------------------------------------*/
 #include "caseDict/Error.hpp"
+#include "profiles/CrossSlopeProfile.hpp"
 #include "profiles/DemProfile.hpp"
 #include "profiles/HeightBins.hpp"
 #include "profiles/PivField.hpp"
@@ -298,4 +299,59 @@ TEST(TransientProfiles, columnMeanAndRegionSpatialVariance)
     EXPECT_TRUE(std::isnan(maps.temperature()[0][1]));
     EXPECT_NEAR(maps.temperature()[1][0], 0.0, 1e-15);         // one sample: no spread
     EXPECT_THROW(TransientProfiles(bins, 0, 0, 1), Error);
+}
+
+
+TEST(CrossSlopeProfile, surfaceGrainsOnlyVolumeWeightedAndFoldedOntoEachWall)
+{
+    // a 6-bin chute 0..6 mm; grains at the surface (within 2 mm of the 10 mm flow height)
+    // move at u(y) = 1 + y[mm]/10 (larger grains faster by 0.5 in bin 0); grains deeper
+    // down and base grains must not count
+    const double yLow = 0.0, yHigh = 6e-3, layer = 2e-3, flowHeight = 10e-3;
+    CrossSlopeProfile c(yLow, yHigh, 1e-3, layer, baseTop);
+    ASSERT_EQ(c.bins(), 6);
+    for (int frame = 0; frame < 3; ++frame)
+    {
+        Frame f;
+        f.time = 0.1*frame;
+        for (int k = 0; k < 6; ++k)
+        {
+            const double y = (k + 0.5)*1e-3, u = 1.0 + 100.0*y;
+            addParticle(f, 1, 1e-3, 0.001, y, baseTop + flowHeight - 1e-3, u, 0, 0);
+            addParticle(f, 1, 1e-3, 0.001, y, baseTop + flowHeight - 3e-3, 50, 0, 0);   // too deep
+            addParticle(f, 2, 1e-3, 0.001, y, baseTop + flowHeight - 0.5e-3, 70, 0, 0); // base type
+        }
+        // bin 0: a grain of twice the diameter (8x the volume) at u + 0.5
+        addParticle(f, 1, 2e-3, 0.002, 0.2e-3, baseTop + flowHeight - 0.5e-3, 1.05 + 0.5, 0, 0);
+        addParticle(f, 1, 1e-3, 0.002, 7e-3, baseTop + flowHeight, 90, 0, 0);         // outside y
+        c.addFrame(f, frame == 2 ? std::nan("") : flowHeight);   // a frame without a height is skipped
+    }
+    const CrossSlopeProfile::Table all = c.pooled(-1.0, 1.0);
+    EXPECT_EQ(all.frames, 2);
+    ASSERT_EQ(all.y.size(), 6u);
+    EXPECT_NEAR(all.u[0], (1.05 + 8.0*1.55)/9.0, 1e-6);
+    for (int k = 1; k < 6; ++k) EXPECT_NEAR(all.u[k], 1.0 + 0.1*(k + 0.5), 1e-6) << "bin " << k;
+    EXPECT_NEAR(all.y[5], 5.5e-3, 1e-12);
+    EXPECT_NEAR(all.volume[3], sphereVolume(1e-3), 1e-15);   // one grain per frame
+    // only the first frame in [0, 0.05]
+    EXPECT_EQ(c.pooled(0.0, 0.05).frames, 1);
+
+    const auto low = CrossSlopeProfile::half(all, true), high = CrossSlopeProfile::half(all, false);
+    ASSERT_EQ(low.y.size(), 3u);
+    ASSERT_EQ(high.y.size(), 3u);
+    for (int k = 0; k < 3; ++k)
+    {
+        EXPECT_NEAR(low.y[k], (k + 0.5)*1e-3, 1e-12);
+        EXPECT_NEAR(high.y[k], (k + 0.5)*1e-3, 1e-12);
+        EXPECT_DOUBLE_EQ(high.u[k], all.u[5 - k]);
+        EXPECT_DOUBLE_EQ(low.u[k], all.u[k]);
+    }
+    // an odd number of bins: the central one belongs to neither half
+    CrossSlopeProfile odd(0.0, 5e-3, 1e-3, layer, baseTop);
+    Frame f;
+    addParticle(f, 1, 1e-3, 0.001, 2.5e-3, baseTop + flowHeight, 1, 0, 0);
+    odd.addFrame(f, flowHeight);
+    EXPECT_EQ(CrossSlopeProfile::half(odd.pooled(-1, 1), true).y.size(), 2u);
+    EXPECT_THROW(CrossSlopeProfile(0.0, 0.0, 1e-3, layer, baseTop), Error);
+    EXPECT_THROW(CrossSlopeProfile(0.0, 1e-3, 1e-3, 0.0, baseTop), Error);
 }

@@ -10,7 +10,9 @@ Description
                        variances, T_2D (eq 2), T_3D (eq 1), solid fraction, for
                        the whole domain (subset dem) and the near-wall slices
                        seen by the side views (demSV1, demSV2: centres within
-                       depthOfField of the wall)
+                       depthOfField of the wall); crossSlope.dat in each: the free
+                       surface's velocity across the chute (what a camera above
+                       the flow sees; the half next to each view's wall)
     -source piv        PIV of one view (-view SV1, subset pivSV1): valid vectors
                        only, T_PIV = 1/2 <u'^2 + w'^2> (eqs 3-4) about each bin's
                        time mean; also k T_PIV when constant/pivCalibration exists
@@ -37,6 +39,7 @@ Usage
 #include "caseTree/Gnuplot.hpp"
 #include "frames/FrameFile.hpp"
 #include "profiles/BagnoldFit.hpp"
+#include "profiles/CrossSlopeProfile.hpp"
 #include "profiles/DemProfile.hpp"
 #include "profiles/PivField.hpp"
 #include "profiles/PivSeries.hpp"
@@ -152,6 +155,39 @@ std::string bagnoldComment(const DatTable& t)
 }
 
 
+//- The free surface across the chute (gf::CrossSlopeProfile): dem/crossSlope.dat over the whole
+//  width, and in each view's folder the half next to its wall, by the distance from that wall
+void writeCrossSlope(const CaseTree& tree, const ProfileSettings& s, const CrossSlopeProfile::Table& all,
+                     const WindowedProfiles::Result& r, const std::string& windowFrom, const Log& log)
+{
+    const auto write = [&](const std::string& subset, const CrossSlopeProfile::Table& t,
+                           const std::string& yName, const std::string& what)
+    {
+        DatTable table({{yName, "m"}, {yName + "D43", ""}, {"volume", "m^3"}, {"u", "m/s"}});
+        addComments(table, commonComments(s, "DEM truth of the free surface across the chute, " + what,
+                                          r, windowFrom));
+        table.addComment("crossSlope binWidth " + number(all.y.size() > 1 ? all.y[1] - all.y[0] : 0.0)
+                         + " [m] surfaceLayer " + number(s.surfaceLayer) + " [m]");
+        table.addComment("u: volume-weighted mean downslope velocity of the flowing grains whose centre lies"
+                         " within surfaceLayer below the frame's flow height; volume: their volume per frame");
+        for (std::size_t k = 0; k < t.y.size(); ++k)
+        {
+            table.addRow({t.y[k], t.y[k]/s.d43, t.volume[k], t.u[k]});
+        }
+        const fs::path file = tree.postProcessing(utility, subset)/"crossSlope.dat";
+        table.write(file);
+        log.info("wrote " + tree.display(file) + " (" + std::to_string(t.y.size()) + " bins)");
+    };
+    write("dem", all, "y", "whole width (y from the wall yLow)");
+    for (const std::string& view : s.viewNames())
+    {
+        const std::string wall = s.wallOf(view);
+        write("dem" + view, CrossSlopeProfile::half(all, wall == "yLow"), "yWall",
+              "the half next to view " + view + "'s wall " + wall + " (yWall: distance from it)");
+    }
+}
+
+
 int runDem(const CaseTree& tree, const ProfileSettings& s, bool transient, Log& log)
 {
     const auto frames = listFrames(tree.frames());
@@ -215,6 +251,7 @@ int runDem(const CaseTree& tree, const ProfileSettings& s, bool transient, Log& 
     }
 
     WindowedProfiles windowed(bins, int(slices.size()), s.steadyState, s.steadyWindow);
+    CrossSlopeProfile cross(s.yLow, s.yHigh, s.crossSlopeBinWidth, s.surfaceLayer, s.baseTop);
     for (const auto& path : frames)
     {
         const Frame f = readFrame(path);
@@ -228,6 +265,7 @@ int runDem(const CaseTree& tree, const ProfileSettings& s, bool transient, Log& 
             flowHeights.push_back(steady.back().flowHeight);
         }
         windowed.addFrame(f.time, perSlice, steady.front(), flowHeights);
+        cross.addFrame(f, flowHeights.front());
         progress.advance();
     }
     progress.finish();
@@ -257,6 +295,7 @@ int runDem(const CaseTree& tree, const ProfileSettings& s, bool transient, Log& 
         files.push_back("../" + slices[k].name + "/profiles.dat");
         titles.push_back(slices[k].name);
     }
+    writeCrossSlope(tree, s, cross.pooled(r.window.start, r.window.end), r, from, log);
     const fs::path dir = tree.postProcessing(utility, "dem");
     writeSteadyStateTable(dir/"steadyState.dat", r.window, "m/s");
     atomicWriteText(dir/"profiles.gp", ProfileTables::demPlot(files, titles, "profiles.png"));

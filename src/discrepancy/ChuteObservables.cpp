@@ -186,7 +186,44 @@ ChuteObservables ChuteObservables::mean(const std::vector<ChuteObservables>& vie
         }
         for (std::size_t i = 0; i < m.traceTime.size(); ++i) m.erosionDepth[i] += view.erosionDepth[i]/n;
     }
+    // the cross-slope profile: only when every view has it, on the same bins
+    if (std::all_of(views.begin(), views.end(), [](const ChuteObservables& v) { return !v.crossY.empty(); }))
+    {
+        m.crossY = views.front().crossY;
+        m.crossU.assign(m.crossY.size(), 0.0);
+        const double width = m.crossY.size() > 1 ? m.crossY[1] - m.crossY[0] : 2.0*m.crossY[0];
+        for (const ChuteObservables& view : views)
+        {
+            if (view.crossY.size() != m.crossY.size()
+             || std::abs(view.crossY.back() - m.crossY.back()) > 0.01*width)
+            {
+                throw Error("cross-slope profiles (crossSlope.dat) of different views have different bins");
+            }
+            for (std::size_t k = 0; k < m.crossY.size(); ++k) m.crossU[k] += view.crossU[k]/n;
+        }
+    }
     return m;
+}
+
+
+ChuteObservables ChuteObservables::fromFile
+(
+    const std::filesystem::path& path, const std::string& velocityColumn, const std::string& temperatureColumn
+)
+{
+    ChuteObservables o = fromTable(DatTable::read(path), velocityColumn, temperatureColumn);
+    const std::filesystem::path cross = path.parent_path() / "crossSlope.dat";
+    if (std::filesystem::exists(cross))
+    {
+        const DatTable t = DatTable::read(cross);
+        if (!t.hasColumn("yWall") || !t.hasColumn("u"))
+        {
+            throw Error("a cross-slope profile needs the columns yWall [m] and u [m/s]").at(cross.string());
+        }
+        o.crossY = t.column("yWall");
+        o.crossU = t.column("u");
+    }
+    return o;
 }
 
 } // namespace gf

@@ -24,7 +24,8 @@ Description
     the highest bin with data and that bin's u. A table with a `zD43` column
     and a `# d43` comment (granularProfiles) gives heights above its own base
     top, z = zD43·d43. An optional column `phi` gives the solid fraction per bin
-    and a comment `# holdup H [m]` the holdup.
+    and a comment `# holdup H [m]` the holdup. fromFile() also reads the
+    cross-slope surface velocity from crossSlope.dat beside the table.
 
 Usage
     gf::ChuteObservables m = gf::ChuteObservables::fromTable(
@@ -34,6 +35,7 @@ Usage
 
 #include "caseTree/DatWriter.hpp"
 
+#include <filesystem>
 #include <limits>
 #include <string>
 #include <vector>
@@ -60,9 +62,23 @@ struct ChuteObservables
     //- Boundary trace of an erodible bed (bulkingModels): erosion depth [m] at traceTime [s]
     std::vector<double> traceTime, erosionDepth;
 
+    //- The free surface's downslope velocity across the chute [m/s] (crossU) at the
+    //  distance crossY [m] from the view's wall (a camera above the flow; DEM truth:
+    //  gf::CrossSlopeProfile); empty where not measured
+    std::vector<double> crossY, crossU;
+
     static ChuteObservables fromTable
     (
         const DatTable& table,
+        const std::string& velocityColumn = "u",
+        const std::string& temperatureColumn = "T"
+    );
+
+    //- fromTable of the table at `path`, with the cross-slope profile of the file
+    //  crossSlope.dat beside it (columns yWall [m], u [m/s]) when that exists
+    static ChuteObservables fromFile
+    (
+        const std::filesystem::path& path,
         const std::string& velocityColumn = "u",
         const std::string& temperatureColumn = "T"
     );

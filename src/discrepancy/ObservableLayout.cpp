@@ -63,7 +63,7 @@ double binMean(const std::vector<double>& z, const std::vector<double>& f, doubl
 const std::vector<std::string>& ObservableLayout::validObservables()
 {
     static const std::vector<std::string> names =
-        {"boundaryTrace", "flowHeight", "holdup", "solidFraction", "surfaceVelocity", "temperature",
+        {"boundaryTrace", "crossSlope", "flowHeight", "holdup", "solidFraction", "surfaceVelocity", "temperature",
          "velocity"};
     return names;
 }
@@ -71,10 +71,11 @@ const std::vector<std::string>& ObservableLayout::validObservables()
 
 ObservableLayout::ObservableLayout
 (
-    const std::vector<std::string>& observables, std::vector<double> binZ, std::vector<double> traceTime
+    const std::vector<std::string>& observables, std::vector<double> binZ, std::vector<double> traceTime,
+    std::vector<double> crossY
 )
 :
-    binZ_(std::move(binZ)), traceTime_(std::move(traceTime))
+    binZ_(std::move(binZ)), traceTime_(std::move(traceTime)), crossY_(std::move(crossY))
 {
     if (observables.empty())
     {
@@ -98,9 +99,16 @@ ObservableLayout::ObservableLayout
         b.observable = name;
         b.begin = size_;
         b.profile = name == "velocity" || name == "temperature" || name == "solidFraction"
-                 || name == "boundaryTrace";
-        b.size = name == "boundaryTrace" ? traceTime_.size() : b.profile ? binZ_.size() : 1;
-        if (b.profile && b.size < 4)
+                 || name == "boundaryTrace" || name == "crossSlope";
+        b.size = name == "boundaryTrace" ? traceTime_.size() : name == "crossSlope" ? crossY_.size()
+               : b.profile ? binZ_.size() : 1;
+        if (name == "crossSlope" && b.size < 2)
+        {
+            throw Error("profile 'crossSlope' (the surface velocity across the chute, crossSlope.dat"
+                        " beside each view's profiles) needs at least 2 bins from the wall with data, has "
+                        + std::to_string(b.size));
+        }
+        if (b.profile && name != "crossSlope" && b.size < 4)
         {
             throw Error("profile '" + name + "' needs at least 4 " + (name == "boundaryTrace"
                         ? "times" : "bins") + " with data, has " + std::to_string(b.size));
@@ -131,7 +139,12 @@ ObservableLayout ObservableLayout::forMeasured
     {
         if (std::isfinite(measured.erosionDepth[i])) times.push_back(measured.traceTime[i]);
     }
-    return ObservableLayout(observables, z, times);
+    std::vector<double> crossY;
+    for (std::size_t i = 0; i < measured.crossY.size(); ++i)
+    {
+        if (std::isfinite(measured.crossU[i])) crossY.push_back(measured.crossY[i]);
+    }
+    return ObservableLayout(observables, z, times, crossY);
 }
 
 
@@ -194,7 +207,7 @@ ObservableLayout ObservableLayout::combine
 ObservableLayout ObservableLayout::subset(const std::vector<std::string>& blockNames) const
 {
     for (const std::string& n : blockNames) block(n);   // throws for a name not compared
-    if (parts_.empty()) return ObservableLayout(blockNames, binZ_, traceTime_);
+    if (parts_.empty()) return ObservableLayout(blockNames, binZ_, traceTime_, crossY_);
     std::vector<std::string> names;
     std::vector<ObservableLayout> parts;
     for (std::size_t i = 0; i < parts_.size(); ++i)
@@ -209,7 +222,8 @@ ObservableLayout ObservableLayout::subset(const std::vector<std::string>& blockN
         }
         if (observables.empty()) continue;
         names.push_back(names_[i]);
-        parts.push_back(ObservableLayout(observables, parts_[i].binZ_, parts_[i].traceTime_));
+        parts.push_back(ObservableLayout(observables, parts_[i].binZ_, parts_[i].traceTime_,
+                                         parts_[i].crossY_));
     }
     if (parts.empty()) throw Error("subset: no block");
     return combine(names, parts);
@@ -252,6 +266,11 @@ ChuteObservables ObservableLayout::unstack(const Eigen::VectorXd& v) const
             o.traceTime = traceTime_;
             o.erosionDepth.assign(b.size, 0.0);
         }
+        if (b.name == "crossSlope")
+        {
+            o.crossY = crossY_;
+            o.crossU.assign(b.size, 0.0);
+        }
         for (std::size_t k = 0; k < b.size; ++k)
         {
             const double x = v(Eigen::Index(b.begin + k));
@@ -266,6 +285,7 @@ ChuteObservables ObservableLayout::unstack(const Eigen::VectorXd& v) const
                 o.phi[k] = x;
             }
             else if (b.name == "boundaryTrace") o.erosionDepth[k] = x;
+            else if (b.name == "crossSlope") o.crossU[k] = x;
         }
     }
     return o;
@@ -301,6 +321,19 @@ Eigen::VectorXd ObservableLayout::stack(const ChuteObservables& o) const
             for (std::size_t k = 0; k < b.size; ++k)
             {
                 v(b.begin + k) = interpolate(o.traceTime, o.erosionDepth, traceTime_[k]);
+            }
+        }
+        else if (b.name == "crossSlope")
+        {
+            if (o.crossY.empty())
+            {
+                throw Error("observable 'crossSlope': no surface velocity across the chute (crossSlope.dat"
+                            " beside the profiles table: granularProfiles -source dem writes it; a"
+                            " continuum model has none)");
+            }
+            for (std::size_t k = 0; k < b.size; ++k)
+            {
+                v(b.begin + k) = interpolate(o.crossY, o.crossU, crossY_[k]);
             }
         }
         else

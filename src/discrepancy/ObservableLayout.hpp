@@ -51,19 +51,21 @@ class ObservableLayout
 public:
     //- Throws gf::Error for an unknown or repeated name (the message lists the valid ones)
     ObservableLayout(const std::vector<std::string>& observables, std::vector<double> binZ,
-                     std::vector<double> traceTime = {});
+                     std::vector<double> traceTime = {}, std::vector<double> crossY = {});
 
     //- The trace times where the measurement has a finite erosion depth, and
     //  the bins where it has finite u and T and whose centre is
     //  at least `surfaceMargin` below the measured flow height (the sparse
-    //  surface layer is represented by flowHeight and surfaceVelocity)
+    //  surface layer is represented by flowHeight and surfaceVelocity), and the
+    //  cross-slope bins (distance from the wall) where it has a finite surface velocity
     static ObservableLayout forMeasured
     (
         const std::vector<std::string>& observables, const ChuteObservables& measured,
         double surfaceMargin = 0.0
     );
 
-    //- boundaryTrace, flowHeight, holdup, solidFraction, surfaceVelocity, temperature, velocity
+    //- boundaryTrace, crossSlope, flowHeight, holdup, solidFraction, surfaceVelocity, temperature,
+    //  velocity
     static const std::vector<std::string>& validObservables();
 
     //- The layouts of several experiments, stacked in order; names[0] may be empty (the
@@ -91,12 +93,14 @@ public:
     bool has(const std::string& name) const;
     const std::vector<double>& binZ() const { return binZ_; }
     const std::vector<double>& traceTime() const { return traceTime_; }
+    const std::vector<double>& crossY() const { return crossY_; }
     std::size_t size() const { return size_; }
 
 private:
     std::vector<ObservableBlock> blocks_;
     std::vector<double> binZ_;
     std::vector<double> traceTime_;
+    std::vector<double> crossY_;    //!< crossSlope bins: distance from the wall [m]
     std::size_t size_ = 0;
     std::vector<ObservableLayout> parts_;   //!< the experiments of a combined layout
     std::vector<std::string> names_;

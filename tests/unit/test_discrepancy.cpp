@@ -132,7 +132,7 @@ TEST(ObservableLayout, StackingOrderAndNames)
     EXPECT_EQ(layout.block("temperature").begin, 9u);
 
     const std::string e = errorOf([&] { ObservableLayout({"velocity", "bedShear"}, o.z); });
-    EXPECT_NE(e.find("unknown observable 'bedShear'; valid observables: boundaryTrace flowHeight "
+    EXPECT_NE(e.find("unknown observable 'bedShear'; valid observables: boundaryTrace crossSlope flowHeight "
                      "holdup solidFraction surfaceVelocity temperature velocity"), std::string::npos) << e;
     // bins whose centre is within 1.5 d of the surface (7.5 d) are left out
     EXPECT_EQ(ObservableLayout::forMeasured({"velocity"}, o, 1.5*d).size(), 7u);

@@ -103,6 +103,54 @@ TEST(ChuteObservables, MeanOfViews)
 }
 
 
+TEST(ChuteObservables, CrossSlopeProfileBesideEachViewIsReadAveragedAndStacked)
+{
+    // two views, each with crossSlope.dat beside its profiles (granularProfiles -source dem:
+    // the free surface's velocity by the distance from that view's wall)
+    const std::filesystem::path dir = gf::test::testDir("discrepancy");
+    const auto crossTable = [](double u0)
+    {
+        DatTable t({{"yWall", "m"}, {"yWallD43", ""}, {"volume", "m^3"}, {"u", "m/s"}});
+        for (int k = 0; k < 4; ++k) t.addRow({(k + 0.5)*d, k + 0.5, 1e-9, u0 + 0.01*k});
+        return t;
+    };
+    for (const auto& [view, u0] : {std::pair<std::string, double>{"SV1", 0.30}, {"SV2", 0.34}})
+    {
+        std::filesystem::create_directories(dir/view);
+        pivTable(1.0).write(dir/view/"profiles.dat");
+        crossTable(u0).write(dir/view/"crossSlope.dat");
+    }
+    const ChuteObservables a = ChuteObservables::fromFile(dir/"SV1/profiles.dat");
+    const ChuteObservables b = ChuteObservables::fromFile(dir/"SV2/profiles.dat");
+    ASSERT_EQ(a.crossY.size(), 4u);
+    EXPECT_NEAR(a.crossY[3], 3.5*d, 1e-12);
+    const ChuteObservables m = ChuteObservables::mean({a, b});
+    ASSERT_EQ(m.crossU.size(), 4u);
+    EXPECT_NEAR(m.crossU[2], 0.32 + 0.02, 1e-12);
+
+    const ObservableLayout layout = ObservableLayout::forMeasured({"velocity", "crossSlope"}, m);
+    EXPECT_EQ(layout.block("crossSlope").size, 4u);
+    EXPECT_TRUE(layout.block("crossSlope").profile);
+    const Eigen::VectorXd v = layout.stack(m);
+    EXPECT_NEAR(v(Eigen::Index(layout.block("crossSlope").begin + 1)), 0.33, 1e-12);
+    const ChuteObservables back = layout.unstack(v);
+    ASSERT_EQ(back.crossU.size(), 4u);
+    EXPECT_NEAR(back.crossU[3], m.crossU[3], 1e-12);
+
+    // a view without the file has no cross-slope profile, so neither has the mean;
+    // a model without one (the continuum model) is an error naming the file
+    std::filesystem::remove(dir/"SV2/crossSlope.dat");
+    const ChuteObservables none = ChuteObservables::mean({a, ChuteObservables::fromFile(dir/"SV2/profiles.dat")});
+    EXPECT_TRUE(none.crossY.empty());
+    expectErrorMatching([&] { layout.stack(none); }, "crossSlope.*crossSlope\\.dat");
+    expectErrorMatching([&] { ObservableLayout::forMeasured({"crossSlope"}, none); },
+                        "crossSlope.*at least 2 bins");
+    // a damaged table names itself
+    gf::test::writeFile(dir/"SV2/crossSlope.dat", "# y [m] u [m/s]\n0.001 0.3\n");
+    expectErrorMatching([&] { ChuteObservables::fromFile(dir/"SV2/profiles.dat"); }, "yWall");
+}
+
+
 TEST(NoiseModel, ModelNoiseScalesTheGapCovarianceAndItsSimulation)
 {
     const ChuteObservables a = ChuteObservables::fromTable(pivTable(1.0));

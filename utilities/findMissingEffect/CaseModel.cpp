@@ -123,8 +123,7 @@ ChuteObservables CaseModel::read(const fs::path& dir) const
     std::vector<ChuteObservables> views;
     for (const std::string& p : profiles_)
     {
-        views.push_back(ChuteObservables::fromTable(DatTable::read(dir / p), velocityColumn_,
-                                                    temperatureColumn_));
+        views.push_back(ChuteObservables::fromFile(dir / p, velocityColumn_, temperatureColumn_));
     }
     return ChuteObservables::mean(views);
 }

@@ -281,7 +281,8 @@ void StudyReportWriter::writeProfiles(const fs::path& folder, std::ostream& gp) 
         std::vector<const ObservableBlock*> profiles;
         for (const ObservableBlock& b : layout_.blocks())
         {
-            if (b.experiment != x || !b.profile || b.observable == "boundaryTrace") continue;
+            if (b.experiment != x || !b.profile || b.observable == "boundaryTrace"
+             || b.observable == "crossSlope") continue;
             profiles.push_back(&b);
             addEntryColumns(columns, b.observable, b.observable == "velocity" ? "m/s" : "m^2/s^2");
         }

@@ -156,7 +156,7 @@ std::vector<ChuteObservables> measuredViews(const Dictionary& measuredDict, cons
             throw measuredDict.error("measured profile " + measuredCase.display(path)
                                      + " does not exist", "views");
         }
-        views.push_back(ChuteObservables::fromTable(DatTable::read(path), uColumn, TColumn));
+        views.push_back(ChuteObservables::fromFile(path, uColumn, TColumn));
     }
     return views;
 }

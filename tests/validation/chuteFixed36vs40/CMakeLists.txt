@@ -23,6 +23,10 @@ foreach(slope 36 40)
     TIMEOUT 2400 FIXTURES_SETUP chuteFixed36vs40Run)
 endforeach()
 add_test(NAME chuteFixed36vs40.faster
-  COMMAND checkChuteFlow ${tmp}/chuteFixed36 -faster ${tmp}/chuteFixed40 -skip bagnold)
+  COMMAND checkChuteFlow ${tmp}/chuteFixed36 -faster ${tmp}/chuteFixed40)
 set_tests_properties(chuteFixed36vs40.faster PROPERTIES LABELS "validation;dem;long" TIMEOUT 120
+  FIXTURES_REQUIRED chuteFixed36vs40Run)
+# the steeper slope judged alone in the paper's terms (steady, basal slip, monotonic)
+add_test(NAME chuteFixed36vs40.paper40 COMMAND checkChuteFlow ${tmp}/chuteFixed40)
+set_tests_properties(chuteFixed36vs40.paper40 PROPERTIES LABELS "validation;dem;long" TIMEOUT 120
   FIXTURES_REQUIRED chuteFixed36vs40Run)

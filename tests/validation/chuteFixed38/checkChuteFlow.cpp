@@ -2,19 +2,27 @@
 Description
     checkChuteFlow: validation checks of a demChuteFoam case from its frames.
     Bins the flowing grains by height above baseTop (1 d43 bins, volume
-    weighted, all frames), then checks:
-      - the mean velocity rises monotonically from ~0 at the base (allowing
-        noise of 2 % of the maximum between neighbouring bins),
-      - a Bagnold profile v = A [h^{3/2} - (h - z)^{3/2}] fits with R² >= minR2,
-      - the bulk solid fraction (bins between 0.2 h and 0.7 h) lies in [lo, hi].
-    With -compare CASE2, also that CASE2's velocity at the same height is higher
-    (a steeper slope flows faster).
+    weighted, all frames), then checks the paper's own terms (issue 16, item 5):
+      - steady: the last `-steadyIntervals N` (default 2) intervals of
+        postProcessing/demChuteFoam/flowStats.dat (0.25 s each in the
+        tutorials; the last holds the recorded frames) agree pairwise, each
+        with the one before: mean velocity and velocity std within 5 %, flow
+        height within 10 % (paper §2.1/§2.3, after Arran et al. 2024),
+      - negligible basal slip: the lowest bin's velocity below 5 % of the
+        surface velocity (the highest bin within the flow height),
+      - the mean velocity rises monotonically within the flow (allowing noise
+        of 2 % of the maximum between neighbouring bins).
+    The Bagnold fit v = A [h^{3/2} - (h - z)^{3/2}] and the bulk solid fraction
+    (bins between 0.2 h and 0.7 h) are printed; asserted only when -minR2 or
+    -solidFraction is given. With -faster CASE2, also that CASE2's velocity
+    at the same height is higher (a steeper slope flows faster).
 
 Usage
     checkChuteFlow CASE [-minR2 0.95] [-solidFraction 0.50 0.62] [-faster CASE2]
-                   [-skip monotonic|bagnold|solidFraction]...
+                   [-steadyIntervals N] [-skip steady|slip|monotonic]...
 \*---------------------------------------------------------------------------*/
 #include "caseDict/Dictionary.hpp"
+#include "caseTree/DatWriter.hpp"
 #include "frames/FrameFile.hpp"
 
 #include <algorithm>
@@ -109,16 +117,46 @@ double bagnoldR2(const Profile& p, double h, double* aOut)
     return ssTot > 0 ? 1 - ssRes/ssTot : -1;
 }
 
+//- The paper's steady criterion on the last `n` intervals of the run's flowStats.dat
+bool steady(const fs::path& caseDir, int n)
+{
+    const fs::path file = caseDir / "postProcessing" / "demChuteFoam" / "flowStats.dat";
+    const gf::DatTable t = gf::DatTable::read(file);
+    const auto time = t.column("time"), u = t.column("meanVelocity"), sd = t.column("velocityStd"),
+               h = t.column("flowHeight");
+    if (int(time.size()) < n || n < 2)
+    {
+        std::cout << "steady: " << time.size() << " intervals in " << file.string() << ", "
+                  << n << " (at least 2) needed\n";
+        return false;
+    }
+    bool ok = true;
+    const auto change = [](double a, double b) { return std::abs(b - a)/std::abs(a); };
+    for (std::size_t i = time.size() - std::size_t(n) + 1; i < time.size(); ++i)
+    {
+        const double du = change(u[i - 1], u[i]), ds = change(sd[i - 1], sd[i]), dh = change(h[i - 1], h[i]);
+        const bool agree = du <= 0.05 && ds <= 0.05 && dh <= 0.10;
+        std::cout << "steady: interval " << time[i - 1] << " -> " << time[i] << " s: mean velocity "
+                  << 100*du << " %, std " << 100*ds << " % (<= 5), height " << 100*dh << " % (<= 10) "
+                  << (agree ? "agree" : "DIFFER") << '\n';
+        ok = ok && agree;
+    }
+    return ok;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
     if (argc < 2)
     {
-        std::cerr << "Usage: checkChuteFlow CASE [-minR2 R] [-solidFraction LO HI] [-faster CASE2]\n";
+        std::cerr << "Usage: checkChuteFlow CASE [-minR2 R] [-solidFraction LO HI] [-faster CASE2]"
+                     " [-steadyIntervals N] [-skip steady|slip|monotonic]...\n";
         return 2;
     }
     double minR2 = 0.95, phiLo = 0.50, phiHi = 0.62;
+    bool checkBagnold = false, checkPhi = false;
+    int steadyIntervals = 2;
     std::string faster;
     std::vector<std::string> skipped;
     auto checked = [&skipped](const std::string& name)
@@ -128,8 +166,14 @@ int main(int argc, char** argv)
     for (int i = 2; i < argc; ++i)
     {
         const std::string a = argv[i];
-        if (a == "-minR2" && i + 1 < argc) minR2 = std::atof(argv[++i]);
-        else if (a == "-solidFraction" && i + 2 < argc) { phiLo = std::atof(argv[++i]); phiHi = std::atof(argv[++i]); }
+        if (a == "-minR2" && i + 1 < argc) { minR2 = std::atof(argv[++i]); checkBagnold = true; }
+        else if (a == "-solidFraction" && i + 2 < argc)
+        {
+            phiLo = std::atof(argv[++i]);
+            phiHi = std::atof(argv[++i]);
+            checkPhi = true;
+        }
+        else if (a == "-steadyIntervals" && i + 1 < argc) steadyIntervals = std::atoi(argv[++i]);
         else if (a == "-faster" && i + 1 < argc) faster = argv[++i];
         else if (a == "-skip" && i + 1 < argc) skipped.push_back(argv[++i]);
         else { std::cerr << "checkChuteFlow: unknown option " << a << "\n"; return 2; }
@@ -152,10 +196,16 @@ int main(int argc, char** argv)
         {
             if (p.v[b] < p.v[b - 1] - 0.02*vMax) monotonic = false;
         }
-        const double baseRatio = vMax > 0 ? p.v[0]/vMax : 1;
-        std::cout << "velocity: max " << vMax << " m/s, lowest bin " << p.v[0] << " m/s ("
-                  << 100*baseRatio << " % of max), monotonic " << (monotonic ? "yes" : "no") << '\n';
-        if (checked("monotonic") && (!monotonic || !(vMax > 0.05) || !(baseRatio < 0.2))) ok = false;
+        std::cout << "velocity: max " << vMax << " m/s, monotonic " << (monotonic ? "yes" : "no") << '\n';
+        if (checked("monotonic") && (!monotonic || !(vMax > 0.05))) ok = false;
+        // basal slip: the lowest bin against the surface velocity (the highest bin in the flow)
+        double surface = 0;
+        for (std::size_t b = 0; b < p.z.size() && p.z[b] < p.height; ++b) surface = p.v[b];
+        const double slip = surface > 0 ? p.v[0]/surface : 1;
+        std::cout << "basal slip: lowest bin " << p.v[0] << " m/s, " << 100*slip << " % of the surface"
+                  << " velocity " << surface << " m/s (< 5 %)\n";
+        if (checked("slip") && !(slip < 0.05)) ok = false;
+        if (checked("steady") && !steady(argv[1], steadyIntervals)) ok = false;
         // Bagnold fit, h searched around the flow height
         double bestR2 = -1, bestH = 0, bestA = 0;
         for (double h = 0.6*p.height; h <= 1.4*p.height; h += 0.01*p.height)
@@ -165,16 +215,18 @@ int main(int argc, char** argv)
             if (r2 > bestR2) { bestR2 = r2; bestH = h; bestA = a; }
         }
         std::cout << "Bagnold fit: h " << bestH/p.d43 << " d43, A " << bestA << ", R^2 " << bestR2
-                  << " (>= " << minR2 << ")\n";
-        if (checked("bagnold") && !(bestR2 >= minR2)) ok = false;
+                  << (checkBagnold ? " (>= " + std::to_string(minR2) + ")" : " (reported)") << '\n';
+        if (checkBagnold && !(bestR2 >= minR2)) ok = false;
         double phiSum = 0; int nPhi = 0;
         for (std::size_t b = 0; b < p.z.size(); ++b)
         {
             if (p.z[b] >= 0.2*p.height && p.z[b] <= 0.7*p.height) { phiSum += p.phi[b]; ++nPhi; }
         }
         const double phiBulk = nPhi ? phiSum/nPhi : 0;
-        std::cout << "bulk solid fraction " << phiBulk << " (in [" << phiLo << ", " << phiHi << "])\n";
-        if (checked("solidFraction") && !(phiBulk >= phiLo && phiBulk <= phiHi)) ok = false;
+        std::cout << "bulk solid fraction " << phiBulk;
+        if (checkPhi) std::cout << " (in [" << phiLo << ", " << phiHi << "])";
+        std::cout << (checkPhi ? "\n" : " (reported)\n");
+        if (checkPhi && !(phiBulk >= phiLo && phiBulk <= phiHi)) ok = false;
         if (!faster.empty())
         {
             const Profile q = profile(faster);

@@ -6,6 +6,7 @@ Description
 
 #include "caseDict/Dictionary.hpp"
 #include "caseTree/Format.hpp"
+#include "caseTree/PivSetup.hpp"
 #include "caseTree/ViewGeometry.hpp"
 #include "caseTree/VtkWriter.hpp"
 #include "footage/ImageSequence.hpp"
@@ -790,6 +791,11 @@ PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& wa
             }
         }
         writePvd(outDir / "piv.pvd", outputCollection(outDir, seq, times, warn));
+        // the settings of these fields, for calibratePIV and granularProfiles (gf::PivSetup)
+        const auto& [firstA, firstB] = allPairs.front();
+        const PivSetup setup{g.pixelSize, g.d43, times[static_cast<std::size_t>(firstB)]
+                             - times[static_cast<std::size_t>(firstA)], settings.windowSizes};
+        atomicWriteText(outDir / "pivSetup", setup.dictionaryText());
         summary.views.push_back(vs);
     }
     return summary;

@@ -2,6 +2,7 @@
 
 #include "caseDict/Error.hpp"
 #include "caseTree/Application.hpp"
+#include "caseTree/PivSetup.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -70,7 +71,27 @@ void PivCalibration::addCase(const fs::path& caseDir)
                         "granularProfiles -source dem").at(dem.lexically_normal().string());
         }
         addTables(index, view, dem, root/("piv" + view)/"profiles.dat");
+        const fs::path setup = caseDir/"piv"/view/"pivSetup";
+        if (fs::exists(setup))
+        {
+            setups.push_back({cases.back() + " " + view, PivSetup::read(setup.lexically_normal().string())});
+        }
     }
+}
+
+
+std::vector<std::string> PivCalibration::setupMismatches() const
+{
+    std::vector<std::string> out;
+    for (std::size_t k = 1; k < setups.size(); ++k)
+    {
+        for (const std::string& m : setups[k].second.mismatches(setups.front().second, setups[k].first,
+                                                                 setups.front().first))
+        {
+            out.push_back(m);
+        }
+    }
+    return out;
 }
 
 
@@ -206,6 +227,14 @@ std::string PivCalibration::dictionaryText() const
     s << "cases               (";
     for (std::size_t k = 0; k < cases.size(); ++k) s << (k ? " " : "") << '"' << cases[k] << '"';
     s << ");\n";
+    if (!setups.empty())
+    {
+        // what k holds for: granularProfiles compares a view's piv/<view>/pivSetup with it
+        s << "\n// The camera and PIV settings of the calibration (piv/<view>/pivSetup of "
+          << setups.front().first << ")\n";
+        for (const std::string& m : setupMismatches()) s << "// differs: " << m << "\n";
+        s << "setup\n{\n" << setups.front().second.entriesText(4) << "}\n";
+    }
     return s.str();
 }
 

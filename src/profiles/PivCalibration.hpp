@@ -16,6 +16,10 @@ Description
     there is at least minSolidFraction (bins above the free surface hold a
     few saltating grains, not a flow). The DEM and PIV tables must have the
     same binHeight and bins that line up, or gf::Error names both files.
+    The camera and PIV settings of the fields (piv/<view>/pivSetup, written by
+    pivFoam) go into the `setup` sub-dictionary of constant/pivCalibration
+    (the first case's; the others' differences listed as comments), which
+    granularProfiles compares with the footage it applies k to.
 
 Usage
     gf::PivCalibration c;
@@ -28,6 +32,7 @@ Usage
 
 #include "caseTree/CaseTree.hpp"
 #include "caseTree/DatWriter.hpp"
+#include "caseTree/PivSetup.hpp"
 #include "profiles/OriginFit.hpp"
 
 #include <cmath>
@@ -56,6 +61,8 @@ public:
 
     std::vector<std::string> cases;
     std::vector<Pair> pairs;
+    //- piv/<view>/pivSetup of each case and view that has one ("case view", setup)
+    std::vector<std::pair<std::string, PivSetup>> setups;
     int skippedBins = 0;
     OriginFit velocity, temperature;
     OriginFit variance;            //!< slope NaN when fewer than 2 pairs have variances
@@ -67,6 +74,9 @@ public:
                   const fs::path& pivFile);
 
     void fit();
+
+    //- What differs between the setups of the cases and views and the first one's
+    std::vector<std::string> setupMismatches() const;
 
     //- constant/pivCalibration, OpenFOAM syntax with a FoamFile header
     std::string dictionaryText() const;

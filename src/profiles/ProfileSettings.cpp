@@ -168,6 +168,10 @@ ProfileSettings ProfileSettings::read
         const auto calibration = readIfPresent(tree, "constant/pivCalibration", s.d43);
         s.pivCalibrationFile = tree.display(tree.root()/"constant/pivCalibration");
         s.temperatureFactor = calibration->lookup<double>("temperatureFactor");
+        if (calibration->isDict("setup"))
+        {
+            s.calibrationSetup = PivSetup::fromDict(calibration->subDict("setup"));
+        }
     }
     return s;
 }

@@ -20,7 +20,8 @@ Description
         A view's pixelSize, frameRate, wall and depthOfField come from
         gf::ViewGeometry (viewInfo, then cameraProperties views/<view>, then
         its top level), as in every stage
-    constant/pivCalibration (optional): temperatureFactor k
+    constant/pivCalibration (optional): temperatureFactor k, and the settings it
+        holds for (`setup`, gf::PivSetup)
 
 Usage
     gf::ProfileSettings s = gf::ProfileSettings::read(tree, "dem");
@@ -31,6 +32,7 @@ Usage
 #pragma once
 
 #include "caseTree/CaseTree.hpp"
+#include "caseTree/PivSetup.hpp"
 #include "caseTree/ViewGeometry.hpp"
 #include "profiles/HeightBins.hpp"
 #include "profiles/SteadyWindowDetector.hpp"
@@ -89,6 +91,8 @@ public:
     std::optional<double> columnCentre;
     std::optional<double> temperatureFactor;                 //!< k of constant/pivCalibration
     std::string pivCalibrationFile;
+    //- The camera and PIV settings k holds for (constant/pivCalibration `setup`)
+    std::optional<PivSetup> calibrationSetup;
 
     HeightBins bins(double zTop) const { return HeightBins::covering(baseTop, binHeight, zTop); }
 

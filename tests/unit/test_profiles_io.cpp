@@ -8,6 +8,7 @@ Description
 \*---------------------------------------------------------------------------*/
 #include "caseDict/Error.hpp"
 #include "caseTree/CaseTree.hpp"
+#include "caseTree/PivSetup.hpp"
 #include "caseTree/VtkWriter.hpp"
 #include "profiles/PivCalibration.hpp"
 #include "profiles/PivField.hpp"
@@ -413,4 +414,46 @@ TEST(PivCalibration, varianceFitWhenBothTablesHaveVariances)
     plain.fit();
     EXPECT_TRUE(std::isnan(plain.variance.slope));
     EXPECT_EQ(plain.dictionaryText().find("varianceFactor"), std::string::npos);
+}
+
+TEST(PivSetup, roundTripAndWhatDiffersFromACalibration)
+{
+    // what pivFoam writes beside the fields, read back as calibratePIV and granularProfiles do
+    const PivSetup sv1{4e-5, 8.754e-4, 1.0/1800.0, {64, 32, 16}};
+    const fs::path dir = freshCase("pivSetup");
+    atomicWriteText(dir/"pivSetup", sv1.dictionaryText());
+    const PivSetup back = PivSetup::read((dir/"pivSetup").string());
+    EXPECT_DOUBLE_EQ(back.pixelSize, 4e-5);
+    EXPECT_NEAR(back.pairInterval, 1.0/1800.0, 1e-12);   // 10 digits written
+    EXPECT_EQ(back.windowSizes, (std::vector<int>{64, 32, 16}));
+    EXPECT_NEAR(back.pixelsPerD43(), 21.885, 1e-3);
+    EXPECT_TRUE(sv1.mismatches(back, "a", "b").empty());
+
+    // within 2 %: the same; beyond: one line each, naming both values
+    PivSetup near = sv1;
+    near.pixelSize *= 1.015;
+    EXPECT_TRUE(sv1.mismatches(near, "a", "b").empty());
+    PivSetup other{5e-5, 8.754e-4, 1.0/600.0, {88, 44, 22}};
+    const auto m = sv1.mismatches(other, "the calibration", "view SV1");
+    ASSERT_EQ(m.size(), 3u);
+    EXPECT_NE(m[0].find("21.88 px per d43 in the calibration, 17.51 in view SV1"), std::string::npos) << m[0];
+    EXPECT_NE(m[1].find("0.0005556 s in the calibration, 0.001667 s in view SV1"), std::string::npos) << m[1];
+    EXPECT_NE(m[2].find("windows (64 32 16) px in the calibration, (88 44 22) px in view SV1"),
+              std::string::npos) << m[2];
+    // an unknown d43 is not compared
+    PivSetup noD43 = other;
+    noD43.d43 = 0.0;
+    EXPECT_EQ(sv1.mismatches(noD43, "a", "b").size(), 2u);
+
+    // the calibration's `setup`, as calibratePIV writes it, reaches granularProfiles' settings
+    const fs::path c = freshCase("pivSetupCase");
+    atomicWriteText(c/"system/postProcessDict", "FoamFile { object postProcessDict; }\nd43 0.8754 [mm];\nbaseTop 0 [m];\n");
+    atomicWriteText(c/"constant/pivCalibration", "FoamFile { object pivCalibration; }\ntemperatureFactor 1.4;\n"
+              "setup\n{\n" + sv1.entriesText(4) + "}\n");
+    const ProfileSettings s = ProfileSettings::read(CaseTree(c), "piv");
+    ASSERT_TRUE(s.calibrationSetup.has_value());
+    EXPECT_EQ(s.calibrationSetup->windowSizes, sv1.windowSizes);
+    EXPECT_NE(expectError([] { PivSetup::fromDict(Dictionary::parse("pixelSize 0 [m]; pairInterval 1 [s];"
+                                                                    " windowSizes (32);", "x")); })
+              .find("pixelSize > 0"), std::string::npos);
 }

@@ -11,8 +11,9 @@ Description
 
     Reads   <case>/postProcessing/granularProfiles/{demSVn,pivSVn}/profiles.dat
     Writes  <-case>/constant/pivCalibration (read by granularProfiles, which
-            then also writes k T_PIV), and <-case>/postProcessing/calibratePIV/
-            pairs.dat, calibration.gp, calibration.png.
+            then also writes k T_PIV), with the camera and PIV settings k holds
+            for (`setup`, from piv/<view>/pivSetup), and <-case>/postProcessing/
+            calibratePIV/pairs.dat, calibration.gp, calibration.png.
 
     Each -cases entry is a case directory, relative to the current folder.
     Without -cases the -case directory alone is used.
@@ -111,6 +112,16 @@ int main(int argc, char** argv)
                  + number(calibration.minSolidFraction) + ")");
 
         fs::create_directories(tree.constant());
+        for (const std::string& m : calibration.setupMismatches())
+        {
+            log.warning("the cases were filmed or processed differently (" + m + "): one k for both"
+                        " mixes two setups (pivSetup beside their PIV fields)");
+        }
+        if (calibration.setups.empty())
+        {
+            log.warning("no piv/<view>/pivSetup in the cases (PIV of an older pivFoam): the calibration"
+                        " cannot say which camera and PIV settings its k holds for");
+        }
         atomicWriteText(tree.constant()/"pivCalibration", calibration.dictionaryText());
         const fs::path dir = tree.postProcessing("calibratePIV");
         calibration.pairTable().write(dir/"pairs.dat");

@@ -37,6 +37,7 @@ Usage
 #include "caseTree/CaseTree.hpp"
 #include "caseTree/DatWriter.hpp"
 #include "caseTree/Gnuplot.hpp"
+#include "caseTree/PivSetup.hpp"
 #include "frames/FrameFile.hpp"
 #include "profiles/BagnoldFit.hpp"
 #include "profiles/CrossSlopeProfile.hpp"
@@ -319,6 +320,34 @@ std::optional<std::pair<double, double>> demWindow(const CaseTree& tree, const s
 }
 
 
+//- k holds for the camera and PIV settings it was made with (issue 19, item 4): what differs
+//  between constant/pivCalibration's setup and this view's piv/<view>/pivSetup, each a warning
+std::vector<std::string> calibrationMismatches(const CaseTree& tree, const ProfileSettings& s,
+                                               const std::string& view, Log& log)
+{
+    const fs::path setupFile = tree.piv(view)/"pivSetup";
+    if (!s.calibrationSetup || !fs::exists(setupFile))
+    {
+        log.warning("k = " + number(*s.temperatureFactor) + " of " + s.pivCalibrationFile + " is applied"
+                    " unchecked: " + (s.calibrationSetup ? tree.display(setupFile) + " does not exist"
+                    : "the calibration has no setup (an older calibratePIV)") + ", so whether it was made"
+                    " with this view's pixels per d43, pair interval and windows is unknown");
+        return {};
+    }
+    const std::vector<std::string> m = s.calibrationSetup->mismatches
+    (
+        PivSetup::read(tree.display(setupFile)), "the calibration", "view " + view
+    );
+    for (const std::string& line : m)
+    {
+        log.warning("k = " + number(*s.temperatureFactor) + " of " + s.pivCalibrationFile + " was made with"
+                    " other settings than view " + view + "'s (" + line + "): Tcorrected is not this"
+                    " footage's; calibrate with its settings (docs/granularProfiles.md)");
+    }
+    return m;
+}
+
+
 int runPiv(const CaseTree& tree, ProfileSettings s, const std::string& view, bool transient,
            bool detect, Log& log)
 {
@@ -415,6 +444,10 @@ int runPiv(const CaseTree& tree, ProfileSettings s, const std::string& view, boo
     {
         t.addComment("temperatureFactor " + number(*s.temperatureFactor) + " from "
                      + s.pivCalibrationFile);
+        for (const std::string& m : calibrationMismatches(tree, s, view, log))
+        {
+            t.addComment("temperatureFactorMismatch " + m);
+        }
     }
     t.write(dir/"profiles.dat");
     writeSteadyStateTable(dir/"steadyState.dat", r.window, "px/frame");

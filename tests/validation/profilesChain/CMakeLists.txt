@@ -40,6 +40,12 @@ if(TARGET renderSideViews AND TARGET pivFoam)
     set(previous ${name})
   endforeach()
 
+  # which k: the calibration's setup against the footage k is applied to (issue 19, item 4)
+  add_test(NAME profilesChain.calibrationSetup
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/calibrationSetup.sh $<TARGET_FILE_DIR:granularProfiles> ${chainCase})
+  set_tests_properties(profilesChain.calibrationSetup PROPERTIES LABELS "${chainLabels}" TIMEOUT 300
+    FIXTURES_REQUIRED profilesChain_check)
+
   # Fig 5 of the paper on the same footage: 1-4 passes from 4 d43, and 48/24/12/6 px
   add_test(NAME profilesChain.pivConfigurations
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/pivConfigurations.sh $<TARGET_FILE_DIR:pivFoam> ${chainCase} 60)

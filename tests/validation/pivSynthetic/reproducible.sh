@@ -19,5 +19,5 @@ for f in "$dir/first/piv/SV1/"*; do
     cmp "$f" "$dir/second/piv/SV1/$(basename "$f")" || fail "$(basename "$f") differs between the runs"
     count=$((count + 1))
 done
-[ "$count" -eq 3 ] || fail "expected 2 fields and piv.pvd, found $count files"
+[ "$count" -eq 4 ] || fail "expected 2 fields, piv.pvd and pivSetup, found $count files"
 echo "ok: two runs wrote the same bytes ($count files)"

@@ -186,9 +186,25 @@ Verdict EffectAttribution::decide
         // noise can explain (secant signatures of two large fits are parallel by
         // construction: both point at the data)
         const bool viable = !settings_.runnerMustFit || scores[std::size_t(runner)].residualP >= 0.5*alpha;
-        ambiguous = (cosine >= settings_.ambiguityCosine
-                  || b.deltaChi2 - scores[std::size_t(runner)].deltaChi2 < settings_.beatMargin)
-                 && (viable || b.deltaChi2 - scores[std::size_t(runner)].deltaChi2 < settings_.beatMargin);
+        const double lead = b.deltaChi2 - scores[std::size_t(runner)].deltaChi2;
+        ambiguous = (cosine >= settings_.ambiguityCosine || lead < settings_.beatMargin)
+                 && (viable || lead < settings_.beatMargin);
+        // a model with sampling noise of its own: each fit's residual χ² (omnibus minus its
+        // Δχ²) is a non-central χ² over the omnibus entries, variance 2n + 4λ with λ its
+        // excess over n; a lead beyond decisiveLead standard deviations of their difference
+        // is not the noise of the runs (the measured noise they share makes this conservative)
+        if (!settings_.runnerMustFit && settings_.decisiveLead > 0.0)
+        {
+            const double n = stats.omnibusDof;
+            const auto variance = [&](double deltaChi2)
+            {
+                const double residual = std::max(stats.omnibus - deltaChi2, 0.0);
+                return 2.0*n + 4.0*std::max(residual - n, 0.0);
+            };
+            const double sd = std::sqrt(variance(b.deltaChi2) + variance(scores[std::size_t(runner)].deltaChi2));
+            v.leadSigmas = sd > 0.0 ? lead/sd : 0.0;
+            if (lead >= settings_.beatMargin && v.leadSigmas >= settings_.decisiveLead) ambiguous = false;
+        }
     }
 
     std::ostringstream m;
@@ -202,6 +218,11 @@ Verdict EffectAttribution::decide
         {
             m << "; runner-up " << scores[std::size_t(runner)].name << " Δχ² "
               << scores[std::size_t(runner)].deltaChi2 << " against " << b.deltaChi2;
+            if (v.leadSigmas > 0.0)
+            {
+                m << " (a lead of " << v.leadSigmas << " standard deviations of the two fits' residual χ²"
+                  << ", signature cosine " << cosine << ")";
+            }
         }
         v.message = m.str();
         return v;
@@ -231,7 +252,13 @@ Verdict EffectAttribution::decide
         if (d2 > largest) { largest = d2; v.separatingObservable = block.name; }
     }
     m << "ambiguous: " << b.name << " or " << r.name << " (signature cosine " << cosine
-      << ", Δχ² " << b.deltaChi2 << " and " << r.deltaChi2 << ")" << tests(v) << "; ";
+      << ", Δχ² " << b.deltaChi2 << " and " << r.deltaChi2;
+    if (v.leadSigmas > 0.0)
+    {
+        m << ", a lead of " << v.leadSigmas << " standard deviations of the two fits' residual χ², "
+          << settings_.decisiveLead << " needed";
+    }
+    m << ")" << tests(v) << "; ";
     if (largest >= 1.0)
     {
         m << "they differ most in " << v.separatingObservable << " (Δχ² " << largest

@@ -18,7 +18,10 @@ Description
     best eligible candidate is named when it beats the runner-up (the next
     best candidate with a valid sign) by at least beatMargin in Δχ² and
     their signatures are not nearly parallel (|cos| < ambiguityCosine);
-    otherwise the verdict is "ambiguous: A or B" with the observable in
+    for a model with sampling noise of its own (runnerMustFit off) also when
+    the lead exceeds decisiveLead standard deviations of the difference of
+    the two fits' residual χ² (two large fits have parallel secants: both
+    point at the data; their residuals still tell them apart); otherwise the verdict is "ambiguous: A or B" with the observable in
     which their fitted signatures differ most. No eligible candidate: a
     detected gap is "unexplained", an undetected one "none" (no missing
     effect detectable). When a significant candidate of the wrong sign beats
@@ -55,6 +58,11 @@ struct AttributionSettings
     //  alternative. Only for a deterministic model: the trial χ² of a model with sampling
     //  noise of its own (the DEM chain) differ from run to run by more than Δχ² margins
     bool runnerMustFit = true;
+    //- Such a model (runnerMustFit off): a lead larger than this many standard deviations
+    //  of the difference of the two fits' residual χ² (each a non-central χ² over the
+    //  omnibus entries, variance 2n + 4λ) names the better one even when the signatures
+    //  are parallel; 0 turns the rule off
+    double decisiveLead = 3.0;
 };
 
 struct CandidateScore
@@ -88,6 +96,9 @@ struct Verdict
     //- ambiguous: the |cosine| of the two fitted signatures (below ambiguityCosine: the
     //  pair differs in shape and was ambiguous only for lack of a Δχ² lead)
     double cosine = 0.0;
+    //- A model with sampling noise of its own: the lead over the runner-up in standard
+    //  deviations of the two fits' residual χ² (0 when not computed)
+    double leadSigmas = 0.0;
     //- ambiguous: the alternative fits better but on a bound (of its range or a
     //  nuisance's); the pair is resolved only if both are selected
     bool boundedRival = false;

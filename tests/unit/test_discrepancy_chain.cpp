@@ -53,6 +53,44 @@ DatTable pivTable(double uScale)
     return t;
 }
 
+//- Two signatures over n bins: g0 = 1 + 0.1 i, and g1 = sign g0 + lean h, h orthogonal to g0
+//  and as long
+Eigen::MatrixXd twoSignatures(int n, double sign, double lean)
+{
+    Eigen::MatrixXd G(n, 2);
+    Eigen::VectorXd h(n);
+    for (int i = 0; i < n; ++i)
+    {
+        G(i, 0) = 1.0 + 0.1*i;
+        h(i) = std::cos(0.8*i);
+    }
+    h -= h.dot(G.col(0))/G.col(0).squaredNorm()*G.col(0);
+    h *= G.col(0).norm()/h.norm();
+    G.col(1) = sign*G.col(0) + lean*h;
+    return G;
+}
+
+//- A velocity layout of n bins and the null distributions of signatures G (no nuisance, structure
+//  S) for the replicate noise of two views that differ by ±2 per bin
+struct AlternatingNoise
+{
+    ObservableLayout layout;
+    NullCalibration null;
+};
+
+AlternatingNoise alternatingNoise(int n, const Eigen::MatrixXd& G, const Eigen::MatrixXd& S)
+{
+    ChuteObservables a;
+    for (int k = 0; k < n; ++k) { a.z.push_back((k + 0.5)*d); a.u.push_back(1.0); a.T.push_back(1.0); }
+    a.flowHeight = (n + 2)*d;
+    a.surfaceVelocity = 1.0;
+    ChuteObservables b = a;
+    for (int k = 0; k < n; ++k) b.u[k] = 1.0 + ((k % 2) ? 2.0 : -2.0);
+    const ObservableLayout layout({"velocity"}, a.z);
+    const ReplicateNoiseModel noise(layout, a, b);
+    return {layout, NullCalibration(noise, Eigen::MatrixXd(n, 0), S, G, 200, 1)};
+}
+
 } // namespace
 
 
@@ -228,16 +266,7 @@ TEST(EffectAttribution, BackwardsLookAlikeIsUnexplained)
     // it with a positive size and explains 1/1.36 = 74 % of it: eligible, but it must not
     // be named, as the backwards look-alike fits clearly better
     const int n = 12;
-    Eigen::MatrixXd G(n, 2);
-    Eigen::VectorXd h(n);
-    for (int i = 0; i < n; ++i)
-    {
-        G(i, 0) = 1.0 + 0.1*i;
-        h(i) = std::cos(0.8*i);
-    }
-    h -= h.dot(G.col(0))/G.col(0).squaredNorm()*G.col(0);
-    h *= G.col(0).norm()/h.norm();
-    G.col(1) = -G.col(0) + 0.6*h;
+    const Eigen::MatrixXd G = twoSignatures(n, -1.0, 0.6);
     const Eigen::VectorXd r = -3.0*G.col(0);
     const Eigen::MatrixXd none(n, 0);
     Eigen::MatrixXd S(n, 1);
@@ -245,15 +274,9 @@ TEST(EffectAttribution, BackwardsLookAlikeIsUnexplained)
     const GapStatistics stats = GapStatistics::compute(r, none, S, G);
 
     // null distributions of the noise of two views that differ by ±2 per bin
-    ChuteObservables a;
-    for (int k = 0; k < n; ++k) { a.z.push_back((k + 0.5)*d); a.u.push_back(1.0); a.T.push_back(1.0); }
-    a.flowHeight = (n + 2)*d;
-    a.surfaceVelocity = 1.0;
-    const ObservableLayout layout({"velocity"}, a.z);
-    ChuteObservables b = a;
-    for (int k = 0; k < n; ++k) b.u[k] = 1.0 + ((k % 2) ? 2.0 : -2.0);
-    const ReplicateNoiseModel noise(layout, a, b);
-    const NullCalibration null(noise, none, S, G, 200, 1);
+    const AlternatingNoise noise = alternatingNoise(n, G, S);
+    const ObservableLayout& layout = noise.layout;
+    const NullCalibration& null = noise.null;
 
     auto rolling = EffectRegistry::instance().create("rollingResistance");
     auto wall = EffectRegistry::instance().create("sidewallFriction");
@@ -266,6 +289,52 @@ TEST(EffectAttribution, BackwardsLookAlikeIsUnexplained)
     EXPECT_NEAR(scores[1].deltaChi2/scores[0].deltaChi2, 1.0/1.36, 1e-9);
     EXPECT_EQ(v.kind, "unexplained") << v.message;
     EXPECT_TEXT(v.message, HasSubstr("rollingResistance with a size of the wrong sign"));
+}
+
+
+TEST(EffectAttribution, NoisyModelNamesParallelLookAlikeWhenTheResidualsDifferBeyondTheirNoise)
+{
+    // two nearly parallel signatures (cosine 0.99): g1 = g0 + 0.14 h, h orthogonal to g0. The
+    // gap is s g0. The rolling-resistance fit leaves nothing, the wall fit s²|g0|²(1 - cos²).
+    // For a model with sampling noise of its own (runnerMustFit off) the cosine alone made
+    // this "ambiguous"; with decisiveLead the lead names the better fit once it exceeds 3
+    // standard deviations of the two residual χ² (each 2n + 4λ), and only then
+    const int n = 12;
+    const Eigen::MatrixXd G = twoSignatures(n, 1.0, 0.14);
+    const Eigen::MatrixXd none(n, 0);
+    Eigen::MatrixXd S(n, 1);
+    S.col(0) = Eigen::VectorXd::Ones(n);
+    const AlternatingNoise noise = alternatingNoise(n, G, S);
+    const ObservableLayout& layout = noise.layout;
+    const NullCalibration& null = noise.null;
+    auto rolling = EffectRegistry::instance().create("rollingResistance");
+    auto wall = EffectRegistry::instance().create("sidewallFriction");
+
+    const auto decide = [&](double scale, bool runnerMustFit, double decisiveLead)
+    {
+        const GapStatistics stats = GapStatistics::compute(scale*G.col(0), none, S, G);
+        AttributionSettings settings;
+        settings.runnerMustFit = runnerMustFit;
+        settings.decisiveLead = decisiveLead;
+        std::vector<CandidateScore> scores;
+        return EffectAttribution(settings).decide(stats, null, {rolling.get(), wall.get()}, {"a", "b"},
+                                                  layout, scores);
+    };
+    // a large gap: |s g0|² = 2.5e4, the wall fit leaves 2.5e4 (1 - 0.990²) ≈ 490, sd ≈ 44
+    const Verdict large = decide(30.0, false, 3.0);
+    EXPECT_EQ(large.kind, "named") << large.message;
+    EXPECT_EQ(large.effect, "rollingResistance");
+    EXPECT_GT(large.leadSigmas, 8.0);
+    EXPECT_LT(large.leadSigmas, 14.0);
+    EXPECT_TEXT(large.message, HasSubstr("standard deviations of the two fits' residual χ²"));
+    EXPECT_EQ(decide(30.0, false, 0.0).kind, "ambiguous");     // the rule off: the cosine decides
+    EXPECT_EQ(decide(30.0, true, 3.0).kind, "ambiguous");      // a deterministic model: unchanged
+    // a gap 5x smaller: the lead (≈ 20) is within 3 standard deviations (≈ 11)
+    const Verdict small = decide(6.0, false, 3.0);
+    EXPECT_EQ(small.kind, "ambiguous") << small.message;
+    EXPECT_GT(small.leadSigmas, 0.5);
+    EXPECT_LT(small.leadSigmas, 3.0);
+    EXPECT_TEXT(small.message, HasSubstr("3 needed"));
 }
 
 

@@ -280,7 +280,7 @@ void checkRange(const Dictionary& dict, const std::string& key, double value, do
 std::vector<std::string> dictKeywords()
 {
     std::vector<std::string> k{"observables", "candidates", "retune", "runBudget", "significance",
-        "shareThreshold", "beatMargin", "ambiguityCosine", "detectionMargin", "surfaceMargin",
+        "shareThreshold", "beatMargin", "ambiguityCosine", "decisiveLead", "detectionMargin", "surfaceMargin",
         "nullSamples", "seed", "modelNoise", "probeSteps", "bracketSteps", "refineEvaluations",
         "calibrationEvaluations", "candidateRetuneIterations", "maxEffects", "refitIterations",
         "secantProbes", "heldOut", "experiments/*/measured", "experiments/*/set"};
@@ -515,6 +515,7 @@ int main(int argc, char** argv)
         settings.attribution.beatMargin = dict.lookupOrDefault<double>("beatMargin", 4.0);
         settings.attribution.ambiguityCosine = dict.lookupOrDefault<double>("ambiguityCosine", 0.95);
         settings.attribution.detectionMargin = dict.lookupOrDefault<double>("detectionMargin", 2.5);
+        settings.attribution.decisiveLead = dict.lookupOrDefault<double>("decisiveLead", 3.0);
         // a model with sampling noise of its own: one run per trial size, so a look-alike is
         // judged by the shape of its signature, not by the χ² its one run happened to reach
         settings.attribution.runnerMustFit = noiseSettings.modelNoise == 0.0;
@@ -533,6 +534,7 @@ int main(int argc, char** argv)
         checkRange(dict, "beatMargin", settings.attribution.beatMargin, 0.0, HUGE_VAL, true);
         checkRange(dict, "ambiguityCosine", settings.attribution.ambiguityCosine, 0.0, 1.0, true);
         checkRange(dict, "detectionMargin", settings.attribution.detectionMargin, 0.0, HUGE_VAL, true);
+        checkRange(dict, "decisiveLead", settings.attribution.decisiveLead, 0.0, 1e3, true);
         for (const auto& [key, value, least] : {std::tuple<const char*, int, int>
                  {"nullSamples", settings.nullSamples, 10},
                  {"runBudget", settings.runBudget, 1},

@@ -55,3 +55,19 @@ add_test(NAME hiddenEffectDem.twoWidths
           -- sidewallFrictionTwoWidths=ambiguous:sidewallFriction
              rollingResistanceTwoWidths=ambiguous:rollingResistance)
 set_tests_properties(hiddenEffectDem.twoWidths PROPERTIES LABELS "validation;dem;piv;long" TIMEOUT 7200)
+
+# the friction pair with a designed second experiment of another depth (issue 15, item 5): each
+# hidden friction measured in the 8 d43 deep flow and again 16 d43 deep (another seed), against
+# modelTwoDepths (every trial runs both depths, one seed). The wall's drag grows with depth,
+# rolling resistance's does not: in the deep flow μ_w + 0.04 slows the mean velocity by 74 %,
+# μ_r + 0.04 by 43 % (single runs). Measured 2026-12-24: both named right, the truth leading by
+# 19 and 8.8 standard deviations of the fits' residual χ² (decisiveLead 3; the signature
+# cosines, 0.986 and 0.961, alone said "ambiguous"); 4 measured runs and 32 model runs, 59 min
+# with another job on the machine (made in two passes, not yet timed as one ctest run).
+add_test(NAME hiddenEffectDem.twoDepths
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runStudies.sh ${PROJECT_SOURCE_DIR}/cases/hiddenEffect
+          ${studyDir}/twoDepths $<TARGET_FILE_DIR:findMissingEffect> ${PROJECT_SOURCE_DIR}
+          sidewallFrictionTwoDepths rollingResistanceTwoDepths
+          -- sidewallFrictionTwoDepths=sidewallFriction
+             rollingResistanceTwoDepths=rollingResistance)
+set_tests_properties(hiddenEffectDem.twoDepths PROPERTIES LABELS "validation;dem;piv;long" TIMEOUT 7200)

@@ -8,7 +8,8 @@ Description
     See docs/demChuteFoam.md and src/dem/ChuteRun.hpp.
 
     Exit status: 0 frames recorded; 1 bad input or a LAMMPS error; 2 the flow
-    was not steady by endTime; 3 the flow stopped (jammed).
+    was not steady by endTime; 3 the flow stopped (jammed). A fresh run keeps
+    the case's earlier outputs aside until it has succeeded (src/dem/DemOutputs.hpp).
 
 Usage
     demChuteFoam -case cases/chuteFixed38
@@ -17,6 +18,7 @@ Usage
 
 #include "caseTree/Application.hpp"
 #include "caseTree/CaseTree.hpp"
+#include "caseTree/EarlierOutputs.hpp"
 #include "dem/ChuteRun.hpp"
 #include "dem/ErodibleChute.hpp"
 #include "dem/ErodibleRun.hpp"
@@ -31,11 +33,24 @@ Usage
 namespace
 {
 
+// LAMMPS calls exit(1) on any error, past every destructor: put back the earlier outputs
+// that the run had moved aside (after the message, which reads the run's dem/log.lammps)
+void restoreEarlierOutputs(const std::string& why)
+{
+    const std::size_t n = gf::EarlierOutputs::restoreArmed();
+    if (n > 0)
+    {
+        std::cout << why << ": its outputs are removed and the " << n
+                  << " earlier outputs of the case put back" << std::endl;
+    }
+}
+
 // LAMMPS calls exit(1) on any error; say which command failed and what LAMMPS said
 void explainLammpsExit()
 {
     if (!gf::LammpsSession::inCommand())
     {
+        restoreEarlierOutputs("the run ended before it had finished");
         return;
     }
     std::string reason;
@@ -50,6 +65,7 @@ void explainLammpsExit()
     std::cerr << "demChuteFoam: LAMMPS stopped in command '" << gf::LammpsSession::currentCommand()
               << "'" << (reason.empty() ? "" : ": " + reason) << " (see "
               << gf::LammpsSession::logFile() << " in the case)" << std::endl;
+    restoreEarlierOutputs("LAMMPS stopped the run");
 }
 
 } // namespace

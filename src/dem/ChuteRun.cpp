@@ -4,6 +4,7 @@
 #include "caseTree/VtkWriter.hpp"
 #include "dem/ChutePacking.hpp"
 #include "dem/DemControls.hpp"
+#include "dem/DemOutputs.hpp"
 #include "dem/FlowStatistics.hpp"
 #include "frames/FrameFile.hpp"
 #include "dem/LammpsInput.hpp"
@@ -183,7 +184,10 @@ int ChuteRun::execute(bool parallel)
     {
         throw Error("-parallel needs a build with GF_WITH_MPI=ON");
     }
-    const auto resume = m.restarts().newest();
+    // a fresh run moves the earlier outputs aside, removed when it has succeeded and put back
+    // when it fails (declared before the session, so that LAMMPS is closed before that)
+    DemOutputs outputs(m.root, m.msg.info);
+    const auto resume = outputs.start(parallel);
 
     // LAMMPS paths are relative to the case folder, so that dem/in.lammps replays there
     fs::current_path(m.tree.root());
@@ -262,10 +266,6 @@ int ChuteRun::execute(bool parallel)
     {
         if (root)
         {
-            for (const fs::path& dir : {framesDir, vtkDir, m.restartDir()})
-            {
-                fs::remove_all(dir);
-            }
             atomicWriteText(tree.dem() / "initial.data", packing.lammpsData());
             atomicWriteText(tree.dem() / "chuteGeometry",
                             chute.dictionaryText(packing.baseTop, material.psd.d43(),
@@ -461,7 +461,7 @@ int ChuteRun::execute(bool parallel)
                + detector.report() + ". An accelerating flow needs more resistance "
                "(rollingFriction, wallFriction) or a gentler slope; otherwise raise endTime.");
     }
-    return status;
+    return outputs.finish(status);
 }
 
 } // namespace gf

@@ -10,6 +10,7 @@ Description
 #include "caseTree/Format.hpp"
 #include "caseTree/VtkWriter.hpp"
 #include "dem/DemControls.hpp"
+#include "dem/DemOutputs.hpp"
 #include "dem/ErodibleChute.hpp"
 #include "frames/FrameFile.hpp"
 #include "dem/LammpsInput.hpp"
@@ -186,7 +187,9 @@ int ErodibleRun::execute(bool parallel)
     {
         throw Error("-parallel needs a build with GF_WITH_MPI=ON");
     }
-    const auto resume = m.restarts().newest();
+    // the earlier outputs: moved aside by a fresh run until it has succeeded (as ChuteRun)
+    DemOutputs outputs(m.root, m.msg.info);
+    const auto resume = outputs.start(parallel);
 
     fs::current_path(m.tree.root());
     CaseTree tree(".");
@@ -261,8 +264,6 @@ int ErodibleRun::execute(bool parallel)
     {
         if (root)
         {
-            for (const fs::path& dir : {framesDir, vtkDir, m.restartDir()}) fs::remove_all(dir);
-            fs::remove(statsDir / "flowStats.dat");
             atomicWriteText(tree.dem() / "initial.data", packing.lammpsData());
         }
         issue(input.systemCommands("dem/initial.data"));
@@ -412,7 +413,7 @@ int ErodibleRun::execute(bool parallel)
     }
     m.info("wrote " + std::to_string(k + 1) + " frames to " + tree.display(framesDir) + " (t = 0 to "
            + fmt(k*framePeriod) + " s after the gate opened)");
-    return 0;
+    return outputs.finish(0);
 }
 
 } // namespace gf

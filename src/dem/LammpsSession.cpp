@@ -35,7 +35,52 @@ std::string& logName()
     return l;
 }
 
+#ifdef GF_WITH_MPI
+//- Whether this process initialised MPI (and so finalises it): set by the first session or
+//  worldRank() that found it uninitialised
+bool& initialisedHere()
+{
+    static bool b = false;
+    return b;
+}
+
+void initialiseMpi()
+{
+    int initialised = 0;
+    MPI_Initialized(&initialised);
+    if (!initialised)
+    {
+        MPI_Init(nullptr, nullptr);
+        initialisedHere() = true;
+    }
+}
+#endif
+
 } // namespace
+
+int LammpsSession::worldRank(bool parallel)
+{
+    int rank = 0;
+#ifdef GF_WITH_MPI
+    if (parallel)
+    {
+        initialiseMpi();
+        MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    }
+#endif
+    return rank;
+}
+
+void LammpsSession::worldBarrier(bool parallel)
+{
+#ifdef GF_WITH_MPI
+    if (parallel)
+    {
+        initialiseMpi();
+        MPI_Barrier(MPI_COMM_WORLD);
+    }
+#endif
+}
 
 bool LammpsSession::parallelBuild()
 {
@@ -65,13 +110,8 @@ LammpsSession::LammpsSession(const std::string& logFile, bool parallel)
     if (parallel)
     {
 #ifdef GF_WITH_MPI
-        int initialised = 0;
-        MPI_Initialized(&initialised);
-        if (!initialised)
-        {
-            MPI_Init(nullptr, nullptr);
-            ownsMpi_ = true;
-        }
+        initialiseMpi();
+        ownsMpi_ = initialisedHere();
         MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
         MPI_Comm_size(MPI_COMM_WORLD, &ranks_);
         handle_ = lammps_open(static_cast<int>(argv.size()), argv.data(), MPI_COMM_WORLD, nullptr);

@@ -61,6 +61,10 @@ public:
     int ranks() const { return ranks_; }
 
     static bool parallelBuild();
+    //- This process's rank before a session exists (MPI is initialised for a parallel run;
+    //  0 for a serial one), and a barrier of all ranks (nothing when serial)
+    static int worldRank(bool parallel);
+    static void worldBarrier(bool parallel);
     //- The command LAMMPS is executing (empty outside a command)
     static const std::string& currentCommand();
     static bool inCommand();

@@ -48,8 +48,14 @@ if(TARGET demChuteFoam)
     COMMAND ${badInputDir}/run.sh ${badInputBin} ${badInputWork} "dem.*")
   set_tests_properties(badInput.demChuteFoam PROPERTIES LABELS "reliability;dem;quick" TIMEOUT 300
     RESOURCE_LOCK badInputWork)
-  # kill -9 of the tiny chute by a relative and by an absolute -case, resumed bit for bit (~20 s:
-  # three runs of ~270 grains)
+  # runs that fail after they have started (not steady, stopped, LAMMPS lost atoms) over a
+  # finished case, whose outputs must come back unchanged (~30 s: two fixture runs, four failing)
+  add_test(NAME badInput.demChuteFoamRun
+    COMMAND ${badInputDir}/run.sh ${badInputBin} ${badInputWork} "demrun.*")
+  set_tests_properties(badInput.demChuteFoamRun PROPERTIES LABELS "reliability;dem" TIMEOUT 300
+    RESOURCE_LOCK badInputWork)
+  # kill -9 of the tiny chute by a relative and by an absolute -case, resumed bit for bit, and
+  # of fresh runs over a finished case (~60 s: eight runs of ~270 grains)
   add_test(NAME badInput.killDem
     COMMAND ${badInputDir}/kill.sh ${badInputBin} ${badInputWork} dem)
   set_tests_properties(badInput.killDem PROPERTIES LABELS "reliability;dem" TIMEOUT 600

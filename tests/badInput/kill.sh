@@ -15,6 +15,12 @@
 #     each rerun must resume ("resuming from") and give frames identical to the uninterrupted
 #     run, particle by particle, bit for bit (compareFrames; docs/demChuteFoam.md, Restart), the
 #     same dem/chuteGeometry, and no restart or temporary left.
+#     Over a finished case (docs/demChuteFoam.md, "Earlier outputs"): a fresh run killed after a
+#     restart written during sampling is resumed the same way (bit for bit), and the earlier
+#     outputs it had moved aside are removed once it has finished; a fresh run killed before its
+#     first restart leaves the earlier outputs aside byte for byte, the next start puts them back
+#     (here a start that then fails: the case is the finished one again, file for file), and a
+#     run that finishes gives the uninterrupted run's frames.
 # Usage: kill.sh BIN_DIR WORK_DIR [piv] [render] [profiles] [dem]   (default: all)
 # Only processes this script starts are killed, by their pid.
 set -u
@@ -158,9 +164,12 @@ if [[ " $parts " == *" dem "* ]]; then
         makeCase "$work/dem.reference"; makeCase "$work/demRelative"; makeCase "$work/demAbsolute" )
     demChuteFoam -case "$work/dem.reference" > "$work/dem.reference.log" 2>&1 \
         || fail "dem: the uninterrupted run failed: $(tail -2 "$work/dem.reference.log")"
-    # demKill NAME CASE_ARG CWD WHEN: kill -9 once a restart state shows WHEN (sampling|flow)
+    # the folder a fresh run over a finished case keeps the earlier outputs in, and its states
+    held() { ls -d "$1"/.demChuteFoam.previous* 2> /dev/null; }
+    # demKill NAME CASE_ARG CWD WHEN [over]: kill -9 once a restart state shows WHEN
+    # (sampling|flow); "over": the case held a finished run, whose outputs the run moved aside
     demKill() {
-        local name=$1 caseArg=$2 cwd=$3 when=$4 dir=$work/$1 pid killed=no state
+        local name=$1 caseArg=$2 cwd=$3 when=$4 over=${5:-} dir=$work/$1 pid killed=no state
         (cd "$cwd" && exec demChuteFoam -case "$caseArg") > "$dir.log.killed" 2>&1 &
         pid=$!
         while kill -0 $pid 2> /dev/null; do
@@ -178,12 +187,18 @@ if [[ " $parts " == *" dem "* ]]; then
         wait $pid 2> /dev/null
         [ $killed = yes ] || { fail "demChuteFoam $name: the run ended before it could be killed"; return; }
         local frames; frames=$(ls "$dir/dem/frames" 2> /dev/null | wc -l)
+        if [ -n "$over" ] && [ ! -d "$dir/.demChuteFoam.previous" ]; then
+            fail "demChuteFoam $name: the earlier outputs are not in .demChuteFoam.previous after the kill"; return
+        fi
         (cd "$cwd" && demChuteFoam -case "$caseArg") > "$dir.log" 2>&1 \
             || { fail "demChuteFoam $name: the rerun failed: $(tail -2 "$dir.log")"; return; }
         local why=""
         grep -q "resuming from" "$dir.log" || why="the rerun did not resume"
         [ -z "$why" ] && [ -d "$dir/dem/restart" ] && why="restarts left after a finished run"
         [ -z "$why" ] && [ -e "$dir/$caseArg" ] && why="a stray $dir/$caseArg"
+        [ -z "$why" ] && [ -n "$(held "$dir")" ] && why="left $(held "$dir")"
+        [ -z "$why" ] && [ -n "$over" ] && ! grep -q "earlier outputs stay in .demChuteFoam.previous" "$dir.log" \
+            && why="the rerun did not say that it resumed over the earlier outputs"
         [ -z "$why" ] && { cmp -s "$work/dem.reference/dem/chuteGeometry" "$dir/dem/chuteGeometry" || why="dem/chuteGeometry differs"; }
         [ -z "$why" ] && { tmps=$(temporaries "$dir"); [ -n "$tmps" ] && why="temporary left: $tmps"; }
         if [ -z "$why" ]; then
@@ -195,6 +210,50 @@ if [[ " $parts " == *" dem "* ]]; then
     }
     demKill demRelative demRelative "$work" sampling
     demKill demAbsolute "$work/demAbsolute" / flow
+    cp -a "$work/dem.reference" "$work/demOverResumed"
+    demKill demOverResumed "$work/demOverResumed" / sampling over
+
+    # a fresh run over a finished case killed before its first restart
+    demOverEarly() {
+        local ref=$work/dem.reference dir=$work/demOverEarly pid killed=no bad kept
+        local aside=$dir/.demChuteFoam.previous
+        cp -a "$ref" "$dir"
+        demChuteFoam -case "$dir" > "$dir.log.killed" 2>&1 &
+        pid=$!
+        # killed once the earlier outputs are aside and the new run has written dem/initial.data
+        while kill -0 $pid 2> /dev/null; do
+            if [ -d "$aside" ] && [ -f "$dir/dem/initial.data" ]; then kill -9 $pid; killed=yes; break; fi
+            sleep 0.02
+        done
+        wait $pid 2> /dev/null
+        [ $killed = yes ] || { fail "demChuteFoam demOverEarly: the run ended before it could be killed"; return; }
+        ls "$dir"/dem/restart/state_* > /dev/null 2>&1 && { fail "demChuteFoam demOverEarly: killed after its first restart"; return; }
+        # kept: every output of the finished run is aside, byte for byte
+        bad=$(differing "$ref" "$aside" dem all; differing "$ref" "$aside" postProcessing all)
+        [ -n "$bad" ] && { fail "demChuteFoam demOverEarly: the earlier outputs aside differ: $(echo "$bad" | head -3 | tr '\n' ' ')"; return; }
+        kept="$(find "$aside" -type f | wc -l) files ($(find "$aside" -type f -printf '%s\n' | awk '{ s += $1 } END { print s }') bytes)"
+        # the next start puts them back; this one then fails (not steady by endTime), and puts
+        # them back again: the case must be the finished one, file for file
+        gfDictionary "$dir/system/demDict" -entry steadyState/tolerance -set 1e-9 > /dev/null
+        gfDictionary "$dir/system/controlDict" -entry endTime -set "0.15 [s]" > /dev/null
+        demChuteFoam -case "$dir" > "$dir.log.failing" 2>&1; local status=$?
+        cp "$ref/system/demDict" "$ref/system/controlDict" "$dir/system/"
+        bad=$(differing "$ref" "$dir" dem all; differing "$ref" "$dir" postProcessing all)
+        if [ $status -ne 2 ]; then fail "demChuteFoam demOverEarly: the failing start gave status $status (2 expected)"; return
+        elif ! grep -q "put back the [0-9]* earlier outputs of the case from .demChuteFoam.previous: the run started over them was interrupted" "$dir.log.failing"; then
+            fail "demChuteFoam demOverEarly: the next start did not say that it put the earlier outputs back"; return
+        elif [ -n "$bad" ] || [ -n "$(held "$dir")" ]; then
+            fail "demChuteFoam demOverEarly: after the failing start the case is not the finished one: $(echo "$bad" | head -3 | tr '\n' ' ') $(held "$dir")"; return
+        fi
+        # a run that finishes replaces them: the uninterrupted run's frames, nothing aside left
+        demChuteFoam -case "$dir" > "$dir.log" 2>&1 || { fail "demChuteFoam demOverEarly: the last run failed: $(tail -2 "$dir.log")"; return; }
+        compareFrames "$ref/dem/frames" "$dir/dem/frames" > "$dir.compare" 2>&1 \
+            || { fail "demChuteFoam demOverEarly: frames differ: $(tail -2 "$dir.compare" | tr '\n' ' ')"; return; }
+        tmps=$(temporaries "$dir")
+        if [ -n "$(held "$dir")" ] || [ -n "$tmps" ]; then fail "demChuteFoam demOverEarly: left $(held "$dir") $tmps"
+        else pass "demChuteFoam demOverEarly: killed before its first restart over a finished case: its $kept kept aside byte for byte, put back by the next start (a failing one: the case then identical to the finished one), a finished run then identical ($(tail -1 "$dir.compare"))"; fi
+    }
+    demOverEarly
   fi
 fi
 

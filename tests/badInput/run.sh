@@ -9,6 +9,9 @@
 #   - expect "warn": exit status 0, the output matches the regex, no temporary left.
 #   - expect "either": "err" when the exit status is not 0, else "warn" (unknown keywords: an
 #     error or a warning naming file, line and keyword are both fine; silence is not).
+#   - expect "failed" (a run that fails after it has started and reports it by its exit status
+#     and a warning: demChuteFoam 2 not steady, 3 stopped): as "err", but the one "<exe>:" line
+#     may be a warning.
 #   A row with a knownBug entry that fails is reported as KNOWN-FAIL (not a pass, not a failure);
 #   one that passes is reported as XPASS (the bug may be fixed: update the table).
 # Usage: run.sh BIN_DIR WORK_DIR [NAME...]     (NAME: a case name, a category, or a shell glob
@@ -89,6 +92,25 @@ build() {
         (   src="$src/cases/chuteFixed38"
             . "$src/../../tests/validation/chuteFixedResume/tinyCase.sh"
             makeCase "$dir" ) ;;
+    demRun) # the same tiny chute, run (~270 grains, 180 frames; ~10 s)
+        build dem && cp -r "$fix/dem" "$dir" && rm -f "$dir/.done" && demChuteFoam -case "$dir" ;;
+    eroRun) # a tiny erodible bed (cases/chuteErodible31 shrunk: 14 x 3.2 mm, bed 3.2 mm, ~440
+            # grains), run for 0.02 s of flow (36 frames; ~7 s)
+        mkdir -p "$dir" && cp -r "$src/cases/chuteErodible31/constant" "$src/cases/chuteErodible31/system" "$dir/" &&
+        (   cd "$dir" && set -e
+            g() { gfDictionary "$1" -entry "$2" -set "$3" > /dev/null; }
+            g constant/chuteProperties sizes/small/length "14 [mm]"
+            g constant/chuteProperties sizes/small/width "3.2 [mm]"
+            g constant/chuteProperties substrate/depth "3.2 [mm]"
+            g constant/chuteProperties substrate/lipHeight "3.2 [mm]"
+            g constant/chuteProperties substrate/gateOpening "2.5 [mm]"
+            g constant/chuteProperties substrate/releaseLength "4 [mm]"
+            g constant/chuteProperties substrate/releaseHeight "4 [mm]"
+            for e in endTime sampleDuration; do g system/controlDict $e "0.02 [s]"; done
+            for e in writeInterval restartInterval; do g system/controlDict $e "0 [s]"; done
+            g system/demDict settleTime "0.05 [s]"
+            g system/demDict relaxTime "0.05 [s]" ) &&
+        demChuteFoam -case "$dir" ;;
     none)   mkdir -p "$dir" ;;
     *)      log "unknown fixture $name"; return 1 ;;
     esac > "$fix/$name.log" 2>&1 < /dev/null || { log "fixture $name failed, see $fix/$name.log"; tail -5 "$fix/$name.log" >&2; return 1; }
@@ -116,7 +138,7 @@ while IFS=$'\t' read -r name category fixture edit exe command expect regex know
     [[ $name == \#* ]] && continue
     selected "$name" "$category" || continue
     total=$((total + 1))
-    if ! have "$exe" || { [ "$fixture" = dem ] && ! have demChuteFoam; }; then
+    if ! have "$exe" || { [[ $fixture == dem* || $fixture == eroRun ]] && ! have demChuteFoam; }; then
         echo "SKIP $name: $exe not in $bin"; skipped=$((skipped + 1)); continue
     fi
     if [ "$exe" = plotCase ] && ! command -v gnuplot > /dev/null; then
@@ -146,6 +168,11 @@ $edit") > "$dir.edit.log" 2>&1 < /dev/null; then
     mode=$expect
     # either: an error (all the err checks) or, with exit status 0, a warning naming it
     [ "$expect" = either ] && { [ $status -eq 0 ] && mode=warn || mode=err; }
+    # failed: the err checks, the one line being a warning or an error
+    if [ "$expect" = failed ]; then
+        mode=err
+        errorLines=$(printf '%s\n' "$out" | grep -E "^$exe:" | grep -c -v -E "^$exe: [0-9]+/[0-9]+ \(")
+    fi
     if [ "$mode" = err ]; then
         if [ $status -eq 0 ]; then why="exit status 0 on bad input"
         elif [ $status -eq 124 ]; then why="timed out (120 s)"

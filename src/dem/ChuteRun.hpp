@@ -12,7 +12,8 @@ Description
     sampleDuration of frames (dem/frames/frame_NNNNNN.gfr, every 1/frameRate) is
     recorded. Particle .vtp files every writeInterval (dem/VTK/particles.pvd),
     LAMMPS restarts every restartInterval (dem/restart/), resumed from the
-    newest complete one when the case is rerun.
+    newest complete one when the case is rerun. A fresh run keeps the case's
+    earlier outputs aside until it has succeeded (gf::DemOutputs).
 
     Outputs: dem/in.lammps dem/log.lammps dem/initial.data dem/chuteGeometry
     dem/frames/ dem/VTK/ dem/restart/ postProcessing/demChuteFoam/flowStats.dat

@@ -16,7 +16,7 @@ Description
     grains removed, mean vx and the largest speed of the flowing grains.
     .vtp every writeInterval, restarts every restartInterval (resumed from the
     newest complete pair when rerun, as the fixed bed), -parallel as the fixed
-    bed.
+    bed; earlier outputs kept aside until the run has succeeded (gf::DemOutputs).
 
     Outputs: dem/in.lammps dem/log.lammps dem/initial.data dem/chuteGeometry
     (periodic no, bedTop, gate, lip, windowCentre) dem/frames/ dem/VTK/

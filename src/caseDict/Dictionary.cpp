@@ -521,6 +521,25 @@ Error Dictionary::error(const std::string& message, const std::string& key) cons
     return e;
 }
 
+double Dictionary::requireRange
+(
+    const std::string& key, double value, double lo, double hi, bool closedLow,
+    const std::string& unit, bool openHigh
+) const
+{
+    const bool above = closedLow ? value >= lo : value > lo;
+    const bool below = openHigh ? value < hi : value <= hi;
+    if (!(above && below))
+    {
+        const std::string u = unit.empty() ? "" : " " + unit;
+        std::ostringstream msg;
+        msg << std::setprecision(6) << "'" << key << "' = " << value << u << " is outside "
+            << (closedLow ? "[" : "(") << lo << ", " << hi << (openHigh ? ")" : "]") << u;
+        throw error(msg.str(), key);
+    }
+    return value;
+}
+
 
 // * * * * * * * * * * * * * * * * * Edit * * * * * * * * * * * * * * * * * //
 

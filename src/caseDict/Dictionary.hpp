@@ -194,6 +194,14 @@ public:
     //- An error located at this dictionary (file, and line of `key` when found)
     Error error(const std::string& message, const std::string& key = "") const;
 
+    //- `value` of `key` within its documented range, lo < value <= hi (lo <= value with
+    //  closedLow, value < hi with openHigh); otherwise error() at the key's line naming the
+    //  keyword, the value and the range: "'endTime' = 1e+308 s is outside (0, 1e+04] s".
+    //  NaN is outside every range. Returns value.
+    double requireRange(const std::string& key, double value, double lo, double hi,
+                        bool closedLow = false, const std::string& unit = "",
+                        bool openHigh = false) const;
+
 private:
     friend class DictionaryParser;
 

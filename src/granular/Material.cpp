@@ -8,22 +8,6 @@
 namespace gf
 {
 
-namespace
-{
-
-void requireRange(const Dictionary& dict, const std::string& key, double v, double lo, double hi,
-                  bool loOpen)
-{
-    if (!(loOpen ? v > lo : v >= lo) || !(v <= hi))
-    {
-        std::ostringstream msg;
-        msg << "'" << key << "' = " << v << " is outside " << (loOpen ? "(" : "[") << lo << ", "
-            << hi << "]";
-        throw dict.error(msg.str(), key);
-    }
-}
-
-} // namespace
 
 const std::vector<std::string>& Material::keywords()
 {
@@ -43,31 +27,32 @@ Material Material::fromDict(Dictionary& dict)
     m.psd = ParticleSizeDistribution::fromDict(dict.subDict("psd"));
     dict.setD43(m.psd.d43());
     m.density = dict.lookup<double>("density", "kg/m^3");
-    requireRange(dict, "density", m.density, 0, 1e5, true);
+    dict.requireRange("density", m.density, 0, 1e5, false, "kg/m^3");
     m.contactModel = dict.lookupChoiceOrDefault("contactModel", {"hertz", "hooke"}, "hertz");
     if (m.contactModel == "hertz")
     {
         m.youngsModulus = dict.lookup<double>("youngsModulus", "Pa");
-        requireRange(dict, "youngsModulus", m.youngsModulus, 0, 1e13, true);
+        dict.requireRange("youngsModulus", m.youngsModulus, 0, 1e13, false, "Pa");
     }
     else
     {
         m.normalStiffness = dict.lookup<double>("normalStiffness", "N/m");
-        requireRange(dict, "normalStiffness", m.normalStiffness, 0, 1e12, true);
+        dict.requireRange("normalStiffness", m.normalStiffness, 0, 1e12, false, "N/m");
         m.youngsModulus = dict.lookupOrDefault<double>("youngsModulus", "Pa", m.youngsModulus);
+        dict.requireRange("youngsModulus", m.youngsModulus, 0, 1e13, false, "Pa");   // the time step
     }
     m.poissonRatio = dict.lookupOrDefault<double>("poissonRatio", 0.3);
-    requireRange(dict, "poissonRatio", m.poissonRatio, -1, 0.5, true);
+    dict.requireRange("poissonRatio", m.poissonRatio, -1, 0.5, false);
     m.restitution = dict.lookup<double>("restitution");
-    requireRange(dict, "restitution", m.restitution, 0, 1, true);
+    dict.requireRange("restitution", m.restitution, 0, 1, false);
     m.friction = dict.lookup<double>("friction");
-    requireRange(dict, "friction", m.friction, 0, 10, false);
+    dict.requireRange("friction", m.friction, 0, 10, true);
     m.rollingFriction = dict.lookupOrDefault<double>("rollingFriction", 0.0);
-    requireRange(dict, "rollingFriction", m.rollingFriction, 0, 10, false);
+    dict.requireRange("rollingFriction", m.rollingFriction, 0, 10, true);
     m.rollingStiffness = dict.lookupOrDefault<double>("rollingStiffness", "N/m", 200.0);
-    requireRange(dict, "rollingStiffness", m.rollingStiffness, 0, 1e12, true);
+    dict.requireRange("rollingStiffness", m.rollingStiffness, 0, 1e12, false, "N/m");
     m.rollingDamping = dict.lookupOrDefault<double>("rollingDamping", "kg/s", 1e-4);
-    requireRange(dict, "rollingDamping", m.rollingDamping, 0, 1e6, false);
+    dict.requireRange("rollingDamping", m.rollingDamping, 0, 1e6, true, "kg/s");
     if (dict.isDict("cohesion"))
     {
         const Dictionary& c = dict.subDict("cohesion");
@@ -75,7 +60,7 @@ Material Material::fromDict(Dictionary& dict)
         if (m.cohesionModel != "none")
         {
             m.surfaceEnergy = c.lookup<double>("surfaceEnergy", "J/m^2");
-            requireRange(c, "surfaceEnergy", m.surfaceEnergy, 0, 1e6, false);
+            c.requireRange("surfaceEnergy", m.surfaceEnergy, 0, 1e6, true, "J/m^2");
             if (m.contactModel != "hertz")
             {
                 throw c.error("cohesion '" + m.cohesionModel
@@ -84,9 +69,9 @@ Material Material::fromDict(Dictionary& dict)
         }
     }
     m.wallFriction = dict.lookupOrDefault<double>("wallFriction", 0.0);
-    requireRange(dict, "wallFriction", m.wallFriction, 0, 10, false);
+    dict.requireRange("wallFriction", m.wallFriction, 0, 10, true);
     m.floorFriction = dict.lookupOrDefault<double>("floorFriction", m.friction);
-    requireRange(dict, "floorFriction", m.floorFriction, 0, 10, false);
+    dict.requireRange("floorFriction", m.floorFriction, 0, 10, true);
     return m;
 }
 

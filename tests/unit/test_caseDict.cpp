@@ -1317,3 +1317,15 @@ TEST(Units, IntegerLookupsThroughUnits)
     EXPECT_GF_ERROR(d.lookup<int>("c", "px"), HasSubstr("at line 3: keyword 'c': [d43] (m) cannot be converted to [px] (px)"));
     EXPECT_GF_ERROR(d.lookup<int>("a"), HasSubstr("keyword 'a'"));
 }
+
+TEST(Dictionary, RequireRangeNamesFileLineKeywordValueAndRange)
+{
+    const gf::Dictionary d = gf::Dictionary::parse("a 1;\nendTime 1e308 [s];\nn 0;\n", "system/controlDict");
+    EXPECT_EQ(d.requireRange("a", 1.0, 0, 1), 1.0);                      // (0, 1]
+    expectErrorMatching([&] { d.requireRange("endTime", 1e308, 0, 1e4, false, "s"); },
+        "^file: system/controlDict at line 2: 'endTime' = 1e\\+308 s is outside \\(0, 10000\\] s$");
+    expectErrorMatching([&] { d.requireRange("n", 0, 0, 5); }, "line 3: .*'n' = 0 is outside \\(0, 5\\]");
+    EXPECT_EQ(d.requireRange("n", 0, 0, 5, true), 0.0);                  // [0, 5]
+    expectErrorMatching([&] { d.requireRange("a", 1.0, 0, 1, false, "", true); }, "'a' = 1 is outside \\(0, 1\\)");
+    expectErrorMatching([&] { d.requireRange("a", std::nan(""), 0, 1); }, "'a' = nan is outside");
+}

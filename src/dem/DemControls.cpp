@@ -12,14 +12,9 @@ namespace gf
 namespace
 {
 
-double positive(const Dictionary& d, const std::string& key, double v, bool allowZero = false)
-{
-    if (!(allowZero ? v >= 0 : v > 0) || !std::isfinite(v))
-    {
-        throw d.error("'" + key + "' must be " + (allowZero ? ">= 0" : "> 0"), key);
-    }
-    return v;
-}
+// the longest time any entry may give: frame and step counts (time x frameRate x steps per
+// frame) stay far inside a long, and 1e4 s is years of this machine's DEM
+constexpr double longestTime = 1e4;   // s
 
 } // namespace
 
@@ -50,24 +45,29 @@ DemControls DemControls::fromDicts
 )
 {
     DemControls c;
-    c.endTime = positive(control, "endTime", control.lookup<double>("endTime", "s"));
-    c.sampleDuration = positive(control, "sampleDuration",
-                                control.lookup<double>("sampleDuration", "s"));
-    c.frameRate = positive(control, "frameRate",
-                           control.lookupOrDefault<double>("frameRate", "Hz", 1800.0));
-    c.writeInterval = positive(control, "writeInterval",
-                               control.lookupOrDefault<double>("writeInterval", "s", 0.05), true);
-    c.restartInterval = positive(control, "restartInterval",
-                                 control.lookupOrDefault<double>("restartInterval", "s", 0.5), true);
+    c.endTime = control.requireRange("endTime", control.lookup<double>("endTime", "s"), 0,
+                                     longestTime, false, "s");
+    c.sampleDuration = control.requireRange("sampleDuration",
+        control.lookup<double>("sampleDuration", "s"), 0, longestTime, false, "s");
+    c.frameRate = control.requireRange("frameRate",
+        control.lookupOrDefault<double>("frameRate", "Hz", 1800.0), 0, 1e6, false, "Hz");
+    c.writeInterval = control.requireRange("writeInterval",
+        control.lookupOrDefault<double>("writeInterval", "s", 0.05), 0, longestTime, true, "s");
+    c.restartInterval = control.requireRange("restartInterval",
+        control.lookupOrDefault<double>("restartInterval", "s", 0.5), 0, longestTime, true, "s");
     const long seed = control.lookupOrDefault<long>("randomSeed", 12345L);
     if (seed <= 0)
     {
-        throw control.error("'randomSeed' must be a positive integer", "randomSeed");
+        throw control.error("'randomSeed' = " + std::to_string(seed) + " must be a positive integer",
+                            "randomSeed");
     }
     c.randomSeed = static_cast<std::uint64_t>(seed);
     if (c.sampleDuration > c.endTime)
     {
-        throw control.error("sampleDuration is longer than endTime", "sampleDuration");
+        std::ostringstream msg;
+        msg << "'sampleDuration' = " << c.sampleDuration << " s is longer than endTime " << c.endTime
+            << " s";
+        throw control.error(msg.str(), "sampleDuration");
     }
 
     const double framePeriod = 1.0/c.frameRate;
@@ -75,7 +75,8 @@ DemControls DemControls::fromDicts
     why.precision(6);
     if (dem.found("timeStep"))
     {
-        c.timeStep = positive(dem, "timeStep", dem.lookup<double>("timeStep", "s"));
+        c.timeStep = dem.requireRange("timeStep", dem.lookup<double>("timeStep", "s"), 0,
+                                      longestTime, false, "s");
         const double ratio = framePeriod/c.timeStep;
         c.stepsPerFrame = std::lround(ratio);
         if (c.stepsPerFrame < 1 || std::abs(ratio - c.stepsPerFrame) > 1e-6*ratio)
@@ -105,11 +106,8 @@ DemControls DemControls::fromDicts
     }
     else
     {
-        const double fraction = dem.lookupOrDefault<double>("rayleighFraction", 0.2);
-        if (!(fraction > 0) || !(fraction <= 1))
-        {
-            throw dem.error("'rayleighFraction' must lie in (0, 1]", "rayleighFraction");
-        }
+        const double fraction = dem.requireRange("rayleighFraction",
+            dem.lookupOrDefault<double>("rayleighFraction", 0.2), 0, 1);
         const double dMin = material.psd.minDiameter();
         const double tr = material.rayleighTime(dMin);
         c.stepsPerFrame = static_cast<long>(std::ceil(framePeriod/(fraction*tr) - 1e-9));
@@ -122,39 +120,41 @@ DemControls DemControls::fromDicts
     }
     c.timeStepCriterion = why.str();
 
-    c.neighbourSkin = positive(dem, "neighbourSkin",
-        dem.lookupOrDefault<double>("neighbourSkin", "m", 0.25*material.psd.d43()));
-    c.fillFraction = dem.lookupOrDefault<double>("fillFraction", 0.3);
-    if (!(c.fillFraction > 0.01) || !(c.fillFraction <= 0.35))
-    {
-        throw dem.error("'fillFraction' must lie in (0.01, 0.35] (random sequential insertion)",
-                        "fillFraction");
-    }
-    c.settleTime = positive(dem, "settleTime", dem.lookupOrDefault<double>("settleTime", "s", 0.15));
-    c.startVelocity = positive(dem, "startVelocity",
-                               dem.lookupOrDefault<double>("startVelocity", "m/s", 1.0), true);
-    const double statsRate = positive(dem, "statsRate",
-                                      dem.lookupOrDefault<double>("statsRate", "Hz", 1800.0));
+    // a skin beyond a few grains only lengthens the neighbour lists (10 d43: every grain of
+    // the tutorial's depth a neighbour of every other)
+    c.neighbourSkin = dem.requireRange("neighbourSkin",
+        dem.lookupOrDefault<double>("neighbourSkin", "m", 0.25*material.psd.d43()), 0,
+        10*material.psd.d43(), false, "m");
+    // random sequential addition jams near 0.38
+    c.fillFraction = dem.requireRange("fillFraction",
+        dem.lookupOrDefault<double>("fillFraction", 0.3), 0.01, 0.35);
+    c.settleTime = dem.requireRange("settleTime",
+        dem.lookupOrDefault<double>("settleTime", "s", 0.15), 0, longestTime, false, "s");
+    c.startVelocity = dem.requireRange("startVelocity",
+        dem.lookupOrDefault<double>("startVelocity", "m/s", 1.0), 0, 1e3, true, "m/s");
+    // above frameRate it is one sample a frame
+    const double statsRate = dem.requireRange("statsRate",
+        dem.lookupOrDefault<double>("statsRate", "Hz", 1800.0), 0, 1e6, false, "Hz");
     c.framesPerStatsSample = std::max(1L, std::lround(c.frameRate/statsRate));
 
     const Dictionary s = dem.subOrEmptyDict("steadyState");
-    c.steady.interval = positive(s, "interval", s.lookupOrDefault<double>("interval", "s", 0.25));
-    c.steady.tolerance = positive(s, "tolerance", s.lookupOrDefault<double>("tolerance", 0.05));
-    c.steady.stdTolerance = positive(s, "stdTolerance",
-                                     s.lookupOrDefault<double>("stdTolerance", 0.05));
-    c.steady.heightTolerance = positive(s, "heightTolerance",
-                                        s.lookupOrDefault<double>("heightTolerance", 0.1));
-    c.steady.trendTolerance = positive(s, "trendTolerance",
-                                       s.lookupOrDefault<double>("trendTolerance", 0.05));
-    c.steady.intervals = s.lookupOrDefault<int>("intervals", 3);
-    if (c.steady.intervals < 2)
-    {
-        throw s.error("'intervals' must be at least 2", "intervals");
-    }
-    c.steady.stoppedVelocity = positive(s, "stoppedVelocity",
-                                        s.lookupOrDefault<double>("stoppedVelocity", "m/s", 0.01));
-    c.steady.earliestTime = positive(s, "earliestTime",
-                                     s.lookupOrDefault<double>("earliestTime", "s", 0.0), true);
+    c.steady.interval = s.requireRange("interval",
+        s.lookupOrDefault<double>("interval", "s", 0.25), 0, longestTime, false, "s");
+    // relative changes: 100 = 10,000 % (1 already passes any flow that does not reverse)
+    c.steady.tolerance = s.requireRange("tolerance", s.lookupOrDefault<double>("tolerance", 0.05),
+                                        0, 100);
+    c.steady.stdTolerance = s.requireRange("stdTolerance",
+        s.lookupOrDefault<double>("stdTolerance", 0.05), 0, 100);
+    c.steady.heightTolerance = s.requireRange("heightTolerance",
+        s.lookupOrDefault<double>("heightTolerance", 0.1), 0, 100);
+    c.steady.trendTolerance = s.requireRange("trendTolerance",
+        s.lookupOrDefault<double>("trendTolerance", 0.05), 0, 100);
+    c.steady.intervals = static_cast<int>(s.requireRange("intervals",
+        s.lookupOrDefault<int>("intervals", 3), 2, 1000, true));
+    c.steady.stoppedVelocity = s.requireRange("stoppedVelocity",
+        s.lookupOrDefault<double>("stoppedVelocity", "m/s", 0.01), 0, 1e3, false, "m/s");
+    c.steady.earliestTime = s.requireRange("earliestTime",
+        s.lookupOrDefault<double>("earliestTime", "s", 0.0), 0, longestTime, true, "s");
     if (c.steady.earliestTime >= c.endTime)
     {
         std::ostringstream msg;

@@ -99,11 +99,8 @@ ErodibleChute ErodibleChute::fromDict(Dictionary& dict, const Material& material
     const Dictionary& s = ChuteGeometry::sizeDict(dict, g.size);
     e.chuteLength = positiveLength(s, "length");
     g.width = positiveLength(s, "width");
-    g.packingFraction = dict.lookupOrDefault<double>("packingFraction", 0.58);
-    if (!(g.packingFraction > 0.1) || !(g.packingFraction < 0.74))
-    {
-        throw dict.error("packingFraction must lie in (0.1, 0.74)", "packingFraction");
-    }
+    g.packingFraction = dict.requireRange("packingFraction",
+        dict.lookupOrDefault<double>("packingFraction", 0.58), 0.1, 0.74, false, "", true);
 
     const Dictionary& sub = dict.subDict("substrate");
     g.substrateType = sub.lookupChoice("type", {"erodible", "fixed"});
@@ -114,6 +111,8 @@ ErodibleChute ErodibleChute::fromDict(Dictionary& dict, const Material& material
     e.releaseHeight = positiveLength(sub, "releaseHeight");
     e.outletLength = sub.found("outletLength") ? positiveLength(sub, "outletLength")
                                                : defaultOutletD43*d43;
+    // the LAMMPS box runs to the end of the outlet: 1e4 d43 (~9 m) is far beyond any flow
+    if (sub.found("outletLength")) sub.requireRange("outletLength", e.outletLength, 0, 1e4*d43, false, "m");
     if (!sub.isDict("psd"))
     {
         throw sub.error("sub-dictionary 'psd' (base size distribution) is missing", "psd");

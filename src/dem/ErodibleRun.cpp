@@ -147,11 +147,8 @@ void ErodibleRun::prepare()
     control.setD43(m.material->psd.d43());
     dem.setD43(m.material->psd.d43());
     m.controls = DemControls::fromDicts(control, dem, *m.material);
-    m.relaxTime = dem.lookupOrDefault<double>("relaxTime", "s", defaultRelaxTime);
-    if (!(m.relaxTime >= 0) || !std::isfinite(m.relaxTime))
-    {
-        throw dem.error("'relaxTime' must be >= 0", "relaxTime");
-    }
+    m.relaxTime = dem.requireRange("relaxTime",
+        dem.lookupOrDefault<double>("relaxTime", "s", defaultRelaxTime), 0, 1e4, true, "s");
 
     // an unknown keyword is an error (file, line, the nearest valid one), before any run
     granular.checkKeywords(Material::keywords());

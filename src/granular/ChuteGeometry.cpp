@@ -53,15 +53,14 @@ ChuteGeometry ChuteGeometry::fromDict(Dictionary& dict, double flowD43, double m
         const double v = s.lookup<double>(key, "m");
         if (!(v >= 2.0*maxFlowDiameter))
         {
-            throw s.error(std::string(key) + " must be at least two of the largest flow grains ("
-                          + std::to_string(2.0*maxFlowDiameter) + " m)", key);
+            std::ostringstream msg;
+            msg << "'" << key << "' = " << v << " m must be at least two of the largest flow grains ("
+                << 2.0*maxFlowDiameter << " m)";
+            throw s.error(msg.str(), key);
         }
     }
-    g.packingFraction = dict.lookupOrDefault<double>("packingFraction", 0.58);
-    if (!(g.packingFraction > 0.1) || !(g.packingFraction < 0.74))
-    {
-        throw dict.error("packingFraction must lie in (0.1, 0.74)", "packingFraction");
-    }
+    g.packingFraction = dict.requireRange("packingFraction",
+        dict.lookupOrDefault<double>("packingFraction", 0.58), 0.1, 0.74, false, "", true);
     const char* largest = g.depth >= std::max(g.length, g.width) ? "depth" : g.width >= g.length ? "width" : "length";
     checkGrainCount(s, largest, g.length*g.width*g.depth, g.packingFraction, flowD43);
     g.periodic = dict.lookupOrDefault<bool>("periodic", true);

@@ -158,21 +158,31 @@ ParticleSizeDistribution ParticleSizeDistribution::fromDict(const Dictionary& di
     {
         if (type == "logNormal")
         {
-            const double d43 = dict.lookup<double>("d43", "m");
-            const double d32 = dict.lookup<double>("d32", "m");
-            if (!(d43 >= d32) || !(d32 > 0))
-            {
-                throw dict.error("d43 must be >= d32 > 0", "d43");
-            }
-            return logNormal
-            (
-                d43, d32,
-                dict.lookupOrDefault<double>("truncation", 3.0),
-                dict.lookupOrDefault<int>("bins", 24)
-            );
+            // grains from 1 um to 1 m (a size in [m] meant in [mm] is caught here)
+            const double d32 = dict.requireRange("d32", dict.lookup<double>("d32", "m"), 1e-6, 1,
+                                                 true, "m");
+            const double d43 = dict.requireRange("d43", dict.lookup<double>("d43", "m"), d32, 1,
+                                                 true, "m");
+            // beyond 10 sigma the tail holds nothing a sample of 1e9 grains would draw; a
+            // bin count beyond 1e4 only costs memory
+            const double truncation = dict.requireRange("truncation",
+                dict.lookupOrDefault<double>("truncation", 3.0), 0, 10);
+            const int bins = dict.lookupOrDefault<int>("bins", 24);
+            dict.requireRange("bins", bins, 1, 10000, true);
+            return logNormal(d43, d32, truncation, bins);
         }
         const auto edges = dict.lookup<std::vector<double>>("diameters", "m");
         const auto fractions = dict.lookup<std::vector<double>>("volumeFractions");
+        for (std::size_t i = 0; i < edges.size(); ++i)
+        {
+            if (!(edges[i] >= 1e-6 && edges[i] <= 1) || (i > 0 && !(edges[i] > edges[i - 1])))
+            {
+                std::ostringstream msg;
+                msg << "'diameters': edge " << i + 1 << " = " << edges[i] << " m: the edges must "
+                    "increase, within [1e-06, 1] m";
+                throw dict.error(msg.str(), "diameters");
+            }
+        }
         return ParticleSizeDistribution(edges, fractions);
     }
     catch (const Error& e)

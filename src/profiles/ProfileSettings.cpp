@@ -122,23 +122,37 @@ ProfileSettings ProfileSettings::read
         s.steadyWindow = std::make_pair(w[0], w[1]);
     }
 
+    // each entry within its documented range at its line (docs/dictionaries.md), also when
+    // this run does not use it (-transient: steadyState; steady profiles: transient)
+    constexpr double longestTime = 1e4;   // s
     const Dictionary steady = p.subOrEmptyDict("steadyState");
-    s.steadyState.interval = steady.lookupOrDefault<double>("interval", "s", 0.25);
-    s.steadyState.tolerance = steady.lookupOrDefault<double>
+    s.steadyState.interval = steady.requireRange("interval",
+        steady.lookupOrDefault<double>("interval", "s", 0.25), 0, longestTime, false, "s");
+    s.steadyState.tolerance = steady.requireRange("tolerance", steady.lookupOrDefault<double>
     (
         "tolerance", source == "dem" ? demTolerance : footageTolerance
-    );
-    s.steadyState.heightTolerance = steady.lookupOrDefault<double>("heightTolerance", 0.10);
-    s.steadyState.trendDuration = steady.lookupOrDefault<double>("trendDuration", "s", 1.0);
+    ), 0, 100);
+    s.steadyState.heightTolerance = steady.requireRange("heightTolerance",
+        steady.lookupOrDefault<double>("heightTolerance", 0.10), 0, 100);
+    s.steadyState.trendDuration = steady.requireRange("trendDuration",
+        steady.lookupOrDefault<double>("trendDuration", "s", 1.0), 0, longestTime, true, "s");
     s.steadyState.minimumIntervals = steady.lookupOrDefault<int>("minimumIntervals", 2);
-    s.steadyState.maximumDuration = steady.lookupOrDefault<double>("duration", "s", 0.0);
+    steady.requireRange("minimumIntervals", s.steadyState.minimumIntervals, 2, 1000, true);
+    s.steadyState.maximumDuration = steady.requireRange("duration",
+        steady.lookupOrDefault<double>("duration", "s", 0.0), 0, longestTime, true, "s");
 
     const Dictionary transient = p.subOrEmptyDict("transient");
-    s.columnWidth = transient.lookupOrDefault<double>("columnWidth", "m", defaultColumnWidth*s.d43);
-    s.regionWidth = transient.lookupOrDefault<double>("regionWidth", "m", defaultRegionWidth*s.d43);
+    const double widest = 1e4*s.d43;   // a column of ten thousand grains is the whole of any chute
+    s.columnWidth = transient.requireRange("columnWidth",
+        transient.lookupOrDefault<double>("columnWidth", "m", defaultColumnWidth*s.d43), 0, widest,
+        false, "m");
+    s.regionWidth = transient.requireRange("regionWidth",
+        transient.lookupOrDefault<double>("regionWidth", "m", defaultRegionWidth*s.d43), 0, widest,
+        false, "m");
     if (transient.found("columnCentre"))
     {
-        s.columnCentre = transient.lookup<double>("columnCentre", "m");
+        s.columnCentre = transient.requireRange("columnCentre",
+            transient.lookup<double>("columnCentre", "m"), -widest, widest, true, "m");
     }
 
     s.depthOfField = defaultDepthOfField*s.d43;

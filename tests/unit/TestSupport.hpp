@@ -16,11 +16,14 @@ Usage
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <regex>
 #include <string>
+#include <vector>
 
 namespace gf
 {
@@ -130,6 +133,23 @@ inline void writeFile(const std::filesystem::path& path, const std::string& text
     std::filesystem::create_directories(path.parent_path());
     std::ofstream out(path, std::ios::binary);
     out << text;
+}
+
+//- Every file below `dir` as "relative/path=its text", sorted (nothing for a missing dir): a
+//  whole tree to compare before and after
+inline std::vector<std::string> filesWithText(const std::filesystem::path& dir)
+{
+    std::vector<std::string> files;
+    if (!std::filesystem::exists(dir)) return files;
+    for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    {
+        if (!e.is_regular_file()) continue;
+        std::ifstream in(e.path(), std::ios::binary);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        files.push_back(std::filesystem::relative(e.path(), dir).string() + "=" + text);
+    }
+    std::sort(files.begin(), files.end());
+    return files;
 }
 
 } // namespace test

@@ -29,22 +29,6 @@ namespace
 const std::vector<fs::path> outputs{"dem/frames", "dem/log.lammps", "dem/restart",
                                     "postProcessing/demChuteFoam/flowStats.dat"};
 
-//- Every file below `dir` with its text ("path=text"), sorted
-std::vector<std::string> tree(const fs::path& dir)
-{
-    std::vector<std::string> files;
-    if (!fs::exists(dir)) return files;
-    for (const auto& e : fs::recursive_directory_iterator(dir))
-    {
-        if (e.is_regular_file())
-        {
-            files.push_back(fs::relative(e.path(), dir).string() + "=" + gf::readTextFile(e.path()));
-        }
-    }
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
 //- A case with the outputs of a finished run (and an input that no stage replaces)
 fs::path finishedCase(const fs::path& dir)
 {
@@ -70,7 +54,7 @@ void newRunWrites(const fs::path& dir)
 TEST(EarlierOutputs, SetAsideThenRestoreGivesTheCaseBackAsItWas)
 {
     const fs::path dir = finishedCase(testDir("caseTree"));
-    const auto before = tree(dir);
+    const auto before = filesWithText(dir);
     gf::EarlierOutputs earlier(dir, "demChuteFoam", outputs);
     EXPECT_EQ(earlier.folderName(), ".demChuteFoam.previous");
     EXPECT_FALSE(earlier.held());
@@ -83,7 +67,7 @@ TEST(EarlierOutputs, SetAsideThenRestoreGivesTheCaseBackAsItWas)
     EXPECT_TRUE(gf::CaseTree(dir).removeStaleTemporaries().empty());
     newRunWrites(dir);
     EXPECT_EQ(earlier.restore(), 3u);
-    EXPECT_EQ(tree(dir), before);   // the new restart folder is gone too
+    EXPECT_EQ(filesWithText(dir), before);   // the new restart folder is gone too
     EXPECT_FALSE(earlier.held());
 }
 
@@ -96,7 +80,7 @@ TEST(EarlierOutputs, DiscardKeepsTheNewOutputs)
     earlier.discard();
     EXPECT_FALSE(earlier.held());
     EXPECT_FALSE(fs::exists(dir / ".demChuteFoam.previous.discarding"));
-    EXPECT_EQ(tree(dir), (std::vector<std::string>{"dem/frames/frame_000000.gfr=frame 0 of the new run",
+    EXPECT_EQ(filesWithText(dir), (std::vector<std::string>{"dem/frames/frame_000000.gfr=frame 0 of the new run",
         "dem/log.lammps=new log", "dem/restart/state_90=new restart", "system/controlDict=endTime 1 [s];"}));
 }
 
@@ -125,7 +109,7 @@ TEST(EarlierOutputs, AKillWhileMovingAsideIsUndone)
 {
     // killed after two of three outputs were moved: .moving holds them, their places are free
     const fs::path dir = finishedCase(testDir("caseTree"));
-    const auto before = tree(dir);
+    const auto before = filesWithText(dir);
     const fs::path moving = dir / ".demChuteFoam.previous.moving";
     fs::create_directories(moving / "dem");
     fs::rename(dir / "dem/frames", moving / "dem/frames");
@@ -133,13 +117,13 @@ TEST(EarlierOutputs, AKillWhileMovingAsideIsUndone)
     gf::EarlierOutputs earlier(dir, "demChuteFoam", outputs);
     EXPECT_FALSE(earlier.held());
     EXPECT_EQ(earlier.finishInterrupted(), 2u);
-    EXPECT_EQ(tree(dir), before);
+    EXPECT_EQ(filesWithText(dir), before);
 }
 
 TEST(EarlierOutputs, AKillWhileRestoringIsFinished)
 {
     const fs::path dir = finishedCase(testDir("caseTree"));
-    const auto before = tree(dir);
+    const auto before = filesWithText(dir);
     gf::EarlierOutputs earlier(dir, "demChuteFoam", outputs);
     earlier.setAside();
     newRunWrites(dir);
@@ -148,13 +132,13 @@ TEST(EarlierOutputs, AKillWhileRestoringIsFinished)
     gf::EarlierOutputs next(dir, "demChuteFoam", outputs);
     EXPECT_FALSE(next.held());
     EXPECT_EQ(next.finishInterrupted(), 3u);
-    EXPECT_EQ(tree(dir), before);
+    EXPECT_EQ(filesWithText(dir), before);
 }
 
 TEST(EarlierOutputs, AKillWhileMovingBackIsFinished)
 {
     const fs::path dir = finishedCase(testDir("caseTree"));
-    const auto before = tree(dir);
+    const auto before = filesWithText(dir);
     gf::EarlierOutputs earlier(dir, "demChuteFoam", outputs);
     earlier.setAside();
     newRunWrites(dir);
@@ -165,7 +149,7 @@ TEST(EarlierOutputs, AKillWhileMovingBackIsFinished)
     fs::rename(moving / "dem/log.lammps", dir / "dem/log.lammps");
     gf::EarlierOutputs next(dir, "demChuteFoam", outputs);
     EXPECT_EQ(next.finishInterrupted(), 2u);
-    EXPECT_EQ(tree(dir), before);
+    EXPECT_EQ(filesWithText(dir), before);
 }
 
 TEST(EarlierOutputs, AKillWhileDiscardingIsFinished)
@@ -174,12 +158,12 @@ TEST(EarlierOutputs, AKillWhileDiscardingIsFinished)
     gf::EarlierOutputs earlier(dir, "demChuteFoam", outputs);
     earlier.setAside();
     newRunWrites(dir);
-    const auto after = tree(dir / "dem");
+    const auto after = filesWithText(dir / "dem");
     fs::rename(dir / ".demChuteFoam.previous", dir / ".demChuteFoam.previous.discarding");
     gf::EarlierOutputs next(dir, "demChuteFoam", outputs);
     EXPECT_EQ(next.finishInterrupted(), 0u);
     EXPECT_FALSE(fs::exists(dir / ".demChuteFoam.previous.discarding"));
-    EXPECT_EQ(tree(dir / "dem"), after);
+    EXPECT_EQ(filesWithText(dir / "dem"), after);
 }
 
 TEST(EarlierOutputs, RestoreArmedPutsBackWhatThisProcessSetAsideOrClaimed)
@@ -189,7 +173,7 @@ TEST(EarlierOutputs, RestoreArmedPutsBackWhatThisProcessSetAsideOrClaimed)
     const fs::path a = finishedCase(testDir("caseTree") / "a");
     const fs::path b = finishedCase(a.parent_path() / "b");
     const fs::path c = finishedCase(a.parent_path() / "c");
-    const auto beforeA = tree(a), beforeC = tree(c);
+    const auto beforeA = filesWithText(a), beforeC = filesWithText(c);
     gf::EarlierOutputs::restoreArmed();   // what the tests before this one left armed
     gf::EarlierOutputs(a, "demChuteFoam", outputs).setAside();
     newRunWrites(a);
@@ -197,7 +181,7 @@ TEST(EarlierOutputs, RestoreArmedPutsBackWhatThisProcessSetAsideOrClaimed)
     successful.setAside();
     newRunWrites(b);
     successful.discard();
-    const auto afterB = tree(b);
+    const auto afterB = filesWithText(b);
     gf::EarlierOutputs killed(c, "demChuteFoam", outputs);
     killed.setAside();
     newRunWrites(c);
@@ -205,8 +189,8 @@ TEST(EarlierOutputs, RestoreArmedPutsBackWhatThisProcessSetAsideOrClaimed)
     resumed.claim();
 
     EXPECT_EQ(gf::EarlierOutputs::restoreArmed(), 6u);
-    EXPECT_EQ(tree(a), beforeA);
-    EXPECT_EQ(tree(b), afterB);
-    EXPECT_EQ(tree(c), beforeC);
+    EXPECT_EQ(filesWithText(a), beforeA);
+    EXPECT_EQ(filesWithText(b), afterB);
+    EXPECT_EQ(filesWithText(c), beforeC);
     EXPECT_EQ(gf::EarlierOutputs::restoreArmed(), 0u);   // once
 }

@@ -26,20 +26,6 @@ using namespace gf::test;
 namespace
 {
 
-std::vector<std::string> tree(const fs::path& dir)
-{
-    std::vector<std::string> files;
-    for (const auto& e : fs::recursive_directory_iterator(dir))
-    {
-        if (e.is_regular_file())
-        {
-            files.push_back(fs::relative(e.path(), dir).string() + "=" + gf::readTextFile(e.path()));
-        }
-    }
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
 fs::path finishedCase()
 {
     const fs::path dir = testDir("dem");
@@ -114,7 +100,7 @@ TEST(DemOutputs, AFreshRunThatSucceedsRemovesTheEarlierOutputs)
 TEST(DemOutputs, AFailingStatusOrAnExceptionPutsTheEarlierOutputsBack)
 {
     const fs::path dir = finishedCase();
-    const auto before = tree(dir);
+    const auto before = filesWithText(dir);
     Messages m;
     {
         gf::DemOutputs outputs(dir, m.sink());
@@ -122,7 +108,7 @@ TEST(DemOutputs, AFailingStatusOrAnExceptionPutsTheEarlierOutputsBack)
         newRunWrites(dir, true);
         EXPECT_EQ(outputs.finish(2), 2);
     }
-    EXPECT_EQ(tree(dir), before);
+    EXPECT_EQ(filesWithText(dir), before);
     EXPECT_TRUE(m.said("exit status 2): its outputs are removed and the 4 earlier outputs"));
 
     Messages m2;
@@ -136,7 +122,7 @@ TEST(DemOutputs, AFailingStatusOrAnExceptionPutsTheEarlierOutputsBack)
     catch (const std::runtime_error&)
     {
     }
-    EXPECT_EQ(tree(dir), before);
+    EXPECT_EQ(filesWithText(dir), before);
     EXPECT_TRUE(m2.said("this run failed: its outputs are removed"));
 }
 
@@ -158,20 +144,20 @@ TEST(DemOutputs, AKilledRunIsResumedOverHeldOutputsWhenItLeftARestart)
 TEST(DemOutputs, AResumedRunThatFailsPutsTheEarlierOutputsBack)
 {
     const fs::path dir = finishedCase();
-    const auto before = tree(dir);
+    const auto before = filesWithText(dir);
     killedOver(dir, true);
     {
         gf::DemOutputs outputs(dir, nullptr);
         ASSERT_TRUE(outputs.start(false));
         outputs.finish(1);
     }
-    EXPECT_EQ(tree(dir), before);
+    EXPECT_EQ(filesWithText(dir), before);
 }
 
 TEST(DemOutputs, AKilledRunWithoutARestartGivesTheEarlierOutputsBackThenStartsAfresh)
 {
     const fs::path dir = finishedCase();
-    const auto before = tree(dir);
+    const auto before = filesWithText(dir);
     killedOver(dir, false);
     Messages m;
     {
@@ -183,7 +169,7 @@ TEST(DemOutputs, AKilledRunWithoutARestartGivesTheEarlierOutputsBackThenStartsAf
         EXPECT_EQ(gf::readTextFile(dir / ".demChuteFoam.previous/dem/log.lammps"), "earlier log");
         newRunWrites(dir, false);
     }
-    EXPECT_EQ(tree(dir), before);
+    EXPECT_EQ(filesWithText(dir), before);
 }
 
 TEST(DemOutputs, ACaseWithoutEarlierOutputsKeepsWhatAFailedRunWrote)

@@ -140,13 +140,23 @@ std::size_t EarlierOutputs::setAside()
     // moved into .moving first and renamed at once: a kill in between leaves .moving, whose
     // outputs finishInterrupted() puts back (nothing new has been written yet)
     const fs::path moving = path(".moving");
-    for (const fs::path& o : outputs_)
+    try
     {
-        if (present(root_ / o)) moveTo(root_ / o, moving / o, "move an earlier output aside");
+        for (const fs::path& o : outputs_)
+        {
+            if (present(root_ / o)) moveTo(root_ / o, moving / o, "move an earlier output aside");
+        }
+        std::error_code ec;
+        fs::rename(moving, folder(), ec);
+        check(ec, "rename the folder of the earlier outputs", moving);
     }
-    std::error_code ec;
-    fs::rename(moving, folder(), ec);
-    check(ec, "rename the folder of the earlier outputs", moving);
+    catch (const Error&)
+    {
+        // what was moved goes back before the error is reported (a failure here: the next
+        // start puts it back)
+        try { finishInterrupted(); } catch (const Error&) {}
+        throw;
+    }
     arm(true);
     return n;
 }

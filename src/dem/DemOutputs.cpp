@@ -81,7 +81,7 @@ DemOutputs::Resume DemOutputs::start(bool parallel)
                 const std::size_t n = earlier_.restore();
                 report("put back the " + std::to_string(n) + " earlier outputs of the case from "
                        + earlier_.folderName() + ": the run started over them was interrupted"
-                       " before its first restart");
+                       " and left no restart to resume from");
             }
         }
         if (!resume)

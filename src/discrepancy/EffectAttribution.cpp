@@ -128,6 +128,21 @@ Verdict EffectAttribution::decide
         return v;
     }
 
+    // a model with sampling noise of its own: a candidate's Δχ² is the best of several noisy
+    // runs, which its null (one linear fit) does not know; a gap neither detection test sees
+    // is named by nothing
+    if (!settings_.runnerMustFit && !v.detected)
+    {
+        std::ostringstream m;
+        v.kind = "none";
+        m << "no missing effect detectable (omnibus p = " << v.omnibusP << ", structure p = "
+          << v.structureP << "); " << scores[std::size_t(best)].name << " alone passes its own test (p = "
+          << scores[std::size_t(best)].pValue << "), which a model with sampling noise of its own"
+          << " does not calibrate (its fit keeps the best of several noisy runs)";
+        v.message = m.str();
+        return v;
+    }
+
     if (backwards >= 0
      && scores[std::size_t(backwards)].deltaChi2 >= scores[std::size_t(best)].deltaChi2 + settings_.beatMargin)
     {

@@ -21,7 +21,9 @@ Description
     for a model with sampling noise of its own (runnerMustFit off) also when
     the lead exceeds decisiveLead standard deviations of the difference of
     the two fits' residual χ² (two large fits have parallel secants: both
-    point at the data; their residuals still tell them apart); otherwise the verdict is "ambiguous: A or B" with the observable in
+    point at the data; their residuals still tell them apart), and only for
+    a gap a detection test saw (its candidates' Δχ² are the best of several
+    noisy runs, which their null does not know); otherwise the verdict is "ambiguous: A or B" with the observable in
     which their fitted signatures differ most. No eligible candidate: a
     detected gap is "unexplained", an undetected one "none" (no missing
     effect detectable). When a significant candidate of the wrong sign beats

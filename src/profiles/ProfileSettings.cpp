@@ -161,21 +161,14 @@ ProfileSettings ProfileSettings::read
 
     s.depthOfField = defaultDepthOfField*s.d43;
 
-    // the free surface across the chute (DEM truth of a top view): bins and layer depth
+    // the free surface across the chute (DEM truth of a top view): bins and layer depth,
+    // each between a tenth of a grain and ten thousand grains
     const Dictionary cross = p.subOrEmptyDict("crossSlope");
-    s.crossSlopeBinWidth = cross.lookupOrDefault<double>("binWidth", "m", s.d43);
-    s.surfaceLayer = cross.lookupOrDefault<double>("surfaceLayer", "m", defaultSurfaceLayer*s.d43);
-    for (const auto& [key, value] : {std::pair<const char*, double>{"binWidth", s.crossSlopeBinWidth},
-                                     {"surfaceLayer", s.surfaceLayer}})
-    {
-        if (!(value >= 0.1*s.d43 && value <= 1e4*s.d43))
-        {
-            std::ostringstream msg;
-            msg << "crossSlope/" << key << " " << value << " m is outside [0.1, 1e4] d43 ("
-                << 0.1*s.d43 << " to " << 1e4*s.d43 << " m)";
-            throw cross.error(msg.str(), key);
-        }
-    }
+    s.crossSlopeBinWidth = cross.requireRange("binWidth",
+        cross.lookupOrDefault<double>("binWidth", "m", s.d43), 0.1*s.d43, widest, true, "m");
+    s.surfaceLayer = cross.requireRange("surfaceLayer",
+        cross.lookupOrDefault<double>("surfaceLayer", "m", defaultSurfaceLayer*s.d43), 0.1*s.d43, widest,
+        true, "m");
 
     if (tree.has("constant/pivCalibration"))
     {

@@ -22,7 +22,10 @@ Description
     and the gap before and after, for docs/validation.md.
     A designed second experiment (the same chute twice as wide, side views
     only) is tested in SecondWidthSeparatesTheFrictions; GF_BLIND_SECOND_WIDTH=2
-    runs every class with one.
+    runs every class with one. NoisyModelNamesNoWrongEffect: a model with
+    sampling noise of its own, as the DEM chain (every run noisy, twice the
+    measured mean's variance, one effect at most), judged with decisiveLead
+    and, for comparison, with the cosine rule alone.
 \*---------------------------------------------------------------------------*/
 #include "caseDict/Error.hpp"
 #include "discrepancy/ChiSquared.hpp"
@@ -139,11 +142,51 @@ struct Outcome
 //  experiment (the same chute between walls that far apart, measured alike)
 struct Design
 {
+    //- > 0: the model is a chaotic one (as the DEM chain): every run carries noise of this
+    //  many times the covariance of the measured mean, the same at the same parameters;
+    //  the study is told (modelNoise) and judges look-alikes as for the DEM (runnerMustFit
+    //  off, decisiveLead). One width only
+    double modelNoise = 0.0;
+    double decisiveLead = AttributionSettings().decisiveLead;
     std::vector<std::string> observables = ::observables;
     //- GF_BLIND_SECOND_WIDTH=F: every class with a second experiment F times as wide
     std::vector<double> furtherWidths = std::getenv("GF_BLIND_SECOND_WIDTH")
         ? std::vector<double>{std::atof(std::getenv("GF_BLIND_SECOND_WIDTH"))*12*d} : std::vector<double>{};
 };
+
+//- A model with sampling noise of its own: the exact model's observables plus noise of
+//  covariance C, fixed by the parameter values (a rerun at the same values is the same run)
+class NoisyModel : public Model
+{
+public:
+    NoisyModel(Model& exact, const ObservableLayout& layout, const Eigen::MatrixXd& covariance, unsigned seed)
+    :
+        exact_(exact), layout_(layout), L_(Eigen::LLT<Eigen::MatrixXd>(covariance).matrixL()), seed_(seed)
+    {}
+    std::string kind() const override { return exact_.kind(); }
+    double baseline(const std::string& key) const override { return exact_.baseline(key); }
+
+protected:
+    ChuteObservables evaluate(const ParameterValues& values) override
+    {
+        const Eigen::VectorXd y = layout_.stack(exact_.run(values));
+        std::ostringstream text;
+        text << std::setprecision(17);
+        for (const auto& [k, v] : values) text << k << '=' << v << ';';
+        std::mt19937_64 rng(seed_ ^ std::hash<std::string>{}(text.str()));
+        std::normal_distribution<double> normal;
+        Eigen::VectorXd z(y.size());
+        for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = normal(rng);
+        return layout_.unstack(y + L_*z);
+    }
+
+private:
+    Model& exact_;
+    ObservableLayout layout_;
+    Eigen::MatrixXd L_;
+    unsigned seed_;
+};
+
 
 Outcome study(const Truth& truth, unsigned seed, const std::vector<std::string>& candidates,
               const Design& design = Design())
@@ -182,6 +225,7 @@ Outcome study(const Truth& truth, unsigned seed, const std::vector<std::string>&
         };
         const ChuteObservables sv1 = view(1), sv2 = view(2);
         NoiseSettings noise;
+        noise.modelNoise = design.modelNoise;
         noise.scalarResolution = {{"flowHeight", noiseScale*0.15*d/std::sqrt(2.0)/(exact.flowHeight)},
                                   {"surfaceVelocity", noiseScale*0.02/std::sqrt(2.0)},
                                   {"holdup", noiseScale*0.005/std::sqrt(2.0)}};
@@ -207,8 +251,27 @@ Outcome study(const Truth& truth, unsigned seed, const std::vector<std::string>&
     std::unique_ptr<NoiseModel> noise = widths.size() == 1 ? std::move(noises.front())
         : std::make_unique<ExperimentsNoiseModel>(layout, std::move(noises));
 
-    ContinuumModel model(chute());
+    // the true noise of the mean: block diagonal over the widths
+    Eigen::MatrixXd trueMean = Eigen::MatrixXd::Zero(Eigen::Index(layout.size()), Eigen::Index(layout.size()));
+    Eigen::Index at = 0;
+    for (const Eigen::MatrixXd& c : trueCovariances)
+    {
+        trueMean.block(at, at, c.rows(), c.cols()) = c;
+        at += c.rows();
+    }
+    ContinuumModel exact(chute());
+    std::unique_ptr<NoisyModel> noisy;
+    if (design.modelNoise > 0.0)
+    {
+        if (widths.size() > 1) throw Error("blind generator: a noisy model with one width only");
+        noisy = std::make_unique<NoisyModel>(exact, layout, design.modelNoise*trueMean, 91000u + seed);
+    }
+    Model& model = noisy ? static_cast<Model&>(*noisy) : exact;
     StudySettings settings;
+    settings.attribution.runnerMustFit = design.modelNoise == 0.0;   // as findMissingEffect
+    settings.attribution.decisiveLead = design.decisiveLead;
+    // one effect at most, as the DEM studies (cases/hiddenEffect/model: maxEffects 1)
+    if (design.modelNoise > 0.0) settings.maxEffects = 1;
     settings.nullSamples = 150;
     settings.seed = seed;
     settings.runBudget = 4000;
@@ -227,14 +290,6 @@ Outcome study(const Truth& truth, unsigned seed, const std::vector<std::string>&
     Outcome o;
     o.report = s.run();
     o.structuredFall = 1.0 - o.report.structureAfter/o.report.structureBefore;
-    // the true noise of the mean: block diagonal over the widths
-    Eigen::MatrixXd trueMean = Eigen::MatrixXd::Zero(Eigen::Index(layout.size()), Eigen::Index(layout.size()));
-    Eigen::Index at = 0;
-    for (const Eigen::MatrixXd& c : trueCovariances)
-    {
-        trueMean.block(at, at, c.rows(), c.cols()) = c;
-        at += c.rows();
-    }
     std::vector<Eigen::Index> rows;
     for (const ObservableBlock& b : layout.blocks())
     {
@@ -242,7 +297,9 @@ Outcome study(const Truth& truth, unsigned seed, const std::vector<std::string>&
         for (std::size_t k = 0; k < b.size; ++k) rows.push_back(Eigen::Index(b.begin + k));
     }
     const Eigen::VectorXd r = o.report.measured(rows) - o.report.modelAfter(rows);
-    const double chi2 = r.dot(Eigen::MatrixXd(trueMean(rows, rows)).ldlt().solve(r));
+    // a noisy model's own noise is in the residual as well
+    const Eigen::MatrixXd trueGap = (1.0 + design.modelNoise)*trueMean;
+    const double chi2 = r.dot(Eigen::MatrixXd(trueGap(rows, rows)).ldlt().solve(r));
     const double fitted = 1.0 + double(o.report.effects.size());
     o.trueResidualP = chiSquaredSurvival(chi2, double(rows.size()) - fitted);
     return o;
@@ -562,6 +619,43 @@ TEST(BlindRange, SecondWidthSeparatesTheFrictions)
     const Rates null = replicate("null, side views, two widths", {}, {}, frictions, 8500, {}, nullptr, 1, twoWidths);
     EXPECT_GE(null.none, (9*null.n + 9)/10);
     EXPECT_EQ(null.ambiguous + null.wrong, 0);
+}
+
+
+TEST(BlindRange, NoisyModelNamesNoWrongEffect)
+{
+    // a model with sampling noise of its own, as the DEM chain (twice the measured mean's
+    // variance, its calibrated modelNoise): one run per trial, look-alikes judged by
+    // decisiveLead instead of the runner-up's own residual. The frictions at 2x and 5x and
+    // the null case; decisiveLead off for comparison (docs/validation.md)
+    const auto& det = nullRuns().detectable;
+    Design noisy;
+    noisy.modelNoise = 2.0;
+    Design cosineOnly = noisy;
+    cosineOnly.decisiveLead = 0.0;
+    unsigned seed = 9000;
+    for (const std::string& effect : {std::string("rollingResistance"), std::string("sidewallFriction")})
+    {
+        for (const double multiple : {2.0, 5.0})
+        {
+            const double size = multiple*det.at(effect);
+            const Truth truth = {{{keyword.at(effect), size}}, {}};
+            if (!flows(truth)) continue;
+            std::ostringstream name;
+            name << effect << " " << multiple << "x (" << size << "), noisy model";
+            const Rates lead = replicate(name.str(), truth, {effect}, frictionsAndPiv, seed += 100,
+                                         {{effect, size}}, nullptr, 1, noisy);
+            const Rates cosine = replicate(name.str() + ", cosine only", truth, {effect}, frictionsAndPiv,
+                                           seed, {{effect, size}}, nullptr, 1, cosineOnly);
+            EXPECT_EQ(lead.wrong, 0) << name.str();
+            EXPECT_EQ(cosine.wrong, 0) << name.str();
+            // the lead rule names at least what the cosine rule names
+            EXPECT_GE(lead.right, cosine.right) << name.str();
+        }
+    }
+    const Rates null = replicate("null, noisy model", {}, {}, frictionsAndPiv, 9900, {}, nullptr, 1, noisy);
+    EXPECT_EQ(null.wrong, 0);
+    EXPECT_GE(null.none, (9*null.n + 9)/10);
 }
 
 

@@ -58,6 +58,17 @@ DemOutputs::Resume DemOutputs::start(bool parallel)
     // pair, so a held folder never holds one and putting it back brings none
     const Resume resume = RestartFiles(root_ / "dem" / "restart").newest();
     rankZero_ = LammpsSession::worldRank(parallel) == 0;
+    if (rankZero_)
+    {
+        // one run per case at a time: a second one stops here, naming the holder, before it
+        // has looked at (or moved) anything of the first one's
+        lock_.emplace((root_ / lockName).lexically_normal());
+        if (!lock_->takenOver().empty())
+        {
+            report("took over " + std::string(lockName) + " from " + lock_->takenOver()
+                   + ", which no longer runs (a killed run)");
+        }
+    }
     LammpsSession::worldBarrier(parallel);
     if (rankZero_)
     {

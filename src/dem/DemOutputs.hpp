@@ -19,6 +19,10 @@ Description
     what it wrote stays (its dem/log.lammps, flowStats.dat), as before.
     In parallel runs every rank calls start() (all look for the restart
     before rank 0 moves anything); only rank 0 moves files and reports.
+    One run per case at a time: rank 0 holds <case>/.demChuteFoam.lock
+    (gf::RunLock) from start() on; a second run stops with an error naming
+    the holder's pid and host before it touches anything, and the lock of a
+    killed run is taken over with a message.
 
 Usage
     gf::DemOutputs outputs(caseRoot, messages.info);
@@ -28,6 +32,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 #pragma once
 
+#include "caseTree/CaseTree.hpp"
 #include "caseTree/EarlierOutputs.hpp"
 
 #include <filesystem>
@@ -60,11 +65,14 @@ public:
 
     //- The outputs of demChuteFoam a fresh run replaces, relative to the case
     static std::vector<fs::path> outputs();
+    //- The lock file of the case (gf::RunLock): one run at a time
+    static constexpr const char* lockName = ".demChuteFoam.lock";
 
 private:
     void report(const std::string& s) const { if (info_) info_(s); }
     void restoreAndSay(const std::string& why);
 
+    std::optional<RunLock> lock_;      //!< rank 0, from start() to the guard's end
     EarlierOutputs earlier_;
     std::function<void(const std::string&)> info_;
     fs::path root_;

@@ -34,6 +34,7 @@ fs::path finishedCase()
     writeFile(dir / "dem/log.lammps", "earlier log");
     writeFile(dir / "postProcessing/demChuteFoam/flowStats.dat", "earlier stats");
     writeFile(dir / "system/controlDict", "endTime 1 [s];");
+    writeFile(dir / gf::DemOutputs::lockName, "");   // the run that made them held it
     return dir;
 }
 
@@ -187,4 +188,34 @@ TEST(DemOutputs, ACaseWithoutEarlierOutputsKeepsWhatAFailedRunWrote)
     // its restart is resumed by the next run, as before
     gf::DemOutputs next(dir, nullptr);
     EXPECT_TRUE(next.start(false));
+}
+
+TEST(DemOutputs, OneRunPerCaseASecondStopsBeforeTouchingTheFirstOnesOutputs)
+{
+    // issue 17, item 4: while a run holds the case, a second one stops at start() naming the
+    // holder, and the first run's set-aside outputs stay where they are
+    const fs::path dir = finishedCase();
+    {
+        Messages m;
+        gf::DemOutputs first(dir, m.sink());
+        EXPECT_FALSE(first.start(false));
+        newRunWrites(dir, false);
+        {
+            gf::DemOutputs second(dir, nullptr);
+            expectErrorMatching([&] { second.start(false); },
+                                "another run holds this case \\(pid [0-9]+ on host");
+        }
+        EXPECT_TRUE(fs::exists(dir / ".demChuteFoam.previous/dem/frames/frame_000000.gfr"));
+        EXPECT_EQ(gf::readTextFile(dir / "dem/log.lammps"), "new log");
+        EXPECT_EQ(first.finish(0), 0);
+    }
+    EXPECT_FALSE(fs::exists(dir / ".demChuteFoam.previous"));
+
+    // the lock of a killed run (its file still names it, no process holds it) is taken over
+    writeFile(dir / gf::DemOutputs::lockName, "pid 999999999\nhost " + gf::shortHostName() + "\n");
+    Messages m2;
+    gf::DemOutputs after(dir, m2.sink());
+    after.start(false);
+    EXPECT_TRUE(m2.said("took over .demChuteFoam.lock from pid 999999999")) << (m2.lines.empty() ? "" : m2.lines[0]);
+    EXPECT_EQ(after.finish(0), 0);
 }

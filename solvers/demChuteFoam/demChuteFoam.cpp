@@ -43,6 +43,8 @@ void restoreEarlierOutputs(const std::string& why)
         std::cout << why << ": its outputs are removed and the " << n
                   << " earlier outputs of the case put back" << std::endl;
     }
+    // the case's .demChuteFoam.lock: emptied as a normal end empties it
+    gf::RunLock::releaseAll();
 }
 
 // LAMMPS calls exit(1) on any error; say which command failed and what LAMMPS said

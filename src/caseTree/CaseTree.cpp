@@ -1,6 +1,7 @@
 #include "caseTree/CaseTree.hpp"
 
 #include <cctype>
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
@@ -288,11 +289,41 @@ RunLock::RunLock(const fs::path& lockFile)
         fd_ = -1;
         throw Error(std::string("cannot write the lock file: ") + std::strerror(error)).at(file_.string());
     }
+    held().push_back(fd_);
+}
+
+std::vector<int>& RunLock::held()
+{
+    // never destroyed: exit handlers registered before the first lock run after the
+    // destructors of statics made later
+    static auto* fds = new std::vector<int>();
+    return *fds;
+}
+
+void RunLock::releaseAll()
+{
+    for (const int fd : held())
+    {
+        if (::ftruncate(fd, 0) != 0)
+        {
+            // released all the same
+        }
+        ::flock(fd, LOCK_UN);
+    }
+    held().clear();
 }
 
 RunLock::~RunLock()
 {
     if (fd_ < 0) return;
+    auto& fds = held();
+    const auto it = std::find(fds.begin(), fds.end(), fd_);
+    if (it == fds.end())
+    {
+        ::close(fd_);   // released already by releaseAll()
+        return;
+    }
+    fds.erase(it);
     // emptied, not removed: a process that opened the file meanwhile then waits on the same
     // file instead of locking a new one beside a running holder
     if (::ftruncate(fd_, 0) != 0)

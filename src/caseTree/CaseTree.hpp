@@ -129,7 +129,13 @@ public:
     //- "pid 4711 on host node1" when the file named a holder that had ended, else ""
     const std::string& takenOver() const { return takenOver_; }
 
+    //- Empty and release every lock this process holds, for an exit handler (a library
+    //  that calls exit() skips the destructors); their objects then only close the file
+    static void releaseAll();
+
 private:
+    static std::vector<int>& held();
+
     fs::path file_;
     int fd_ = -1;
     std::string takenOver_;

@@ -232,6 +232,19 @@ TEST(RunLock, TheLockOfAKilledRunIsTakenOverNamingIt)
     EXPECT_EQ(gf::readTextFile(file), "pid " + std::to_string(::getpid()) + "\nhost " + gf::shortHostName() + "\n");
 }
 
+TEST(RunLock, ReleaseAllEmptiesAndFreesTheLocksOfThisProcessForAnExitHandler)
+{
+    // what demChuteFoam's exit handler does when LAMMPS calls exit(1) past every destructor
+    const fs::path dir = testDir();
+    const fs::path file = dir / ".demChuteFoam.lock";
+    gf::RunLock lock(file);
+    EXPECT_NE(gf::readTextFile(file), "");
+    gf::RunLock::releaseAll();
+    EXPECT_EQ(gf::readTextFile(file), "");
+    const gf::RunLock next(file);      // free again, and nothing to take over
+    EXPECT_EQ(next.takenOver(), "");
+}   // `lock` then only closes its file; `next` empties it
+
 TEST(AtomicWrite, RunApplicationRemovesTheStaleTemporariesOfTheCase)
 {
     const fs::path dir = testDir();

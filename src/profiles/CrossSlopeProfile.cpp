@@ -5,7 +5,6 @@ Description
 #include "profiles/CrossSlopeProfile.hpp"
 
 #include "caseDict/Error.hpp"
-#include "profiles/DemProfile.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -28,24 +27,23 @@ CrossSlopeProfile::CrossSlopeProfile
 }
 
 
-void CrossSlopeProfile::addFrame(const Frame& f, double flowHeight)
+void CrossSlopeProfile::addFrame
+(
+    double time, const std::vector<VelocitySample>& flowing, double flowHeight
+)
 {
     if (!std::isfinite(flowHeight)) return;
     std::vector<double> volume(std::size_t(bins_), 0.0), momentum(std::size_t(bins_), 0.0);
     const double zMin = baseTop_ + flowHeight - surfaceLayer_;
     const double width = yHigh_ - yLow_;
-    for (std::size_t i = 0; i < f.size(); ++i)
+    for (const VelocitySample& g : flowing)
     {
-        if (int(std::lround(f.type[i])) != DemProfile::flowingType || !(f.z[i] >= zMin)) continue;
-        const double y = f.y[i];
-        if (!(y >= yLow_ && y <= yHigh_)) continue;
-        const int k = std::min(bins_ - 1, int((y - yLow_)/width*bins_));
-        const double d = f.d[i];
-        const double v = d*d*d;      // volume up to pi/6; the ratio is what counts
-        volume[std::size_t(k)] += v;
-        momentum[std::size_t(k)] += v*f.vx[i];
+        if (!(g.z >= zMin) || !(g.y >= yLow_ && g.y <= yHigh_)) continue;
+        const std::size_t k = std::size_t(std::min(bins_ - 1, int((g.y - yLow_)/width*bins_)));
+        volume[k] += g.weight;
+        momentum[k] += g.weight*g.vx;
     }
-    times_.push_back(f.time);
+    times_.push_back(time);
     volume_.push_back(std::move(volume));
     momentum_.push_back(std::move(momentum));
 }
@@ -53,7 +51,6 @@ void CrossSlopeProfile::addFrame(const Frame& f, double flowHeight)
 
 CrossSlopeProfile::Table CrossSlopeProfile::pooled(double t0, double t1) const
 {
-    constexpr double pi = 3.14159265358979323846;
     Table t;
     std::vector<double> volume(std::size_t(bins_), 0.0), momentum(std::size_t(bins_), 0.0);
     for (std::size_t n = 0; n < times_.size(); ++n)
@@ -70,7 +67,7 @@ CrossSlopeProfile::Table CrossSlopeProfile::pooled(double t0, double t1) const
     {
         const std::size_t j = std::size_t(k);
         t.y.push_back(yLow_ + (k + 0.5)*binWidth());
-        t.volume.push_back(t.frames > 0 ? pi/6.0*volume[j]/t.frames : 0.0);
+        t.volume.push_back(t.frames > 0 ? volume[j]/t.frames : 0.0);
         t.u.push_back(volume[j] > 0 ? momentum[j]/volume[j] : std::nan(""));
     }
     return t;

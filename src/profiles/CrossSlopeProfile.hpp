@@ -5,10 +5,11 @@ Description
     (issue 15, item 5: side-wall friction slows the grains near the walls
     more than those at the centre; rolling resistance slows all of them).
 
-    Per frame, the flowing grains (type 1) whose centre lies within
-    surfaceLayer below that frame's flow height (the 99 % weight height,
-    SteadyWindowDetector::sampleOf) are binned by their centre y into
-    round(width/binWidth) equal bins from yLow to yHigh, weighted by volume.
+    Per frame, the flowing grains of the whole width (gf::DemProfile::samples:
+    volume-weighted) whose centre lies within surfaceLayer below that frame's
+    flow height (the 99 % weight height, SteadyWindowDetector::sampleOf) are
+    binned by their centre y into round(width/binWidth) equal bins from yLow
+    to yHigh.
     Frames are kept per frame (a few numbers each), so the steady window may
     be chosen after the last frame; pooled() sums those inside it.
 
@@ -19,13 +20,13 @@ Description
 
 Usage
     gf::CrossSlopeProfile c(yLow, yHigh, 1*d43, 2*d43, baseTop);
-    for (frame ...) c.addFrame(f, flowHeightAboveBase);
+    for (frame ...) c.addFrame(f.time, wholeWidth.samples(f), flowHeightAboveBase);
     gf::CrossSlopeProfile::Table all = c.pooled(t0, t1);
     gf::CrossSlopeProfile::Table sv1 = gf::CrossSlopeProfile::half(all, true);
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "frames/FrameFile.hpp"
+#include "profiles/ProfileAccumulator.hpp"
 
 #include <vector>
 
@@ -49,8 +50,9 @@ public:
     int bins() const { return bins_; }
     double binWidth() const { return (yHigh_ - yLow_)/bins_; }
 
-    //- One frame; flowHeight above baseTop [m] (a non-finite one skips the frame)
-    void addFrame(const Frame& frame, double flowHeight);
+    //- One frame's flowing grains (gf::DemProfile::samples of the whole width); flowHeight
+    //  above baseTop [m] (a non-finite one skips the frame)
+    void addFrame(double time, const std::vector<VelocitySample>& flowing, double flowHeight);
 
     //- The frames with t0 <= time <= t1, pooled
     Table pooled(double t0, double t1) const;

@@ -310,6 +310,7 @@ TEST(CrossSlopeProfile, surfaceGrainsOnlyVolumeWeightedAndFoldedOntoEachWall)
     const double yLow = 0.0, yHigh = 6e-3, layer = 2e-3, flowHeight = 10e-3;
     CrossSlopeProfile c(yLow, yHigh, 1e-3, layer, baseTop);
     ASSERT_EQ(c.bins(), 6);
+    const DemProfile wholeWidth(HeightBins(baseTop, d43, 20), yLow, yHigh, 8.75e-3);
     for (int frame = 0; frame < 3; ++frame)
     {
         Frame f;
@@ -324,7 +325,8 @@ TEST(CrossSlopeProfile, surfaceGrainsOnlyVolumeWeightedAndFoldedOntoEachWall)
         // bin 0: a grain of twice the diameter (8x the volume) at u + 0.5
         addParticle(f, 1, 2e-3, 0.002, 0.2e-3, baseTop + flowHeight - 0.5e-3, 1.05 + 0.5, 0, 0);
         addParticle(f, 1, 1e-3, 0.002, 7e-3, baseTop + flowHeight, 90, 0, 0);         // outside y
-        c.addFrame(f, frame == 2 ? std::nan("") : flowHeight);   // a frame without a height is skipped
+        // a frame without a height is skipped
+        c.addFrame(f.time, wholeWidth.samples(f), frame == 2 ? std::nan("") : flowHeight);
     }
     const CrossSlopeProfile::Table all = c.pooled(-1.0, 1.0);
     EXPECT_EQ(all.frames, 2);
@@ -350,7 +352,7 @@ TEST(CrossSlopeProfile, surfaceGrainsOnlyVolumeWeightedAndFoldedOntoEachWall)
     CrossSlopeProfile odd(0.0, 5e-3, 1e-3, layer, baseTop);
     Frame f;
     addParticle(f, 1, 1e-3, 0.001, 2.5e-3, baseTop + flowHeight, 1, 0, 0);
-    odd.addFrame(f, flowHeight);
+    odd.addFrame(f.time, DemProfile(HeightBins(baseTop, d43, 20), 0.0, 5e-3, 8.75e-3).samples(f), flowHeight);
     EXPECT_EQ(CrossSlopeProfile::half(odd.pooled(-1, 1), true).y.size(), 2u);
     EXPECT_THROW(CrossSlopeProfile(0.0, 0.0, 1e-3, layer, baseTop), Error);
     EXPECT_THROW(CrossSlopeProfile(0.0, 1e-3, 1e-3, 0.0, baseTop), Error);

@@ -158,17 +158,19 @@ std::string bagnoldComment(const DatTable& t)
 
 //- The free surface across the chute (gf::CrossSlopeProfile): dem/crossSlope.dat over the whole
 //  width, and in each view's folder the half next to its wall, by the distance from that wall
-void writeCrossSlope(const CaseTree& tree, const ProfileSettings& s, const CrossSlopeProfile::Table& all,
+void writeCrossSlope(const CaseTree& tree, const ProfileSettings& s, const CrossSlopeProfile& cross,
                      const WindowedProfiles::Result& r, const std::string& windowFrom, const Log& log)
 {
+    const CrossSlopeProfile::Table all = cross.pooled(r.window.start, r.window.end);
+    const double binWidth = cross.binWidth();
     const auto write = [&](const std::string& subset, const CrossSlopeProfile::Table& t,
                            const std::string& yName, const std::string& what)
     {
         DatTable table({{yName, "m"}, {yName + "D43", ""}, {"volume", "m^3"}, {"u", "m/s"}});
         addComments(table, commonComments(s, "DEM truth of the free surface across the chute, " + what,
                                           r, windowFrom));
-        table.addComment("crossSlope binWidth " + number(all.y.size() > 1 ? all.y[1] - all.y[0] : 0.0)
-                         + " [m] surfaceLayer " + number(s.surfaceLayer) + " [m]");
+        table.addComment("crossSlope binWidth " + number(binWidth) + " [m] surfaceLayer "
+                         + number(s.surfaceLayer) + " [m]");
         table.addComment("u: volume-weighted mean downslope velocity of the flowing grains whose centre lies"
                          " within surfaceLayer below the frame's flow height; volume: their volume per frame");
         for (std::size_t k = 0; k < t.y.size(); ++k)
@@ -259,14 +261,17 @@ int runDem(const CaseTree& tree, const ProfileSettings& s, bool transient, Log& 
         std::vector<ProfileAccumulator> perSlice;
         std::vector<SteadyWindowDetector::Sample> steady;
         std::vector<double> flowHeights;
+        std::vector<VelocitySample> wholeWidth;   // dem.front(): the whole domain
         for (const DemProfile& d : dem)
         {
             perSlice.push_back(d.accumulate(f));
-            steady.push_back(SteadyWindowDetector::sampleOf(f.time, d.samples(f), s.baseTop));
+            std::vector<VelocitySample> samples = d.samples(f);
+            steady.push_back(SteadyWindowDetector::sampleOf(f.time, samples, s.baseTop));
+            if (&d == &dem.front()) wholeWidth = std::move(samples);
             flowHeights.push_back(steady.back().flowHeight);
         }
         windowed.addFrame(f.time, perSlice, steady.front(), flowHeights);
-        cross.addFrame(f, flowHeights.front());
+        cross.addFrame(f.time, wholeWidth, flowHeights.front());
         progress.advance();
     }
     progress.finish();
@@ -296,7 +301,7 @@ int runDem(const CaseTree& tree, const ProfileSettings& s, bool transient, Log& 
         files.push_back("../" + slices[k].name + "/profiles.dat");
         titles.push_back(slices[k].name);
     }
-    writeCrossSlope(tree, s, cross.pooled(r.window.start, r.window.end), r, from, log);
+    writeCrossSlope(tree, s, cross, r, from, log);
     const fs::path dir = tree.postProcessing(utility, "dem");
     writeSteadyStateTable(dir/"steadyState.dat", r.window, "m/s");
     atomicWriteText(dir/"profiles.gp", ProfileTables::demPlot(files, titles, "profiles.png"));

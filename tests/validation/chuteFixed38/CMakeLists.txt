@@ -14,7 +14,7 @@ endif()
 # Measured with the machine loaded 12-16: the whole chain 1,284 s, of which the DEM 1,138 s
 # (5 min 20 s on a quiet machine): hence the 2,400 s timeout.
 add_executable(checkChuteFlow checkChuteFlow.cpp)
-target_link_libraries(checkChuteFlow PRIVATE gf_frames gf_caseTree)
+target_link_libraries(checkChuteFlow PRIVATE gf_frames gf_caseTree gf_dem)
 target_compile_options(checkChuteFlow PRIVATE ${GF_WARNINGS})
 
 set(caseDir ${CMAKE_BINARY_DIR}/testTmp/validation/chuteFixed38)

@@ -23,6 +23,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 #include "caseDict/Dictionary.hpp"
 #include "caseTree/DatWriter.hpp"
+#include "dem/SteadyStateDetector.hpp"
 #include "frames/FrameFile.hpp"
 
 #include <algorithm>
@@ -117,7 +118,8 @@ double bagnoldR2(const Profile& p, double h, double* aOut)
     return ssTot > 0 ? 1 - ssRes/ssTot : -1;
 }
 
-//- The paper's steady criterion on the last `n` intervals of the run's flowStats.dat
+//- The paper's steady criterion (gf::SteadyStateDetector with the paper's tolerances, no trend
+//  check) on the last `n` intervals of the run's flowStats.dat
 bool steady(const fs::path& caseDir, int n)
 {
     const fs::path file = caseDir / "postProcessing" / "demChuteFoam" / "flowStats.dat";
@@ -130,18 +132,18 @@ bool steady(const fs::path& caseDir, int n)
                   << n << " (at least 2) needed\n";
         return false;
     }
-    bool ok = true;
-    const auto change = [](double a, double b) { return std::abs(b - a)/std::abs(a); };
-    for (std::size_t i = time.size() - std::size_t(n) + 1; i < time.size(); ++i)
+    gf::SteadyStateCriteria paper;          // 5 % velocity and std, 10 % height (§2.3)
+    paper.intervals = n;
+    paper.trendTolerance = HUGE_VAL;        // the paper has no trend check
+    paper.stoppedVelocity = 0.0;
+    gf::SteadyStateDetector detector(paper);
+    for (std::size_t i = time.size() - std::size_t(n); i < time.size(); ++i)
     {
-        const double du = change(u[i - 1], u[i]), ds = change(sd[i - 1], sd[i]), dh = change(h[i - 1], h[i]);
-        const bool agree = du <= 0.05 && ds <= 0.05 && dh <= 0.10;
-        std::cout << "steady: interval " << time[i - 1] << " -> " << time[i] << " s: mean velocity "
-                  << 100*du << " %, std " << 100*ds << " % (<= 5), height " << 100*dh << " % (<= 10) "
-                  << (agree ? "agree" : "DIFFER") << '\n';
-        ok = ok && agree;
+        detector.add({time[i], u[i], sd[i], h[i], 0.0});
     }
-    return ok;
+    std::cout << "steady (last " << n << " intervals): " << detector.report() << " -> "
+              << (detector.steady() ? "agree" : "DIFFER") << '\n';
+    return detector.steady();
 }
 
 } // namespace

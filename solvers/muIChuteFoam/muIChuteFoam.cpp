@@ -43,6 +43,7 @@ int main(int argc, char** argv)
         const MuINumerics numerics =
             MuINumerics::read(tree.readDict("system/controlDict"), properties.particleDiameter);
 
+        const StageLock lock(tree, "muIChuteFoam", log);
         const MuIChuteSolution s = MuIChuteSolver(numerics).solve(properties);
 
         const double d = properties.particleDiameter;

@@ -62,6 +62,30 @@ Progress::Sink Log::progressSink() const
     };
 }
 
+StageLock::StageLock
+(
+    const CaseTree& tree, const std::string& stage, const std::vector<std::string>& parts, const Log& log
+)
+{
+    for (const std::string& part : parts)
+    {
+        const fs::path f = file(tree, stage, part);
+        locks_.push_back(std::make_unique<RunLock>(f));
+        if (!locks_.back()->takenOver().empty())
+        {
+            log.warning("took over " + tree.display(f) + " from " + locks_.back()->takenOver()
+                        + ", which no longer runs (a killed run)");
+        }
+    }
+}
+
+StageLock::~StageLock() = default;
+
+fs::path StageLock::file(const CaseTree& tree, const std::string& stage, const std::string& part)
+{
+    return tree.root() / ("." + stage + (part.empty() ? "" : "." + part) + ".lock");
+}
+
 std::string versionString()
 {
     return "granularFoam 0.1.0";

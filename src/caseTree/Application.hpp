@@ -26,8 +26,11 @@ Usage
 #include "caseTree/ArgList.hpp"
 #include "caseTree/Progress.hpp"
 
+#include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace gf
 {
@@ -45,6 +48,32 @@ public:
 
 private:
     std::string executable_;
+};
+
+class CaseTree;
+class RunLock;
+
+//- One run of a stage per case and output at a time: a gf::RunLock on
+//  <case>/.<stage>.lock, or one on <case>/.<stage>.<part>.lock per part (a view, a
+//  source: outputs that two runs may write side by side), taken in the order given. A
+//  second run stops with an error naming the holder; the lock a killed run left is
+//  taken over with a warning. Take it once the options and dictionaries are checked,
+//  before the first write
+class StageLock
+{
+public:
+    StageLock(const CaseTree& tree, const std::string& stage, const std::vector<std::string>& parts,
+              const Log& log);
+    StageLock(const CaseTree& tree, const std::string& stage, const Log& log)
+    : StageLock(tree, stage, {""}, log) {}
+    ~StageLock();
+
+    //- <case>/.<stage>.lock, or <case>/.<stage>.<part>.lock
+    static std::filesystem::path file(const CaseTree& tree, const std::string& stage,
+                                      const std::string& part = "");
+
+private:
+    std::vector<std::unique_ptr<RunLock>> locks_;
 };
 
 int runApplication(const ArgSpec& spec, int argc, char** argv,

@@ -54,11 +54,6 @@ std::vector<std::string> PivCase::pivDictKeywords()
     return keywords;
 }
 
-fs::path PivCase::lockFile(const CaseTree& tree, int rank)
-{
-    return tree.root() / (rank == 0 ? ".pivFoam.lock" : ".pivFoam.rank" + std::to_string(rank) + ".lock");
-}
-
 std::pair<int, int> PivCase::launcherRank()
 {
     const char* pairs[][2] = {

@@ -6,7 +6,8 @@ Description
     writes piv/<view>/NNNNNN.vti (NNNNNN = index of the first image) and
     piv/<view>/piv.pvd. A pair whose .vti exists is skipped (resume) unless
     `overwrite`; every file is written atomically. One run per case at a
-    time: pivFoam holds lockFile() (pid and host of the holder) while it runs. piv.pvd lists every
+    time: pivFoam holds <case>/.pivFoam.lock (gf::StageLock; .pivFoam.rankN.lock for the
+    other ranks of a -parallel run) while it runs. piv.pvd lists every
     NNNNNN.vti of the folder, also those outside this run's frame range. With several ranks each
     process takes every ranks-th pair; each then waits for the others' files
     (up to twice its own time + 60 s) and writes the same piv.pvd.
@@ -107,10 +108,6 @@ public:
 
     //- Every keyword of system/pivDict, as slash paths ("deformation/interpolation")
     static std::vector<std::string> pivDictKeywords();
-
-    //- The lock of pivFoam runs on a case (caseTree RunLock): <case>/.pivFoam.lock,
-    //  .pivFoam.rank<r>.lock for the other ranks of a -parallel run
-    static fs::path lockFile(const CaseTree& tree, int rank);
 
     //- rank and size from the launcher's environment (Open MPI, MPICH/PMI,
     //  MVAPICH, Slurm); (0, 1) when not launched by one

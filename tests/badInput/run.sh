@@ -4,7 +4,8 @@
 #   - expect "err": exit status in 1..127 (not 0, not a signal), no "terminate called" /
 #     "Segmentation fault" / "Aborted"; exactly one line starting with "<exe>:" (the one-line error);
 #     the output (stdout + stderr) matches the regex; the checksum of every file of the case is the
-#     same before and after the run (nothing lost, changed or half-written); no temporary
+#     same before and after the run (nothing lost, changed or half-written; the emptied .*.lock
+#     files of gf::StageLock are bookkeeping, not outputs, and left out); no temporary
 #     (*.tmp.*, tmp_*) left anywhere in the case.
 #   - expect "warn": exit status 0, the output matches the regex, no temporary left.
 #   - expect "either": "err" when the exit status is not 0, else "warn" (unknown keywords: an
@@ -118,7 +119,7 @@ build() {
 }
 
 # ---------------------------------------------------------------------------------------------
-checksum() { (cd "$1" && find . -type f ! -name .done | LC_ALL=C sort | xargs -r -d '\n' md5sum); }
+checksum() { (cd "$1" && find . -type f ! -name .done ! -name '.*.lock' | LC_ALL=C sort | xargs -r -d '\n' md5sum); }
 temporaries() { find "$1" \( -name '*.tmp.*' -o -name 'tmp_*' -o -name '*.tmp' \) -print 2>/dev/null; }
 
 pass=0; fail=0; known=0; xpass=0; skipped=0; total=0

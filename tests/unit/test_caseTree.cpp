@@ -245,6 +245,38 @@ TEST(RunLock, ReleaseAllEmptiesAndFreesTheLocksOfThisProcessForAnExitHandler)
     EXPECT_EQ(next.takenOver(), "");
 }   // `lock` then only closes its file; `next` empties it
 
+TEST(StageLock, OneRunPerStageAndPartWhileOtherPartsRunBesideIt)
+{
+    const fs::path dir = testDir();
+    const gf::CaseTree tree(dir);
+    const gf::Log log("granularProfiles");
+    EXPECT_EQ(gf::StageLock::file(tree, "granularProfiles", "dem"), dir / ".granularProfiles.dem.lock");
+    EXPECT_EQ(gf::StageLock::file(tree, "calibratePIV"), dir / ".calibratePIV.lock");
+    {
+        const gf::StageLock dem(tree, "granularProfiles", {"dem"}, log);
+        EXPECT_NE(gf::readTextFile(dir / ".granularProfiles.dem.lock"), "");
+        // another output of the same stage runs beside it; the same one is refused
+        const gf::StageLock sv1(tree, "granularProfiles", {"pivSV1"}, log);
+        EXPECT_GF_ERROR(gf::StageLock again(tree, "granularProfiles", {"pivSV2", "dem"}, log),
+                        HasSubstr((dir / ".granularProfiles.dem.lock").string() + ": another run holds this case"));
+        // the refused run took none of its parts with it: pivSV2 is free
+        const gf::StageLock sv2(tree, "granularProfiles", {"pivSV2"}, log);
+    }
+    EXPECT_EQ(gf::readTextFile(dir / ".granularProfiles.dem.lock"), "");
+
+    // a lock a killed run left: taken over with a warning naming the holder
+    const long dead = deadPid();
+    writeFile(dir / ".calibratePIV.lock", "pid " + std::to_string(dead) + "\nhost " + gf::shortHostName() + "\n");
+    testing::internal::CaptureStderr();
+    {
+        const gf::StageLock lock(tree, "calibratePIV", gf::Log("calibratePIV"));
+    }
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_NE(err.find("calibratePIV: warning: took over " + (dir / ".calibratePIV.lock").string() + " from pid "
+                       + std::to_string(dead) + " on host " + gf::shortHostName() + ", which no longer runs"),
+              std::string::npos) << err;
+}
+
 TEST(AtomicWrite, RunApplicationRemovesTheStaleTemporariesOfTheCase)
 {
     const fs::path dir = testDir();

@@ -46,6 +46,7 @@ int main(int argc, char** argv)
         }
         CaseTree tree(args.caseDir());
         const BulkingModels stage(tree, args.optionOrDefault("zones", ""));
+        const StageLock lock(tree, "bulkingModels", log);
         std::ostringstream what;
         what << stage.series().size() << " times, observed maximum erosion depth "
              << stage.series().maxObservedErosion() << " m";

@@ -68,6 +68,7 @@ int main(int argc, char** argv)
             throw Error("-corners '" + args.option("corners") + "' is not of the form CxR, e.g. 10x7");
         }
         const double pitch = args.optionDouble("pitch");
+        const StageLock lock(tree, "calibrateCamera", log);
         const fs::path source = tree.root() / args.optionOrDefault("images", "calibration");
         const ImageSequence seq = ImageSequence::open(source);
         std::vector<cv::Mat> images;

@@ -77,6 +77,7 @@ int main(int argc, char** argv)
         }
         if (args.found("resamples")) calibration.resamples = args.optionInt("resamples");
 
+        const StageLock lock(tree, "calibratePIV", log);
         std::vector<std::string> cases;
         std::istringstream list(args.optionOrDefault("cases", args.caseDir()));
         for (std::string c; list >> c;) cases.push_back(c);

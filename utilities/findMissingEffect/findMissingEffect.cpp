@@ -333,6 +333,8 @@ int main(int argc, char** argv)
         {
             log.warning("the measured and the model case differ before any run: " + m);
         }
+        // one study per measured case at a time (its report folder)
+        const StageLock lock(measuredCase, "findMissingEffect", log);
 
         // model
         const Dictionary& modelDict = dict.subDict("model");

@@ -500,6 +500,9 @@ int main(int argc, char** argv)
         {
             settings.steadyWindow = ProfileSettings::allFrames();
         }
+        // one run per output folder: dem, piv<view>, each steady or transient
+        const StageLock lock(tree, utility, {(source == "dem" ? "dem" : "piv" + view)
+                                             + (args.found("transient") ? ".transient" : "")}, log);
         if (source == "dem")
         {
             return runDem(tree, settings, args.found("transient"), log);

@@ -92,12 +92,8 @@ int main(int argc, char** argv)
 
         const CaseTree tree(args.caseDir());
         const PivCase pivCase(tree, options);   // checks the options before the case is locked
-        const RunLock lock(PivCase::lockFile(tree, options.rank));
-        if (!lock.takenOver().empty())
-        {
-            log.warning("took over " + tree.display(PivCase::lockFile(tree, options.rank)) + " from "
-                        + lock.takenOver() + ", which no longer runs (a killed run: this one resumes it)");
-        }
+        // one lock per rank: <case>/.pivFoam.lock, .pivFoam.rankN.lock (PivCase::lockFile)
+        const StageLock lock(tree, "pivFoam", {options.rank == 0 ? "" : "rank" + std::to_string(options.rank)}, log);
         const PivCase::Summary s = pivCase.run
         (
             log.progressSink(), [&log](const std::string& w) { log.warning(w); }

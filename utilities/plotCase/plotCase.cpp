@@ -19,6 +19,8 @@ Usage
 \*---------------------------------------------------------------------------*/
 #include "caseTree/Application.hpp"
 #include "caseTree/CaseTree.hpp"
+
+#include <optional>
 #include "caseTree/Gnuplot.hpp"
 
 using namespace gf;
@@ -57,6 +59,8 @@ int main(int argc, char** argv)
         {
             throw Error("no gnuplot scripts (*.gp) below " + tree.display(dir));
         }
+        std::optional<StageLock> lock;
+        if (!args.found("list")) lock.emplace(tree, "plotCase", log);
 
         if (args.found("list"))
         {

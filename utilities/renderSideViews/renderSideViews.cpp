@@ -39,12 +39,14 @@ int main(int argc, char** argv)
 
     return runApplication(spec, argc, argv, [](const ArgList& args, Log& log)
     {
-        SideViewSequence sequence{CaseTree(args.caseDir())};
+        const CaseTree tree(args.caseDir());
+        SideViewSequence sequence{tree};
         if (args.found("view"))
         {
             sequence.selectViews({args.option("view")});
         }
         sequence.forceTruth(args.found("truth"));
+        const StageLock lock(tree, "renderSideViews", log);
 
         const SideViewSequence::Summary s = sequence.run(log.progressSink());
         for (const std::string& w : s.warnings)

@@ -55,6 +55,8 @@ int main(int argc, char** argv)
             }
         }
         const TrackBoundary stage(tree, options);
+        // one run per output folder (the source, and the view of piv)
+        const StageLock lock(tree, "trackBoundary", {stage.source() + (stage.source() == "piv" ? stage.view() : "")}, log);
 
         std::ostringstream what;
         what << stage.frames() << " " << stage.source() << " frames"

@@ -37,7 +37,8 @@ std::string Progress::line() const
     const long done = done_.load();
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double rate = elapsed > 0 ? done/elapsed : 0.0;
+    // the rate of this run: what a resumed run found done took the killed run's time
+    const double rate = elapsed > 0 ? (done - resumed_)/elapsed : 0.0;
     char text[256];
     if (total_ > 0)
     {
@@ -65,6 +66,12 @@ void Progress::advance(long n)
         lastReport_ = now;
         sink_(line(), false);
     }
+}
+
+void Progress::resumedFrom(long n)
+{
+    done_ += n;
+    resumed_ += n;
 }
 
 void Progress::finish()

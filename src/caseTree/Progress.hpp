@@ -30,6 +30,8 @@ public:
     Progress(std::string label, long total, Sink sink, double intervalSeconds = 2.0);
 
     void advance(long n = 1);
+    //- n done before this run (a resumed run): counted as done, not in the rate
+    void resumedFrom(long n);
     void finish();
 
     long done() const { return done_.load(); }
@@ -44,6 +46,7 @@ private:
     Sink sink_;
     double interval_;
     std::atomic<long> done_{0};
+    long resumed_ = 0;
     std::chrono::steady_clock::time_point start_, lastReport_;
     std::mutex mutex_;
 };

@@ -318,7 +318,7 @@ int ChuteRun::execute(bool parallel)
     auto progress = std::make_unique<Progress>(
         state.sampling ? "sampling" : "flow (until steady)",
         state.sampling ? m.framesToSample : m.framesToEnd, m.msg.progress);
-    progress->advance(state.sampling ? k - state.sampleStart : k);
+    progress->resumedFrom(state.sampling ? k - state.sampleStart : k);
 
     while (true)
     {

@@ -334,7 +334,7 @@ int ErodibleRun::execute(bool parallel)
     const long firstK = k;
     bool stoppedEarly = false;
     Progress progress("flow (frames)", m.framesToSample, m.msg.progress);
-    progress.advance(k);
+    progress.resumedFrom(k);
     bool first = true, ran = false;
     while (true)
     {

@@ -726,6 +726,26 @@ TEST(Progress, RateAndEta)
     EXPECT_TEXT(line, MatchesRegex(".*, ETA 0:[0-9][0-9]"));
 }
 
+TEST(Progress, AResumedRunsRateCountsOnlyWhatItDid)
+{
+    // a DEM run resumed at frame 1000 of 2000: the 1000 are done, but took the killed run's
+    // time; counted in the rate they made the ETA ~1000x too short
+    gf::Progress progress("flow", 2000, nullptr);
+    progress.resumedFrom(1000);
+    EXPECT_TEXT(progress.line(), HasSubstr("flow: 1000/2000 (50%) 0/s"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    progress.advance(2);
+    const std::string line = progress.line();
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(line, m, std::regex("\\) ([0-9.e+]+)/s"))) << line;
+    EXPECT_LE(std::stod(m[1]), 10.0) << line;     // 2 in at least 0.2 s
+    EXPECT_TEXT(line, HasSubstr("1002/2000 (50%)"));
+    // 998 left at <= 10/s: at least 99.8 s
+    ASSERT_TRUE(std::regex_search(line, m, std::regex("ETA (?:([0-9]+):)?([0-9]+):([0-9][0-9])$"))) << line;
+    const int hours = m[1].matched ? std::stoi(m[1]) : 0;
+    EXPECT_GE(3600*hours + 60*std::stoi(m[2]) + std::stoi(m[3]), 99) << line;
+}
+
 TEST(Progress, SinkIsCalledEveryIntervalAndOnFinish)
 {
     std::vector<std::pair<std::string, bool>> calls;

@@ -28,7 +28,7 @@ std::vector<std::string> DemControls::controlKeywords()
 std::vector<std::string> DemControls::demKeywords(bool erodible)
 {
     std::vector<std::string> k{"rayleighFraction", "timeStep", "neighbourSkin", "fillFraction",
-        "settleTime", "startVelocity", "statsRate"};
+        "settleTime", "startVelocity", "statsRate", "decomposition"};
     if (erodible) k.push_back("relaxTime");
     for (const char* s : {"interval", "tolerance", "intervals", "stdTolerance", "heightTolerance",
                           "trendTolerance", "stoppedVelocity", "earliestTime"})
@@ -125,6 +125,7 @@ DemControls DemControls::fromDicts
     c.neighbourSkin = dem.requireRange("neighbourSkin",
         dem.lookupOrDefault<double>("neighbourSkin", "m", 0.25*material.psd.d43()), 0,
         10*material.psd.d43(), false, "m");
+    c.decomposition = dem.lookupChoiceOrDefault("decomposition", {"auto", "slabs"}, "auto");
     // random sequential addition jams near 0.38
     c.fillFraction = dem.requireRange("fillFraction",
         dem.lookupOrDefault<double>("fillFraction", 0.3), 0.01, 0.35);

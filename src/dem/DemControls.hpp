@@ -21,6 +21,7 @@ Description
     settleTime       | settling time under vertical gravity              | no       | 0.15    | s
     startVelocity    | start-up shear: vx from 0 at the base to this at the top | no | 1     | m/s
     statsRate        | flow statistics samples per second                | no       | 1800    | Hz
+    decomposition    | MPI domain grid: auto (LAMMPS's) or slabs (cuts along x only: processors * 1 1) | no | auto |
     steadyState/interval        | averaging interval                     | no       | 0.25    | s
     steadyState/tolerance       | relative change of mean velocity       | no       | 0.05    |
     steadyState/stdTolerance    | relative change of velocity std        | no       | 0.05    |
@@ -79,6 +80,9 @@ public:
     long stepsPerFrame = 0;
     std::string timeStepCriterion;   //!< the sentence reported in the logs
     double neighbourSkin = 0.0;
+    //- "auto": LAMMPS's processor grid; "slabs": `processors * 1 1` (the grains fill the lower
+    //  part of the box, so a cut in z leaves ranks idle)
+    std::string decomposition = "auto";
     double fillFraction = 0.3;
     double settleTime = 0.15;
     double startVelocity = 1.0;

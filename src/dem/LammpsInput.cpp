@@ -35,7 +35,7 @@ LammpsInput::LammpsInput
 
 std::vector<std::string> LammpsInput::systemCommands(const std::string& dataFile) const
 {
-    return
+    std::vector<std::string> commands
     {
         "units si",
         "atom_style sphere",
@@ -45,14 +45,26 @@ std::vector<std::string> LammpsInput::systemCommands(const std::string& dataFile
         // evaporate, before the boundary)
         chute_.periodic ? "boundary p f fm" : "boundary f f fm",
         "newton off",
-        "comm_modify vel yes",
-        "read_data " + dataFile
+        "comm_modify vel yes"
     };
+    for (const std::string& p : processorCommands()) commands.push_back(p);
+    commands.push_back("read_data " + dataFile);
+    return commands;
 }
 
 std::vector<std::string> LammpsInput::restartSystemCommands(const std::string& restartFile) const
 {
-    return {"read_restart " + restartFile, "comm_modify vel yes"};
+    std::vector<std::string> commands = processorCommands();
+    commands.push_back("read_restart " + restartFile);
+    commands.push_back("comm_modify vel yes");
+    return commands;
+}
+
+std::vector<std::string> LammpsInput::processorCommands() const
+{
+    // before the box exists (read_data, read_restart)
+    if (controls_.decomposition == "slabs") return {"processors * 1 1"};
+    return {};
 }
 
 std::string LammpsInput::contactArguments(double friction, bool rolling) const

@@ -41,6 +41,8 @@ public:
 
     std::vector<std::string> systemCommands(const std::string& dataFile) const;
     std::vector<std::string> restartSystemCommands(const std::string& restartFile) const;
+    //- demDict decomposition slabs: `processors * 1 1` (none for auto)
+    std::vector<std::string> processorCommands() const;
     std::vector<std::string> modelCommands() const;
     std::vector<std::string> settleCommands() const;
     //- Tilt gravity to the slope; with startShear the start-up velocity ramp

@@ -124,6 +124,23 @@ TEST(LammpsInput, optionalEffectsAppearOnlyWhenAsked)
                         "yplane"), std::string::npos) << text;
 }
 
+TEST(LammpsInput, slabDecompositionCutsAlongTheChuteOnlyBeforeTheBoxExists)
+{
+    // auto: LAMMPS's own grid (for 93.57 x 10 x 37 d43 on 16 ranks it cuts z as well, and the
+    // upper half of the box holds almost no grains)
+    EXPECT_EQ(script(setup("")).find("processors"), std::string::npos);
+    const ChuteSetup s = setup("", "decomposition slabs;");
+    const gf::LammpsInput in(s.chute, s.material, s.controls, 1e-3);
+    const std::string text = in.script("dem/initial.data", 1000);
+    EXPECT_NE(text.find("processors * 1 1"), std::string::npos) << text;
+    EXPECT_LT(text.find("processors * 1 1"), text.find("read_data dem/initial.data")) << text;
+    const std::vector<std::string> restart = in.restartSystemCommands("dem/restart/restart_450.lammps");
+    ASSERT_GE(restart.size(), 2u);
+    EXPECT_EQ(restart[0], "processors * 1 1");
+    EXPECT_EQ(restart[1], "read_restart dem/restart/restart_450.lammps");
+    expectErrorMatching([] { setup("", "decomposition columns;"); }, "decomposition.*auto.*slabs");
+}
+
 TEST(LammpsInput, hookeUsesLinearHistoryAndMassVelocityDamping)
 {
     const auto w = words(script(setup("contactModel hooke; normalStiffness 2000 [N/m];")));

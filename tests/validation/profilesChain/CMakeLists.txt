@@ -46,6 +46,15 @@ if(TARGET renderSideViews AND TARGET pivFoam)
   set_tests_properties(profilesChain.calibrationSetup PROPERTIES LABELS "${chainLabels}" TIMEOUT 300
     FIXTURES_REQUIRED profilesChain_check)
 
+  # k for another footage's setup (issue 16, item 6): cases/pivCalibration/pivStudy setup
+  if(TARGET gfDictionary AND TARGET calibratePIV)
+    add_test(NAME profilesChain.setupCalibration
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/setupCalibration.sh $<TARGET_FILE_DIR:granularProfiles> ${chainCase}
+              ${PROJECT_SOURCE_DIR})
+    set_tests_properties(profilesChain.setupCalibration PROPERTIES LABELS "${chainLabels}" TIMEOUT 900
+      FIXTURES_REQUIRED profilesChain_check)
+  endif()
+
   # Fig 5 of the paper on the same footage: 1-4 passes from 4 d43, and 48/24/12/6 px
   add_test(NAME profilesChain.pivConfigurations
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/pivConfigurations.sh $<TARGET_FILE_DIR:pivFoam> ${chainCase} 60)

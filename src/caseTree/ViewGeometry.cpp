@@ -7,6 +7,8 @@
 namespace gf
 {
 
+using namespace viewRange;
+
 namespace
 {
 
@@ -80,16 +82,17 @@ struct ViewGeometry::Sources
 namespace
 {
 
-//- A length or rate from the first owner, with where it came from
+//- A length or rate from the first owner, within (lo, hi] (closedLow: [lo, hi]) at its line,
+//  with where it came from
 bool lookupFirst
 (
     const ViewGeometry::Sources& sources, const std::string& key, const std::string& units,
-    double& value, ViewGeometry::Where& from
+    double lo, double hi, bool closedLow, double& value, ViewGeometry::Where& from
 )
 {
     const Dictionary* d = sources.owner(key);
     if (!d) return false;
-    value = d->lookup<double>(key, units);
+    value = d->requireRange(key, d->lookup<double>(key, units), lo, hi, closedLow, units);
     from = where(*d->findEntry(key));
     return true;
 }
@@ -114,7 +117,8 @@ std::pair<double, ValueSource> d43Of
     {
         if (d && d->found("d43"))
         {
-            return {d->lookup<double>("d43", "m"), where(*d->findEntry("d43"))};
+            return {d->requireRange("d43", d->lookup<double>("d43", "m"), 0, largestLength, false, "m"),
+                    where(*d->findEntry("d43"))};
         }
     }
     if (tree.has("dem/chuteGeometry"))
@@ -140,7 +144,8 @@ std::pair<double, ValueSource> d43Of
     {
         if (*d && (*d)->found("d43"))
         {
-            return {(*d)->lookup<double>("d43", "m"), where(*(*d)->findEntry("d43"))};
+            return {(*d)->requireRange("d43", (*d)->lookup<double>("d43", "m"), 0, largestLength, false, "m"),
+                    where(*(*d)->findEntry("d43"))};
         }
     }
     return {0.0, {}};
@@ -198,9 +203,10 @@ ViewGeometry ViewGeometry::fromSources
     g.viewInfoFile_ = sources.viewInfoFile;
     g.cameraFile_ = sources.cameraFile;
 
-    lookupFirst(sources, "pixelSize", "m", g.pixelSize, g.pixelSizeFrom);
-    lookupFirst(sources, "frameRate", "Hz", g.frameRate, g.frameRateFrom);
-    lookupFirst(sources, "depthOfField", "m", g.depthOfField, g.depthOfFieldFrom);
+    // the documented ranges (docs/dictionaries.md, constant/cameraProperties)
+    lookupFirst(sources, "pixelSize", "m", smallestPixel, largestLength, true, g.pixelSize, g.pixelSizeFrom);
+    lookupFirst(sources, "frameRate", "Hz", 0, fastestCamera, false, g.frameRate, g.frameRateFrom);
+    lookupFirst(sources, "depthOfField", "m", 0, largestLength, false, g.depthOfField, g.depthOfFieldFrom);
 
     if (const Dictionary* d = sources.owner("origin"))
     {
@@ -210,8 +216,8 @@ ViewGeometry ViewGeometry::fromSources
             throw d->error("origin must be (x0 z0) with a length unit", "origin");
         }
         g.hasOrigin = true;
-        g.x0 = o[0];
-        g.z0 = o[1];
+        g.x0 = d->requireRange("origin", o[0], -farthest, farthest, true, "m");
+        g.z0 = d->requireRange("origin", o[1], -farthest, farthest, true, "m");
     }
 
     if (const Dictionary* d = sources.owner("wall"))
@@ -232,7 +238,8 @@ ViewGeometry ViewGeometry::fromSources
         {
             // a coordinate (a bare number is taken as metres)
             g.wall = "y";
-            g.wallY = e.tokens.size() > 1 ? d->lookup<double>("wall", "m") : first.number();
+            g.wallY = d->requireRange("wall", e.tokens.size() > 1 ? d->lookup<double>("wall", "m")
+                                                                 : first.number(), -farthest, farthest, true, "m");
         }
         else
         {
@@ -241,16 +248,6 @@ ViewGeometry ViewGeometry::fromSources
         }
     }
 
-    if (g.pixelSizeFrom.given() && !(g.pixelSize > 0.0))
-    {
-        throw Error("pixelSize of view " + view + " must be > 0")
-            .at(g.pixelSizeFrom.file, g.pixelSizeFrom.line).forKeyword("pixelSize");
-    }
-    if (g.frameRateFrom.given() && !(g.frameRate > 0.0))
-    {
-        throw Error("frameRate of view " + view + " must be > 0")
-            .at(g.frameRateFrom.file, g.frameRateFrom.line).forKeyword("frameRate");
-    }
     if (g.d43From.given() && !(g.d43 > 0.0))
     {
         throw Error("the flow d43 must be > 0").at(g.d43From.file, g.d43From.line).forKeyword("d43");

@@ -41,6 +41,19 @@ Usage
 namespace gf
 {
 
+//- The ranges of a view's keys (constant/cameraProperties, viewInfo; docs/dictionaries.md), for
+//  every reader of them: a pixel below the nanometre is finer than any optics resolves; a grain,
+//  pixel, depth of field or margin of a metre, a frame rate of 1e7 Hz, an image of 1e5 px and a
+//  position 1e4 m away are beyond any laboratory chute and camera
+namespace viewRange
+{
+    constexpr double smallestPixel = 1e-9;   // m
+    constexpr double largestLength = 1.0;    // m
+    constexpr double fastestCamera = 1e7;    // Hz
+    constexpr double farthest = 1e4;         // m
+    constexpr int largestImage = 100000;     // px
+}
+
 //- Where a value came from (file empty: no file gave it)
 struct ValueSource
 {

@@ -1,6 +1,7 @@
 #include "imaging/CameraProperties.hpp"
 
 #include "caseDict/Dictionary.hpp"
+#include "caseTree/ViewGeometry.hpp"
 
 #include <algorithm>
 
@@ -48,11 +49,10 @@ CameraProperties CameraProperties::read(const std::filesystem::path& path, const
                     : Dictionary::parse("", path.string());
     dict.setD43(walls.flowD43);
 
-    cam.frameRate_ = dict.lookupOrDefault<double>("frameRate", "Hz", 0.0);
-    if (cam.frameRate_ < 0.0)
-    {
-        throw dict.error("frameRate must be > 0", "frameRate");
-    }
+    // each entry within its documented range at its line (docs/dictionaries.md)
+    using namespace viewRange;
+    cam.frameRate_ = dict.lookupOrDefault<double>("frameRate", "Hz", 0.0);   // 0: every DEM frame
+    if (dict.found("frameRate")) dict.requireRange("frameRate", cam.frameRate_, 0, fastestCamera, false, "Hz");
     cam.imageFormat_ = dict.lookupChoiceOrDefault("imageFormat", {"png16", "png8", "tiff16"}, "png8");
     cam.truth_ = dict.lookupOrDefault<bool>("truth", false);
 
@@ -95,22 +95,18 @@ CameraProperties CameraProperties::read(const std::filesystem::path& path, const
         v.wall = view.lookupChoice("wall", {"yHigh", "yLow"}) == "yLow"
                ? CameraView::Wall::yLow : CameraView::Wall::yHigh;
         v.wallY = v.wall == CameraView::Wall::yLow ? walls.yLow : walls.yHigh;
-        v.pixelSize = owner(view, dict, "pixelSize")
-                          .lookupOrDefault<double>("pixelSize", "m", paperPixelSize);
-        v.depthOfField = owner(view, dict, "depthOfField")
-                          .lookupOrDefault<double>("depthOfField", "m",
-                                                   paperDepthOfField*walls.flowD43);
-        spec.surfaceMargin = owner(view, dict, "surfaceMargin")
-                          .lookupOrDefault<double>("surfaceMargin", "m",
-                                                   defaultSurfaceMargin*walls.flowD43);
-        if (!(v.pixelSize > 0.0))
-        {
-            throw owner(view, dict, "pixelSize").error("pixelSize must be > 0", "pixelSize");
-        }
-        if (!(v.depthOfField > 0.0))
-        {
-            throw owner(view, dict, "depthOfField").error("depthOfField must be > 0", "depthOfField");
-        }
+        const Dictionary& pixelDict = owner(view, dict, "pixelSize");
+        v.pixelSize = pixelDict.requireRange("pixelSize",
+            pixelDict.lookupOrDefault<double>("pixelSize", "m", paperPixelSize), smallestPixel, largestLength,
+            true, "m");
+        const Dictionary& depthDict = owner(view, dict, "depthOfField");
+        v.depthOfField = depthDict.requireRange("depthOfField",
+            depthDict.lookupOrDefault<double>("depthOfField", "m", paperDepthOfField*walls.flowD43), 0,
+            largestLength, false, "m");
+        const Dictionary& marginDict = owner(view, dict, "surfaceMargin");
+        spec.surfaceMargin = marginDict.requireRange("surfaceMargin",
+            marginDict.lookupOrDefault<double>("surfaceMargin", "m", defaultSurfaceMargin*walls.flowD43), 0,
+            largestLength, true, "m");
         const Dictionary& originDict = owner(view, dict, "origin");
         if (originDict.found("origin"))
         {
@@ -119,18 +115,19 @@ CameraProperties CameraProperties::read(const std::filesystem::path& path, const
             {
                 throw originDict.error("origin must be (x0 z0) with a length unit", "origin");
             }
-            v.x0 = o[0];
-            v.z0 = o[1];
+            v.x0 = originDict.requireRange("origin", o[0], -farthest, farthest, true, "m");
+            v.z0 = originDict.requireRange("origin", o[1], -farthest, farthest, true, "m");
             spec.hasOrigin = true;
         }
         const Dictionary& resolutionDict = owner(view, dict, "resolution");
         if (resolutionDict.found("resolution"))
         {
             const auto r = resolutionDict.lookup<std::vector<int>>("resolution");
-            if (r.size() != 2 || r[0] < 1 || r[1] < 1)
+            if (r.size() != 2)
             {
                 throw resolutionDict.error("resolution must be (nx nz), both >= 1", "resolution");
             }
+            for (int pixels : r) resolutionDict.requireRange("resolution", pixels, 1, largestImage, true, "px");
             v.nx = r[0];
             v.nz = r[1];
             spec.hasResolution = true;

@@ -120,7 +120,7 @@ TEST(ViewGeometry, MissingAndBadValuesNameTheFileAndKeyword)
 
     write(dir / "constant/cameraProperties", "frameRate 600 [Hz];\nviews { SV1 { pixelSize -1 [m]; } }\n");
     test::expectErrorMatching([&] { ViewGeometry::resolve(tree, "SV1"); },
-                              "cameraProperties at line 3: pixelSize of view SV1 must be > 0");
+                              "cameraProperties at line 3: .*'pixelSize' = -1 m is outside \\[1e-09, 1\\] m");
     write(dir / "constant/cameraProperties", "views { SV1 { wall left; } }\n");
     test::expectErrorMatching([&] { ViewGeometry::resolve(tree, "SV1"); },
                               "cameraProperties at line 2: wall of view SV1 must be yLow or yHigh, found 'left'");

@@ -26,6 +26,9 @@ namespace
 
 constexpr double defaultColumnWidth = 23.0;   // d43, the paper's spatio-temporal column (§3.3.2)
 constexpr double defaultBinHeight = 0.5;      // d43, as fine as the last PIV window
+constexpr double largestDisplacement = 1000.0;   // px/frame, beyond any PIV window
+constexpr int mostPoints = 10000;               // points of a profile, beyond any image height
+constexpr double longestChute = 100.0;          // m, the lengths' bound when d43 is unknown
 constexpr long minProfilePoints = 4;          // what ZoneClassifier needs
 constexpr double frontFactor = 30.0;          // velocity maximum (x threshold) of the front
 
@@ -75,21 +78,26 @@ TrackBoundary::TrackBoundary(const CaseTree& tree, const TrackBoundaryOptions& o
     d43_ = geometry.d43;
     if (d43_ > 0.0) boundary.setD43(d43_);
 
-    thresholdPx_ = boundary.lookupOrDefault<double>("threshold", "px/frame", pivErrorFloor);
-    if (!(thresholdPx_ > 0.0))
-    {
-        std::ostringstream msg;
-        msg << "boundary: threshold " << thresholdPx_ << " px/frame must be > 0";
-        throw boundary.error(msg.str(), "threshold");
-    }
+    // each entry within its documented range at its line (docs/dictionaries.md); the lengths
+    // between nothing and ten thousand grains (a column that wide is the whole of any chute),
+    // or, with no d43 known, up to a length no laboratory chute reaches
+    thresholdPx_ = boundary.requireRange("threshold",
+        boundary.lookupOrDefault<double>("threshold", "px/frame", pivErrorFloor), 0, largestDisplacement,
+        false, "px/frame");
     persistence_ = boundary.lookupOrDefault<int>("persistence", 2);
+    boundary.requireRange("persistence", persistence_, 1, mostPoints, true);
     minBufferPoints_ = boundary.lookupOrDefault<int>("minBufferPoints", 3);
+    boundary.requireRange("minBufferPoints", minBufferPoints_, 2, mostPoints, true);
     weightBySigma_ = boundary.lookupOrDefault<bool>("weightBySigma", false);
     ZoneClassifier(thresholdPx_, persistence_, minBufferPoints_);   // validates the settings
 
+    const double longest = d43_ > 0.0 ? 1e4*d43_ : longestChute;
     auto lengthInD43 = [&](const std::string& key, double deflt)
     {
-        if (boundary.found(key)) return boundary.lookup<double>(key, "m");
+        if (boundary.found(key))
+        {
+            return boundary.requireRange(key, boundary.lookup<double>(key, "m"), 0, longest, false, "m");
+        }
         if (!(d43_ > 0.0))
         {
             throw boundary.error("boundary: " + key + " defaults to " + std::to_string(int(deflt))
@@ -98,10 +106,17 @@ TrackBoundary::TrackBoundary(const CaseTree& tree, const TrackBoundaryOptions& o
         return deflt*d43_;
     };
     columnWidth_ = lengthInD43("columnWidth", defaultColumnWidth);
-    if (!(columnWidth_ > 0.0)) throw boundary.error("boundary: columnWidth must be > 0", "columnWidth");
     if (options.columnCentre) columnCentre_ = options.columnCentre;
-    else if (boundary.found("columnCentre")) columnCentre_ = boundary.lookup<double>("columnCentre", "m");
-    if (boundary.found("initialBedLevel")) initialBedLevel_ = boundary.lookup<double>("initialBedLevel", "m");
+    else if (boundary.found("columnCentre"))
+    {
+        columnCentre_ = boundary.requireRange("columnCentre", boundary.lookup<double>("columnCentre", "m"),
+                                              -longest, longest, true, "m");
+    }
+    if (boundary.found("initialBedLevel"))
+    {
+        initialBedLevel_ = boundary.requireRange("initialBedLevel",
+            boundary.lookup<double>("initialBedLevel", "m"), -longest, longest, true, "m");
+    }
     if (source_ == "dem") binHeight_ = lengthInD43("binHeight", defaultBinHeight);
 
     // px/frame -> m/s: the view's pixel size and frame rate, as pivFoam and granularProfiles

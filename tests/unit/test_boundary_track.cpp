@@ -319,7 +319,7 @@ TEST(TrackBoundary, thresholdNotPositiveIsAnError)
         }
         catch (const Error& e)
         {
-            EXPECT_NE(std::string(e.what()).find("must be > 0"), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find("px/frame is outside (0, 1000] px/frame"), std::string::npos) << e.what();
             EXPECT_NE(std::string(e.what()).find("postProcessDict"), std::string::npos) << e.what();
         }
     }

@@ -19,6 +19,8 @@ Bernard2014::Bernard2014(const Dictionary& coeffs, double d43)
     {
         throw Error("bulking: bernard2014 needs the flow d43 (dem/chuteGeometry flowD43 or bulking/d43)");
     }
+    // the documented range, at its line: a grain travels less than its own size (eq 8)
+    coeffs.requireRange("entrainmentDistance", entrainmentDistance_, 0, d43, true, "m", true);
     setParameter("entrainmentDistance", entrainmentDistance_);
 }
 

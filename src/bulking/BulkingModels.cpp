@@ -88,12 +88,9 @@ BulkingModels::BulkingModels(const CaseTree& tree, const fs::path& zonesFile)
         }
     }
 
-    const double smoothing = bulking_.lookupOrDefault<double>("smoothingTime", "s", defaultSmoothingTime);
-    if (!(smoothing >= 0.0) || !std::isfinite(smoothing))
-    {
-        throw bulking_.error("bulking: smoothingTime " + formatNumber(smoothing, 6)
-                             + " s must be >= 0 (0: no smoothing)", "smoothingTime");
-    }
+    // 0: no smoothing; ten thousand seconds is longer than any record
+    const double smoothing = bulking_.requireRange("smoothingTime",
+        bulking_.lookupOrDefault<double>("smoothingTime", "s", defaultSmoothingTime), 0, 1e4, true, "s");
     const fs::path zones = zonesFile.empty() ? tree.postProcessingPath("trackBoundary") / "zones.dat" : zonesFile;
     if (!fs::exists(zones))
     {

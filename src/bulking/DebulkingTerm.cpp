@@ -12,6 +12,13 @@ Description
 namespace gf
 {
 
+namespace
+{
+
+constexpr double fastestDebulking = 1e6;   // 1/s
+
+} // namespace
+
 DebulkingTerm::DebulkingTerm(double rate)
 :
     rate_(rate)
@@ -29,15 +36,9 @@ DebulkingTerm DebulkingTerm::read(const Dictionary& bulking, const Dictionary& l
 {
     const Dictionary& d = lawCoeffs.found(keyword()) ? lawCoeffs : bulking;
     if (!d.found(keyword())) return DebulkingTerm();
-    const double rate = d.lookup<double>(keyword(), "1/s");
-    try
-    {
-        return DebulkingTerm(rate);
-    }
-    catch (Error& e)
-    {
-        throw d.error(e.message(), keyword());
-    }
+    // the documented range, at its line: a rate of 1e6 1/s returns the bed within a microsecond
+    return DebulkingTerm(d.requireRange(keyword(), d.lookup<double>(keyword(), "1/s"), 0, fastestDebulking,
+                                        true, "1/s"));
 }
 
 

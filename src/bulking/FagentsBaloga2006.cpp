@@ -9,23 +9,39 @@ Description
 namespace gf
 {
 
+namespace
+{
+
+// beyond any granular flow: a grain settling at 100 m/s, a material or fluid denser than 1e5
+// kg/m^3, an ambient fluid denser than 100 kg/m^3 (air is 1.23), λ above 1e6 m^-1
+constexpr double largestLambda = 1e6;     // m^-1
+constexpr double fastestSettling = 100.0; // m/s
+constexpr double densest = 1e5;           // kg/m^3
+constexpr double densestAmbient = 100.0;  // kg/m^3
+
+} // namespace
+
 FagentsBaloga2006::FagentsBaloga2006(const Dictionary& coeffs, double)
 {
-    lambda_ = coeffs.lookupOrDefault<double>("lambda", "m^-1", paperLambda);
-    settlingVelocity_ = coeffs.lookupOrDefault<double>("vs", "m/s", paperSettlingVelocity);
-    fermi_ = coeffs.lookupOrDefault<double>("fermi", uniformSlopeFermi);
+    // the documented ranges (docs/dictionaries.md, bulking), each at its keyword's line
+    lambda_ = coeffs.requireRange("lambda", coeffs.lookupOrDefault<double>("lambda", "m^-1", paperLambda),
+                                  0, largestLambda, true, "m^-1");
+    settlingVelocity_ = coeffs.requireRange("vs",
+        coeffs.lookupOrDefault<double>("vs", "m/s", paperSettlingVelocity), 0, fastestSettling, true, "m/s");
+    fermi_ = coeffs.requireRange("fermi", coeffs.lookupOrDefault<double>("fermi", uniformSlopeFermi), 0, 1, true);
     const Dictionary densities = coeffs.isDict("densities") ? coeffs.subDict("densities") : coeffs;
-    rho_ = densities.lookupOrDefault<double>("rho", "kg/m^3", paperBulkDensity);
-    rhoS_ = densities.lookupOrDefault<double>("rhoS", "kg/m^3", paperSolidDensity);
-    rhoMax_ = densities.lookupOrDefault<double>("rhoMax", "kg/m^3", paperMaxFlowDensity);
-    rho0_ = densities.lookupOrDefault<double>("rho0", "kg/m^3", paperSourceDensity);
-    rhoAir_ = densities.lookupOrDefault<double>("rhoAir", "kg/m^3", airDensity);
-
-    if (!(fermi_ >= 0.0 && fermi_ <= 1.0))
+    auto density = [&](const std::string& key, double deflt, double lo, double hi)
     {
-        throw coeffs.error("bulking: fagentsBaloga2006 fermi " + std::to_string(fermi_)
-                           + " must be in [0, 1]", "fermi");
-    }
+        return densities.requireRange(key, densities.lookupOrDefault<double>(key, "kg/m^3", deflt), lo, hi,
+                                      false, "kg/m^3");
+    };
+    rho_ = density("rho", paperBulkDensity, 0, densest);
+    rhoS_ = density("rhoS", paperSolidDensity, 0, densest);
+    rhoMax_ = density("rhoMax", paperMaxFlowDensity, 0, densest);
+    rho0_ = density("rho0", paperSourceDensity, 0, densest);
+    rhoAir_ = densities.requireRange("rhoAir", densities.lookupOrDefault<double>("rhoAir", "kg/m^3", airDensity),
+                                     0, densestAmbient, true, "kg/m^3");
+
     if (!(rhoMax_ > rho0_))
     {
         throw densities.error("bulking: fagentsBaloga2006 needs rhoMax > rho0 (eq 11)", "rhoMax");

@@ -134,7 +134,7 @@ TEST(DebulkingTerm, readFromTheBulkingDictionaryWithUnitsLawCoeffsWin)
     EXPECT_NEAR(DebulkingTerm::read(bulking, bulking.subDict("lawCoeffs")).rate(), 3.0, 1e-12);
     EXPECT_TRUE(DebulkingTerm::read(dict(""), dict("")).absent());
     EXPECT_GF_ERROR(DebulkingTerm::read(dict("debulkingRate -1 [1/s];"), dict("")),
-                    HasSubstr("debulkingRate -1 must be >= 0"));
+                    HasSubstr("'debulkingRate' = -1 1/s is outside [0, 1e+06] 1/s"));
     EXPECT_GF_ERROR(DebulkingTerm(std::nan("")), HasSubstr("must be >= 0"));
 }
 

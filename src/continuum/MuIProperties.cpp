@@ -17,6 +17,10 @@ namespace
 
 // deeper than any chute flow the model is for; 1e308 d43 gave NaN heights and an empty table
 constexpr double maxFlowHeight = 10000.0;
+constexpr double largestGrain = 1.0;             // m, as granularProperties' d43
+constexpr int mostGridPoints = 10000000;
+constexpr int mostIterations = 1000000;
+constexpr double degreesPerRadian = 57.29577951308232;
 
 
 using Member = double MuIProperties::*;
@@ -75,23 +79,12 @@ MuINumerics MuINumerics::read(const Dictionary& controlDict, double particleDiam
     n.tolerance = dict.lookupOrDefault<double>("tolerance", 1e-12);
     n.maxIterations = dict.lookupOrDefault<int>("maxIterations", 200);
     dict.checkKeywords({"application", "binHeight", "gridPoints", "tolerance", "maxIterations"});
-    if (!(n.tolerance > 0.0 && n.tolerance < 1.0))
-    {
-        throw dict.error("tolerance must be in (0, 1) (the relative change that ends the iteration)",
-                         "tolerance");
-    }
-    if (n.maxIterations < 1)
-    {
-        throw dict.error("maxIterations must be at least 1", "maxIterations");
-    }
-    if (n.binHeight <= 0.0)
-    {
-        throw dict.error("binHeight must be positive", "binHeight");
-    }
-    if (n.gridPoints < 20)
-    {
-        throw dict.error("gridPoints must be at least 20", "gridPoints");
-    }
+    // the documented ranges (docs/dictionaries.md), each at its keyword's line: a bin of a
+    // hundredth of a grain holds no grain
+    dict.requireRange("binHeight", n.binHeight, 0.01*particleDiameter, maxFlowHeight*particleDiameter, true, "m");
+    dict.requireRange("gridPoints", n.gridPoints, 20, mostGridPoints, true);
+    dict.requireRange("tolerance", n.tolerance, 0, 1, false, "", true);   // the relative change that ends it
+    dict.requireRange("maxIterations", n.maxIterations, 1, mostIterations, true);
     return n;
 }
 
@@ -101,15 +94,12 @@ MuIProperties MuIProperties::read(const Dictionary& source)
     Dictionary dict = source;
     dict.checkKeywords(keywords());
     MuIProperties p;
-    p.particleDiameter = dict.lookup<double>("particleDiameter", "m");
-    if (!(p.particleDiameter > 0.0) || !std::isfinite(p.particleDiameter))
-    {
-        // before any [d43] value is converted with it
-        throw dict.error("particleDiameter must be positive (it is the d43 of [d43] values)",
-                         "particleDiameter");
-    }
+    // before any [d43] value is converted with it
+    p.particleDiameter = dict.requireRange("particleDiameter", dict.lookup<double>("particleDiameter", "m"),
+                                           0, largestGrain, false, "m");
     dict.setD43(p.particleDiameter);
     p.slope = dict.lookup<double>("slope", "rad");
+    dict.requireRange("slope", p.slope*degreesPerRadian, 0, 90, false, "deg", true);
     p.density = dict.lookupOrDefault<double>("density", "kg/m^3", p.density);
     p.gravity = dict.lookupOrDefault<double>("gravity", "m/s^2", p.gravity);
     p.solidFraction = dict.lookupOrDefault<double>("solidFraction", p.solidFraction);
@@ -126,6 +116,33 @@ MuIProperties MuIProperties::read(const Dictionary& source)
         dict.lookupOrDefault<double>("temperatureCoefficient", p.temperatureCoefficient);
     p.restitution = dict.lookupOrDefault<double>("restitution", p.restitution);
     p.pivTemperatureLoss = dict.lookupOrDefault<double>("pivTemperatureLoss", p.pivTemperatureLoss);
+
+    // the documented ranges (docs/dictionaries.md), each at its keyword's line; the lower
+    // bounds are those of problems(), which checks the values set in memory too
+    const double deepest = maxFlowHeight*p.particleDiameter;
+    struct Range { const char* key; double lo, hi; bool closedLow, openHigh; const char* unit; };
+    const Range ranges[] =
+    {
+        {"density", 0, 1e5, false, false, "kg/m^3"},
+        {"gravity", 0, 1000, false, false, "m/s^2"},
+        {"solidFraction", 0, 1, false, true, ""},
+        {"dilatancy", 0, 10, true, false, ""},
+        {"flowHeight", 0, deepest, false, false, "m"},
+        {"muS", 0, 10, true, false, ""},
+        {"mu2", 0, 10, true, false, ""},
+        {"I0", 0, 100, false, false, ""},
+        {"rollingResistance", 0, 10, true, false, ""},
+        {"rollingDilation", 0, 100, true, false, ""},
+        {"wallFriction", 0, 10, true, false, ""},
+        {"channelWidth", 0, deepest, true, false, "m"},
+        {"temperatureCoefficient", 0, 100, true, false, ""},
+        {"restitution", 0, 1, true, true, ""},
+        {"pivTemperatureLoss", 0, 1, true, true, ""},
+    };
+    for (const Range& r : ranges)
+    {
+        dict.requireRange(r.key, p.get(r.key), r.lo, r.hi, r.closedLow, r.unit, r.openHigh);
+    }
 
     if (p.wallFriction > 0.0 && p.channelWidth <= 0.0)
     {

@@ -11,6 +11,7 @@ Description
 #include "continuum/MuIChuteSolver.hpp"
 #include "continuum/MuIProperties.hpp"
 #include "continuum/MuIRheology.hpp"
+#include "TestSupport.hpp"
 
 #include <gtest/gtest.h>
 
@@ -230,7 +231,8 @@ TEST(MuIProperties, ReadWithUnitsAndKeywords)
 
 TEST(MuIProperties, AValueOutOfRangeIsReportedAtItsLine)
 {
-    // the range errors named the file only ("at line 0"); now the line of the first, all listed
+    // the range errors named the file only ("at line 0"); now each at its own line, with its range
+    // (Dictionary::requireRange), the first in the order of docs/dictionaries.md
     const Dictionary dict = Dictionary::parse(
         "slope 25 [deg]; particleDiameter 0.8754 [mm]; flowHeight 12 [d43];\n"
         "muS 0.38; mu2 0.64; I0 0.279;\nrestitution 1.5;\ndilatancy -1;\n", "constant/muIProperties");
@@ -243,7 +245,15 @@ TEST(MuIProperties, AValueOutOfRangeIsReportedAtItsLine)
     {
         const std::string what = e.what();
         EXPECT_NE(what.find("muIProperties at line 4"), std::string::npos) << what;
-        EXPECT_NE(what.find("dilatancy must not be negative"), std::string::npos) << what;
-        EXPECT_NE(what.find("restitution must be in [0, 1)"), std::string::npos) << what;
+        EXPECT_NE(what.find("'dilatancy' = -1 is outside [0, 10]"), std::string::npos) << what;
     }
+    const Dictionary restitution = Dictionary::parse(
+        "slope 25 [deg]; particleDiameter 0.8754 [mm]; flowHeight 12 [d43];\n"
+        "muS 0.38; mu2 0.64; I0 0.279;\nrestitution 1.5;\n", "constant/muIProperties");
+    test::expectErrorMatching([&] { MuIProperties::read(restitution); },
+                              "muIProperties at line 3: .*'restitution' = 1.5 is outside \\[0, 1\\)");
+    const Dictionary slope = Dictionary::parse(
+        "slope 90 [deg]; particleDiameter 0.8754 [mm]; flowHeight 12 [d43]; muS 0.38; mu2 0.64; I0 0.279;",
+        "constant/muIProperties");
+    test::expectErrorMatching([&] { MuIProperties::read(slope); }, "'slope' = 90 deg is outside \\(0, 90\\) deg");
 }

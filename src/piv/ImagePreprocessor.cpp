@@ -17,6 +17,12 @@ namespace gf
 namespace
 {
 
+// the documented ranges' bounds (docs/dictionaries.md, pivDict preprocessing): beyond any
+// image sequence, image or contrast factor
+constexpr int mostImages = 1000000;
+constexpr double largestWindow = 1e5;   // px
+constexpr double largestFactor = 1000.0;
+
 //- `name yes;` / `name { enabled yes; ... }` / absent
 bool enabledStep(const Dictionary& d, const std::string& name, Dictionary& sub)
 {
@@ -58,27 +64,29 @@ ImagePreprocessor ImagePreprocessor::read(const Dictionary& pre, double pixelSiz
     {
         s.background = true;
         s.backgroundFrames = sub.lookupOrDefault<int>("frames", 20);
+        sub.requireRange("frames", s.backgroundFrames, 1, mostImages, true);
     }
     sub = Dictionary();
     if (enabledStep(pre, "intensityCap", sub))
     {
         s.intensityCap = true;
-        s.capStd = sub.lookupOrDefault<double>("n", 2.0);
+        s.capStd = sub.requireRange("n", sub.lookupOrDefault<double>("n", 2.0), 0, largestFactor);
     }
     sub = Dictionary();
     if (enabledStep(pre, "clahe", sub))
     {
         s.clahe = true;
         s.claheTile = static_cast<int>(std::lround(pixels(sub, "tileSize", pixelSize, d43, 64.0)));
-        s.claheClipLimit = sub.lookupOrDefault<double>("clipLimit", 2.0);
-        if (s.claheTile < 8) throw sub.error("CLAHE tileSize must be at least 8 px", "tileSize");
+        s.claheClipLimit = sub.requireRange("clipLimit", sub.lookupOrDefault<double>("clipLimit", 2.0), 0,
+                                            largestFactor);
+        sub.requireRange("tileSize", s.claheTile, 8, largestWindow, true, "px");   // OpenCV's tiles from 8 px
     }
     sub = Dictionary();
     if (enabledStep(pre, "highPass", sub))
     {
         s.highPass = true;
         s.highPassSize = pixels(sub, "size", pixelSize, d43, 15.0);
-        if (!(s.highPassSize > 0.0)) throw sub.error("highPass size must be > 0", "size");
+        sub.requireRange("size", s.highPassSize, 0, largestWindow, false, "px");
     }
     return ImagePreprocessor(s);
 }

@@ -33,6 +33,15 @@ Description
 namespace gf
 {
 
+namespace
+{
+
+// a threshold beyond 100 (normalised residual, px of fluctuation, standard deviations, peak
+// ratio) rejects nothing
+constexpr double largestResidual = 100.0;
+
+} // namespace
+
 std::vector<std::string> PivSettings::keywords()
 {
     return {
@@ -96,7 +105,8 @@ PivSettings PivSettings::read(const Dictionary& dict, double pixelSize, double d
         s.windowSizes.push_back(2 * static_cast<int>(std::lround(0.5 * p)));
     }
 
-    s.overlap = dict.lookupOrDefault<double>("overlap", 0.5);
+    // each number within its documented range at its line (docs/dictionaries.md, pivDict)
+    s.overlap = dict.requireRange("overlap", dict.lookupOrDefault<double>("overlap", 0.5), 0, 1, true, "", true);
     s.correlation = FftCorrelator::modeFromName
     (
         dict.lookupChoiceOrDefault("correlation", FftCorrelator::modeNames(), "circular")
@@ -137,11 +147,21 @@ PivSettings PivSettings::read(const Dictionary& dict, double pixelSize, double d
         s.medianEpsilon = median.found("epsilon")
             ? median.lookup<double>("epsilon", "px") : 0.1;
         s.medianNeighbourhood = median.lookupOrDefault<int>("neighbourhood", 3);
+        if (s.medianTest)   // a test switched off does not use them
+        {
+            median.requireRange("threshold", s.medianThreshold, 0, largestResidual);
+            median.requireRange("epsilon", s.medianEpsilon, 0, largestResidual, true, "px");
+        }
+        median.requireRange("neighbourhood", s.medianNeighbourhood, 3, 5, true);
     }
-    s.stdThreshold = validation.lookupOrDefault<double>("stdThreshold", 7.0);
-    s.peakRatioThreshold = validation.lookupOrDefault<double>("peakRatioThreshold", 0.0);
-    s.maskedFractionLimit =
-        dict.subOrEmptyDict("mask").lookupOrDefault<double>("maskedFraction", 0.5);
+    // <= 0 (stdThreshold), <= 1 (peakRatioThreshold) switch the filter off
+    s.stdThreshold = validation.requireRange("stdThreshold",
+        validation.lookupOrDefault<double>("stdThreshold", 7.0), -largestResidual, largestResidual, true);
+    s.peakRatioThreshold = validation.requireRange("peakRatioThreshold",
+        validation.lookupOrDefault<double>("peakRatioThreshold", 0.0), -largestResidual, largestResidual, true);
+    const Dictionary mask = dict.subOrEmptyDict("mask");
+    s.maskedFractionLimit = mask.requireRange("maskedFraction", mask.lookupOrDefault<double>("maskedFraction", 0.5),
+                                              0, 1, true);
 
     try
     {

@@ -20,18 +20,11 @@ FrameRange frameRange(const Dictionary& frames, const PivCase::Options& options)
     r.start = options.start ? *options.start : frames.lookupOrDefault<long>("start", 0);
     r.end = options.end ? *options.end : frames.lookupOrDefault<long>("end", -1);
     r.stride = options.stride ? *options.stride : frames.lookupOrDefault<long>("stride", 1);
-    if (!options.start && r.start < 0)
-    {
-        throw frames.error("frames start " + std::to_string(r.start) + " must be 0 or more", "start");
-    }
-    if (!options.end && r.end < -1)
-    {
-        throw frames.error("frames end " + std::to_string(r.end) + " must be -1 (the last) or more", "end");
-    }
-    if (!options.stride && r.stride < 1)
-    {
-        throw frames.error("frames stride " + std::to_string(r.stride) + " must be 1 or more", "stride");
-    }
+    // pivDict's within their documented ranges at their lines (the options are checked as options)
+    constexpr double mostImages = 1e9;
+    if (!options.start) frames.requireRange("start", r.start, 0, mostImages, true);
+    if (!options.end) frames.requireRange("end", r.end, -1, mostImages, true);   // -1: the last
+    if (!options.stride) frames.requireRange("stride", r.stride, 1, mostImages, true);
     if (r.end >= 0 && r.start > r.end)
     {
         const std::string what = (options.start ? "option -start " : "frames start ")

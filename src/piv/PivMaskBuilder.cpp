@@ -14,6 +14,13 @@ Description
 namespace gf
 {
 
+namespace
+{
+
+constexpr double largestKernel = 1e5;   // px, larger than any image
+
+} // namespace
+
 PivMaskBuilder::PivMaskBuilder(const Settings& s)
 :
     settings_(s)
@@ -48,7 +55,7 @@ PivMaskBuilder PivMaskBuilder::read
     {
         const Dictionary& dyn = mask.subDict("dynamic");
         s.dynamic = dyn.lookupOrDefault<bool>("enabled", true);
-        s.threshold = dyn.lookup<double>("threshold");
+        s.threshold = dyn.requireRange("threshold", dyn.lookup<double>("threshold"), 0, 1, true);
         if (dyn.found("kernel"))
         {
             const Quantity q = dyn.lookupQuantity("kernel");
@@ -56,7 +63,7 @@ PivMaskBuilder PivMaskBuilder::read
                 ? (q.hasUnit ? q.in("px") : q.value)
                 : q.in("m", d43) / pixelSize;
         }
-        if (!(s.kernel >= 1.0)) throw dyn.error("dynamic mask kernel must be >= 1 px", "kernel");
+        dyn.requireRange("kernel", s.kernel, 1, largestKernel, true, "px");
     }
     return PivMaskBuilder(s);
 }

@@ -95,16 +95,8 @@ std::string str(double v, int digits = 4)
 //  (flag 0 among all) is counted and warned about
 double validSharePerPair(const Dictionary& validation)
 {
-    const double share = validation.lookupOrDefault<double>("minValidFraction", 0.5);
-    if (!(share >= 0.0 && share <= 1.0))
-    {
-        throw validation.error
-        (
-            "keyword 'minValidFraction' is " + formatNumber(share, 6) + ", outside [0, 1]",
-            "minValidFraction"
-        );
-    }
-    return share;
+    return validation.requireRange("minValidFraction", validation.lookupOrDefault<double>("minValidFraction", 0.5),
+                                   0, 1, true);
 }
 
 //- Views: the option, pivDict `views`, else every folder of images/ and every footage entry

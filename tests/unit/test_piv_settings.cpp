@@ -142,9 +142,9 @@ TEST(PivSettingsRead, ValidationValuesAreCheckedWhenPivDictIsRead)
 {
     const std::string sizes = "windowSizes (32 16) [px];\n";
     expectErrorMatching([&] { PivSettings::read(parse(sizes + "validation { normalisedMedian { threshold -1; } }"), 4e-5, 0.0); },
-                        "^file: system/pivDict at line 3: keyword 'threshold': normalised median threshold -1 must be > 0$");
+                        "^file: system/pivDict at line 3: .*'threshold' = -1 is outside \\(0, 100\\]$");
     expectErrorMatching([&] { PivSettings::read(parse(sizes + "validation\n{\n normalisedMedian\n {\n  epsilon -0.1 [px];\n }\n}"), 4e-5, 0.0); },
-                        "^file: system/pivDict at line 7: keyword 'epsilon': normalised median epsilon -0.1 px must be >= 0$");
+                        "^file: system/pivDict at line 7: .*'epsilon' = -0.1 px is outside \\[0, 100\\] px$");
     PivSettings filled;                          // settings filled in code: the keyword is named
     filled.stdThreshold = std::nan("");
     try
@@ -164,9 +164,9 @@ TEST(PivSettingsRead, ValidationValuesAreCheckedWhenPivDictIsRead)
 TEST(PivSettingsRead, EachErrorNamesItsOwnKeywordAndLine)
 {
     expectErrorMatching([] { PivSettings::read(parse("windowSizes (64 32) [px];\noverlap 1e308;"), 4e-5, 0.0); },
-                        "^file: system/pivDict at line 3: keyword 'overlap': overlap 1e\\+308 is outside \\[0, 1\\)$");
+                        "^file: system/pivDict at line 3: .*'overlap' = 1e\\+308 is outside \\[0, 1\\)$");
     expectErrorMatching([] { PivSettings::read(parse("windowSizes (64 32) [px];\n\noverlap -0.25;"), 4e-5, 0.0); },
-                        "^file: system/pivDict at line 4: keyword 'overlap': overlap -0.25 is outside");
+                        "^file: system/pivDict at line 4: .*'overlap' = -0.25 is outside");
     expectErrorMatching([] { PivSettings::read(parse("windowSizes (64 32) [px];\nvalidation\n{\n"
                                                      "normalisedMedian { neighbourhood 4; }\n}"), 4e-5, 0.0); },
                         "^file: system/pivDict at line 5: keyword 'neighbourhood': median neighbourhood 4 is not"

@@ -166,7 +166,7 @@ gf_piv_expect_error(fooBar "echo 'fooBar 3;' >> system/pivDict"
 gf_piv_expect_error(oddWindow "sed -i 's/(64 32 16)/(64 33 16)/' system/pivDict"
   "pivDict at line [0-9]+: keyword .windowSizes.: the window of pass 2, 33 px, is not an even number of pixels")
 gf_piv_expect_error(overlapLine "sed -i 's/^overlap 0.5;/overlap 1e308;/' system/pivDict && echo 'subPixel centroid;' >> system/pivDict"
-  "pivDict at line 10: keyword .overlap.: overlap 1e[+]308 is outside [[]0, 1[)]$")
+  "pivDict at line 10: .*.overlap. = 1e[+]308 is outside [[]0, 1[)]$")
 gf_piv_expect_error(windowUnits "sed -i 's/(64 32 16) \\[px\\]/(4 2 1) [d43]/' system/pivDict"
   "need d43")
 

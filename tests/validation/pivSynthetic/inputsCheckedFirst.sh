@@ -68,7 +68,7 @@ doneSummary)
     ! printf '%s\n' "$out" | grep -q "0 x 0 vectors\|% valid" || fail "the rerun reports 0 x 0 vectors or a % valid of no pair: $out" ;;
 threshold)
     echo 'validation { normalisedMedian { threshold -1; } }' >> "$case/system/pivDict"
-    regex="system/pivDict at line [0-9]+: keyword 'threshold': normalised median threshold -1 must be > 0"
+    regex="system/pivDict at line [0-9]+: .*'threshold' = -1 is outside \\(0, 100\\]"
     expectError "$regex"
     expectError "$regex" -overwrite ;;
 missingImage)

@@ -68,6 +68,19 @@ using namespace gf;
 namespace
 {
 
+// The bounds of the documented ranges of findMissingEffectDict (docs/dictionaries.md): beyond
+// any study on this machine (a million runs or samples, ten thousand bins or steps), a finite
+// number of any size for the entries in the units of a model's parameter
+constexpr int mostRuns = 1000000;
+constexpr int mostSamples = 1000000;
+constexpr int mostSteps = 10000;
+constexpr int mostBins = 10000;
+constexpr int mostDoublings = 60;            // a probe doubled 60 times is 1e18 times itself
+constexpr double largestMultiple = 1e6;
+constexpr double largestValue = 1e300;
+constexpr double largestSeed = 1e9;          // within an int
+constexpr double largestRandomSeed = 9.2e18; // below 2^63, as controlDict randomSeed
+
 //- A word or a list of words: `profiles "a.dat";` or `profiles ("a.dat" "b.dat");`
 std::vector<std::string> wordOrList(const Dictionary& dict, const std::string& key)
 {
@@ -259,21 +272,6 @@ std::string capitalised(std::string s)
 } // namespace
 
 
-//- A number of the dictionary inside its range (closed: ends allowed, else open), else an
-//  error at its line naming the range
-void checkRange(const Dictionary& dict, const std::string& key, double value, double low, double high,
-                bool closed)
-{
-    const bool inside = closed ? (value >= low && value <= high) : (value > low && value < high);
-    if (!inside || !std::isfinite(value))
-    {
-        throw dict.error(key + " " + formatNumber(value, 6) + " is outside " + (closed ? "[" : "(")
-                         + formatNumber(low, 6) + ", " + (std::isinf(high) ? "inf" : formatNumber(high, 6))
-                         + (closed ? "]" : ")"), key);
-    }
-}
-
-
 //- The keywords of system/findMissingEffectDict (docs/dictionaries.md): an unknown one is an
 //  error before any run (probeSteps, measured/resolution and experiments/*/set hold names of
 //  candidates, observables and model entries, not looked into)
@@ -414,6 +412,7 @@ int main(int argc, char** argv)
                                       " noise (the DEM chain)", "seeds");
             }
             const auto seeds = modelDict.lookup<std::vector<double>>("seeds");
+            for (double seed : seeds) modelDict.requireRange("seeds", seed, 1, largestRandomSeed, true);
             const std::string entry =
                 modelDict.lookupOrDefault<std::string>("seedEntry", "system/controlDict/randomSeed");
             try
@@ -429,25 +428,26 @@ int main(int argc, char** argv)
         }
         Model& model = seeded ? static_cast<Model&>(*seeded) : single;
 
+        // each number within its documented range at its line (docs/dictionaries.md)
         NoiseSettings noiseSettings;
         noiseSettings.halfWindow = measuredDict.lookupOrDefault<int>("halfWindow", noiseSettings.halfWindow);
-        noiseSettings.profileFloor =
-            measuredDict.lookupOrDefault<double>("profileFloor", noiseSettings.profileFloor);
+        measuredDict.requireRange("halfWindow", noiseSettings.halfWindow, 0, mostBins, true);
+        noiseSettings.profileFloor = measuredDict.requireRange("profileFloor",
+            measuredDict.lookupOrDefault<double>("profileFloor", noiseSettings.profileFloor), 0, 1, true);
         // a model with its own sampling noise (the DEM chain): its variance, as a
         // multiple of the measured mean's, is added to the noise of the gap
-        noiseSettings.modelNoise = dict.lookupOrDefault<double>("modelNoise", 0.0);
-        if (noiseSettings.modelNoise < 0.0)
-        {
-            throw dict.error("modelNoise must be >= 0", "modelNoise");
-        }
+        noiseSettings.modelNoise = dict.requireRange("modelNoise", dict.lookupOrDefault<double>("modelNoise", 0.0),
+                                                     0, largestMultiple, true);
         if (seeded) noiseSettings.modelNoise /= double(seeded->seeds());
-        noiseSettings.resolutionWeight =
-            measuredDict.lookupOrDefault<double>("resolutionWeight", noiseSettings.resolutionWeight);
+        noiseSettings.resolutionWeight = measuredDict.requireRange("resolutionWeight",
+            measuredDict.lookupOrDefault<double>("resolutionWeight", noiseSettings.resolutionWeight), 0,
+            largestMultiple, true);
         const Dictionary resolution = measuredDict.subOrEmptyDict("resolution");
-        noiseSettings.scalarResolution["flowHeight"] =
-            resolution.lookupOrDefault<double>("flowHeight", noiseSettings.scalarResolution["flowHeight"]);
-        noiseSettings.scalarResolution["surfaceVelocity"] = resolution.lookupOrDefault<double>(
-            "surfaceVelocity", noiseSettings.scalarResolution["surfaceVelocity"]);
+        for (const char* scalar : {"flowHeight", "surfaceVelocity"})
+        {
+            noiseSettings.scalarResolution[scalar] = resolution.requireRange(scalar,
+                resolution.lookupOrDefault<double>(scalar, noiseSettings.scalarResolution[scalar]), 0, 1, false);
+        }
 
         // the measured case, and the designed further experiments: each with its own bins and noise
         const std::vector<Experiment> experiments = readExperiments(dict, measuredCase, modelCase, model, inProcess);
@@ -462,7 +462,10 @@ int main(int argc, char** argv)
             names.push_back(x.name);
             experimentViews.push_back(measuredViews(measuredDict, CaseTree(x.measured)));
         }
-        const double surfaceMargin = dict.lookupOrDefault<double>("surfaceMargin", 1.5);
+        const double surfaceMargin = dict.requireRange("surfaceMargin",
+            dict.lookupOrDefault<double>("surfaceMargin", 1.5), 0, mostBins, true);
+        const int blockLength = measuredDict.lookupOrDefault<int>("blockLength", 2);
+        measuredDict.requireRange("blockLength", blockLength, 1, mostBins, true);
         std::vector<ObservableLayout> parts;
         std::vector<std::unique_ptr<NoiseModel>> noises;
         std::vector<ChuteObservables> means;
@@ -478,7 +481,7 @@ int main(int argc, char** argv)
             else
             {
                 noises.push_back(std::make_unique<BlockBootstrapNoiseModel>(parts.back(), v,
-                    measuredDict.lookupOrDefault<int>("blockLength", 2), 200, 1, noiseSettings));
+                    blockLength, 200, 1, noiseSettings));
             }
             means.push_back(mean);
         }
@@ -494,9 +497,19 @@ int main(int argc, char** argv)
             if (!e.isDict()) continue;
             RetuneParameter p;
             p.key = e.dict->lookup<std::string>("key");
-            p.step = e.dict->lookup<double>("step");
-            p.minimum = e.dict->lookupOrDefault<double>("min", -HUGE_VAL);
-            p.maximum = e.dict->lookupOrDefault<double>("max", HUGE_VAL);
+            p.step = e.dict->requireRange("step", e.dict->lookup<double>("step"), 0, largestValue);
+            // unbounded when not given; given, a finite bound
+            p.minimum = -HUGE_VAL;
+            p.maximum = HUGE_VAL;
+            if (e.dict->found("min"))
+            {
+                p.minimum = e.dict->requireRange("min", e.dict->lookup<double>("min"), -largestValue, largestValue,
+                                                 true);
+            }
+            if (e.dict->found("max"))
+            {
+                p.maximum = e.dict->requireRange("max", e.dict->lookup<double>("max"), p.minimum, largestValue);
+            }
             try
             {
                 model.baseline(p.key);
@@ -520,7 +533,7 @@ int main(int argc, char** argv)
         // judged by the shape of its signature, not by the χ² its one run happened to reach
         settings.attribution.runnerMustFit = noiseSettings.modelNoise == 0.0;
         settings.nullSamples = dict.lookupOrDefault<int>("nullSamples", 300);
-        settings.seed = unsigned(dict.lookupOrDefault<int>("seed", 1));
+        settings.seed = unsigned(dict.requireRange("seed", dict.lookupOrDefault<int>("seed", 1), 0, largestSeed, true));
         settings.bracketSteps = dict.lookupOrDefault<int>("bracketSteps", settings.bracketSteps);
         settings.calibrationEvaluations =
             dict.lookupOrDefault<int>("calibrationEvaluations", settings.calibrationEvaluations);
@@ -529,27 +542,23 @@ int main(int argc, char** argv)
         settings.refitIterations = dict.lookupOrDefault<int>("refitIterations", settings.refitIterations);
         settings.candidateRetuneIterations =
             dict.lookupOrDefault<int>("candidateRetuneIterations", settings.candidateRetuneIterations);
-        checkRange(dict, "significance", settings.attribution.significance, 0.0, 1.0, false);
-        checkRange(dict, "shareThreshold", settings.attribution.shareThreshold, 0.0, 1.0, true);
-        checkRange(dict, "beatMargin", settings.attribution.beatMargin, 0.0, HUGE_VAL, true);
-        checkRange(dict, "ambiguityCosine", settings.attribution.ambiguityCosine, 0.0, 1.0, true);
-        checkRange(dict, "detectionMargin", settings.attribution.detectionMargin, 0.0, HUGE_VAL, true);
-        checkRange(dict, "decisiveLead", settings.attribution.decisiveLead, 0.0, 1e3, true);
-        for (const auto& [key, value, least] : {std::tuple<const char*, int, int>
-                 {"nullSamples", settings.nullSamples, 10},
-                 {"runBudget", settings.runBudget, 1},
-                 {"bracketSteps", settings.bracketSteps, 0},
-                 {"calibrationEvaluations", settings.calibrationEvaluations, 0},
-                 {"refineEvaluations", settings.refineEvaluations, 0},
-                 {"maxEffects", settings.maxEffects, 1},
-                 {"refitIterations", settings.refitIterations, 0},
-                 {"candidateRetuneIterations", settings.candidateRetuneIterations, 0}})
+        dict.requireRange("significance", settings.attribution.significance, 0, 1, false, "", true);
+        dict.requireRange("shareThreshold", settings.attribution.shareThreshold, 0, 1, true);
+        dict.requireRange("beatMargin", settings.attribution.beatMargin, 0, largestMultiple, true);
+        dict.requireRange("ambiguityCosine", settings.attribution.ambiguityCosine, 0, 1, true);
+        dict.requireRange("detectionMargin", settings.attribution.detectionMargin, 0, largestMultiple, true);
+        dict.requireRange("decisiveLead", settings.attribution.decisiveLead, 0, 1e3, true);
+        for (const auto& [key, value, least, most] : {std::tuple<const char*, int, int, int>
+                 {"nullSamples", settings.nullSamples, 10, mostSamples},
+                 {"runBudget", settings.runBudget, 1, mostRuns},
+                 {"bracketSteps", settings.bracketSteps, 0, mostDoublings},
+                 {"calibrationEvaluations", settings.calibrationEvaluations, 0, mostSteps},
+                 {"refineEvaluations", settings.refineEvaluations, 0, mostSteps},
+                 {"maxEffects", settings.maxEffects, 1, mostSteps},
+                 {"refitIterations", settings.refitIterations, 0, mostSteps},
+                 {"candidateRetuneIterations", settings.candidateRetuneIterations, 0, mostSteps}})
         {
-            if (value < least)
-            {
-                throw dict.error(std::string(key) + " must be at least " + std::to_string(least)
-                                 + " (got " + std::to_string(value) + ")", key);
-            }
+            dict.requireRange(key, value, least, most, true);
         }
         if (dict.found("secantProbes"))
         {
@@ -571,7 +580,8 @@ int main(int argc, char** argv)
         const Dictionary probeSteps = dict.subOrEmptyDict("probeSteps");
         for (const Entry& e : probeSteps.entries())
         {
-            settings.probeSteps[e.keyword] = probeSteps.lookup<double>(e.keyword);
+            settings.probeSteps[e.keyword] = probeSteps.requireRange(e.keyword, probeSteps.lookup<double>(e.keyword),
+                                                                     -largestValue, largestValue, true);
         }
 
         settings.experiments.push_back({});

@@ -39,9 +39,9 @@ Usage
 #include <vector>
 
 //- The arithmetic of pivFoam's 8 x 8 direct circular correlation
-//  (FftCorrelator.cpp, directCircular8) without its preparation: the rows of
-//  B (read from the cache) rotated in registers per column offset, 512
-//  multiply-adds
+//  (src/piv/FftAvx2Kernels.cpp, lags8 of directCircular8) without its
+//  preparation: the rows of B (read from the cache) rotated in registers per
+//  column offset, 512 multiply-adds
 __attribute__((target("avx2,fma")))
 void direct8(const float* ca, const float (*cb)[8], float* plane)
 {

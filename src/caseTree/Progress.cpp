@@ -35,8 +35,7 @@ std::string Progress::formatDuration(double seconds)
 std::string Progress::line() const
 {
     const long done = done_.load();
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double elapsed = secondsSince(start_);
     const double rate = elapsed > 0 ? done/elapsed : 0.0;
     char text[256];
     if (total_ > 0)

@@ -9,6 +9,7 @@ Usage
     gf::Progress progress("pivFoam SV1", nPairs, app.progressSink());
     for (...) { ...; progress.advance(); }   // thread-safe
     progress.finish();
+    const double seconds = gf::secondsSince(start);   // start: a steady_clock time point
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -20,6 +21,12 @@ Usage
 
 namespace gf
 {
+
+//- Seconds of the steady clock since `start`
+inline double secondsSince(std::chrono::steady_clock::time_point start)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 class Progress
 {

@@ -19,6 +19,7 @@ Description
     beside it (caseTree temporaryPathFor) and renamed onto images/<view>/ only
     when every image of every view has been written; on any error the
     temporary folders are removed and an older images/<view>/ is left untouched.
+    The steps are gf::sideViewRun::SequenceRun's (SideViewRun.hpp).
 
 Usage
     gf::SideViewSequence sequence(gf::CaseTree(caseDir));

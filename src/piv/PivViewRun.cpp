@@ -30,11 +30,6 @@ namespace
 
 using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t0)
-{
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
 PivImage toPivImage(const cv::Mat& m)
 {
     PivImage img(m.cols, m.rows);
@@ -381,7 +376,7 @@ void ViewRun::correlatePairs(const Progress::Sink& progressSink)
         {
             const auto planStart = Clock::now();
             piv.planTransforms();
-            vs_.planSeconds = since(planStart);
+            vs_.planSeconds = secondsSince(planStart);
         }
         const auto pivStart = Clock::now();
         const std::clock_t cpuStart = std::clock();
@@ -394,7 +389,7 @@ void ViewRun::correlatePairs(const Progress::Sink& progressSink)
         {
             throw Error(e.message()).at(seq_.label(static_cast<std::size_t>(ia)));
         }
-        vs_.pivSeconds += since(pivStart);
+        vs_.pivSeconds += secondsSince(pivStart);
         vs_.pivCpuSeconds += static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
         writeField(f, a, dt, name, target);
         ++vs_.computed;
@@ -405,7 +400,7 @@ void ViewRun::correlatePairs(const Progress::Sink& progressSink)
     {
         std::tie(vs_.nx, vs_.nz) = fieldGrid(outDir_ / vtiName(seq_.index(static_cast<std::size_t>(pairs_.front().first))));
     }
-    vs_.seconds = since(viewStart_);
+    vs_.seconds = secondsSince(viewStart_);
     vs_.validFraction = vs_.computed ? validSum_ / vs_.computed : 0.0;
 }
 
@@ -513,9 +508,9 @@ void ViewRun::writeCollection()
     };
     if (options_.ranks > 1)
     {
-        const double patience = 2.0 * since(viewStart_) + 60.0;
+        const double patience = 2.0 * secondsSince(viewStart_) + 60.0;
         const auto waitStart = Clock::now();
-        while (missing() > 0 && since(waitStart) < patience)
+        while (missing() > 0 && secondsSince(waitStart) < patience)
         {
             std::this_thread::sleep_for(std::chrono::milliseconds(200));
         }

@@ -35,8 +35,7 @@ std::string Progress::formatDuration(double seconds)
 std::string Progress::line() const
 {
     const long done = done_.load();
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double elapsed = secondsSince(start_);
     // the rate of this run: what a resumed run found done took the killed run's time
     const double rate = elapsed > 0 ? (done - resumed_)/elapsed : 0.0;
     char text[256];

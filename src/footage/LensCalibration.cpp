@@ -138,10 +138,15 @@ LensCalibration LensCalibration::fromDict(const Dictionary& d)
     if (size.size() != 2) throw d.error("imageSize needs (width height)", "imageSize");
     if (k.size() != 4) throw d.error("cameraMatrix needs (fx fy cx cy)", "cameraMatrix");
     if (dist.size() != 5) throw d.error("distortion needs (k1 k2 p1 p2 k3)", "distortion");
+    // documented ranges (docs/dictionaries.md): image sides [1, 1e6] px, focal lengths
+    // (0, 1e7] px, the principal point on the image, distortion coefficients [-1e3, 1e3]
+    for (int side : size) d.requireRange("imageSize", side, 1, 1e6, true, "px");
     lens.imageSize = cv::Size(size[0], size[1]);
-    for (int i = 0; i < 4; ++i) lens.camera[i] = k[i];
-    for (int i = 0; i < 5; ++i) lens.distortion[i] = dist[i];
-    lens.rms = d.lookupOrDefault<double>("rms", 0.0);
+    for (int i = 0; i < 2; ++i) lens.camera[i] = d.requireRange("cameraMatrix", k[i], 0, 1e7, false, "px");
+    lens.camera[2] = d.requireRange("cameraMatrix", k[2], 0, size[0], true, "px");
+    lens.camera[3] = d.requireRange("cameraMatrix", k[3], 0, size[1], true, "px");
+    for (int i = 0; i < 5; ++i) lens.distortion[i] = d.requireRange("distortion", dist[i], -1e3, 1e3, true);
+    lens.rms = d.requireRange("rms", d.lookupOrDefault<double>("rms", 0.0), 0, 1e3, true, "px");
     return lens;
 }
 

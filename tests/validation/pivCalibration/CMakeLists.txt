@@ -15,4 +15,4 @@ endif()
 add_test(NAME pivCalibration.studyUsage
   COMMAND bash ${CMAKE_SOURCE_DIR}/cases/pivCalibration/pivStudy nonsense . .)
 set_tests_properties(pivCalibration.studyUsage PROPERTIES LABELS "validation;quick"
-  TIMEOUT 60 PASS_REGULAR_EXPRESSION "unknown study 'nonsense' \\(configurations sweep\\)")
+  TIMEOUT 60 PASS_REGULAR_EXPRESSION "unknown study 'nonsense' \\(configurations sweep setup table\\)")

@@ -104,7 +104,7 @@ echo \"$out\" | grep -q 'pivFoam: warning: view SV1: 2 of 2 pairs have fewer tha
 echo 'validation { minValidFraction 0; }' >> '${blankDir}/system/pivDict' && \
 out=$('$<TARGET_FILE:pivFoam>' -case '${blankDir}' -overwrite 2>&1) && ! echo \"$out\" | grep -q 'valid vectors' && \
 sed -i 's/minValidFraction 0;/minValidFraction 1.5;/' '${blankDir}/system/pivDict' && \
-'${PROJECT_SOURCE_DIR}/tests/cli/expectError.sh' 'pivDict at line [0-9]+: keyword .minValidFraction. is 1.5, outside .0, 1.$' '$<TARGET_FILE:pivFoam>' -case '${blankDir}'")
+'${PROJECT_SOURCE_DIR}/tests/cli/expectError.sh' 'pivDict at line [0-9]+: .minValidFraction. = 1.5 is outside .0, 1.$' '$<TARGET_FILE:pivFoam>' -case '${blankDir}'")
 set_tests_properties(pivSynthetic.blankImages PROPERTIES LABELS "${labels}" TIMEOUT 60)
 
 # warnings of paper section 2.4: first window below 4 d43, and below 4x the largest displacement

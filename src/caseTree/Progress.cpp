@@ -37,7 +37,7 @@ std::string Progress::line() const
     const long done = done_.load();
     const double elapsed = secondsSince(start_);
     // the rate of this run: what a resumed run found done took the killed run's time
-    const double rate = elapsed > 0 ? (done - resumed_)/elapsed : 0.0;
+    const double rate = elapsed > 0 ? (done - resumed_.load())/elapsed : 0.0;
     char text[256];
     if (total_ > 0)
     {

@@ -53,7 +53,7 @@ private:
     Sink sink_;
     double interval_;
     std::atomic<long> done_{0};
-    long resumed_ = 0;
+    std::atomic<long> resumed_{0};
     std::chrono::steady_clock::time_point start_, lastReport_;
     std::mutex mutex_;
 };

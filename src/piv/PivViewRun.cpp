@@ -77,14 +77,6 @@ double probeDisplacement
     return largest;
 }
 
-std::string str(double v, int digits = 4)
-{
-    std::ostringstream s;
-    s.precision(digits);
-    s << v;
-    return s.str();
-}
-
 
 //- validation/minValidFraction: a pair with a smaller share of valid vectors
 //  (flag 0 among all) is counted and warned about
@@ -228,7 +220,7 @@ void ViewRun::readSettings()
         warn_
         (
             "view " + view_ + ": first window " + std::to_string(settings_.windowSizes[0])
-          + " px = " + str(settings_.windowSizes[0] * g_.pixelSize / g_.d43, 3)
+          + " px = " + formatNumber(settings_.windowSizes[0] * g_.pixelSize / g_.d43, 3)
           + " d43 is below the 4 d43 the paper requires (section 2.4)"
         );
     }
@@ -310,7 +302,7 @@ void ViewRun::adaptFirstWindow()
         {
             throw in_.pivDict.error
             (
-                "quarterRule adapt, view " + view_ + ": the largest displacement, " + str(largest, 3)
+                "quarterRule adapt, view " + view_ + ": the largest displacement, " + formatNumber(largest, 3)
               + " px per frame, needs a first window of " + std::to_string(needed) + " px (4x), "
                 "larger than the " + std::to_string(width) + " x " + std::to_string(height)
               + " px images: use a higher frame rate or a coarser pixel size", "quarterRule"
@@ -343,7 +335,7 @@ void ViewRun::correlatePairs(const Progress::Sink& progressSink)
         if (!options_.overwrite && fs::exists(target))
         {
             ++vs_.skipped;
-            progress.advance();
+            progress.resumedFrom(1);   // an earlier run's pair: done, not in this run's rate
             continue;
         }
         auto load = [&](long i, cv::Mat& raw, PivImage& image)
@@ -447,7 +439,7 @@ void ViewRun::writeField
             warn_
             (
                 "view " + view_ + ": first window " + std::to_string(settings_.windowSizes[0])
-              + " px is below 4x the largest displacement (" + str(maxDisplacement, 3)
+              + " px is below 4x the largest displacement (" + formatNumber(maxDisplacement, 3)
               + " px in pair " + name + "); use a larger first window"
             );
         }

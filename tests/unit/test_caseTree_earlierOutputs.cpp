@@ -15,6 +15,9 @@ Usage
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <string>
@@ -182,9 +185,21 @@ TEST(EarlierOutputs, RestoreArmedPutsBackWhatThisProcessSetAsideOrClaimed)
     newRunWrites(b);
     successful.discard();
     const auto afterB = filesWithText(b);
-    gf::EarlierOutputs killed(c, "demChuteFoam", outputs);
-    killed.setAside();
-    newRunWrites(c);
+    // c's held state from another process that dies without its exit handlers (as a kill),
+    // so that only claim() can arm c here
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0)
+    {
+        gf::EarlierOutputs killed(c, "demChuteFoam", outputs);
+        killed.setAside();
+        newRunWrites(c);
+        ::_exit(0);
+    }
+    int status = 1;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    ASSERT_NE(filesWithText(c), beforeC);   // held: the new run's files in place
     gf::EarlierOutputs resumed(c, "demChuteFoam", outputs);
     resumed.claim();
 

@@ -64,7 +64,8 @@ Progress::Sink Log::progressSink() const
 
 StageLock::StageLock
 (
-    const CaseTree& tree, const std::string& stage, const std::vector<std::string>& parts, const Log& log
+    const CaseTree& tree, const std::string& stage, const std::vector<std::string>& parts,
+    const std::function<void(const std::string&)>& warn
 )
 {
     for (const std::string& part : parts)
@@ -73,8 +74,8 @@ StageLock::StageLock
         locks_.push_back(std::make_unique<RunLock>(f));
         if (!locks_.back()->takenOver().empty())
         {
-            log.warning("took over " + tree.display(f) + " from " + locks_.back()->takenOver()
-                        + ", which no longer runs (a killed run)");
+            warn("took over " + tree.display(f) + " from " + locks_.back()->takenOver()
+                 + ", which no longer runs (a killed run)");
         }
     }
 }

@@ -62,8 +62,12 @@ class RunLock;
 class StageLock
 {
 public:
+    //- The takeover warning to `warn` (a stage that reports through its own messages)
     StageLock(const CaseTree& tree, const std::string& stage, const std::vector<std::string>& parts,
-              const Log& log);
+              const std::function<void(const std::string&)>& warn);
+    StageLock(const CaseTree& tree, const std::string& stage, const std::vector<std::string>& parts,
+              const Log& log)
+    : StageLock(tree, stage, parts, [&log](const std::string& w) { log.warning(w); }) {}
     StageLock(const CaseTree& tree, const std::string& stage, const Log& log)
     : StageLock(tree, stage, {""}, log) {}
     ~StageLock();

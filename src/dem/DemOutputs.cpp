@@ -62,12 +62,8 @@ DemOutputs::Resume DemOutputs::start(bool parallel)
     {
         // one run per case at a time: a second one stops here, naming the holder, before it
         // has looked at (or moved) anything of the first one's
-        lock_.emplace((root_ / lockName).lexically_normal());
-        if (!lock_->takenOver().empty())
-        {
-            report("took over " + std::string(lockName) + " from " + lock_->takenOver()
-                   + ", which no longer runs (a killed run)");
-        }
+        lock_.emplace(CaseTree(root_), "demChuteFoam", std::vector<std::string>{""},
+                      [this](const std::string& w) { report(w); });
     }
     LammpsSession::worldBarrier(parallel);
     if (rankZero_)

@@ -32,6 +32,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 #pragma once
 
+#include "caseTree/Application.hpp"
 #include "caseTree/CaseTree.hpp"
 #include "caseTree/EarlierOutputs.hpp"
 
@@ -65,14 +66,12 @@ public:
 
     //- The outputs of demChuteFoam a fresh run replaces, relative to the case
     static std::vector<fs::path> outputs();
-    //- The lock file of the case (gf::RunLock): one run at a time
-    static constexpr const char* lockName = ".demChuteFoam.lock";
 
 private:
     void report(const std::string& s) const { if (info_) info_(s); }
     void restoreAndSay(const std::string& why);
 
-    std::optional<RunLock> lock_;      //!< rank 0, from start() to the guard's end
+    std::optional<StageLock> lock_;      //!< rank 0, from start() to the guard's end
     EarlierOutputs earlier_;
     std::function<void(const std::string&)> info_;
     fs::path root_;

@@ -34,7 +34,7 @@ fs::path finishedCase()
     writeFile(dir / "dem/log.lammps", "earlier log");
     writeFile(dir / "postProcessing/demChuteFoam/flowStats.dat", "earlier stats");
     writeFile(dir / "system/controlDict", "endTime 1 [s];");
-    writeFile(dir / gf::DemOutputs::lockName, "");   // the run that made them held it
+    writeFile(gf::StageLock::file(gf::CaseTree(dir), "demChuteFoam"), "");   // the run that made them held it
     return dir;
 }
 
@@ -212,10 +212,10 @@ TEST(DemOutputs, OneRunPerCaseASecondStopsBeforeTouchingTheFirstOnesOutputs)
     EXPECT_FALSE(fs::exists(dir / ".demChuteFoam.previous"));
 
     // the lock of a killed run (its file still names it, no process holds it) is taken over
-    writeFile(dir / gf::DemOutputs::lockName, "pid 999999999\nhost " + gf::shortHostName() + "\n");
+    writeFile(gf::StageLock::file(gf::CaseTree(dir), "demChuteFoam"), "pid 999999999\nhost " + gf::shortHostName() + "\n");
     Messages m2;
     gf::DemOutputs after(dir, m2.sink());
     after.start(false);
-    EXPECT_TRUE(m2.said("took over .demChuteFoam.lock from pid 999999999")) << (m2.lines.empty() ? "" : m2.lines[0]);
+    EXPECT_TRUE(m2.said("took over ")); EXPECT_TRUE(m2.said("/.demChuteFoam.lock from pid 999999999 on host " + gf::shortHostName() + ", which no longer runs")) << (m2.lines.empty() ? "" : m2.lines[0]);
     EXPECT_EQ(after.finish(0), 0);
 }

@@ -186,8 +186,8 @@ std::size_t EarlierOutputs::restore()
     std::error_code ec;
     fs::rename(folder(), path(".restoring"), ec);
     check(ec, "rename the folder of the earlier outputs", folder());
-    clearPlaces();
-    return moveBack(path(".moving"));
+    // from here on the same steps as the recovery of a run killed while restoring
+    return finishInterrupted();
 }
 
 void EarlierOutputs::arm(bool on) const

@@ -7,7 +7,8 @@
 #   - pivFoam (29 pairs of a synthetic 128 x 96 sequence): every .vti present after a kill equals
 #     the reference's; the rerun resumes; piv.pvd and every .vti equal the reference.
 #   - renderSideViews (125 frames, 2 views): "complete or absent" (docs/renderSideViews.md):
-#     after a kill images/<view>/ is absent; the rerun removes the temporary folder.
+#     after a kill images/<view>/ is absent or the reference's, file for file; the rerun removes
+#     the temporary folder.
 #   - granularProfiles (dem, 500 frames): every table present after a kill equals the reference's.
 #   - demChuteFoam (when BIN_DIR has it): the tiny chute of chuteFixedResume (~270 grains, restarts
 #     every 0.05 s) uninterrupted, then killed once by a relative -case (after a restart written
@@ -104,8 +105,18 @@ if [[ " $parts " == *" render "* ]]; then
     gfDictionary "$ref/constant/cameraProperties" -entry frameRate -set "50 [Hz]" > /dev/null
     cp -a "$ref" "$dir"
     renderSideViews -case "$ref" > "$ref.log" 2>&1 || fail "render: the reference run failed: $(tail -1 "$ref.log")"
-    # complete or absent: after a kill no images/<view>/ exists (only a temporary folder)
-    renderCheck() { for v in SV1 SV2; do [ -e "$dir/images/$v" ] && echo "images/$v exists after a kill"; done; }
+    # complete or absent: after a kill images/<view>/ is either absent (only a temporary folder)
+    # or the reference's, file for file (a kill after the view was committed, before the exit:
+    # on a slow machine the last delays reach that point)
+    renderCheck() {
+        local v bad
+        for v in SV1 SV2; do
+            [ -e "$dir/images/$v" ] || continue
+            bad=$(differing "$ref" "$dir" "images/$v" all)
+            if [ -n "$bad" ]; then echo "images/$v exists after a kill and is not complete: $(echo "$bad" | head -2 | tr '\n' ' ')"
+            else echo "  NOTE renderSideViews: images/$v complete after a kill (killed after its commit)" >&2; fi
+        done
+    }
     killLoop renderSideViews "$dir" renderCheck renderSideViews -case "$dir"
     if [ -e "$dir/images/SV1" ]; then rm -rf "$dir/images"; fi   # a run that finished in the loop
     renderSideViews -case "$dir" > "$dir.log" 2>&1 || fail "render: the rerun failed: $(tail -1 "$dir.log")"

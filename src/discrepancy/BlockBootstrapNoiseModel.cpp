@@ -68,7 +68,7 @@ NoiseCovariance BlockBootstrapNoiseModel::fromWindows
         variance += deviations.back().array().square().matrix();
     }
     variance /= double(resamples_ - 1);
-    return pooled(variance, deviations, mean_);
+    return pooled(variance, deviations, mean_, double(windows.size()));
 }
 
 

@@ -44,12 +44,12 @@ NoiseCovariance NoiseCovariance::build
 NoiseCovariance NoiseModel::pooled
 (
     const Eigen::VectorXd& variance, const std::vector<Eigen::VectorXd>& deviations,
-    const Eigen::VectorXd& magnitude
+    const Eigen::VectorXd& magnitude, double samples
 ) const
 {
     Eigen::VectorXd sigma(variance.size());
-    std::map<std::string, double> correlation;
     const int w = settings_.halfWindow;
+    std::vector<ProfileCorrelation> raw;
     for (const ObservableBlock& b : layout_.blocks())
     {
         const Eigen::Index begin = Eigen::Index(b.begin), size = Eigen::Index(b.size);
@@ -86,10 +86,43 @@ NoiseCovariance NoiseModel::pooled
                 if (k + 1 < size) lag1 += zk*d(begin + k + 1)/sigma(begin + k + 1);
             }
         }
-        const double rho = lag0 > 0.0 ? lag1/lag0*double(size)/double(size - 1) : 0.0;
-        correlation[b.name] = std::clamp(rho, 0.0, settings_.maxCorrelation);
+        const double rho = lag0 > 0.0 && size > 1 ? lag1/lag0*double(size)/double(size - 1) : 0.0;
+        raw.push_back({b.name, rho, samples*double(std::max<Eigen::Index>(size - 1, 1))});
+    }
+    std::map<std::string, double> correlation;
+    for (const ProfileCorrelation& p : settings_.poolCorrelation ? shrunkCorrelations(raw) : raw)
+    {
+        correlation[p.name] = std::clamp(p.rho, 0.0, settings_.maxCorrelation);
     }
     return NoiseCovariance::build(layout_, std::sqrt(1.0 + settings_.modelNoise)*sigma, correlation);
+}
+
+
+std::vector<ProfileCorrelation> shrunkCorrelations(const std::vector<ProfileCorrelation>& raw)
+{
+    if (raw.size() < 2) return raw;
+    // sampling variance of a lag-1 estimate from n pairs: (1 - ρ²)/n (ρ the pooled one)
+    double sumN = 0.0, sumNRho = 0.0;
+    for (const ProfileCorrelation& p : raw) { sumN += p.pairs; sumNRho += p.pairs*p.rho; }
+    const double pooled = sumNRho/sumN;
+    const double spread = std::max(1.0 - pooled*pooled, 1e-3);
+    double q = 0.0, sumW = 0.0, sumW2 = 0.0;
+    for (const ProfileCorrelation& p : raw)
+    {
+        const double weight = p.pairs/spread;
+        q += weight*(p.rho - pooled)*(p.rho - pooled);
+        sumW += weight;
+        sumW2 += weight*weight;
+    }
+    // between-profile variance of the true ρ beyond sampling (DerSimonian-Laird)
+    const double between = std::max(0.0, (q - double(raw.size() - 1))/(sumW - sumW2/sumW));
+    std::vector<ProfileCorrelation> shrunk = raw;
+    for (ProfileCorrelation& p : shrunk)
+    {
+        const double sampling = spread/p.pairs;
+        p.rho = pooled + between/(between + sampling)*(p.rho - pooled);
+    }
+    return shrunk;
 }
 
 

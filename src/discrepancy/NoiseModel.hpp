@@ -6,7 +6,11 @@ Description
     The covariance is block diagonal (observables independent of each
     other). Within a profile the noise is correlated along depth as an AR(1)
     process, Σ_jk = σ_j σ_k ρ^|j-k|, with ρ estimated per profile; scalars
-    have a variance only. A profile's σ is never below a floor (a fraction of
+    have a variance only. One difference of two views gives ρ of an 18-bin
+    profile to ±0.2 only, so the profiles' ρ are shrunk towards their pooled
+    value by as much as they do not differ beyond that sampling spread
+    (random-effects pooling, DerSimonian & Laird 1986): profiles measured
+    alike share one ρ, profiles whose ρ clearly differ keep their own. A profile's σ is never below a floor (a fraction of
     its RMS), so that an accidentally small replicate difference cannot give
     a bin infinite weight. A scalar has only a few samples (one difference
     for two views), so its variance is shrunk towards the stated resolution
@@ -42,6 +46,7 @@ Usage
 #include <memory>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace gf
 {
@@ -54,8 +59,24 @@ struct NoiseSettings
         {{"flowHeight", 0.005}, {"surfaceVelocity", 0.005}};
     double resolutionWeight = 4.0;      //!< ν_0
     double maxCorrelation = 0.9;
+    //- ρ of the profiles shrunk towards their pooled value by how much they
+    //  differ beyond sampling (random effects, DerSimonian & Laird 1986)
+    bool poolCorrelation = true;
     double modelNoise = 0.0;            //!< m: model variance / measured-mean variance
 };
+
+//- A profile's lag-1 correlation along depth and the number of lag pairs it is from
+struct ProfileCorrelation
+{
+    std::string name;
+    double rho = 0.0;
+    double pairs = 0.0;
+};
+
+//- Each ρ shrunk towards the pairs-weighted mean by the share of its deviation
+//  that sampling ((1 - ρ²)/pairs) cannot explain: DerSimonian-Laird's
+//  between-profile variance τ², ρ_b' = ρ̄ + τ²/(τ² + v_b) (ρ_b - ρ̄)
+std::vector<ProfileCorrelation> shrunkCorrelations(const std::vector<ProfileCorrelation>& raw);
 
 struct NoiseCovariance
 {
@@ -87,12 +108,13 @@ public:
 
 protected:
     //- σ and ρ from per-entry squared deviations `spread2` (variance estimates of
-    //  the mean, unpooled) and standardisable deviations `deviations` (for ρ);
-    //  `magnitude` sets the floors
+    //  the mean, unpooled) and standardisable deviations `deviations` (for ρ),
+    //  which hold `samples` independent draws of the noise (1 for the difference
+    //  of two views); `magnitude` sets the floors
     NoiseCovariance pooled
     (
         const Eigen::VectorXd& variance, const std::vector<Eigen::VectorXd>& deviations,
-        const Eigen::VectorXd& magnitude
+        const Eigen::VectorXd& magnitude, double samples
     ) const;
 
     ObservableLayout layout_;

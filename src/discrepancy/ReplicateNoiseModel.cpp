@@ -31,7 +31,7 @@ ReplicateNoiseModel::ReplicateNoiseModel
 
 NoiseCovariance ReplicateNoiseModel::fromDifference(const Eigen::VectorXd& difference) const
 {
-    return pooled(difference.array().square().matrix()/4.0, {difference}, mean_);
+    return pooled(difference.array().square().matrix()/4.0, {difference}, mean_, 1.0);
 }
 
 

@@ -254,6 +254,68 @@ TEST(NoiseModel, ReplicatesRecoverAKnownCorrelatedNoise)
 }
 
 
+TEST(NoiseModel, ShrunkCorrelationsPoolAlikeProfilesAndKeepDifferentOnesApart)
+{
+    // alike within sampling (±0.19 for 17 pairs): all moved to the pairs-weighted mean 0.5
+    const std::vector<ProfileCorrelation> alike =
+        shrunkCorrelations({{"velocity", 0.3, 17}, {"temperature", 0.6, 17}, {"solidFraction", 0.6, 17}});
+    for (const ProfileCorrelation& p : alike) EXPECT_NEAR(p.rho, 0.5, 1e-12) << p.name;
+    // far beyond sampling (±0.06 for 200 pairs): each keeps nearly its own
+    const std::vector<ProfileCorrelation> apart =
+        shrunkCorrelations({{"velocity", 0.1, 200}, {"temperature", 0.8, 200}});
+    EXPECT_NEAR(apart[0].rho, 0.1, 0.02);
+    EXPECT_NEAR(apart[1].rho, 0.8, 0.02);
+    // between: shrunk part of the way, the order kept
+    const std::vector<ProfileCorrelation> between =
+        shrunkCorrelations({{"velocity", 0.2, 40}, {"temperature", 0.7, 40}});
+    EXPECT_GT(between[0].rho, 0.2);
+    EXPECT_LT(between[0].rho, between[1].rho);
+    EXPECT_LT(between[1].rho, 0.7);
+    // one profile: its own
+    EXPECT_DOUBLE_EQ(shrunkCorrelations({{"velocity", 0.37, 17}})[0].rho, 0.37);
+}
+
+
+TEST(NoiseModel, PooledCorrelationIsTighterForProfilesMeasuredAlike)
+{
+    // velocity and temperature with the same AR(1) ρ = 0.5 over 18 bins: pooling the two
+    // profiles' ρ narrows the spread of the estimate (one difference of two views each)
+    const ChuteObservables truth = synthetic(18, 0.0);
+    const ObservableLayout layout = ObservableLayout::forMeasured({"velocity", "temperature"}, truth);
+    const Eigen::VectorXd y = layout.stack(truth);
+    Eigen::VectorXd sigmaView(y.size());
+    for (Eigen::Index i = 0; i < y.size(); ++i) sigmaView(i) = 0.05*std::abs(y(i)) + 1e-6;
+    const NoiseCovariance view = NoiseCovariance::build(layout, sigmaView, {{"velocity", 0.5}, {"temperature", 0.5}});
+    const Eigen::MatrixXd L = Eigen::LLT<Eigen::MatrixXd>(view.matrix).matrixL();
+    std::mt19937_64 rng(23);
+    std::normal_distribution<double> normal;
+    auto draw = [&]
+    {
+        Eigen::VectorXd z(y.size());
+        for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = normal(rng);
+        return layout.unstack(y + L*z);
+    };
+    NoiseSettings own;
+    own.poolCorrelation = false;
+    double pooledMean = 0.0, pooled2 = 0.0, ownMean = 0.0, own2 = 0.0;
+    const int pairs = 400;
+    for (int r = 0; r < pairs; ++r)
+    {
+        const ChuteObservables a = draw(), b = draw();
+        const double p = ReplicateNoiseModel(layout, a, b).estimate().correlation.at("temperature");
+        const double o = ReplicateNoiseModel(layout, a, b, own).estimate().correlation.at("temperature");
+        pooledMean += p/pairs;
+        pooled2 += p*p/pairs;
+        ownMean += o/pairs;
+        own2 += o*o/pairs;
+    }
+    const double pooledSd = std::sqrt(pooled2 - pooledMean*pooledMean);
+    const double ownSd = std::sqrt(own2 - ownMean*ownMean);
+    EXPECT_LT(pooledSd, 0.85*ownSd) << "pooled " << pooledSd << " own " << ownSd;
+    EXPECT_NEAR(pooledMean, ownMean, 0.03);
+}
+
+
 TEST(NoiseModel, BlockBootstrapOfIndependentWindows)
 {
     const ChuteObservables truth = synthetic(12, 0.0);

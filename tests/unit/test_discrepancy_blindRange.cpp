@@ -365,7 +365,7 @@ Rates replicate(const std::string& name, const Truth& truth, const std::set<std:
             {
                 for (const CandidateScore& c : step)
                 {
-                    std::cout << "    " << c.name << " size " << c.size << " linear " << c.linearSize
+                    std::cout << "    " << c.name << " size " << c.size << " detectable " << c.detectableSize << " linear " << c.linearSize
                               << " dchi2 " << c.deltaChi2 << " p " << c.pValue << " share " << c.share
                               << " eligible " << c.eligible << " " << c.note << "\n     ";
                     for (const auto& [size, chi2] : c.trials) std::cout << " " << size << ":" << chi2;

@@ -119,6 +119,8 @@ int PivCalibration::addTables
     const bool variances = dem.hasColumn("varX") && piv.hasColumn("varU");
     const auto varDem = variances ? dem.column("varX") : std::vector<double>();
     const auto varPiv = variances ? piv.column("varU") : std::vector<double>();
+    const auto surface = piv.hasColumn("surfaceLayer") ? piv.column("surfaceLayer")
+                                                       : std::vector<double>(zPiv.size(), 0.0);
     int added = 0;
     for (std::size_t i = 0; i < zPiv.size(); ++i)
     {
@@ -147,6 +149,11 @@ int PivCalibration::addTables
         if (!finite || !(solid[j] >= minSolidFraction))
         {
             ++skippedBins;
+            continue;
+        }
+        if (surface[i] > 0.5 && !keepSurfaceLayer)
+        {
+            ++surfaceBins;
             continue;
         }
         pairs.push_back(p);
@@ -224,6 +231,9 @@ std::string PivCalibration::dictionaryText() const
     s << "points              " << pairs.size() << ";\n";
     s << "skippedBins         " << skippedBins << ";\n";
     s << "minSolidFraction    " << minSolidFraction << ";\n";
+    s << "surfaceBins         " << surfaceBins << ";   // PIV's surface layer, "
+      << (keepSurfaceLayer ? "kept (-keepSurfaceLayer)" : "left out") << "\n";
+    s << "surfaceLayer        " << (keepSurfaceLayer ? "kept" : "leftOut") << ";\n";
     s << "cases               (";
     for (std::size_t k = 0; k < cases.size(); ++k) s << (k ? " " : "") << '"' << cases[k] << '"';
     s << ");\n";

@@ -14,7 +14,10 @@ Description
     variance of the paper's Fig 5b), over the same bins. A bin is used when both sides
     are finite (NaN bins are skipped, never zero) and the DEM solid fraction
     there is at least minSolidFraction (bins above the free surface hold a
-    few saltating grains, not a flow). The DEM and PIV tables must have the
+    few saltating grains, not a flow), and, unless keepSurfaceLayer, when the
+    PIV table does not flag it as PIV's surface layer (column surfaceLayer,
+    gf::PivSurfaceLayer: where PIV's windows straddle its own free surface;
+    tables without the column are used whole). The DEM and PIV tables must have the
     same binHeight and bins that line up, or gf::Error names both files.
     The camera and PIV settings of the fields (piv/<view>/pivSetup, written by
     pivFoam) go into the `setup` sub-dictionary of constant/pivCalibration
@@ -56,6 +59,9 @@ public:
     };
 
     double minSolidFraction = 0.05;
+    //- Fit the bins PIV's surface layer holds too (gf::PivSurfaceLayer; the PIV table's
+    //  surfaceLayer column): by default they are left out (surfaceBins counts them)
+    bool keepSurfaceLayer = false;
     int resamples = 2000;
     std::uint64_t seed = 1;
 
@@ -64,6 +70,7 @@ public:
     //- piv/<view>/pivSetup of each case and view that has one ("case view", setup)
     std::vector<std::pair<std::string, PivSetup>> setups;
     int skippedBins = 0;
+    int surfaceBins = 0;           //!< left out as PIV's surface layer (not in skippedBins)
     OriginFit velocity, temperature;
     OriginFit variance;            //!< slope NaN when fewer than 2 pairs have variances
 

@@ -113,10 +113,13 @@ DatTable ProfileTables::demTable(const Profile& p, double d43)
 
 DatTable ProfileTables::pivTable
 (
-    const Profile& p, double d43, double toSI, const std::optional<double>& k
+    const Profile& p, double d43, double toSI, const std::optional<double>& k,
+    const std::optional<PivSurfaceLayer>& layer
 )
 {
-    DatTable t(pivColumns(k.has_value()));
+    std::vector<DatColumn> columns = pivColumns(k.has_value());
+    if (layer) columns.push_back({"surfaceLayer", ""});
+    DatTable t(columns);
     const double toSI2 = toSI*toSI;
     for (int i = 0; i <= lastFilledBin(p); ++i)
     {
@@ -126,7 +129,9 @@ DatTable ProfileTables::pivTable
             p.meanX[i]*toSI, p.meanZ[i]*toSI, p.varX[i]*toSI2, p.varZ[i]*toSI2, p.T2D[i]*toSI2,
             p.meanX[i], p.meanZ[i], p.varX[i], p.varZ[i], p.T2D[i]
         };
-        if (k) row.push_back(*k*p.T2D[i]*toSI2);
+        const bool surface = layer && layer->contains(p.bins.centre(i), p.meanX[i]);
+        if (k) row.push_back(surface ? NAN : *k*p.T2D[i]*toSI2);
+        if (layer) row.push_back(surface ? 1.0 : 0.0);
         t.addRow(row);
     }
     return t;

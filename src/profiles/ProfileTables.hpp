@@ -30,6 +30,7 @@ Usage
 #pragma once
 
 #include "caseTree/DatWriter.hpp"
+#include "profiles/PivSurfaceLayer.hpp"
 #include "profiles/ProfileAccumulator.hpp"
 #include "profiles/TransientProfiles.hpp"
 
@@ -44,8 +45,11 @@ class ProfileTables
 {
 public:
     static DatTable demTable(const Profile& p, double d43);
+    //- With a surface layer: a last column surfaceLayer (1 in the layer, else 0), and no
+    //  Tcorrected (nan) in the layer's bins
     static DatTable pivTable(const Profile& p, double d43, double metresPerSecondPerPx,
-                             const std::optional<double>& temperatureFactor);
+                             const std::optional<double>& temperatureFactor,
+                             const std::optional<PivSurfaceLayer>& surfaceLayer = std::nullopt);
 
     //- Long format with a blank line between frames (gnuplot maps):
     //  t z zD43 u w T columnSamples regionSamples [Tcorrected = k T]

@@ -11,6 +11,7 @@ Description
 #include "caseTree/PivSetup.hpp"
 #include "caseTree/VtkWriter.hpp"
 #include "profiles/PivCalibration.hpp"
+#include "profiles/PivSurfaceLayer.hpp"
 #include "profiles/PivField.hpp"
 #include "profiles/PivSeries.hpp"
 #include "profiles/ProfileSettings.hpp"
@@ -320,6 +321,87 @@ TEST(PivCalibration, pairsSkipNanAndRefuseMismatchedBins)
     const Dictionary d = Dictionary::parse(text, "pivCalibration");
     EXPECT_NEAR(d.lookup<double>("temperatureFactor"), 2.0, 1e-9);
     EXPECT_EQ(d.lookup<int>("points"), 2);
+}
+
+TEST(PivSurfaceLayer, halfTheLargestWindowBelowPivsFreeSurfaceOrBeyondItsQuarterRule)
+{
+    // 40 um pixels, windows 140/70/22/10 px: the top 70 px = 2.8 mm below the free surface
+    // (baseTop 1 mm, flowHeight 13 mm: z = 14 mm), and |u| > 35 px per frame
+    const PivSurfaceLayer l = PivSurfaceLayer::of(1e-3, 13e-3, 40e-6, {140, 70, 22, 10});
+    EXPECT_EQ(l.largestWindow, 140);
+    EXPECT_NEAR(l.from, 14e-3 - 2.8e-3, 1e-12);
+    EXPECT_NEAR(l.quarterLimit, 35.0, 1e-12);
+    EXPECT_FALSE(l.contains(11.1e-3, 20.0));
+    EXPECT_TRUE(l.contains(11.3e-3, 20.0));
+    EXPECT_TRUE(l.contains(5e-3, -36.0));          // the quarter rule, either direction
+    EXPECT_FALSE(l.contains(5e-3, NAN));
+    // an unknown free surface: the quarter rule alone
+    const PivSurfaceLayer q = PivSurfaceLayer::of(1e-3, NAN, 40e-6, {88, 44});
+    EXPECT_FALSE(q.contains(1.0, 21.0));
+    EXPECT_TRUE(q.contains(0.0, 23.0));
+    EXPECT_NE(l.comment().find("140 px"), std::string::npos) << l.comment();
+    EXPECT_NE(expectError([] { PivSurfaceLayer::of(0, 1, 40e-6, {}); }).find("window sequence"),
+              std::string::npos);
+}
+
+TEST(ProfileTables, pivSurfaceLayerIsFlaggedAndHasNoCorrectedTemperature)
+{
+    HeightBins bins(1e-3, 1e-3, 4);
+    ProfileAccumulator acc(bins);
+    acc.addFrame();
+    for (double z : {1.5e-3, 2.5e-3, 3.5e-3, 4.5e-3})
+    {
+        acc.add({0, 0, z, 2, 0, 0, 1});
+        acc.add({0, 0, z, 4, 0, 0, 1});
+    }
+    const Profile p = acc.profile();
+    // free surface 3.4 mm above baseTop 1 mm, largest window 20 px of 0.1 mm: from 3.4 mm
+    // (bins 3.5 and 4.5 mm); the 3 px per frame are within its quarter rule (5 px)
+    const PivSurfaceLayer layer = PivSurfaceLayer::of(1e-3, 3.4e-3, 1e-4, {20, 10});
+    const DatTable t = ProfileTables::pivTable(p, 1e-3, 0.5, 1.5, layer);
+    ASSERT_EQ(t.rows(), 4u);
+    const auto flag = t.column("surfaceLayer"), corrected = t.column("Tcorrected");
+    EXPECT_EQ(flag, (std::vector<double>{0, 0, 1, 1}));
+    EXPECT_NEAR(corrected[1], 1.5*t.column("T")[1], 1e-15);
+    EXPECT_TRUE(std::isnan(corrected[2]));
+    EXPECT_TRUE(std::isnan(corrected[3]));
+    EXPECT_EQ(ProfileTables::column(t, "Tcorrected"), 14);   // the plots' column stays
+    EXPECT_FALSE(ProfileTables::pivTable(p, 1e-3, 0.5, 1.5).hasColumn("surfaceLayer"));
+}
+
+TEST(PivCalibration, pivsSurfaceLayerIsLeftOutUnlessKept)
+{
+    const fs::path dir = freshCase("calibrationSurface");
+    auto table = [](const std::vector<std::string>& names, const std::vector<std::vector<double>>& rows)
+    {
+        std::vector<DatColumn> c;
+        for (const auto& n : names) c.push_back({n, ""});
+        DatTable t(c);
+        t.addComment("binHeight 1 [m]");
+        for (const auto& row : rows) t.addRow(row);
+        return t;
+    };
+    table({"z", "zD43", "vx", "T2D", "solidFraction"},
+          {{0.5, 0.5, 1, 2, 0.5}, {1.5, 1.5, 2, 4, 0.5}, {2.5, 2.5, 3, 6, 0.5}}).write(dir/"dem.dat");
+    // the top bin PIV's surface layer, with an inflated T (k would fall to 1.3 with it)
+    table({"z", "zD43", "u", "T", "surfaceLayer"},
+          {{0.5, 0.5, 1, 1, 0}, {1.5, 1.5, 2, 2, 0}, {2.5, 2.5, 3, 6, 1}}).write(dir/"piv.dat");
+    PivCalibration c;
+    EXPECT_EQ(c.addTables(0, "SV1", dir/"dem.dat", dir/"piv.dat"), 2);
+    EXPECT_EQ(c.surfaceBins, 1);
+    EXPECT_EQ(c.skippedBins, 0);
+    c.fit();
+    EXPECT_NEAR(c.temperature.slope, 2.0, 1e-12);
+    const Dictionary d = Dictionary::parse(c.dictionaryText(), "pivCalibration");
+    EXPECT_EQ(d.lookup<int>("surfaceBins"), 1);
+    EXPECT_EQ(d.lookup<std::string>("surfaceLayer"), "leftOut");
+
+    PivCalibration kept;
+    kept.keepSurfaceLayer = true;
+    EXPECT_EQ(kept.addTables(0, "SV1", dir/"dem.dat", dir/"piv.dat"), 3);
+    EXPECT_EQ(kept.surfaceBins, 0);
+    kept.fit();
+    EXPECT_LT(kept.temperature.slope, 1.5);
 }
 
 TEST(ProfileTables, plotScriptsUseTheRightColumns)

@@ -15,6 +15,10 @@ Description
             for (`setup`, from piv/<view>/pivSetup), and <-case>/postProcessing/
             calibratePIV/pairs.dat, calibration.gp, calibration.png.
 
+    Bins granularProfiles flags as PIV's surface layer (column surfaceLayer:
+    within half the largest PIV window of PIV's own free surface, or beyond
+    that window's quarter rule) are left out unless -keepSurfaceLayer.
+
     Each -cases entry is a case directory, relative to the current folder.
     Without -cases the -case directory alone is used.
 
@@ -59,6 +63,9 @@ int main(int argc, char** argv)
     spec.addOption("cases", "'DIR DIR ...'", "cases to gather (default: the -case directory)");
     spec.addOption("minSolidFraction", "PHI", "skip bins whose DEM solid fraction is below PHI (default 0.05)");
     spec.addOption("resamples", "N", "bootstrap resamples for the 95 % interval (default 2000)");
+    spec.addBoolOption("keepSurfaceLayer", "also fit the bins granularProfiles flags as PIV's surface"
+                       " layer (column surfaceLayer: within half the largest window of PIV's free surface"
+                       " or beyond its quarter rule; left out by default)");
     spec.addExample("calibratePIV -case cases/chuteFixed38");
     spec.addExample("calibratePIV -case cases/pivCalibration -cases 'cases/chuteFixed36 cases/chuteFixed38'");
 
@@ -76,6 +83,7 @@ int main(int argc, char** argv)
             }
         }
         if (args.found("resamples")) calibration.resamples = args.optionInt("resamples");
+        calibration.keepSurfaceLayer = args.found("keepSurfaceLayer");
 
         const StageLock lock(tree, "calibratePIV", log);
         std::vector<std::string> cases;
@@ -110,7 +118,9 @@ int main(int argc, char** argv)
         }
         log.info(std::to_string(calibration.pairs.size()) + " pairs used, "
                  + std::to_string(calibration.skippedBins) + " bins skipped (NaN, or solid fraction < "
-                 + number(calibration.minSolidFraction) + ")");
+                 + number(calibration.minSolidFraction) + ")"
+                 + (calibration.surfaceBins > 0 ? ", " + std::to_string(calibration.surfaceBins)
+                    + " left out as PIV's surface layer (-keepSurfaceLayer keeps them)" : std::string()));
 
         fs::create_directories(tree.constant());
         for (const std::string& m : calibration.setupMismatches())

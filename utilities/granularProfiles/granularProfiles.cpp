@@ -353,6 +353,24 @@ std::vector<std::string> calibrationMismatches(const CaseTree& tree, const Profi
 }
 
 
+//- The bins where PIV cannot measure T (gf::PivSurfaceLayer), from this view's window
+//  sequence (piv/<view>/pivSetup) and its free surface; none without a pivSetup
+std::optional<PivSurfaceLayer> surfaceLayer(const CaseTree& tree, const std::string& view, double baseTop,
+                                            double flowHeight, double pixelSize, Log& log)
+{
+    const fs::path setupFile = tree.piv(view)/"pivSetup";
+    if (!fs::exists(setupFile))
+    {
+        log.warning(tree.display(setupFile) + " does not exist (PIV of an older pivFoam): the bins near"
+                    " the free surface where PIV cannot measure T are not marked (no surfaceLayer column)");
+        return std::nullopt;
+    }
+    const PivSetup setup = PivSetup::read(tree.display(setupFile));
+    if (setup.windowSizes.empty()) return std::nullopt;
+    return PivSurfaceLayer::of(baseTop, flowHeight, pixelSize, setup.windowSizes);
+}
+
+
 int runPiv(const CaseTree& tree, ProfileSettings s, const std::string& view, bool transient,
            bool detect, Log& log)
 {
@@ -441,10 +459,13 @@ int runPiv(const CaseTree& tree, ProfileSettings s, const std::string& view, boo
              + " s (" + from + "), " + std::to_string(r.frames) + " fields");
 
     const Profile p = r.profiles[0].profile();
-    DatTable t = ProfileTables::pivTable(p, s.d43, toSI, s.temperatureFactor);
+    const std::optional<PivSurfaceLayer> layer = surfaceLayer(tree, view, s.baseTop, r.flowHeight[0],
+                                                              pixelSize, log);
+    DatTable t = ProfileTables::pivTable(p, s.d43, toSI, s.temperatureFactor, layer);
     addComments(t, commonComments(s, "PIV, view " + view + " (valid vectors only, eqs 3-4)", r, from));
     t.addComment("pixelSize " + number(pixelSize) + " [m] frameRate " + number(frameRate) + " [Hz]");
     addSurfaceComments(t, p, r.flowHeight[0], toSI);
+    if (layer) t.addComment(layer->comment());
     if (s.temperatureFactor)
     {
         t.addComment("temperatureFactor " + number(*s.temperatureFactor) + " from "

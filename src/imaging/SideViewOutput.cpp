@@ -10,6 +10,8 @@ Description
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <set>
+
 #include <cstdio>
 #include <limits>
 #include <sstream>
@@ -97,30 +99,57 @@ std::string timesTable(const std::string& viewName, double frameRate, const std:
     return table.str();
 }
 
-void commitFolder(const fs::path& staging, const fs::path& target)
+EarlierOutputs earlierViews(const fs::path& caseRoot, const std::vector<std::string>& views)
 {
-    std::error_code ec;
-    fs::path old;
-    if (fs::exists(target))
+    std::set<std::string> names(views.begin(), views.end());
+    for (const char* state : {"", ".moving", ".restoring"})
     {
-        // hidden, like caseTree's temporary names, so listings of images/ never show it
-        old = target.parent_path() / ("." + target.filename().string() + ".old.tmp");
-        fs::remove_all(old, ec);
-        fs::rename(target, old, ec);
-        if (ec)
+        const fs::path held = caseRoot/(".renderSideViews.previous" + std::string(state))/"images";
+        std::error_code ec;
+        if (!fs::is_directory(held, ec)) continue;
+        for (const auto& e : fs::directory_iterator(held, ec)) names.insert(e.path().filename().string());
+    }
+    std::vector<fs::path> outputs;
+    for (const std::string& n : names) outputs.push_back(fs::path("images")/n);
+    return EarlierOutputs(caseRoot, "renderSideViews", outputs);
+}
+
+std::size_t recoverInterruptedCommit(const fs::path& caseRoot, const std::vector<std::string>& views)
+{
+    const EarlierOutputs earlier = earlierViews(caseRoot, views);
+    std::size_t back = earlier.finishInterrupted();
+    if (earlier.held())
+    {
+        EarlierOutputs held = earlierViews(caseRoot, views);
+        back += held.restore();
+    }
+    return back;
+}
+
+void commitFolders(const fs::path& caseRoot, const std::vector<fs::path>& staging,
+                   const std::vector<std::string>& views)
+{
+    EarlierOutputs earlier = earlierViews(caseRoot, views);
+    earlier.setAside();
+    try
+    {
+        for (std::size_t v = 0; v < views.size(); ++v)
         {
-            throw Error("cannot move the previous images aside: " + ec.message()).at(target.string());
+            const fs::path target = caseRoot/"images"/views[v];
+            std::error_code ec;
+            fs::rename(staging[v], target, ec);
+            if (ec)
+            {
+                throw Error("cannot move the rendered images into place: " + ec.message()).at(target.string());
+            }
         }
     }
-    fs::rename(staging, target, ec);
-    if (ec)
+    catch (...)
     {
-        throw Error("cannot move the rendered images into place: " + ec.message()).at(target.string());
+        earlier.restore();
+        throw;
     }
-    if (!old.empty())
-    {
-        fs::remove_all(old, ec);
-    }
+    earlier.discard();
 }
 
 } // namespace sideViewRun

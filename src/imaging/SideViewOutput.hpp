@@ -11,9 +11,12 @@ Description
 Usage
     gf::sideViewRun::writeImage(image, staging / gf::sideViewRun::imageName(7, ".png"));
     gf::atomicWriteText(staging / "times.dat", gf::sideViewRun::timesTable("SV1", 2000, times));
-    gf::sideViewRun::commitFolder(staging, tree.images("SV1"));
+    gf::sideViewRun::recoverInterruptedCommit(tree.root(), {"SV1"});     // at the start
+    gf::sideViewRun::commitFolders(tree.root(), {staging}, {"SV1"});      // at the end
 \*---------------------------------------------------------------------------*/
 #pragma once
+
+#include "caseTree/EarlierOutputs.hpp"
 
 #include "caseTree/CaseTree.hpp"
 #include "imaging/CameraView.hpp"
@@ -45,8 +48,18 @@ void writeTruth(const SideViewImage& image, const CameraView& view, const fs::pa
 //- times.dat of a view: `index time` per image, with the view and frame rate in the header
 std::string timesTable(const std::string& viewName, double frameRate, const std::vector<double>& imageTimes);
 
-//- The directory swap at the end: old output out of the way, staging in, old removed
-void commitFolder(const fs::path& staging, const fs::path& target);
+//- The earlier images/<view>/ folders of the case that a run of `views` replaces
+//  (gf::EarlierOutputs, stage renderSideViews), with every view a killed commit holds
+EarlierOutputs earlierViews(const fs::path& caseRoot, const std::vector<std::string>& views);
+
+//- A commit a kill interrupted: finished (a half-done move) or undone (the earlier views
+//  back in images/, the killed run's new ones removed); returns the views moved back
+std::size_t recoverInterruptedCommit(const fs::path& caseRoot, const std::vector<std::string>& views);
+
+//- The swap at the end: the earlier views set aside (EarlierOutputs), every staging folder
+//  renamed onto images/<view>/, the earlier views removed; on an error they are put back
+void commitFolders(const fs::path& caseRoot, const std::vector<fs::path>& staging,
+                   const std::vector<std::string>& views);
 
 } // namespace sideViewRun
 } // namespace gf

@@ -97,6 +97,8 @@ void SequenceRun::resolveFieldOfView()
 
 void SequenceRun::makeStagingFolders()
 {
+    // a commit a kill interrupted leaves the earlier views aside: back first
+    recoverInterruptedCommit(tree_.root(), viewNames());
     for (const auto& spec : specs_)
     {
         const fs::path temp = temporaryPathFor(tree_.images(spec.view.name));
@@ -199,12 +201,16 @@ void SequenceRun::writeTables() const
     }
 }
 
+std::vector<std::string> SequenceRun::viewNames() const
+{
+    std::vector<std::string> names;
+    for (const auto& spec : specs_) names.push_back(spec.view.name);
+    return names;
+}
+
 void SequenceRun::commitViews() const
 {
-    for (std::size_t v = 0; v < summary_.views.size(); ++v)
-    {
-        commitFolder(staging_[v], tree_.images(summary_.views[v].name));
-    }
+    commitFolders(tree_.root(), staging_, viewNames());
 }
 
 void SequenceRun::removeStaging() const

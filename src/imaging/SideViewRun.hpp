@@ -56,6 +56,7 @@ public:
     void writeTables() const;
     //- Each staging folder onto images/<view>/ (an older one replaced)
     void commitViews() const;
+    std::vector<std::string> viewNames() const;
     //- The staging folders removed (after an error)
     void removeStaging() const;
     //- The summary: phase times, grains drawn per image, wall time

@@ -12,6 +12,7 @@ Description
 #include "caseTree/DatWriter.hpp"
 #include "caseTree/VtkWriter.hpp"
 #include "frames/FrameFile.hpp"
+#include "imaging/SideViewOutput.hpp"
 #include "imaging/SideViewSequence.hpp"
 
 #include <gtest/gtest.h>
@@ -262,6 +263,37 @@ TEST(SideViewSequence, TruncatedFrameNamesTheFileAndLeavesNoImage)
     EXPECT_NE(runError(dir).find("frame_000150.gfr"), std::string::npos);
     EXPECT_FALSE(fs::exists(dir / "images" / "SV1"));
     EXPECT_TRUE(filesMatching(dir / "images", "img_").empty());
+}
+
+
+TEST(SideViewSequence, ACommitAKillInterruptedIsUndoneByTheNextRun)
+{
+    const fs::path dir = makeCase("killedCommit", 8, 1800.0);
+    SideViewSequence{CaseTree(dir)}.run(silent());
+    const fs::path sv1 = dir / "images" / "SV1", sv2 = dir / "images" / "SV2";
+    const auto earlier = fs::file_size(sv1 / "img_000003.png");
+    // the state a kill inside commitFolders leaves: both earlier views set aside, the new SV1
+    // already in place (here: a stand-in), SV2's staging not yet renamed
+    const fs::path held = dir / ".renderSideViews.previous" / "images";
+    fs::create_directories(held);
+    fs::rename(sv1, held / "SV1");
+    fs::rename(sv2, held / "SV2");
+    fs::create_directories(sv1);
+    std::ofstream(sv1 / "img_000003.png") << "the killed run's";
+    EXPECT_EQ(sideViewRun::recoverInterruptedCommit(dir, {"SV1", "SV2"}), 2u);
+    EXPECT_FALSE(fs::exists(dir / ".renderSideViews.previous"));
+    EXPECT_EQ(fs::file_size(sv1 / "img_000003.png"), earlier);
+    EXPECT_EQ(filesMatching(sv2, "^img_").size(), 8u);
+    // and a held view the present camera no longer lists is put back as well
+    fs::create_directories(held);
+    fs::rename(sv2, held / "SV2");
+    EXPECT_EQ(sideViewRun::recoverInterruptedCommit(dir, {"SV1"}), 1u);
+    EXPECT_EQ(filesMatching(sv2, "^img_").size(), 8u);
+    // a run after the recovery commits over the earlier views and leaves nothing aside
+    SideViewSequence{CaseTree(dir)}.run(silent());
+    EXPECT_FALSE(fs::exists(dir / ".renderSideViews.previous"));
+    EXPECT_EQ(filesMatching(sv1, "^img_").size(), 8u);
+    EXPECT_TRUE(filesMatching(dir / "images", "tmp").empty());
 }
 
 

@@ -129,6 +129,24 @@ public:
     static std::string tests(const Verdict& v);
 
 private:
+    //- Candidate c's score (its tests at α/K = perCandidate, detectable size, note)
+    CandidateScore score(std::size_t c, const Effect& e, const std::string& key,
+                         const GapStatistics& stats, const NullCalibration& null, double perCandidate,
+                         const std::vector<std::string>& vetoes, const std::vector<double>& residualP) const;
+    //- No eligible candidate: "unexplained" when a detection test fired, else "none"
+    Verdict withoutEligible(Verdict v, const std::vector<std::size_t>& order,
+                            const std::vector<CandidateScore>& scores) const;
+    //- Is the runner-up a look-alike of the best (signature cosine, Δχ² lead, viability,
+    //  decisiveLead)? Sets cosine and v.leadSigmas
+    bool lookAlike(const GapStatistics& stats, const std::vector<CandidateScore>& scores,
+                   std::size_t best, std::size_t runner, double& cosine, Verdict& v) const;
+    Verdict named(Verdict v, const std::vector<CandidateScore>& scores, std::size_t best, int runner,
+                  double cosine) const;
+    //- "ambiguous: A or B" with the observable that separates them (or "none" undetected)
+    Verdict ambiguousPair(Verdict v, const GapStatistics& stats, const std::vector<const Effect*>& candidates,
+                          const ObservableLayout& layout, const std::vector<CandidateScore>& scores,
+                          std::size_t best, std::size_t runner, double cosine) const;
+
     AttributionSettings settings_;
 };
 

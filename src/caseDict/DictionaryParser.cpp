@@ -326,6 +326,171 @@ void DictionaryParser::include
 }
 
 
+bool DictionaryParser::directive
+(
+    Dictionary& dict, const std::vector<SourceToken>& tokens, std::size_t& i,
+    const std::string& fileName
+)
+{
+    const SourceToken& t = tokens[i];
+    if (t.kind != Token::Kind::word || t.text[0] != '#') return false;
+    if (t.text == "#include" || t.text == "#includeIfPresent")
+    {
+        if (i + 1 >= tokens.size() || tokens[i + 1].kind != Token::Kind::string)
+        {
+            throw Error(t.text + " needs a quoted file name").at(fileName, t.line);
+        }
+        if (followIncludes_)
+        {
+            include(dict, tokens[i + 1].text, tokens[i + 1], t.text == "#includeIfPresent");
+        }
+        i += 2;
+        return true;
+    }
+    if (t.text == "#inputMode")
+    {
+        i += 2;
+        return true;
+    }
+    throw Error("unknown directive '" + t.text + "' (known: #include, #includeIfPresent)")
+        .at(fileName, t.line);
+}
+
+
+bool DictionaryParser::mergeVariable
+(
+    Dictionary& dict, const std::vector<SourceToken>& tokens, std::size_t& i,
+    const std::string& fileName
+) const
+{
+    const SourceToken& t = tokens[i];
+    if (t.kind != Token::Kind::word || t.text[0] != '$') return false;
+    const Entry* e = resolveVariable(dict, t.text.substr(1), t);
+    if (!e->isDict())
+    {
+        throw Error("'" + t.text + "' stands alone but is not a dictionary").at(fileName, t.line);
+    }
+    for (const Entry& sub : e->dict->entries())
+    {
+        Entry copy = sub;
+        if (copy.dict)
+        {
+            copy.dict = std::make_shared<Dictionary>(*copy.dict);
+            copy.dict->parent_ = &dict;
+        }
+        markCopied(copy);
+        addEntry(dict, copy);
+    }
+    ++i;
+    return true;
+}
+
+
+void DictionaryParser::subDictionary
+(
+    Dictionary& dict, Entry entry, const std::vector<SourceToken>& tokens, std::size_t& i,
+    const std::string& fileName, const std::string& text
+)
+{
+    auto sub = std::make_shared<Dictionary>(entry.keyword);
+    sub->file_ = fileName;
+    sub->line_ = tokens[i].line;
+    sub->parent_ = &dict;
+    entry.valueBegin = tokens[i].begin;
+    ++i;
+    parseBody(*sub, tokens, i, true, fileName, text);
+    entry.dict = sub;
+    entry.valueEnd = tokens[i - 1].end;
+    entry.entryEnd = tokens[i - 1].end;
+    if (entry.keyword == "FoamFile")
+    {
+        return;   // the header describes the file; it is not an entry
+    }
+    addEntry(dict, std::move(entry));
+}
+
+
+std::size_t DictionaryParser::valueEnd
+(
+    const Entry& entry, const std::vector<SourceToken>& tokens, std::size_t i,
+    const std::string& fileName
+)
+{
+    int depth = 0;
+    int listLine = 0;
+    for (; i < tokens.size(); ++i)
+    {
+        const SourceToken& v = tokens[i];
+        if (v.kind != Token::Kind::punctuation) continue;
+        if (v.text == "(" || v.text == "[")
+        {
+            if (depth == 0) listLine = v.line;
+            ++depth;
+        }
+        else if (v.text == ")" || v.text == "]")
+        {
+            if (depth == 0)
+            {
+                throw Error("unmatched '" + v.text + "' in the value of keyword '"
+                            + entry.keyword + "'").at(fileName, v.line);
+            }
+            --depth;
+        }
+        else if (v.text == ";" && depth == 0)
+        {
+            return i;
+        }
+        else if ((v.text == "{" || v.text == "}") && depth > 0)
+        {
+            throw Error("list opened at line " + std::to_string(listLine)
+                        + " in keyword '" + entry.keyword + "' is not closed")
+                .at(fileName, listLine);
+        }
+        else if (v.text == "{" || v.text == "}")
+        {
+            throw Error("keyword '" + entry.keyword + "' is missing its ';' before '"
+                        + v.text + "'").at(fileName, entry.line);
+        }
+    }
+    if (depth > 0)
+    {
+        throw Error("list opened at line " + std::to_string(listLine)
+                    + " in keyword '" + entry.keyword + "' is not closed")
+            .at(fileName, listLine);
+    }
+    throw Error("keyword '" + entry.keyword + "' has no terminating ';'").at(fileName, entry.line);
+}
+
+
+bool DictionaryParser::copiedDictionary
+(
+    Dictionary& dict, Entry& entry, const std::vector<SourceToken>& tokens, std::size_t first,
+    std::size_t last
+) const
+{
+    if (last - first != 1 || tokens[first].kind != Token::Kind::word || tokens[first].text[0] != '$')
+    {
+        return false;
+    }
+    std::string name = tokens[first].text.substr(1);
+    if (name.size() > 2 && name.front() == '{' && name.back() == '}')
+    {
+        name = name.substr(1, name.size() - 2);
+    }
+    const Entry* e = resolveVariable(dict, name, tokens[first]);
+    if (!e->isDict()) return false;
+    entry.dict = std::make_shared<Dictionary>(*e->dict);
+    entry.dict->name_ = entry.keyword;
+    entry.dict->parent_ = &dict;
+    for (const Entry& sub : entry.dict->entries())
+    {
+        markCopied(const_cast<Entry&>(sub));
+    }
+    addEntry(dict, std::move(entry));
+    return true;
+}
+
+
 void DictionaryParser::parseBody
 (
     Dictionary& dict, const std::vector<SourceToken>& tokens, std::size_t& i,
@@ -366,54 +531,8 @@ void DictionaryParser::parseBody
         {
             throw Error("a number (" + t.text + ") where a keyword is due").at(fileName, t.line);
         }
-
-        // Directives
-        if (t.kind == Token::Kind::word && t.text[0] == '#')
-        {
-            if (t.text == "#include" || t.text == "#includeIfPresent")
-            {
-                if (i + 1 >= tokens.size() || tokens[i + 1].kind != Token::Kind::string)
-                {
-                    throw Error(t.text + " needs a quoted file name").at(fileName, t.line);
-                }
-                if (followIncludes_)
-                {
-                    include(dict, tokens[i + 1].text, tokens[i + 1], t.text == "#includeIfPresent");
-                }
-                i += 2;
-                continue;
-            }
-            if (t.text == "#inputMode")
-            {
-                i += 2;
-                continue;
-            }
-            throw Error("unknown directive '" + t.text + "' (known: #include, #includeIfPresent)")
-                .at(fileName, t.line);
-        }
-
-        // $var; merges a dictionary's entries here
-        if (t.kind == Token::Kind::word && t.text[0] == '$')
-        {
-            const Entry* e = resolveVariable(dict, t.text.substr(1), t);
-            if (!e->isDict())
-            {
-                throw Error("'" + t.text + "' stands alone but is not a dictionary").at(fileName, t.line);
-            }
-            for (const Entry& sub : e->dict->entries())
-            {
-                Entry copy = sub;
-                if (copy.dict)
-                {
-                    copy.dict = std::make_shared<Dictionary>(*copy.dict);
-                    copy.dict->parent_ = &dict;
-                }
-                markCopied(copy);
-                addEntry(dict, copy);
-            }
-            ++i;
-            continue;
-        }
+        // directives; $var; merges a dictionary's entries here
+        if (directive(dict, tokens, i, fileName) || mergeVariable(dict, tokens, i, fileName)) continue;
 
         // keyword
         Entry entry;
@@ -429,103 +548,20 @@ void DictionaryParser::parseBody
         }
         if (tokens[i].kind == Token::Kind::punctuation && tokens[i].text == "{")
         {
-            auto sub = std::make_shared<Dictionary>(entry.keyword);
-            sub->file_ = fileName;
-            sub->line_ = tokens[i].line;
-            sub->parent_ = &dict;
-            entry.valueBegin = tokens[i].begin;
-            ++i;
-            parseBody(*sub, tokens, i, true, fileName, text);
-            entry.dict = sub;
-            entry.valueEnd = tokens[i - 1].end;
-            entry.entryEnd = tokens[i - 1].end;
-            if (entry.keyword == "FoamFile")
-            {
-                continue;   // the header describes the file; it is not an entry
-            }
-            addEntry(dict, std::move(entry));
+            subDictionary(dict, std::move(entry), tokens, i, fileName, text);
             continue;
         }
 
         // value tokens up to ';' outside lists and brackets
         const std::size_t first = i;
-        int depth = 0;
-        int listLine = 0;
-        while (i < tokens.size())
-        {
-            const SourceToken& v = tokens[i];
-            if (v.kind == Token::Kind::punctuation)
-            {
-                if (v.text == "(" || v.text == "[")
-                {
-                    if (depth == 0) listLine = v.line;
-                    ++depth;
-                }
-                else if (v.text == ")" || v.text == "]")
-                {
-                    if (depth == 0)
-                    {
-                        throw Error("unmatched '" + v.text + "' in the value of keyword '"
-                                    + entry.keyword + "'").at(fileName, v.line);
-                    }
-                    --depth;
-                }
-                else if (v.text == ";" && depth == 0)
-                {
-                    break;
-                }
-                else if ((v.text == "{" || v.text == "}") && depth > 0)
-                {
-                    throw Error("list opened at line " + std::to_string(listLine)
-                                + " in keyword '" + entry.keyword + "' is not closed")
-                        .at(fileName, listLine);
-                }
-                else if (v.text == "{" || v.text == "}")
-                {
-                    throw Error("keyword '" + entry.keyword + "' is missing its ';' before '"
-                                + v.text + "'").at(fileName, entry.line);
-                }
-            }
-            ++i;
-        }
-        if (i >= tokens.size())
-        {
-            if (depth > 0)
-            {
-                throw Error("list opened at line " + std::to_string(listLine)
-                            + " in keyword '" + entry.keyword + "' is not closed")
-                    .at(fileName, listLine);
-            }
-            throw Error("keyword '" + entry.keyword + "' has no terminating ';'").at(fileName, entry.line);
-        }
-        const std::size_t last = i;   // the ';'
+        const std::size_t last = valueEnd(entry, tokens, i, fileName);   // the ';'
         entry.valueBegin = first < last ? tokens[first].begin : tokens[last].begin;
         entry.valueEnd = first < last ? tokens[last - 1].end : tokens[last].begin;
         entry.entryEnd = tokens[last].end;
-        ++i;
+        i = last + 1;
 
         // key $dict; copies a dictionary
-        if (last - first == 1 && tokens[first].kind == Token::Kind::word && tokens[first].text[0] == '$')
-        {
-            std::string name = tokens[first].text.substr(1);
-            if (name.size() > 2 && name.front() == '{' && name.back() == '}')
-            {
-                name = name.substr(1, name.size() - 2);
-            }
-            const Entry* e = resolveVariable(dict, name, tokens[first]);
-            if (e->isDict())
-            {
-                entry.dict = std::make_shared<Dictionary>(*e->dict);
-                entry.dict->name_ = entry.keyword;
-                entry.dict->parent_ = &dict;
-                for (const Entry& sub : entry.dict->entries())
-                {
-                    markCopied(const_cast<Entry&>(sub));
-                }
-                addEntry(dict, std::move(entry));
-                continue;
-            }
-        }
+        if (copiedDictionary(dict, entry, tokens, first, last)) continue;
         entry.tokens = expand(dict, tokens, first, last);
         addEntry(dict, std::move(entry));
     }

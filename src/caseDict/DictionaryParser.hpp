@@ -36,6 +36,21 @@ public:
 private:
     void parseBody(Dictionary& dict, const std::vector<SourceToken>& tokens, std::size_t& i,
                    bool braced, const std::string& fileName, const std::string& text);
+    //- #include, #includeIfPresent, #inputMode at tokens[i] (false: not a directive)
+    bool directive(Dictionary& dict, const std::vector<SourceToken>& tokens, std::size_t& i,
+                   const std::string& fileName);
+    //- A lone $var: the dictionary's entries merged here (false: not a variable)
+    bool mergeVariable(Dictionary& dict, const std::vector<SourceToken>& tokens, std::size_t& i,
+                       const std::string& fileName) const;
+    //- `keyword { ... }` from the '{' at tokens[i]
+    void subDictionary(Dictionary& dict, Entry entry, const std::vector<SourceToken>& tokens,
+                       std::size_t& i, const std::string& fileName, const std::string& text);
+    //- The index of the ';' that ends the value starting at tokens[i] (outside lists)
+    static std::size_t valueEnd(const Entry& entry, const std::vector<SourceToken>& tokens,
+                                std::size_t i, const std::string& fileName);
+    //- `keyword $dict;`: a copy of that dictionary (false: the value is not one)
+    bool copiedDictionary(Dictionary& dict, Entry& entry, const std::vector<SourceToken>& tokens,
+                          std::size_t first, std::size_t last) const;
     void include(Dictionary& dict, const std::string& target, const SourceToken& at,
                  bool optional);
     std::vector<Token> expand(const Dictionary& scope, const std::vector<SourceToken>& tokens,

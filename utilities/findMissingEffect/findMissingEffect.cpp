@@ -269,6 +269,192 @@ std::string capitalised(std::string s)
     return s;
 }
 
+//- The noise estimate's settings (measured/halfWindow, profileFloor, resolution, ...; modelNoise
+//  divided by the seeds each trial averages), each number within its documented range at its
+//  line (docs/dictionaries.md)
+NoiseSettings readNoiseSettings(const Dictionary& dict, const Dictionary& measuredDict, std::size_t seeds)
+{
+    NoiseSettings noiseSettings;
+    noiseSettings.halfWindow = measuredDict.lookupOrDefault<int>("halfWindow", noiseSettings.halfWindow);
+    measuredDict.requireRange("halfWindow", noiseSettings.halfWindow, 0, mostBins, true);
+    noiseSettings.profileFloor = measuredDict.requireRange("profileFloor",
+        measuredDict.lookupOrDefault<double>("profileFloor", noiseSettings.profileFloor), 0, 1, true);
+    // a model with its own sampling noise (the DEM chain): its variance, as a
+    // multiple of the measured mean's, is added to the noise of the gap
+    noiseSettings.modelNoise = dict.requireRange("modelNoise", dict.lookupOrDefault<double>("modelNoise", 0.0),
+                                                 0, largestMultiple, true);
+    noiseSettings.modelNoise /= double(seeds);
+    noiseSettings.resolutionWeight = measuredDict.requireRange("resolutionWeight",
+        measuredDict.lookupOrDefault<double>("resolutionWeight", noiseSettings.resolutionWeight), 0,
+        largestMultiple, true);
+    const Dictionary resolution = measuredDict.subOrEmptyDict("resolution");
+    for (const char* scalar : {"flowHeight", "surfaceVelocity"})
+    {
+        noiseSettings.scalarResolution[scalar] = resolution.requireRange(scalar,
+            resolution.lookupOrDefault<double>(scalar, noiseSettings.scalarResolution[scalar]), 0, 1, false);
+    }
+    return noiseSettings;
+}
+
+
+//- The compared observables of the measured case and the further experiments (each with its
+//  own bins), their means and the noise estimated from their views
+struct MeasuredNoise
+{
+    ObservableLayout layout;
+    std::unique_ptr<NoiseModel> noise;
+    std::vector<ChuteObservables> means;
+};
+
+MeasuredNoise measuredNoiseOf
+(
+    const Dictionary& dict, const Dictionary& measuredDict, const std::vector<std::string>& observables,
+    const std::vector<std::string>& names, const std::vector<std::vector<ChuteObservables>>& experimentViews,
+    const std::string& noiseType, const NoiseSettings& noiseSettings
+)
+{
+    const double surfaceMargin = dict.requireRange("surfaceMargin",
+        dict.lookupOrDefault<double>("surfaceMargin", 1.5), 0, mostBins, true);
+    const int blockLength = measuredDict.lookupOrDefault<int>("blockLength", 2);
+    measuredDict.requireRange("blockLength", blockLength, 1, mostBins, true);
+    std::vector<ObservableLayout> parts;
+    std::vector<std::unique_ptr<NoiseModel>> noises;
+    std::vector<ChuteObservables> means;
+    for (const std::vector<ChuteObservables>& v : experimentViews)
+    {
+        const ChuteObservables mean = ChuteObservables::mean(v);
+        const double binHeight = mean.z.size() > 1 ? mean.z[1] - mean.z[0] : mean.z.empty() ? 0.0 : 2.0*mean.z[0];
+        parts.push_back(ObservableLayout::forMeasured(observables, mean, surfaceMargin*binHeight));
+        if (noiseType == "replicates")
+        {
+            noises.push_back(std::make_unique<ReplicateNoiseModel>(parts.back(), v[0], v[1], noiseSettings));
+        }
+        else
+        {
+            noises.push_back(std::make_unique<BlockBootstrapNoiseModel>(parts.back(), v,
+                blockLength, 200, 1, noiseSettings));
+        }
+        means.push_back(mean);
+    }
+    MeasuredNoise m{ObservableLayout::combine(names, parts), nullptr, means};
+    m.noise = experimentViews.size() == 1 ? std::move(noises.front())
+        : std::make_unique<ExperimentsNoiseModel>(m.layout, std::move(noises));
+    return m;
+}
+
+
+//- The baseline parameters to re-tune (retune { name { key ..; step ..; min ..; max ..; } }),
+//  each key one the model has
+std::vector<RetuneParameter> readRetune(const Dictionary& dict, Model& model)
+{
+    std::vector<RetuneParameter> retune;
+    const Dictionary retuneDict = dict.subOrEmptyDict("retune");
+    for (const Entry& e : retuneDict.entries())
+    {
+        if (!e.isDict()) continue;
+        RetuneParameter p;
+        p.key = e.dict->lookup<std::string>("key");
+        p.step = e.dict->requireRange("step", e.dict->lookup<double>("step"), 0, largestValue);
+        // unbounded when not given; given, a finite bound
+        p.minimum = -HUGE_VAL;
+        p.maximum = HUGE_VAL;
+        if (e.dict->found("min"))
+        {
+            p.minimum = e.dict->requireRange("min", e.dict->lookup<double>("min"), -largestValue, largestValue,
+                                             true);
+        }
+        if (e.dict->found("max"))
+        {
+            p.maximum = e.dict->requireRange("max", e.dict->lookup<double>("max"), p.minimum, largestValue);
+        }
+        try
+        {
+            model.baseline(p.key);
+        }
+        catch (const Error& error)
+        {
+            throw e.dict->error("retune/" + e.keyword + "/key: " + error.message(), "key");
+        }
+        retune.push_back(p);
+    }
+    return retune;
+}
+
+
+//- The study's settings (runBudget, the attribution's thresholds, the search's steps,
+//  heldOut, probeSteps, the experiments' settings), each within its documented range
+StudySettings readStudySettings(const Dictionary& dict, const std::vector<std::string>& observables,
+                                double modelNoise, const std::vector<Experiment>& experiments)
+{
+    StudySettings settings;
+    settings.runBudget = dict.lookup<int>("runBudget");
+    settings.attribution.significance = dict.lookupOrDefault<double>("significance", 0.01);
+    settings.attribution.shareThreshold = dict.lookupOrDefault<double>("shareThreshold", 0.5);
+    settings.attribution.beatMargin = dict.lookupOrDefault<double>("beatMargin", 4.0);
+    settings.attribution.ambiguityCosine = dict.lookupOrDefault<double>("ambiguityCosine", 0.95);
+    settings.attribution.detectionMargin = dict.lookupOrDefault<double>("detectionMargin", 2.5);
+    settings.attribution.decisiveLead = dict.lookupOrDefault<double>("decisiveLead", 3.0);
+    // a model with sampling noise of its own: one run per trial size, so a look-alike is
+    // judged by the shape of its signature, not by the χ² its one run happened to reach
+    settings.attribution.runnerMustFit = modelNoise == 0.0;
+    settings.nullSamples = dict.lookupOrDefault<int>("nullSamples", 300);
+    settings.seed = unsigned(dict.requireRange("seed", dict.lookupOrDefault<int>("seed", 1), 0, largestSeed, true));
+    settings.bracketSteps = dict.lookupOrDefault<int>("bracketSteps", settings.bracketSteps);
+    settings.calibrationEvaluations =
+        dict.lookupOrDefault<int>("calibrationEvaluations", settings.calibrationEvaluations);
+    settings.refineEvaluations = dict.lookupOrDefault<int>("refineEvaluations", settings.refineEvaluations);
+    settings.maxEffects = dict.lookupOrDefault<int>("maxEffects", settings.maxEffects);
+    settings.refitIterations = dict.lookupOrDefault<int>("refitIterations", settings.refitIterations);
+    settings.candidateRetuneIterations =
+        dict.lookupOrDefault<int>("candidateRetuneIterations", settings.candidateRetuneIterations);
+    dict.requireRange("significance", settings.attribution.significance, 0, 1, false, "", true);
+    dict.requireRange("shareThreshold", settings.attribution.shareThreshold, 0, 1, true);
+    dict.requireRange("beatMargin", settings.attribution.beatMargin, 0, largestMultiple, true);
+    dict.requireRange("ambiguityCosine", settings.attribution.ambiguityCosine, 0, 1, true);
+    dict.requireRange("detectionMargin", settings.attribution.detectionMargin, 0, largestMultiple, true);
+    dict.requireRange("decisiveLead", settings.attribution.decisiveLead, 0, 1e3, true);
+    for (const auto& [key, value, least, most] : {std::tuple<const char*, int, int, int>
+             {"nullSamples", settings.nullSamples, 10, mostSamples},
+             {"runBudget", settings.runBudget, 1, mostRuns},
+             {"bracketSteps", settings.bracketSteps, 0, mostDoublings},
+             {"calibrationEvaluations", settings.calibrationEvaluations, 0, mostSteps},
+             {"refineEvaluations", settings.refineEvaluations, 0, mostSteps},
+             {"maxEffects", settings.maxEffects, 1, mostSteps},
+             {"refitIterations", settings.refitIterations, 0, mostSteps},
+             {"candidateRetuneIterations", settings.candidateRetuneIterations, 0, mostSteps}})
+    {
+        dict.requireRange(key, value, least, most, true);
+    }
+    if (dict.found("secantProbes"))
+    {
+        throw dict.error("secantProbes is gone: every candidate's size is now found by a"
+                         " bracketing search (bracketSteps, refineEvaluations)", "secantProbes");
+    }
+    if (dict.found("heldOut"))
+    {
+        settings.heldOut = dict.lookup<std::vector<std::string>>("heldOut");
+        for (const std::string& h : settings.heldOut)
+        {
+            if (std::find(observables.begin(), observables.end(), h) == observables.end())
+            {
+                throw dict.error("heldOut: '" + h + "' is not in observables; a held-out"
+                                 " observable must be compared too", "heldOut");
+            }
+        }
+    }
+    const Dictionary probeSteps = dict.subOrEmptyDict("probeSteps");
+    for (const Entry& e : probeSteps.entries())
+    {
+        settings.probeSteps[e.keyword] = probeSteps.requireRange(e.keyword, probeSteps.lookup<double>(e.keyword),
+                                                                 -largestValue, largestValue, true);
+    }
+
+    settings.experiments.push_back({});
+    for (const Experiment& x : experiments) settings.experiments.push_back(x.set);
+    return settings;
+}
+
+
 } // namespace
 
 
@@ -430,26 +616,7 @@ int main(int argc, char** argv)
         }
         Model& model = seeded ? static_cast<Model&>(*seeded) : single;
 
-        // each number within its documented range at its line (docs/dictionaries.md)
-        NoiseSettings noiseSettings;
-        noiseSettings.halfWindow = measuredDict.lookupOrDefault<int>("halfWindow", noiseSettings.halfWindow);
-        measuredDict.requireRange("halfWindow", noiseSettings.halfWindow, 0, mostBins, true);
-        noiseSettings.profileFloor = measuredDict.requireRange("profileFloor",
-            measuredDict.lookupOrDefault<double>("profileFloor", noiseSettings.profileFloor), 0, 1, true);
-        // a model with its own sampling noise (the DEM chain): its variance, as a
-        // multiple of the measured mean's, is added to the noise of the gap
-        noiseSettings.modelNoise = dict.requireRange("modelNoise", dict.lookupOrDefault<double>("modelNoise", 0.0),
-                                                     0, largestMultiple, true);
-        if (seeded) noiseSettings.modelNoise /= double(seeded->seeds());
-        noiseSettings.resolutionWeight = measuredDict.requireRange("resolutionWeight",
-            measuredDict.lookupOrDefault<double>("resolutionWeight", noiseSettings.resolutionWeight), 0,
-            largestMultiple, true);
-        const Dictionary resolution = measuredDict.subOrEmptyDict("resolution");
-        for (const char* scalar : {"flowHeight", "surfaceVelocity"})
-        {
-            noiseSettings.scalarResolution[scalar] = resolution.requireRange(scalar,
-                resolution.lookupOrDefault<double>(scalar, noiseSettings.scalarResolution[scalar]), 0, 1, false);
-        }
+        const NoiseSettings noiseSettings = readNoiseSettings(dict, measuredDict, seeded ? seeded->seeds() : 1);
 
         // the measured case, and the designed further experiments: each with its own bins and noise
         const std::vector<Experiment> experiments = readExperiments(dict, measuredCase, modelCase, model, inProcess);
@@ -464,130 +631,15 @@ int main(int argc, char** argv)
             names.push_back(x.name);
             experimentViews.push_back(measuredViews(measuredDict, CaseTree(x.measured)));
         }
-        const double surfaceMargin = dict.requireRange("surfaceMargin",
-            dict.lookupOrDefault<double>("surfaceMargin", 1.5), 0, mostBins, true);
-        const int blockLength = measuredDict.lookupOrDefault<int>("blockLength", 2);
-        measuredDict.requireRange("blockLength", blockLength, 1, mostBins, true);
-        std::vector<ObservableLayout> parts;
-        std::vector<std::unique_ptr<NoiseModel>> noises;
-        std::vector<ChuteObservables> means;
-        for (const std::vector<ChuteObservables>& v : experimentViews)
-        {
-            const ChuteObservables mean = ChuteObservables::mean(v);
-            const double binHeight = mean.z.size() > 1 ? mean.z[1] - mean.z[0] : mean.z.empty() ? 0.0 : 2.0*mean.z[0];
-            parts.push_back(ObservableLayout::forMeasured(observables, mean, surfaceMargin*binHeight));
-            if (noiseType == "replicates")
-            {
-                noises.push_back(std::make_unique<ReplicateNoiseModel>(parts.back(), v[0], v[1], noiseSettings));
-            }
-            else
-            {
-                noises.push_back(std::make_unique<BlockBootstrapNoiseModel>(parts.back(), v,
-                    blockLength, 200, 1, noiseSettings));
-            }
-            means.push_back(mean);
-        }
-        const ObservableLayout layout = ObservableLayout::combine(names, parts);
-        std::unique_ptr<NoiseModel> noise = experiments.empty() ? std::move(noises.front())
-            : std::make_unique<ExperimentsNoiseModel>(layout, std::move(noises));
+        const MeasuredNoise measuredNoise = measuredNoiseOf(dict, measuredDict, observables, names,
+                                                            experimentViews, noiseType, noiseSettings);
+        const ObservableLayout& layout = measuredNoise.layout;
+        const std::vector<ChuteObservables>& means = measuredNoise.means;
+        const NoiseModel* noise = measuredNoise.noise.get();
 
-        // baseline parameters to re-tune
-        std::vector<RetuneParameter> retune;
-        const Dictionary retuneDict = dict.subOrEmptyDict("retune");
-        for (const Entry& e : retuneDict.entries())
-        {
-            if (!e.isDict()) continue;
-            RetuneParameter p;
-            p.key = e.dict->lookup<std::string>("key");
-            p.step = e.dict->requireRange("step", e.dict->lookup<double>("step"), 0, largestValue);
-            // unbounded when not given; given, a finite bound
-            p.minimum = -HUGE_VAL;
-            p.maximum = HUGE_VAL;
-            if (e.dict->found("min"))
-            {
-                p.minimum = e.dict->requireRange("min", e.dict->lookup<double>("min"), -largestValue, largestValue,
-                                                 true);
-            }
-            if (e.dict->found("max"))
-            {
-                p.maximum = e.dict->requireRange("max", e.dict->lookup<double>("max"), p.minimum, largestValue);
-            }
-            try
-            {
-                model.baseline(p.key);
-            }
-            catch (const Error& error)
-            {
-                throw e.dict->error("retune/" + e.keyword + "/key: " + error.message(), "key");
-            }
-            retune.push_back(p);
-        }
+        const std::vector<RetuneParameter> retune = readRetune(dict, model);
 
-        StudySettings settings;
-        settings.runBudget = dict.lookup<int>("runBudget");
-        settings.attribution.significance = dict.lookupOrDefault<double>("significance", 0.01);
-        settings.attribution.shareThreshold = dict.lookupOrDefault<double>("shareThreshold", 0.5);
-        settings.attribution.beatMargin = dict.lookupOrDefault<double>("beatMargin", 4.0);
-        settings.attribution.ambiguityCosine = dict.lookupOrDefault<double>("ambiguityCosine", 0.95);
-        settings.attribution.detectionMargin = dict.lookupOrDefault<double>("detectionMargin", 2.5);
-        settings.attribution.decisiveLead = dict.lookupOrDefault<double>("decisiveLead", 3.0);
-        // a model with sampling noise of its own: one run per trial size, so a look-alike is
-        // judged by the shape of its signature, not by the χ² its one run happened to reach
-        settings.attribution.runnerMustFit = noiseSettings.modelNoise == 0.0;
-        settings.nullSamples = dict.lookupOrDefault<int>("nullSamples", 300);
-        settings.seed = unsigned(dict.requireRange("seed", dict.lookupOrDefault<int>("seed", 1), 0, largestSeed, true));
-        settings.bracketSteps = dict.lookupOrDefault<int>("bracketSteps", settings.bracketSteps);
-        settings.calibrationEvaluations =
-            dict.lookupOrDefault<int>("calibrationEvaluations", settings.calibrationEvaluations);
-        settings.refineEvaluations = dict.lookupOrDefault<int>("refineEvaluations", settings.refineEvaluations);
-        settings.maxEffects = dict.lookupOrDefault<int>("maxEffects", settings.maxEffects);
-        settings.refitIterations = dict.lookupOrDefault<int>("refitIterations", settings.refitIterations);
-        settings.candidateRetuneIterations =
-            dict.lookupOrDefault<int>("candidateRetuneIterations", settings.candidateRetuneIterations);
-        dict.requireRange("significance", settings.attribution.significance, 0, 1, false, "", true);
-        dict.requireRange("shareThreshold", settings.attribution.shareThreshold, 0, 1, true);
-        dict.requireRange("beatMargin", settings.attribution.beatMargin, 0, largestMultiple, true);
-        dict.requireRange("ambiguityCosine", settings.attribution.ambiguityCosine, 0, 1, true);
-        dict.requireRange("detectionMargin", settings.attribution.detectionMargin, 0, largestMultiple, true);
-        dict.requireRange("decisiveLead", settings.attribution.decisiveLead, 0, 1e3, true);
-        for (const auto& [key, value, least, most] : {std::tuple<const char*, int, int, int>
-                 {"nullSamples", settings.nullSamples, 10, mostSamples},
-                 {"runBudget", settings.runBudget, 1, mostRuns},
-                 {"bracketSteps", settings.bracketSteps, 0, mostDoublings},
-                 {"calibrationEvaluations", settings.calibrationEvaluations, 0, mostSteps},
-                 {"refineEvaluations", settings.refineEvaluations, 0, mostSteps},
-                 {"maxEffects", settings.maxEffects, 1, mostSteps},
-                 {"refitIterations", settings.refitIterations, 0, mostSteps},
-                 {"candidateRetuneIterations", settings.candidateRetuneIterations, 0, mostSteps}})
-        {
-            dict.requireRange(key, value, least, most, true);
-        }
-        if (dict.found("secantProbes"))
-        {
-            throw dict.error("secantProbes is gone: every candidate's size is now found by a"
-                             " bracketing search (bracketSteps, refineEvaluations)", "secantProbes");
-        }
-        if (dict.found("heldOut"))
-        {
-            settings.heldOut = dict.lookup<std::vector<std::string>>("heldOut");
-            for (const std::string& h : settings.heldOut)
-            {
-                if (std::find(observables.begin(), observables.end(), h) == observables.end())
-                {
-                    throw dict.error("heldOut: '" + h + "' is not in observables; a held-out"
-                                     " observable must be compared too", "heldOut");
-                }
-            }
-        }
-        const Dictionary probeSteps = dict.subOrEmptyDict("probeSteps");
-        for (const Entry& e : probeSteps.entries())
-        {
-            settings.probeSteps[e.keyword] = probeSteps.requireRange(e.keyword, probeSteps.lookup<double>(e.keyword),
-                                                                     -largestValue, largestValue, true);
-        }
-
-        settings.experiments.push_back({});
-        for (const Experiment& x : experiments) settings.experiments.push_back(x.set);
+        const StudySettings settings = readStudySettings(dict, observables, noiseSettings.modelNoise, experiments);
 
         const auto candidates = dict.lookup<std::vector<std::string>>("candidates");
         MissingEffectStudy study(model, layout, means, *noise, retune, candidates, settings);

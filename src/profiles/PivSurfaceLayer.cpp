@@ -40,7 +40,10 @@ bool PivSurfaceLayer::contains(double zCentre, double displacementPx) const
 std::string PivSurfaceLayer::comment() const
 {
     std::ostringstream s;
-    s << std::setprecision(8) << "surfaceLayer from " << from << " [m] or |uPx| > " << quarterLimit
+    s << std::setprecision(8) << "surfaceLayer from ";
+    if (std::isfinite(from)) s << from << " [m]";
+    else s << "(no free surface: the quarter rule alone)";
+    s << " or |uPx| > " << quarterLimit
       << " [px/frame]: within half the largest window (" << largestWindow
       << " px) of PIV's free surface, or beyond its quarter rule (bins flagged surfaceLayer 1,"
       << " no Tcorrected; calibratePIV leaves them out)";

@@ -340,6 +340,7 @@ TEST(PivSurfaceLayer, halfTheLargestWindowBelowPivsFreeSurfaceOrBeyondItsQuarter
     EXPECT_FALSE(q.contains(1.0, 21.0));
     EXPECT_TRUE(q.contains(0.0, 23.0));
     EXPECT_NE(l.comment().find("140 px"), std::string::npos) << l.comment();
+    EXPECT_NE(q.comment().find("the quarter rule alone"), std::string::npos) << q.comment();
     EXPECT_NE(expectError([] { PivSurfaceLayer::of(0, 1, 40e-6, {}); }).find("window sequence"),
               std::string::npos);
 }

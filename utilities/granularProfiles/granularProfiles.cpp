@@ -325,23 +325,39 @@ std::optional<std::pair<double, double>> demWindow(const CaseTree& tree, const s
 }
 
 
+//- This view's piv/<view>/pivSetup (the camera and PIV settings pivFoam wrote beside the
+//  fields), read once; none for PIV of an older pivFoam
+struct ViewSetup
+{
+    std::string file;                 //!< as displayed in messages
+    std::optional<PivSetup> setup;
+};
+
+ViewSetup readViewSetup(const CaseTree& tree, const std::string& view)
+{
+    const fs::path path = tree.piv(view)/"pivSetup";
+    ViewSetup v{tree.display(path), std::nullopt};
+    if (fs::exists(path)) v.setup = PivSetup::read(v.file);
+    return v;
+}
+
+
 //- k holds for the camera and PIV settings it was made with (issue 19, item 4): what differs
-//  between constant/pivCalibration's setup and this view's piv/<view>/pivSetup, each a warning
-std::vector<std::string> calibrationMismatches(const CaseTree& tree, const ProfileSettings& s,
+//  between constant/pivCalibration's setup and this view's pivSetup, each a warning
+std::vector<std::string> calibrationMismatches(const ProfileSettings& s, const ViewSetup& viewSetup,
                                                const std::string& view, Log& log)
 {
-    const fs::path setupFile = tree.piv(view)/"pivSetup";
-    if (!s.calibrationSetup || !fs::exists(setupFile))
+    if (!s.calibrationSetup || !viewSetup.setup)
     {
         log.warning("k = " + number(*s.temperatureFactor) + " of " + s.pivCalibrationFile + " is applied"
-                    " unchecked: " + (s.calibrationSetup ? tree.display(setupFile) + " does not exist"
+                    " unchecked: " + (s.calibrationSetup ? viewSetup.file + " does not exist"
                     : "the calibration has no setup (an older calibratePIV)") + ", so whether it was made"
                     " with this view's pixels per d43, pair interval and windows is unknown");
         return {};
     }
     const std::vector<std::string> m = s.calibrationSetup->mismatches
     (
-        PivSetup::read(tree.display(setupFile)), "the calibration", "view " + view
+        *viewSetup.setup, "the calibration", "view " + view
     );
     for (const std::string& line : m)
     {
@@ -354,20 +370,18 @@ std::vector<std::string> calibrationMismatches(const CaseTree& tree, const Profi
 
 
 //- The bins where PIV cannot measure T (gf::PivSurfaceLayer), from this view's window
-//  sequence (piv/<view>/pivSetup) and its free surface; none without a pivSetup
-std::optional<PivSurfaceLayer> surfaceLayer(const CaseTree& tree, const std::string& view, double baseTop,
-                                            double flowHeight, double pixelSize, Log& log)
+//  sequence and its free surface; none (with a warning) without one
+std::optional<PivSurfaceLayer> surfaceLayer(const ViewSetup& viewSetup, double baseTop, double flowHeight,
+                                            double pixelSize, Log& log)
 {
-    const fs::path setupFile = tree.piv(view)/"pivSetup";
-    if (!fs::exists(setupFile))
+    if (!viewSetup.setup || viewSetup.setup->windowSizes.empty())
     {
-        log.warning(tree.display(setupFile) + " does not exist (PIV of an older pivFoam): the bins near"
-                    " the free surface where PIV cannot measure T are not marked (no surfaceLayer column)");
+        log.warning(viewSetup.file + (viewSetup.setup ? " lists no windowSizes" : " does not exist (PIV of"
+                    " an older pivFoam)") + ": the bins near the free surface where PIV cannot measure T"
+                    " are not marked (no surfaceLayer column)");
         return std::nullopt;
     }
-    const PivSetup setup = PivSetup::read(tree.display(setupFile));
-    if (setup.windowSizes.empty()) return std::nullopt;
-    return PivSurfaceLayer::of(baseTop, flowHeight, pixelSize, setup.windowSizes);
+    return PivSurfaceLayer::of(baseTop, flowHeight, pixelSize, viewSetup.setup->windowSizes);
 }
 
 
@@ -459,7 +473,8 @@ int runPiv(const CaseTree& tree, ProfileSettings s, const std::string& view, boo
              + " s (" + from + "), " + std::to_string(r.frames) + " fields");
 
     const Profile p = r.profiles[0].profile();
-    const std::optional<PivSurfaceLayer> layer = surfaceLayer(tree, view, s.baseTop, r.flowHeight[0],
+    const ViewSetup viewSetup = readViewSetup(tree, view);
+    const std::optional<PivSurfaceLayer> layer = surfaceLayer(viewSetup, s.baseTop, r.flowHeight[0],
                                                               pixelSize, log);
     DatTable t = ProfileTables::pivTable(p, s.d43, toSI, s.temperatureFactor, layer);
     addComments(t, commonComments(s, "PIV, view " + view + " (valid vectors only, eqs 3-4)", r, from));
@@ -470,7 +485,7 @@ int runPiv(const CaseTree& tree, ProfileSettings s, const std::string& view, boo
     {
         t.addComment("temperatureFactor " + number(*s.temperatureFactor) + " from "
                      + s.pivCalibrationFile);
-        for (const std::string& m : calibrationMismatches(tree, s, view, log))
+        for (const std::string& m : calibrationMismatches(s, viewSetup, view, log))
         {
             t.addComment("temperatureFactorMismatch " + m);
         }

@@ -8,6 +8,7 @@ Description
 #include "caseDict/Error.hpp"
 
 #include <algorithm>
+#include <set>
 #include <system_error>
 
 namespace gf
@@ -56,6 +57,23 @@ EarlierOutputs::EarlierOutputs(fs::path caseRoot, std::string stage, std::vector
     stage_(std::move(stage)),
     outputs_(std::move(outputs))
 {}
+
+std::vector<std::string> EarlierOutputs::namesHeldIn
+(
+    const fs::path& caseRoot, const std::string& stage, const fs::path& relativeFolder
+)
+{
+    const EarlierOutputs e(caseRoot, stage, {});
+    std::set<std::string> names;
+    for (const char* state : {"", ".moving", ".restoring"})
+    {
+        const fs::path held = e.path(state) / relativeFolder;
+        std::error_code ec;
+        if (!fs::is_directory(held, ec)) continue;
+        for (const auto& entry : fs::directory_iterator(held, ec)) names.insert(entry.path().filename().string());
+    }
+    return {names.begin(), names.end()};
+}
 
 fs::path EarlierOutputs::path(const std::string& suffix) const
 {

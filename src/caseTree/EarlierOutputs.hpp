@@ -60,6 +60,12 @@ public:
     //- outputs: paths relative to caseRoot (files or folders) that the stage writes
     EarlierOutputs(fs::path caseRoot, std::string stage, std::vector<fs::path> outputs);
 
+    //- The names held below `relativeFolder` (e.g. "images") in any state a run or a kill
+    //  left (.previous, .moving, .restoring), for a stage whose outputs are the entries of a
+    //  folder: a stage that lists them now may list fewer than a killed run held
+    static std::vector<std::string> namesHeldIn(const fs::path& caseRoot, const std::string& stage,
+                                                const fs::path& relativeFolder);
+
     //- Where held outputs are kept: <case>/.<stage>.previous
     fs::path folder() const;
     //- The folder relative to the case, for messages

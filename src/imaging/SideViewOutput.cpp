@@ -102,13 +102,7 @@ std::string timesTable(const std::string& viewName, double frameRate, const std:
 EarlierOutputs earlierViews(const fs::path& caseRoot, const std::vector<std::string>& views)
 {
     std::set<std::string> names(views.begin(), views.end());
-    for (const char* state : {"", ".moving", ".restoring"})
-    {
-        const fs::path held = caseRoot/(".renderSideViews.previous" + std::string(state))/"images";
-        std::error_code ec;
-        if (!fs::is_directory(held, ec)) continue;
-        for (const auto& e : fs::directory_iterator(held, ec)) names.insert(e.path().filename().string());
-    }
+    for (std::string& n : EarlierOutputs::namesHeldIn(caseRoot, "renderSideViews", "images")) names.insert(n);
     std::vector<fs::path> outputs;
     for (const std::string& n : names) outputs.push_back(fs::path("images")/n);
     return EarlierOutputs(caseRoot, "renderSideViews", outputs);
@@ -116,14 +110,9 @@ EarlierOutputs earlierViews(const fs::path& caseRoot, const std::vector<std::str
 
 std::size_t recoverInterruptedCommit(const fs::path& caseRoot, const std::vector<std::string>& views)
 {
-    const EarlierOutputs earlier = earlierViews(caseRoot, views);
-    std::size_t back = earlier.finishInterrupted();
-    if (earlier.held())
-    {
-        EarlierOutputs held = earlierViews(caseRoot, views);
-        back += held.restore();
-    }
-    return back;
+    EarlierOutputs earlier = earlierViews(caseRoot, views);
+    const std::size_t back = earlier.finishInterrupted();
+    return back + (earlier.held() ? earlier.restore() : 0);
 }
 
 void commitFolders(const fs::path& caseRoot, const std::vector<fs::path>& staging,

@@ -274,14 +274,14 @@ TEST(SideViewSequence, ACommitAKillInterruptedIsUndoneByTheNextRun)
     const auto earlier = fs::file_size(sv1 / "img_000003.png");
     // the state a kill inside commitFolders leaves: both earlier views set aside, the new SV1
     // already in place (here: a stand-in), SV2's staging not yet renamed
-    const fs::path held = dir / ".renderSideViews.previous" / "images";
+    const fs::path held = EarlierOutputs(dir, "renderSideViews", {}).folder() / "images";
     fs::create_directories(held);
     fs::rename(sv1, held / "SV1");
     fs::rename(sv2, held / "SV2");
     fs::create_directories(sv1);
     std::ofstream(sv1 / "img_000003.png") << "the killed run's";
     EXPECT_EQ(sideViewRun::recoverInterruptedCommit(dir, {"SV1", "SV2"}), 2u);
-    EXPECT_FALSE(fs::exists(dir / ".renderSideViews.previous"));
+    EXPECT_FALSE(fs::exists(held.parent_path()));
     EXPECT_EQ(fs::file_size(sv1 / "img_000003.png"), earlier);
     EXPECT_EQ(filesMatching(sv2, "^img_").size(), 8u);
     // and a held view the present camera no longer lists is put back as well
@@ -291,7 +291,7 @@ TEST(SideViewSequence, ACommitAKillInterruptedIsUndoneByTheNextRun)
     EXPECT_EQ(filesMatching(sv2, "^img_").size(), 8u);
     // a run after the recovery commits over the earlier views and leaves nothing aside
     SideViewSequence{CaseTree(dir)}.run(silent());
-    EXPECT_FALSE(fs::exists(dir / ".renderSideViews.previous"));
+    EXPECT_FALSE(fs::exists(held.parent_path()));
     EXPECT_EQ(filesMatching(sv1, "^img_").size(), 8u);
     EXPECT_TRUE(filesMatching(dir / "images", "tmp").empty());
 }

@@ -24,7 +24,6 @@ PivSurfaceLayer PivSurfaceLayer::of
     }
     PivSurfaceLayer l;
     l.largestWindow = *std::max_element(windowSizes.begin(), windowSizes.end());
-    l.quarterLimit = 0.25*l.largestWindow;
     if (std::isfinite(flowHeight)) l.from = baseTop + flowHeight - 0.5*l.largestWindow*pixelSize;
     return l;
 }
@@ -33,7 +32,7 @@ PivSurfaceLayer PivSurfaceLayer::of
 bool PivSurfaceLayer::contains(double zCentre, double displacementPx) const
 {
     return (std::isfinite(from) && zCentre > from)
-        || (std::isfinite(displacementPx) && std::abs(displacementPx) > quarterLimit);
+        || (std::isfinite(displacementPx) && std::abs(displacementPx) > quarterLimit());
 }
 
 
@@ -43,7 +42,7 @@ std::string PivSurfaceLayer::comment() const
     s << std::setprecision(8) << "surfaceLayer from ";
     if (std::isfinite(from)) s << from << " [m]";
     else s << "(no free surface: the quarter rule alone)";
-    s << " or |uPx| > " << quarterLimit
+    s << " or |uPx| > " << quarterLimit()
       << " [px/frame]: within half the largest window (" << largestWindow
       << " px) of PIV's free surface, or beyond its quarter rule (bins flagged surfaceLayer 1,"
       << " no Tcorrected; calibratePIV leaves them out)";

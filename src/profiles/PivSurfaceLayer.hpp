@@ -39,8 +39,10 @@ namespace gf
 struct PivSurfaceLayer
 {
     double from = NAN;           //!< z [m] (chute frame) above which a bin centre is in the layer
-    double quarterLimit = NAN;   //!< px per frame: a quarter of the largest window
     int largestWindow = 0;       //!< px
+
+    //- px per frame: a quarter of the largest window
+    double quarterLimit() const { return 0.25*largestWindow; }
 
     //- The layer of PIV profiles whose free surface is flowHeight [m] above baseTop [m]
     //  (NaN: unknown, only the quarter rule applies), at pixelSize [m], with these windows

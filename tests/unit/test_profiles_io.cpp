@@ -330,7 +330,7 @@ TEST(PivSurfaceLayer, halfTheLargestWindowBelowPivsFreeSurfaceOrBeyondItsQuarter
     const PivSurfaceLayer l = PivSurfaceLayer::of(1e-3, 13e-3, 40e-6, {140, 70, 22, 10});
     EXPECT_EQ(l.largestWindow, 140);
     EXPECT_NEAR(l.from, 14e-3 - 2.8e-3, 1e-12);
-    EXPECT_NEAR(l.quarterLimit, 35.0, 1e-12);
+    EXPECT_NEAR(l.quarterLimit(), 35.0, 1e-12);
     EXPECT_FALSE(l.contains(11.1e-3, 20.0));
     EXPECT_TRUE(l.contains(11.3e-3, 20.0));
     EXPECT_TRUE(l.contains(5e-3, -36.0));          // the quarter rule, either direction

@@ -132,7 +132,17 @@ ScaledChiSquared ScaledChiSquared::matchWithEstimatedNoise(const std::vector<dou
     const ScaledChiSquared plain = match(samples);
     const double mean = plain.mean(), variance = 2.0*plain.scale*plain.scale*plain.dof;
     const double R = variance/(mean*mean);
-    if (!(dof > 0.0) || !(R*dof > 2.0 + 1e-6)) return plain;
+    if (!(dof > 0.0)) return plain;
+    if (!(R*dof > 2.0 + 1e-6))
+    {
+        // a quadratic form of ν normal variates varies at least as much as a χ²_ν
+        // (var/mean² ≥ 2/ν, equal when its weights are equal): samples that vary
+        // less do so by their own scatter, which must not lighten the tail
+        ScaledChiSquared null;
+        null.dof = dof;
+        null.scale = mean/dof;
+        return null;
+    }
     // var/mean² of c ν F(ν, ν₂) = 2 (ν + ν₂ - 2)/(ν (ν₂ - 4))
     ScaledChiSquared null;
     null.dof = dof;

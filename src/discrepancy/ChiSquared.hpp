@@ -50,8 +50,9 @@ struct ScaledChiSquared
 
     //- A statistic with `dof` degrees of freedom whitened by an estimated noise:
     //  c and ν₂ of c ν F(ν, ν₂) from the samples' mean and variance (ν fixed), whose
-    //  tail is heavier than a χ² of the same two moments; the plain match when the
-    //  samples vary no more than a χ²_ν
+    //  tail is heavier than a χ² of the same two moments; c χ²_ν (c from the mean)
+    //  when the samples vary no more than a χ²_ν, whose tail is the lightest such a
+    //  statistic has (a lighter one would be the samples' scatter)
     static ScaledChiSquared matchWithEstimatedNoise(const std::vector<double>& samples, double dof);
 };
 

@@ -111,10 +111,35 @@ TEST(ChiSquared, EstimatedNoiseGivesTheHeavierTailOfAnF)
     EXPECT_NEAR(heavy.denominatorDof, 12.0, 1.5);
     EXPECT_NEAR(heavy.survival(q999), 0.001, 0.0004);
     EXPECT_LT(ScaledChiSquared::match(samples).survival(q999), 0.0004);
-    // samples no wider than a χ²_8: the plain match
+    // samples no wider than a χ²_8: c χ²_8
     std::vector<double> plain;
     for (int i = 0; i < 20000; ++i) plain.push_back(3.0*num(rng));
-    EXPECT_EQ(ScaledChiSquared::matchWithEstimatedNoise(plain, 8.0).denominatorDof, 0.0);
+    const ScaledChiSquared c = ScaledChiSquared::matchWithEstimatedNoise(plain, 8.0);
+    EXPECT_EQ(c.denominatorDof, 0.0);
+    EXPECT_EQ(c.dof, 8.0);
+    EXPECT_NEAR(c.scale, 3.0, 0.05);
+}
+
+
+TEST(ChiSquared, FewNullSamplesNeverLightenTheTailOfOneEntry)
+{
+    // one held-out scalar, 150 null samples of 2 χ²_1: their variance falls below a
+    // χ²_1's in about half the draws, and the match kept a two-moment χ² with ν > 1 there,
+    // whose tail is lighter (blind seeds "contradicted by holdup" at χ² 8.5). At the
+    // 0.4 % point of 2 χ²_1 (2 × 8.28) p < 0.001 came in 13 of 200 draws; with ν kept at
+    // 1 and c from the mean, only when the mean of 150 samples is 25 % low (1 of 200)
+    std::mt19937_64 rng(11);
+    std::chi_squared_distribution<double> one(1.0);
+    int lighter = 0;
+    for (int draw = 0; draw < 200; ++draw)
+    {
+        std::vector<double> samples;
+        for (int i = 0; i < 150; ++i) samples.push_back(2.0*one(rng));
+        const ScaledChiSquared m = ScaledChiSquared::matchWithEstimatedNoise(samples, 1.0);
+        EXPECT_GE(m.dof, 1.0);
+        if (m.survival(2.0*8.28) < 0.001) ++lighter;
+    }
+    EXPECT_LE(lighter, 4);
 }
 
 

@@ -10,6 +10,8 @@ Description
         study reports it on null data) where its range allows, restitution
         raised and lowered (two-sided): right name in >= 90 %;
       - 0.5×: no wrong name; null: "none" in >= 90 %, never "ambiguous";
+      - each catalogue effect at 1× the size its own study reports (on the
+        null data of the same seed): no wrong name, right in >= 70 %;
       - two catalogue effects at once: both named in >= 70 %, no wrong name;
       - seven kinds outside the catalogue (holdup, grain size, basal slip,
         dilatancy, slope, restitution when it is not a candidate, a
@@ -309,6 +311,7 @@ struct Rates
 {
     int n = 0, right = 0, wrong = 0, partly = 0, ambiguous = 0, unexplained = 0, none = 0;
     int named = 0, fell = 0, passed = 0;
+    int notTried = 0;                    //!< seeds whose size lay beyond the effect's range
     std::vector<double> sizeRatio;       //!< fitted / true size of the right names
     double gapBefore = 0.0, gapAfter = 0.0, runs = 0.0;
 };
@@ -317,11 +320,18 @@ int wrongNamesOverall = 0, studiesOverall = 0;
 
 //- A named (or partly named) set is right when it is `expected`, wrong when it holds an
 //  effect that is not there; a subset of `expected` under "partly" is neither
-Rates replicate(const std::string& name, const Truth& truth, const std::set<std::string>& expected,
-                const std::vector<std::string>& candidates, unsigned firstSeed,
-                const std::map<std::string, double>& trueSizes = {},
-                std::vector<Outcome>* outcomes = nullptr, int seedFactor = 1,
-                const Design& design = Design())
+//- A truth per study: what is hidden in the k-th seed's flow, and its true sizes
+struct SeedTruth
+{
+    Truth truth;
+    std::map<std::string, double> trueSizes;
+    bool tried = true;      //!< false: beyond the effect's range in this study, not run
+};
+
+Rates replicateEach(const std::string& name, const std::function<SeedTruth(int)>& truthOf,
+                    const std::set<std::string>& expected, const std::vector<std::string>& candidates,
+                    unsigned firstSeed, std::vector<Outcome>* outcomes = nullptr, int seedFactor = 1,
+                    const Design& design = Design())
 {
     Rates r;
     // GF_BLIND_ONLY=text: only the classes whose name holds it (to look at one class)
@@ -331,13 +341,16 @@ Rates replicate(const std::string& name, const Truth& truth, const std::set<std:
     const unsigned offset = std::getenv("GF_BLIND_SEED_OFFSET") ? unsigned(std::atoi(std::getenv("GF_BLIND_SEED_OFFSET"))) : 0u;
     for (int k = 0; k < seedFactor*seeds; ++k)
     {
-        const Outcome o = study(truth, firstSeed + offset + unsigned(k), candidates, design);
+        const SeedTruth hidden = truthOf(k);
+        if (!hidden.tried) { ++r.notTried; continue; }
+        const std::map<std::string, double>& trueSizes = hidden.trueSizes;
+        const Outcome o = study(hidden.truth, firstSeed + offset + unsigned(k), candidates, design);
         if (outcomes) outcomes->push_back(o);
         const Verdict& v = o.report.verdict;
         ++r.n;
-        r.gapBefore += o.report.chi2Before/(seedFactor*seeds);
-        r.gapAfter += o.report.chi2After/(seedFactor*seeds);
-        r.runs += double(o.report.runs)/(seedFactor*seeds);
+        r.gapBefore += o.report.chi2Before;
+        r.gapAfter += o.report.chi2After;
+        r.runs += double(o.report.runs);
         const std::set<std::string> set(v.effects.begin(), v.effects.end());
         // a wrong name: a confident one ("named") holding an effect that is not there;
         // "partly explained by X" names nothing for sure
@@ -396,12 +409,20 @@ Rates replicate(const std::string& name, const Truth& truth, const std::set<std:
         else ++r.none;
         if (wrong) ++r.wrong;
     }
+    if (r.n > 0)
+    {
+        r.gapBefore /= r.n;
+        r.gapAfter /= r.n;
+        r.runs /= r.n;
+    }
     wrongNamesOverall += r.wrong;
     studiesOverall += r.n;
     std::sort(r.sizeRatio.begin(), r.sizeRatio.end());
     std::cout << "RATE " << name << ": right " << r.right << "/" << r.n << ", wrong " << r.wrong
               << ", partly " << r.partly << ", ambiguous " << r.ambiguous << ", unexplained "
-              << r.unexplained << ", none " << r.none << "; named " << r.named << " (gap fell >= 50 % in "
+              << r.unexplained << ", none " << r.none
+              << (r.notTried ? "; " + std::to_string(r.notTried) + " beyond the range, not run" : std::string())
+              << "; named " << r.named << " (gap fell >= 50 % in "
               << r.fell << ", residual passed in " << r.passed << ")";
     if (!r.sizeRatio.empty())
     {
@@ -412,6 +433,17 @@ Rates replicate(const std::string& name, const Truth& truth, const std::set<std:
     std::cout << std::setprecision(4) << "; mean gap χ² " << r.gapBefore << " -> " << r.gapAfter
               << "; " << r.runs << " runs per study" << std::endl;
     return r;
+}
+
+//- The same truth in every seed
+Rates replicate(const std::string& name, const Truth& truth, const std::set<std::string>& expected,
+                const std::vector<std::string>& candidates, unsigned firstSeed,
+                const std::map<std::string, double>& trueSizes = {},
+                std::vector<Outcome>* outcomes = nullptr, int seedFactor = 1,
+                const Design& design = Design())
+{
+    return replicateEach(name, [&](int) { return SeedTruth{truth, trueSizes}; }, expected, candidates,
+                         firstSeed, outcomes, seedFactor, design);
 }
 
 void expectNamedAreClean(const Rates& r, const std::string& what)
@@ -425,6 +457,10 @@ struct NullRuns
 {
     Rates rates;
     std::map<std::string, double> detectable;
+    //- each study's own report, in seed order, from the candidate set that holds the
+    //  effect first (restitution: its own set), and that set's first seed
+    std::map<std::string, std::vector<double>> perStudy;
+    std::map<std::string, unsigned> firstSeed;
 };
 
 const NullRuns& nullRuns()
@@ -447,9 +483,20 @@ const NullRuns& nullRuns()
         n.rates.partly += again.partly;
         n.rates.unexplained += again.unexplained;
         std::map<std::string, std::vector<double>> reported;
-        for (const Outcome& o : outcomes)
-            for (const CandidateScore& c : o.report.candidates)
-                if (c.expressible) reported[c.name].push_back(std::abs(c.detectableSize));
+        for (std::size_t i = 0; i < outcomes.size(); ++i)
+        {
+            const bool second = i >= outcomes.size()/2;
+            for (const CandidateScore& c : outcomes[i].report.candidates)
+            {
+                if (!c.expressible) continue;
+                reported[c.name].push_back(std::abs(c.detectableSize));
+                if (!second || c.name == "restitution")
+                {
+                    n.perStudy[c.name].push_back(std::abs(c.detectableSize));
+                    n.firstSeed[c.name] = second ? 600 : 500;
+                }
+            }
+        }
         for (auto& [name, v] : reported)
         {
             std::sort(v.begin(), v.end());
@@ -550,6 +597,39 @@ void effectAtSizes(const std::string& effect, const std::vector<std::string>& ca
     EXPECT_EQ(half.wrong, 0) << effect << " at 0.5x";
 }
 
+//- One effect at 1× the detectable size each study reports for its own noise, which
+//  the null study of the same seed tells (the two views' noise does not depend on the
+//  effect): the report's size, study by study, instead of the class's median. Measured,
+//  not a gate of 90 %: a study whose noise estimate is pessimistic reports a larger
+//  size and its null calibration, drawn from that estimate, is wider too, so the rates
+//  are no higher than at the median (docs/validation.md); a wrong name never
+//  (right names in >= 70 %; the gap's fall and residual are reported only)
+void effectAtOwnDetectable(const std::string& effect, double sign)
+{
+    const NullRuns& n = nullRuns();
+    const std::vector<double>& sizes = n.perStudy.at(effect);
+    const std::vector<std::string>& candidates =
+        effect == "restitution" ? frictionsAndRestitution : frictionsAndPiv;
+    const auto e = EffectRegistry::instance().create(effect);
+    const double base = chute().get(keyword.at(effect));
+    const std::string name = effect + (sign > 0 ? " raised" : " lowered") + " 1x its study's own detectable size";
+    const Rates r = replicateEach(name, [&](int k)
+    {
+        SeedTruth t;
+        if (std::size_t(k) >= sizes.size()) { t.tried = false; return t; }
+        const double s = e->oneSided() ? sign*sizes[k] : directionalSize(effect, sign, sizes[k]);
+        t.truth = {{{keyword.at(effect), base + s}}, {}};
+        t.trueSizes = {{effect, s}};
+        // inside the range and flowing: a size on its bound is never named, by design
+        t.tried = s > e->minimumSize() && s < e->maximumSize() && flows(t.truth);
+        return t;
+    }, {effect}, candidates, n.firstSeed.at(effect));
+    EXPECT_GE(r.right, (7*r.n + 9)/10) << name;
+    EXPECT_EQ(r.wrong, 0) << name;
+    // the gap's fall and the residual are printed, not gated: at its own detectable size a
+    // named restitution's structured gap halves in 8 of 9 on the CI seeds
+}
+
 } // namespace
 
 
@@ -566,6 +646,15 @@ TEST(BlindRange, SidewallFriction) { effectAtSizes("sidewallFriction", frictions
 TEST(BlindRange, PivSpatialAveraging) { effectAtSizes("pivSpatialAveraging", frictionsAndPiv, 1, 3000); }
 TEST(BlindRange, RestitutionRaised) { effectAtSizes("restitution", frictionsAndRestitution, 1, 4000); }
 TEST(BlindRange, RestitutionLowered) { effectAtSizes("restitution", frictionsAndRestitution, -1, 5000); }
+
+TEST(BlindRange, EachStudyFindsAnEffectAtItsOwnDetectableSize)
+{
+    effectAtOwnDetectable("rollingResistance", 1);
+    effectAtOwnDetectable("sidewallFriction", 1);
+    effectAtOwnDetectable("pivSpatialAveraging", 1);
+    effectAtOwnDetectable("restitution", 1);
+    effectAtOwnDetectable("restitution", -1);
+}
 
 
 TEST(BlindRange, TwoEffectsAtOnce)

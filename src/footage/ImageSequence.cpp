@@ -173,6 +173,16 @@ ImageSequence ImageSequence::open(const fs::path& source)
     throw Error("not an image sequence: unknown file type").at(single.string());
 }
 
+void ImageSequence::setDataBits(int bits)
+{
+    if (bits != 0 && (bits < 8 || bits > 16))
+    {
+        throw Error("data bits must be in [8, 16], not " + std::to_string(bits)).at(source_.string());
+    }
+    dataBits_ = bits;
+}
+
+
 std::string ImageSequence::label(std::size_t i) const
 {
     if (kind_ == Kind::folder) return files_.at(i).string();
@@ -191,7 +201,7 @@ cv::Mat ImageSequence::toFloat(const cv::Mat& raw, const std::string& what) cons
     switch (grey.depth())
     {
         case CV_8U: scale = 1.0 / 255.0; bits = 8; break;
-        case CV_16U: scale = 1.0 / 65535.0; bits = 16; break;
+        case CV_16U: scale = 1.0 / (dataBits_ > 0 ? double((1 << dataBits_) - 1) : 65535.0); bits = 16; break;
         case CV_32F: scale = 1.0; bits = 32; break;
         default:
             throw Error("unsupported pixel type (8 or 16 bit unsigned, or float)").at(what);
@@ -208,6 +218,18 @@ cv::Mat ImageSequence::toFloat(const cv::Mat& raw, const std::string& what) cons
             "image of " + std::to_string(grey.cols) + "x" + std::to_string(grey.rows)
           + " px in a sequence of " + std::to_string(size_.width) + "x"
           + std::to_string(size_.height) + " px images"
+        ).at(what);
+    }
+    double lo = 0.0, hi = 0.0;
+    cv::minMaxLoc(grey, &lo, &hi);
+    largest_ = std::max(largest_, hi);
+    if (bits == 16 && dataBits_ > 0 && hi > double((1 << dataBits_) - 1))
+    {
+        throw Error
+        (
+            "a count of " + std::to_string(long(hi)) + " is above the " + std::to_string(dataBits_)
+          + "-bit full scale " + std::to_string((1 << dataBits_) - 1) + " (bitDepth in "
+            "constant/cameraProperties: the data bits of this footage)"
         ).at(what);
     }
     cv::Mat out;

@@ -58,6 +58,13 @@ public:
     cv::Mat read(std::size_t i) const;
     //- Bits per sample of the source (8 or 16), known after the first read
     int bits() const { return bits_; }
+    //- Footage whose 16-bit containers hold fewer bits of data (12 for most high-speed
+    //  cameras): counts are scaled by 1/(2^bits − 1), and a count above that is an error
+    //  naming the file. 0: the container's full scale
+    void setDataBits(int bits);
+    int dataBits() const { return dataBits_; }
+    //- The largest count of the frames read so far (of the source's own type)
+    double largestCount() const { return largest_; }
 
     //- Time of each frame [s]: times.dat when present, else index/frameRate;
     //  empty when neither is available
@@ -81,6 +88,8 @@ private:
     mutable std::unique_ptr<Video> video_;
     mutable int bits_ = 0;
     mutable cv::Size size_;
+    int dataBits_ = 0;
+    mutable double largest_ = 0.0;
 };
 
 } // namespace gf

@@ -29,9 +29,9 @@ std::vector<std::string> CameraProperties::keywords()
     // a view's own keys (also those the analysis stages read: gf::ViewGeometry), the top
     // level's (the lens of calibrateCamera not looked into), render's
     std::vector<std::string> k{"pixelSize", "depthOfField", "origin", "resolution", "surfaceMargin",
-        "frameRate", "d43", "imageFormat", "truth", "lens"};
+        "frameRate", "d43", "imageFormat", "truth", "lens", "bitDepth"};
     for (const char* v : {"wall", "pixelSize", "depthOfField", "origin", "resolution", "surfaceMargin",
-                          "frameRate", "d43", "footage"})
+                          "frameRate", "d43", "footage", "bitDepth"})
     {
         k.push_back(std::string("views/*/") + v);
     }

@@ -183,6 +183,7 @@ void ViewRun::openFrames()
         }
     }
     seq_ = ImageSequence::open(source);
+    dataBits();
 
     // Geometry: one precedence for every stage (gf::ViewGeometry)
     g_ = ViewGeometry::resolve(tree_, view_, {&in_.pivDict});
@@ -196,6 +197,36 @@ void ViewRun::openFrames()
             "no times for view " + view_ + ": no times.dat beside the images and no "
             "'frameRate' in constant/cameraProperties"
         ).at(tree_.display(tree_.constant() / "cameraProperties")).forKeyword("frameRate");
+    }
+}
+
+
+void ViewRun::dataBits()
+{
+    // the data bits of 16-bit footage: the view's bitDepth over the top level's
+    if (in_.cam)
+    {
+        const Dictionary camViews = in_.cam->subOrEmptyDict("views");
+        const Dictionary* d = camViews.isDict(view_) && camViews.subDict(view_).found("bitDepth")
+                            ? &camViews.subDict(view_) : in_.cam->found("bitDepth") ? &*in_.cam : nullptr;
+        if (d)
+        {
+            const int bits = d->lookup<int>("bitDepth");
+            d->requireRange("bitDepth", bits, 8, 16);
+            seq_.setDataBits(bits);
+        }
+    }
+    if (seq_.size() == 0) return;
+    seq_.read(0);
+    if (seq_.bits() == 16 && seq_.dataBits() == 0 && seq_.largestCount() < 4096.0)
+    {
+        warn_
+        (
+            "view " + view_ + ": the 16-bit frames never exceed " + std::to_string(long(seq_.largestCount()))
+          + " (first frame): 12-bit data in 16-bit containers? Read as a fraction of 65535 they are"
+            " nearly black (masks and thresholds are fractions of full scale): set 'bitDepth 12;' in"
+            " constant/cameraProperties"
+        );
     }
 }
 

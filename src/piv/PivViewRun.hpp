@@ -78,6 +78,8 @@ public:
 
     //- The frames (images/<view>/ or the view's footage), the view's geometry and times
     void openFrames();
+    //- bitDepth of constant/cameraProperties, and a warning for 12-bit data read as 16
+    void dataBits();
     //- PIV settings, preprocessing, masks and lens of the view
     void readSettings();
     //- The pairs of the range and this rank's; their times and the windows against the image

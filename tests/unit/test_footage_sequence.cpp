@@ -7,6 +7,7 @@ Description
 \*---------------------------------------------------------------------------*/
 #include "footage/ChessboardViews.hpp"
 #include "footage/ImageSequence.hpp"
+#include "footage/LabFootage.hpp"
 #include "footage/LensCalibration.hpp"
 #include "footage/PngCheck.hpp"
 #include "caseDict/Error.hpp"
@@ -215,4 +216,88 @@ TEST(ImagingSequence, ADamagedPngIsOneMessageNamingWhere)
     const ImageSequence seq = ImageSequence::open(dir / "SV1");
     EXPECT_NO_THROW(seq.read(0));
     test::expectErrorMatching([&] { seq.read(1); }, "img_000001.png: truncated PNG: chunk IDAT at byte");
+}
+
+
+TEST(LabFootage, TheLensIsUndoneByACalibrationOnItsBoards)
+{
+    // a textured ideal frame (random dots) seen through the lab lens; the chessboards of
+    // makeLabFootage through the same lens calibrate it back: undistorting the camera's frame
+    // gives the ideal frame again (to interpolation), and the board flat in the wall plane
+    // gives the scale of the ideal frame within 1 % (issue 19's acceptance)
+    const cv::Size size(218, 510);
+    LabFootageSettings s;
+    s.lens.imageSize = size;
+    s.lens.camera = {{700, 700, 108.5, 254.5}};
+    s.lens.distortion = {{-0.25, 0.08, 0, 0, 0}};
+    s.lightGradient = s.vignetting = s.flicker = s.haze = s.readNoise = s.shotNoise = 0.0;
+    s.bits = 16;
+    const LabFootage lab(s, size);
+    cv::Mat ideal(size, CV_32F);
+    cv::randu(ideal, 0.0, 1.0);
+    cv::GaussianBlur(ideal, ideal, cv::Size(0, 0), 2.0);
+    const cv::Mat seen = lab.frame(ideal, 0, 0.0);
+    const double pixelSize = 4e-5;
+    const std::vector<cv::Vec3d> rotations{{0, 0, 0}, {0.12, 0, 0}, {-0.12, 0, 0}, {0, 0.12, 0},
+                                           {0, -0.12, 0}, {0.08, -0.08, 0.04}, {-0.08, 0.08, -0.04}};
+    const std::vector<cv::Mat> boards = chessboardViews(s.lens, {6, 14}, 1e-3, rotations,
+                                                        {-3.5e-3, -7.5e-3, 700*pixelSize});
+    const LensCalibration::Result r = LensCalibration::fromChessboards(boards, {6, 14}, 1e-3);
+    EXPECT_EQ(r.imagesUsed, 7);
+    EXPECT_LT(r.lens.rms, 0.5);
+    EXPECT_NEAR(r.pixelSize, pixelSize, 0.01*pixelSize);
+    const cv::Mat back = r.lens.undistort(seen);
+    // inside a margin (the corners see beyond the ideal frame): mean error, and the raw
+    // distorted frame for comparison
+    const cv::Rect inner(20, 40, size.width - 40, size.height - 80);
+    const double restored = cv::norm(back(inner), ideal(inner), cv::NORM_L1)/inner.area();
+    const double distorted = cv::norm(seen(inner), ideal(inner), cv::NORM_L1)/inner.area();
+    EXPECT_LT(restored, 0.2*distorted) << restored << " against " << distorted;
+}
+
+
+TEST(LabFootage, TwelveBitCountsFlickerAndNoise)
+{
+    const cv::Size size(64, 48);
+    LabFootageSettings s;
+    s.lens.imageSize = size;
+    s.lens.camera = {{500, 500, 31.5, 23.5}};
+    s.lightGradient = s.vignetting = s.haze = 0.0;
+    s.flicker = 0.1;
+    const LabFootage lab(s, size);
+    const cv::Mat grey(size, CV_32F, cv::Scalar(0.5));
+    const cv::Mat peak = lab.frame(grey, 0, 0.0025);     // sin(2π 100 Hz t) = 1
+    const cv::Mat trough = lab.frame(grey, 1, 0.0075);   // = -1
+    EXPECT_NEAR(cv::mean(peak)[0], 0.55, 0.003);
+    EXPECT_NEAR(cv::mean(trough)[0], 0.45, 0.003);
+    // σ² = read² + shot² s: at s = 0.55, √(0.008² + 0.015² 0.55) = 0.0135
+    cv::Scalar mean, sd;
+    cv::meanStdDev(peak, mean, sd);
+    EXPECT_NEAR(sd[0], 0.0135, 0.0015);
+    const cv::Mat c = lab.counts(peak);
+    double lo = 0, hi = 0;
+    cv::minMaxLoc(c, &lo, &hi);
+    EXPECT_EQ(c.type(), CV_16U);
+    EXPECT_LE(hi, 4095.0);
+    EXPECT_GT(hi, 2000.0);
+    // the same index, the same noise
+    EXPECT_EQ(cv::norm(lab.frame(grey, 0, 0.0025), peak, cv::NORM_INF), 0.0);
+}
+
+
+TEST(ImagingSequence, TwelveBitDataInSixteenBitContainers)
+{
+    const fs::path d = freshDir("twelveBit");
+    cv::Mat a(8, 8, CV_16U, cv::Scalar(4095)), b(8, 8, CV_16U, cv::Scalar(2048));
+    ASSERT_TRUE(cv::imwrite((d / "img_000000.tif").string(), a));
+    ASSERT_TRUE(cv::imwrite((d / "img_000001.tif").string(), b));
+    ImageSequence seq = ImageSequence::open(d);
+    EXPECT_NEAR(cv::mean(seq.read(0))[0], 4095.0/65535.0, 1e-9);
+    EXPECT_EQ(seq.largestCount(), 4095.0);
+    seq.setDataBits(12);
+    EXPECT_NEAR(cv::mean(seq.read(0))[0], 1.0, 1e-9);
+    EXPECT_NEAR(cv::mean(seq.read(1))[0], 2048.0/4095.0, 1e-6);   // float
+    seq.setDataBits(10);
+    expectErrorMatching([&] { seq.read(0); }, "img_000000.tif.*4095 is above the 10-bit full scale 1023.*bitDepth");
+    expectErrorMatching([&] { seq.setDataBits(20); }, "data bits must be in \\[8, 16\\]");
 }

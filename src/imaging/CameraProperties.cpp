@@ -36,6 +36,8 @@ std::vector<std::string> CameraProperties::keywords()
         k.push_back(std::string("views/*/") + v);
     }
     for (const std::string& r : RenderOptions::keywords()) k.push_back("render/" + r);
+    // the chessboard calibrateCamera reads when not given on its command line
+    for (const char* b : {"corners", "pitch", "images"}) k.push_back(std::string("board/") + b);
     return k;
 }
 

@@ -25,6 +25,7 @@ Usage
 #include "footage/LensCalibration.hpp"
 
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 using namespace gf;
@@ -40,26 +41,24 @@ std::string number(double v)
     return s.str();
 }
 
-} // namespace
-
-int main(int argc, char** argv)
+struct Board
 {
-    ArgSpec spec("calibrateCamera",
-                 "Lens distortion and mm/px scale from chessboard images; stored in constant/cameraProperties.");
-    spec.addOption("images", "PATH", "calibration images, relative to the case (default: calibration)");
-    spec.addOption("corners", "CxR", "inner corners of the chessboard, columns x rows (e.g. 10x7)");
-    spec.addOption("pitch", "METRES", "size of one chessboard square [m]");
-    spec.addBoolOption("noScale", "store the lens model only, not pixelSize");
-    spec.addDictionary("constant/cameraProperties");
-    spec.addExample("calibrateCamera -case cases/experiment -images calibration -corners 10x7 -pitch 1e-3");
+    cv::Size corners;
+    double pitch = 0.0;
+    std::string images = "calibration";
+};
 
-    return runApplication(spec, argc, argv, [](const ArgList& args, Log& log)
+//- The chessboard: the command line's, else constant/cameraProperties `board { corners (C R);
+//  pitch …; images …; }` (kept with the case, so a rerun needs no options)
+Board boardOf(const ArgList& args, const CaseTree& tree)
+{
+    Board b;
+    const fs::path file = tree.constant() / "cameraProperties";
+    std::optional<Dictionary> cam;
+    if (fs::exists(file)) cam = Dictionary::read(file.string());
+    const Dictionary board = cam ? cam->subOrEmptyDict("board") : Dictionary("board");
+    if (args.found("corners"))
     {
-        const CaseTree tree(args.caseDir());
-        if (!args.found("corners") || !args.found("pitch"))
-        {
-            throw Error("calibrateCamera needs -corners CxR and -pitch METRES");
-        }
         int columns = 0, rows = 0;
         char x = 0;
         std::istringstream cs(args.option("corners"));
@@ -67,9 +66,60 @@ int main(int argc, char** argv)
         {
             throw Error("-corners '" + args.option("corners") + "' is not of the form CxR, e.g. 10x7");
         }
-        const double pitch = args.optionDouble("pitch");
+        b.corners = cv::Size(columns, rows);
+    }
+    else if (board.found("corners"))
+    {
+        const auto c = board.lookup<std::vector<int>>("corners");
+        if (c.size() != 2 || c[0] < 2 || c[1] < 2)
+        {
+            throw board.error("corners must be (columns rows) of inner corners, each at least 2", "corners");
+        }
+        b.corners = cv::Size(c[0], c[1]);
+    }
+    if (args.found("pitch"))
+    {
+        b.pitch = args.optionDouble("pitch");
+        if (!(b.pitch > 0.0))
+        {
+            throw Error("-pitch " + args.option("pitch") + ": the chessboard pitch must be > 0 (metres)");
+        }
+    }
+    else if (board.found("pitch"))
+    {
+        b.pitch = board.lookup<double>("pitch", "m");
+        board.requireRange("pitch", b.pitch, 1e-6, 10.0, true, "m");
+    }
+    if (b.corners.area() == 0 || b.pitch == 0.0)
+    {
+        throw Error("calibrateCamera needs -corners CxR and -pitch METRES, or board { corners (C R); pitch …; }"
+                    " in constant/cameraProperties");
+    }
+    b.images = args.found("images") ? args.option("images") : board.lookupOrDefault<std::string>("images", "calibration");
+    return b;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    ArgSpec spec("calibrateCamera",
+                 "Lens distortion and mm/px scale from chessboard images; stored in constant/cameraProperties.");
+    spec.addOption("images", "PATH", "calibration images, relative to the case (default: board/images, else calibration)");
+    spec.addOption("corners", "CxR", "inner corners of the chessboard, columns x rows (e.g. 10x7; default: board/corners)");
+    spec.addOption("pitch", "METRES", "size of one chessboard square [m] (default: board/pitch)");
+    spec.addBoolOption("noScale", "store the lens model only, not pixelSize");
+    spec.addDictionary("constant/cameraProperties");
+    spec.addExample("calibrateCamera -case cases/experiment -images calibration -corners 10x7 -pitch 1e-3");
+
+    return runApplication(spec, argc, argv, [](const ArgList& args, Log& log)
+    {
+        const CaseTree tree(args.caseDir());
+        const Board board = boardOf(args, tree);
+        const int columns = board.corners.width, rows = board.corners.height;
+        const double pitch = board.pitch;
         const StageLock lock(tree, "calibrateCamera", log);
-        const fs::path source = tree.root() / args.optionOrDefault("images", "calibration");
+        const fs::path source = tree.root() / board.images;
         const ImageSequence seq = ImageSequence::open(source);
         std::vector<cv::Mat> images;
         std::vector<std::string> names;

@@ -81,7 +81,11 @@ ProfileSettings ProfileSettings::read
     if (post)
     {
         post->setD43(s.d43);
-        if (post->found("baseTop"))
+        if (post->found("baseTop") && post->lookupEntry("baseTop").valueText() == "auto")
+        {
+            s.baseTopAuto = true;
+        }
+        else if (post->found("baseTop"))
         {
             s.baseTop = post->lookup<double>("baseTop", "m");
         }

@@ -7,7 +7,8 @@ Description
     system/postProcessDict (optional)
         Property        | Description                                  | Required | Default           | Units
         binHeight       | height of a profile bin                      | no       | 1 [d43]           | length
-        baseTop         | base of the bins (footage without DEM)       | no       | chuteGeometry     | length
+        baseTop         | base of the bins (footage without DEM), or   | no       | chuteGeometry     | length
+                        | `auto`: the top of PIV's static band         |          |                   |
         d43             | flow d43 (footage without DEM)               | no       | chuteGeometry     | length
         steadyWindow    | (t0 t1), or all: skip detection, use this window | no    | detected          | time
         steadyState     | {interval tolerance heightTolerance trendDuration minimumIntervals duration}
@@ -75,6 +76,9 @@ public:
 
     double d43 = 0;
     double baseTop = 0;
+    //- postProcessDict `baseTop auto`: from the PIV fields' static band (gf::pivBaseTop),
+    //  found by the PIV stage; baseTop holds the DEM's (or 0) until then
+    bool baseTopAuto = false;
     double binHeight = 0;
     bool hasGeometry = false;
     double xLength = 0, yLow = 0, yHigh = 0;

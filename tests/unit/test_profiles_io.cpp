@@ -12,6 +12,7 @@ Description
 #include "caseTree/VtkWriter.hpp"
 #include "profiles/PivCalibration.hpp"
 #include "profiles/PivSurfaceLayer.hpp"
+#include "profiles/PivBaseTop.hpp"
 #include "profiles/PivField.hpp"
 #include "profiles/PivSeries.hpp"
 #include "profiles/ProfileSettings.hpp"
@@ -539,4 +540,56 @@ TEST(PivSetup, roundTripAndWhatDiffersFromACalibration)
     EXPECT_NE(expectError([] { PivSetup::fromDict(Dictionary::parse("pixelSize 0 [m]; pairInterval 1 [s];"
                                                                     " windowSizes (32);", "x")); })
               .find("pixelSize > 0"), std::string::npos);
+}
+
+
+// issue 19: baseTop auto. Rows of vectors 0.2 mm apart from z = 0.1 mm; a static band (noise
+// ±0.01 px/frame) up to 1 mm, then u = 0.05 (z - 0.9 mm)/0.1 mm px/frame: the threshold 0.025
+// px/frame is crossed at 0.95 mm, linearly between the rows at 0.9 and 1.1 mm; half a window
+// above it is the base; rows without a valid vector (masked) are skipped
+TEST(PivBaseTop, TheStaticBandEndsWhereTheMeanCrossesThePivErrorFloor)
+{
+    const fs::path dir = freshCase("baseTop");
+    std::vector<fs::path> paths;
+    const int nx = 4, nz = 12;
+    for (int t = 0; t < 5; ++t)
+    {
+        std::vector<float> u, w(nx*nz, 0.0f), flag;
+        for (int j = 0; j < nz; ++j)
+        {
+            const double z = 1e-4 + j*2e-4;
+            for (int i = 0; i < nx; ++i)
+            {
+                const double noise = 0.01*(((i + j + t) % 2) ? 1 : -1);
+                u.push_back(float(z < 1e-3 ? noise : 0.05*(z - 0.9e-3)/1e-4));
+                flag.push_back(j == 2 ? 2.0f : 0.0f);    // a masked row inside the band
+            }
+        }
+        VtiImage img(nx, nz, {0.0, 1e-4}, {2e-4, 2e-4});
+        img.addField("u", u);
+        img.addField("w", w);
+        img.addField("flag", flag);
+        char name[16];
+        std::snprintf(name, sizeof(name), "%06d.vti", t);
+        img.write(dir/name);
+        paths.push_back(dir/name);
+    }
+    // rows at 0.9 mm (u 0, static: z < 1 mm) and 1.1 mm (u 0.1): 0.025 is crossed a quarter of the way
+    const PivBaseTop b = pivBaseTop(paths, 0.025, 1e-4);
+    EXPECT_NEAR(b.crossing, 0.9e-3 + 0.25*2e-4, 1e-9);
+    EXPECT_NEAR(b.z, b.crossing + 1e-4, 1e-12);
+    EXPECT_EQ(b.fields, 5u);
+    EXPECT_EQ(b.rowZ.size(), std::size_t(nz - 1));   // the masked row left out
+    // nothing moves: an error naming the first field
+    const std::string none = expectError([&] { pivBaseTop(paths, 100.0); });
+    EXPECT_NE(none.find("nothing flows"), std::string::npos) << none;
+    EXPECT_NE(none.find("000000.vti"), std::string::npos) << none;
+    // everything moves: no static band
+    VtiImage sliding(nx, nz, {0.0, 1e-4}, {2e-4, 2e-4});
+    sliding.addField("u", std::vector<float>(nx*nz, 0.5f));
+    sliding.addField("w", std::vector<float>(nx*nz, 0.0f));
+    sliding.addField("flag", std::vector<float>(nx*nz, 0.0f));
+    sliding.write(dir/"sliding.vti");
+    const std::string moving = expectError([&] { pivBaseTop({dir/"sliding.vti"}, 0.025); });
+    EXPECT_NE(moving.find("no static band"), std::string::npos) << moving;
 }

@@ -42,6 +42,7 @@ Usage
 #include "profiles/BagnoldFit.hpp"
 #include "profiles/CrossSlopeProfile.hpp"
 #include "profiles/DemProfile.hpp"
+#include "profiles/PivBaseTop.hpp"
 #include "profiles/PivField.hpp"
 #include "profiles/PivSeries.hpp"
 #include "profiles/ProfileSettings.hpp"
@@ -96,6 +97,9 @@ void writeSteadyStateTable(const fs::path& file, const SteadyWindowDetector::Win
     t.write(file);
 }
 
+//- postProcessDict `baseTop auto`: the PIV error floor of the paper (§2.5, gf::pivErrorFloor)
+constexpr double baseTopThreshold = 0.025;   // px/frame
+
 std::vector<std::string> commonComments(const ProfileSettings& s, const std::string& what,
                                         const WindowedProfiles::Result& r,
                                         const std::string& windowFrom)
@@ -106,7 +110,9 @@ std::vector<std::string> commonComments(const ProfileSettings& s, const std::str
         "steadyWindowFrom " + windowFrom,
         "frames " + std::to_string(r.frames),
         "binHeight " + number(s.binHeight) + " [m]",
-        "baseTop " + number(s.baseTop) + " [m]",
+        "baseTop " + number(s.baseTop) + " [m]"
+            + (s.baseTopAuto ? " (auto: the top of PIV's static band, mean downslope displacement "
+                               "below " + number(baseTopThreshold) + " px/frame)" : ""),
         "d43 " + number(s.d43) + " [m]",
         "z: bin centre in the chute frame (z = 0 the floor); zD43: bin centre above baseTop in d43"
     };
@@ -193,6 +199,11 @@ void writeCrossSlope(const CaseTree& tree, const ProfileSettings& s, const Cross
 
 int runDem(const CaseTree& tree, const ProfileSettings& s, bool transient, Log& log)
 {
+    if (s.baseTopAuto && !s.hasGeometry)
+    {
+        throw Error("baseTop auto is found from PIV fields (-source piv); the DEM source needs dem/chuteGeometry"
+                    " or baseTop in metres").at(tree.display(tree.system() / "postProcessDict")).forKeyword("baseTop");
+    }
     const auto frames = listFrames(tree.frames());
     if (frames.empty())
     {
@@ -393,6 +404,28 @@ int runPiv(const CaseTree& tree, ProfileSettings s, const std::string& view, boo
     const double toSI = pixelSize*frameRate;
     const PivSeries series = PivSeries::list(tree, view, frameRate);
     PivField first = PivField::read(series.items.front().path);
+    const ViewSetup viewSetup = readViewSetup(tree, view);
+    if (s.baseTopAuto)
+    {
+        std::vector<fs::path> paths;
+        for (const auto& item : series.items) paths.push_back(item.path);
+        // the last pass's windows straddle the grains' top: the static band ends half a window
+        // below it
+        double half = 0.0;
+        if (viewSetup.setup && !viewSetup.setup->windowSizes.empty())
+        {
+            half = 0.5*viewSetup.setup->windowSizes.back()*pixelSize;
+        }
+        else
+        {
+            log.warning("baseTop auto: " + viewSetup.file + " gives no windowSizes: the base is the static"
+                        " band's top, up to half a window below the grains' top");
+        }
+        s.baseTop = pivBaseTop(paths, baseTopThreshold, half).z;
+        log.info("baseTop auto: " + number(s.baseTop) + " m, the top of the static band of " + view
+                 + " (mean downslope displacement below " + number(baseTopThreshold) + " px/frame) and half"
+                 + " the last window (" + number(half) + " m) above it");
+    }
     const double zTop = first.z(first.nz - 1);
     if (!(zTop >= s.baseTop))
     {
@@ -473,7 +506,6 @@ int runPiv(const CaseTree& tree, ProfileSettings s, const std::string& view, boo
              + " s (" + from + "), " + std::to_string(r.frames) + " fields");
 
     const Profile p = r.profiles[0].profile();
-    const ViewSetup viewSetup = readViewSetup(tree, view);
     const std::optional<PivSurfaceLayer> layer = surfaceLayer(viewSetup, s.baseTop, r.flowHeight[0],
                                                               pixelSize, log);
     DatTable t = ProfileTables::pivTable(p, s.d43, toSI, s.temperatureFactor, layer);

@@ -74,7 +74,18 @@ std::vector<cv::Mat> boards(const LensCalibration& lens, double pixelSize)
                            -0.5*(boardCorners.height + 1)*boardPitch, depth);
     const std::vector<cv::Vec3d> rotations{{0, 0, 0}, {0.12, 0, 0}, {-0.12, 0, 0}, {0, 0.12, 0},
                                            {0, -0.12, 0}, {0.08, -0.08, 0.04}, {-0.08, 0.08, -0.04}};
-    return chessboardViews(lens, boardCorners, boardPitch, rotations, corner);
+    std::vector<cv::Mat> views = chessboardViews(lens, boardCorners, boardPitch, rotations, corner);
+    // flat, moved up and down by 2 squares: the corners then reach the top and bottom rows of
+    // the frame, where the base is and where a lens model fitted on the centre alone is a guess
+    for (const double shift : {-2.0*boardPitch, 2.0*boardPitch})
+    {
+        const cv::Vec3d moved(corner[0], corner[1] + shift, corner[2]);
+        for (const cv::Mat& m : chessboardViews(lens, boardCorners, boardPitch, {{0, 0, 0}}, moved))
+        {
+            views.push_back(m);
+        }
+    }
+    return views;
 }
 
 void writeTruth(const fs::path& file, const std::string& from, const std::string& view,

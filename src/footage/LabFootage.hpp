@@ -65,6 +65,9 @@ public:
     //- A frame as the camera stores it: integer counts 0 … 2^bits − 1 in 16 bits
     cv::Mat counts(const cv::Mat& frame) const;
 
+    //- The camera's frame size
+    cv::Size size() const { return mapX_.size(); }
+
     //- The highest count
     double fullScale() const { return double((1 << settings_.bits) - 1); }
 

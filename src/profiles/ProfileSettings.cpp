@@ -50,6 +50,40 @@ std::vector<std::string> ProfileSettings::keywords()
 }
 
 
+namespace
+{
+
+//- baseTop: postProcessDict's (a height, or `auto`: found by the PIV stage), else the DEM's
+void readBaseTop(ProfileSettings& s, const CaseTree& tree, const Dictionary* post, const std::string& source)
+{
+    if (!post)
+    {
+        if (s.hasGeometry) return;
+        throw Error("no dem/chuteGeometry and no system/postProcessDict giving d43 and baseTop")
+            .at(tree.display(tree.root()/"system/postProcessDict"));
+    }
+    if (post->found("baseTop") && post->lookupEntry("baseTop").valueText() == "auto")
+    {
+        s.baseTopAuto = true;
+        if (source == "dem" && !s.hasGeometry)
+        {
+            throw post->error("baseTop auto is found from PIV fields (-source piv); the DEM source needs"
+                              " dem/chuteGeometry or baseTop in metres", "baseTop");
+        }
+    }
+    else if (post->found("baseTop"))
+    {
+        s.baseTop = post->lookup<double>("baseTop", "m");
+    }
+    else if (!s.hasGeometry)
+    {
+        throw post->error("keyword 'baseTop' is needed when there is no dem/chuteGeometry");
+    }
+}
+
+} // namespace
+
+
 ProfileSettings ProfileSettings::read
 (
     const CaseTree& tree, const std::string& source, const std::string& view
@@ -78,27 +112,8 @@ ProfileSettings ProfileSettings::read
                     + " and no 'd43' in system/postProcessDict or constant/cameraProperties")
             .at(tree.display(tree.root()/"dem/chuteGeometry")).forKeyword("flowD43");
     }
-    if (post)
-    {
-        post->setD43(s.d43);
-        if (post->found("baseTop") && post->lookupEntry("baseTop").valueText() == "auto")
-        {
-            s.baseTopAuto = true;
-        }
-        else if (post->found("baseTop"))
-        {
-            s.baseTop = post->lookup<double>("baseTop", "m");
-        }
-        else if (!geometry)
-        {
-            throw post->error("keyword 'baseTop' is needed when there is no dem/chuteGeometry");
-        }
-    }
-    else if (!geometry)
-    {
-        throw Error("no dem/chuteGeometry and no system/postProcessDict giving d43 and baseTop")
-            .at(tree.display(tree.root()/"system/postProcessDict"));
-    }
+    if (post) post->setD43(s.d43);
+    readBaseTop(s, tree, post ? &*post : nullptr, source);
 
     const Dictionary empty("postProcessDict");
     const Dictionary& p = post ? *post : empty;

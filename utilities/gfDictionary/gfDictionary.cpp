@@ -24,6 +24,75 @@ Usage
 
 using namespace gf;
 
+namespace
+{
+
+//- -set, -add or -remove of `path`, keeping the rest of the file; the edited text must still
+//  parse before it replaces the file
+void editEntry(const ArgList& args, const std::string& file, const Dictionary& dict, const std::string& path)
+{
+    const std::string text = readTextFile(file);
+    std::string edited;
+    if (args.found("remove"))
+    {
+        edited = removeEntryInText(text, file, path);
+    }
+    else
+    {
+        if (args.found("add") && dict.findPath(path))
+        {
+            throw Error("entry '" + path + "' exists already (use -set)").at(file);
+        }
+        const std::string value = args.found("set") ? args.option("set") : args.option("add");
+        edited = setEntryInText(text, file, path, value);
+    }
+    Dictionary::parse(edited, file);
+    atomicWriteText(file, edited);
+}
+
+//- The error for a path that is not there: the first missing part (nothere of nothere/x), in
+//  the dictionary that lacks it
+[[noreturn]] void missingEntry(const Dictionary& dict, const std::string& file, const std::string& path)
+{
+    const Dictionary* parent = &dict;
+    int line = 1;
+    std::string rest = path, missing = path;
+    while (true)
+    {
+        const std::size_t slash = rest.find('/');
+        const std::string head = rest.substr(0, slash);
+        const Entry* part = parent->findEntry(head);
+        if (!part || slash == std::string::npos)
+        {
+            missing = head;
+            break;
+        }
+        if (!part->isDict())
+        {
+            throw Error("entry '" + head + "' of '" + path + "' is not a dictionary").at(file, part->line);
+        }
+        line = part->line;
+        parent = part->dict.get();
+        rest = rest.substr(slash + 1);
+    }
+    throw Error::undefinedKeyword(file, line, parent->path(), missing);
+}
+
+//- One entry: its value (-value, or a dictionary) or `keyword value;`
+void printEntry(const Entry& e, bool valueOnly)
+{
+    if (valueOnly || e.isDict())
+    {
+        std::cout << (e.isDict() ? e.dict->str() : e.valueText()) << "\n";
+    }
+    else
+    {
+        std::cout << e.keyword << " " << e.valueText() << ";\n";
+    }
+}
+
+} // namespace
+
 int main(int argc, char** argv)
 {
     ArgSpec spec("gfDictionary", "Query and edit OpenFOAM-syntax case dictionaries.");
@@ -51,25 +120,7 @@ int main(int argc, char** argv)
 
         if (edit)
         {
-            const std::string path = args.option("entry");
-            const std::string text = readTextFile(file);
-            std::string edited;
-            if (args.found("remove"))
-            {
-                edited = removeEntryInText(text, file, path);
-            }
-            else
-            {
-                if (args.found("add") && dict.findPath(path))
-                {
-                    throw Error("entry '" + path + "' exists already (use -set)").at(file);
-                }
-                const std::string value = args.found("set") ? args.option("set") : args.option("add");
-                edited = setEntryInText(text, file, path, value);
-            }
-            // the edited text must still parse before it replaces the file
-            Dictionary::parse(edited, file);
-            atomicWriteText(file, edited);
+            editEntry(args, file, dict, args.option("entry"));
             return 0;
         }
 
@@ -78,51 +129,14 @@ int main(int argc, char** argv)
         {
             const std::string path = args.option("entry");
             const Entry* e = dict.findPath(path);
-            if (!e)
+            if (!e) missingEntry(dict, file, path);
+            if (!args.found("keywords"))
             {
-                // name the first part of the path that is missing (nothere of nothere/x), in the
-                // dictionary that lacks it
-                const Dictionary* parent = &dict;
-                int line = 1;
-                std::string rest = path, missing = path;
-                while (true)
-                {
-                    const std::size_t slash = rest.find('/');
-                    const std::string head = rest.substr(0, slash);
-                    const Entry* part = parent->findEntry(head);
-                    if (!part || slash == std::string::npos)
-                    {
-                        missing = head;
-                        break;
-                    }
-                    if (!part->isDict())
-                    {
-                        throw Error("entry '" + head + "' of '" + path + "' is not a dictionary")
-                            .at(file, part->line);
-                    }
-                    line = part->line;
-                    parent = part->dict.get();
-                    rest = rest.substr(slash + 1);
-                }
-                throw Error::undefinedKeyword(file, line, parent->path(), missing);
-            }
-            if (args.found("keywords"))
-            {
-                if (!e->isDict()) throw Error("entry '" + path + "' is not a dictionary").at(file, e->line);
-                scope = e->dict.get();
-            }
-            else
-            {
-                if (args.found("value") || e->isDict())
-                {
-                    std::cout << (e->isDict() ? e->dict->str() : e->valueText()) << "\n";
-                }
-                else
-                {
-                    std::cout << e->keyword << " " << e->valueText() << ";\n";
-                }
+                printEntry(*e, args.found("value"));
                 return 0;
             }
+            if (!e->isDict()) throw Error("entry '" + path + "' is not a dictionary").at(file, e->line);
+            scope = e->dict.get();
         }
         if (args.found("keywords"))
         {

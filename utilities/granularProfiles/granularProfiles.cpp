@@ -199,11 +199,6 @@ void writeCrossSlope(const CaseTree& tree, const ProfileSettings& s, const Cross
 
 int runDem(const CaseTree& tree, const ProfileSettings& s, bool transient, Log& log)
 {
-    if (s.baseTopAuto && !s.hasGeometry)
-    {
-        throw Error("baseTop auto is found from PIV fields (-source piv); the DEM source needs dem/chuteGeometry"
-                    " or baseTop in metres").at(tree.display(tree.system() / "postProcessDict")).forKeyword("baseTop");
-    }
     const auto frames = listFrames(tree.frames());
     if (frames.empty())
     {
@@ -396,6 +391,31 @@ std::optional<PivSurfaceLayer> surfaceLayer(const ViewSetup& viewSetup, double b
 }
 
 
+//- postProcessDict `baseTop auto`: the top of the view's static band (gf::pivBaseTop) plus half
+//  the last window (the last pass's windows straddle the grains' top)
+double autoBaseTop(const PivSeries& series, const ViewSetup& viewSetup, double pixelSize,
+                   const std::string& view, Log& log)
+{
+    std::vector<fs::path> paths;
+    for (const auto& item : series.items) paths.push_back(item.path);
+    double half = 0.0;
+    if (viewSetup.setup && !viewSetup.setup->windowSizes.empty())
+    {
+        half = 0.5*viewSetup.setup->windowSizes.back()*pixelSize;
+    }
+    else
+    {
+        log.warning("baseTop auto: " + viewSetup.file + " gives no windowSizes: the base is the static"
+                    " band's top, up to half a window below the grains' top");
+    }
+    const double z = pivBaseTop(paths, baseTopThreshold, half).z;
+    log.info("baseTop auto: " + number(z) + " m, the top of the static band of " + view
+             + " (mean downslope displacement below " + number(baseTopThreshold) + " px/frame) and half"
+             + " the last window (" + number(half) + " m) above it");
+    return z;
+}
+
+
 int runPiv(const CaseTree& tree, ProfileSettings s, const std::string& view, bool transient,
            bool detect, Log& log)
 {
@@ -405,27 +425,7 @@ int runPiv(const CaseTree& tree, ProfileSettings s, const std::string& view, boo
     const PivSeries series = PivSeries::list(tree, view, frameRate);
     PivField first = PivField::read(series.items.front().path);
     const ViewSetup viewSetup = readViewSetup(tree, view);
-    if (s.baseTopAuto)
-    {
-        std::vector<fs::path> paths;
-        for (const auto& item : series.items) paths.push_back(item.path);
-        // the last pass's windows straddle the grains' top: the static band ends half a window
-        // below it
-        double half = 0.0;
-        if (viewSetup.setup && !viewSetup.setup->windowSizes.empty())
-        {
-            half = 0.5*viewSetup.setup->windowSizes.back()*pixelSize;
-        }
-        else
-        {
-            log.warning("baseTop auto: " + viewSetup.file + " gives no windowSizes: the base is the static"
-                        " band's top, up to half a window below the grains' top");
-        }
-        s.baseTop = pivBaseTop(paths, baseTopThreshold, half).z;
-        log.info("baseTop auto: " + number(s.baseTop) + " m, the top of the static band of " + view
-                 + " (mean downslope displacement below " + number(baseTopThreshold) + " px/frame) and half"
-                 + " the last window (" + number(half) + " m) above it");
-    }
+    if (s.baseTopAuto) s.baseTop = autoBaseTop(series, viewSetup, pixelSize, view, log);
     const double zTop = first.z(first.nz - 1);
     if (!(zTop >= s.baseTop))
     {

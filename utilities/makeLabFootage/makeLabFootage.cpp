@@ -119,6 +119,71 @@ void commit(const fs::path& partial, const fs::path& target)
     fs::remove_all(old);
 }
 
+//- Every frame through the lab camera, as an FFV1 video, 16-bit TIFFs (+ times.dat) and one
+//  multi-page TIFF, into `partial`
+void writeFootage(const ImageSequence& clean, const LabFootage& lab, long frames,
+                  const std::vector<double>& times, const fs::path& partial,
+                  const std::string& view, const CaseTree& tree, Log& log)
+{
+    fs::remove_all(partial);
+    fs::create_directories(partial / view);
+    // as high-speed cameras export: the video plays at 30 frames/s, whatever the
+    // recording's rate (which is the user's to give: cameraProperties frameRate)
+    constexpr double videoPlayback = 30.0;
+    const cv::Size camera = lab.size();
+    cv::VideoWriter video((partial / (view + ".avi")).string(), cv::VideoWriter::fourcc('F', 'F', 'V', '1'),
+                          videoPlayback, camera, false);
+    if (!video.isOpened()) throw Error("cannot open an FFV1 video writer for " + tree.display(partial));
+    std::vector<cv::Mat> pages;
+    std::ofstream timesFile(partial / view / "times.dat");
+    timesFile << "# index time [s]\n";
+    timesFile.precision(12);
+    Progress progress("makeLabFootage " + view, frames, log.progressSink());
+    for (long i = 0; i < frames; ++i)
+    {
+        const cv::Mat f = lab.frame(clean.read(std::size_t(i)), clean.index(std::size_t(i)), times[std::size_t(i)]);
+        const cv::Mat counts = lab.counts(f);
+        char name[32];
+        std::snprintf(name, sizeof(name), "img_%06ld.tif", i);
+        if (!cv::imwrite((partial / view / name).string(), counts))
+        {
+            throw Error("cannot write " + tree.display(partial / view / name));
+        }
+        timesFile << i << " " << times[std::size_t(i)] << "\n";
+        cv::Mat bytes;
+        f.convertTo(bytes, CV_8U, 255.0);
+        video.write(bytes);
+        pages.push_back(counts);
+        progress.advance();
+    }
+    progress.finish();
+    video.release();
+    if (!timesFile) throw Error("cannot write " + tree.display(partial / view / "times.dat"));
+    if (!cv::imwritemulti((partial / (view + ".tif")).string(), pages))
+    {
+        throw Error("cannot write " + tree.display(partial / (view + ".tif")));
+    }
+}
+
+//- The chessboards through the lens, as PNGs into `partial`; how many
+std::size_t writeBoards(const LensCalibration& lens, double pixelSize, const fs::path& partial,
+                        const CaseTree& tree)
+{
+    fs::remove_all(partial);
+    fs::create_directories(partial);
+    const std::vector<cv::Mat> views = boards(lens, pixelSize);
+    for (std::size_t b = 0; b < views.size(); ++b)
+    {
+        char name[32];
+        std::snprintf(name, sizeof(name), "board_%02zu.png", b);
+        if (!cv::imwrite((partial / name).string(), views[b]))
+        {
+            throw Error("cannot write " + tree.display(partial / name));
+        }
+    }
+    return views.size();
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -160,7 +225,9 @@ int main(int argc, char** argv)
         const cv::Mat first = clean.read(0);
         // video codecs want an even size, as cameras have: the last row or column goes
         const cv::Size camera(first.cols & ~1, first.rows & ~1);
-        s.lens = lensOf(camera, args.found("focal") ? args.optionDouble("focal") : 700.0,
+        const double focal = args.found("focal") ? args.optionDouble("focal") : 700.0;
+        if (!(focal > 0.0 && focal < 1e6)) throw Error("-focal " + args.option("focal") + ": must be in (0, 1e6) px");
+        s.lens = lensOf(camera, focal,
                         args.found("k1") ? args.optionDouble("k1") : -0.25,
                         args.found("k2") ? args.optionDouble("k2") : 0.08);
         s.bits = args.found("bits") ? args.optionInt("bits") : 12;
@@ -169,61 +236,14 @@ int main(int argc, char** argv)
         const LabFootage lab(s, camera);
 
         const fs::path partial = tree.root() / "footage.partial";
-        fs::remove_all(partial);
-        fs::create_directories(partial / view);
-        // as high-speed cameras export: the video plays at 30 frames/s, whatever the
-        // recording's rate (which is the user's to give: cameraProperties frameRate)
-        constexpr double videoPlayback = 30.0;
-        cv::VideoWriter video((partial / (view + ".avi")).string(), cv::VideoWriter::fourcc('F', 'F', 'V', '1'),
-                              videoPlayback, camera, false);
-        if (!video.isOpened()) throw Error("cannot open an FFV1 video writer for " + tree.display(partial));
-        std::vector<cv::Mat> pages;
-        std::ofstream timesFile(partial / view / "times.dat");
-        timesFile << "# index time [s]\n";
-        timesFile.precision(12);
-        Progress progress("makeLabFootage " + view, frames, log.progressSink());
-        for (long i = 0; i < frames; ++i)
-        {
-            const cv::Mat f = lab.frame(clean.read(std::size_t(i)), clean.index(std::size_t(i)), times[std::size_t(i)]);
-            const cv::Mat counts = lab.counts(f);
-            char name[32];
-            std::snprintf(name, sizeof(name), "img_%06ld.tif", i);
-            if (!cv::imwrite((partial / view / name).string(), counts))
-            {
-                throw Error("cannot write " + tree.display(partial / view / name));
-            }
-            timesFile << i << " " << times[std::size_t(i)] << "\n";
-            cv::Mat bytes;
-            f.convertTo(bytes, CV_8U, 255.0);
-            video.write(bytes);
-            pages.push_back(counts);
-            progress.advance();
-        }
-        progress.finish();
-        video.release();
-        if (!cv::imwritemulti((partial / (view + ".tif")).string(), pages))
-        {
-            throw Error("cannot write " + tree.display(partial / (view + ".tif")));
-        }
+        writeFootage(clean, lab, frames, times, partial, view, tree, log);
         writeTruth(partial / "labFootageTruth", args.option("from"), view, s, pixelSize, frames, frameRate);
-
         const fs::path boardsPartial = tree.root() / "calibration.partial";
-        fs::remove_all(boardsPartial);
-        fs::create_directories(boardsPartial);
-        const std::vector<cv::Mat> views = boards(s.lens, pixelSize);
-        for (std::size_t b = 0; b < views.size(); ++b)
-        {
-            char name[32];
-            std::snprintf(name, sizeof(name), "board_%02zu.png", b);
-            if (!cv::imwrite((boardsPartial / name).string(), views[b]))
-            {
-                throw Error("cannot write " + tree.display(boardsPartial / name));
-            }
-        }
+        const std::size_t boardCount = writeBoards(s.lens, pixelSize, boardsPartial, tree);
         commit(partial, tree.root() / "footage");
         commit(boardsPartial, tree.root() / "calibration");
         log.info("wrote " + std::to_string(frames) + " frames of " + view + " as footage/" + view + ".avi, footage/"
-                 + view + "/ (16-bit TIFFs) and footage/" + view + ".tif, " + std::to_string(views.size())
+                 + view + "/ (16-bit TIFFs) and footage/" + view + ".tif, " + std::to_string(boardCount)
                  + " chessboards (" + std::to_string(boardCorners.width) + "x" + std::to_string(boardCorners.height)
                  + ", pitch " + number(boardPitch*1e3) + " mm) in calibration/, the truth in footage/labFootageTruth");
         return 0;

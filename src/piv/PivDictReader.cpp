@@ -52,9 +52,12 @@ std::vector<std::string> PivSettings::keywords()
         "validation/stdThreshold", "validation/peakRatioThreshold", "mask/maskedFraction"};
 }
 
-PivSettings PivSettings::read(const Dictionary& dict, double pixelSize, double d43)
+namespace
 {
-    PivSettings s;
+
+//- windowSizes in px: given in [px] (each even), or in a length or [d43] through the pixel size
+std::vector<int> readWindowSizes(const Dictionary& dict, double pixelSize, double d43)
+{
     // an unknown unit is an error at windowSizes' line (Dictionary::lookupUnit)
     const std::optional<Unit> unit = dict.lookupUnit("windowSizes");
     if (!unit)
@@ -99,12 +102,14 @@ PivSettings PivSettings::read(const Dictionary& dict, double pixelSize, double d
             pixels.push_back(metres / pixelSize);
         }
     }
-    s.windowSizes.clear();
-    for (double p : pixels)
-    {
-        s.windowSizes.push_back(2 * static_cast<int>(std::lround(0.5 * p)));
-    }
+    std::vector<int> sizes;
+    for (double p : pixels) sizes.push_back(2 * static_cast<int>(std::lround(0.5 * p)));
+    return sizes;
+}
 
+//- overlap, correlation, subPixel, deformation, disableAutocorrelation
+void readCorrelation(const Dictionary& dict, PivSettings& s)
+{
     // each number within its documented range at its line (docs/dictionaries.md, pivDict)
     s.overlap = dict.requireRange("overlap", dict.lookupOrDefault<double>("overlap", 0.5), 0, 1, true, "", true);
     s.correlation = FftCorrelator::modeFromName
@@ -127,7 +132,12 @@ PivSettings PivSettings::read(const Dictionary& dict, double pixelSize, double d
         deformation.lookupChoiceOrDefault("images", {"second", "symmetric"}, "second")
      == "symmetric";
     s.disableAutocorrelation = dict.lookupOrDefault<bool>("disableAutocorrelation", false);
+}
 
+//- validation { normalisedMedian; stdThreshold; peakRatioThreshold; } (or `validation off;`) and
+//  mask/maskedFraction
+void readValidation(const Dictionary& dict, PivSettings& s)
+{
     // `validation off;`: the raw vectors of the last pass
     if (dict.found("validation") && !dict.isDict("validation"))
     {
@@ -162,7 +172,17 @@ PivSettings PivSettings::read(const Dictionary& dict, double pixelSize, double d
     const Dictionary mask = dict.subOrEmptyDict("mask");
     s.maskedFractionLimit = mask.requireRange("maskedFraction", mask.lookupOrDefault<double>("maskedFraction", 0.5),
                                               0, 1, true);
+}
 
+} // namespace
+
+
+PivSettings PivSettings::read(const Dictionary& dict, double pixelSize, double d43)
+{
+    PivSettings s;
+    s.windowSizes = readWindowSizes(dict, pixelSize, d43);
+    readCorrelation(dict, s);
+    readValidation(dict, s);
     try
     {
         s.check();

@@ -39,12 +39,12 @@ std::vector<std::string> DemControls::demKeywords(bool erodible)
 }
 
 
-DemControls DemControls::fromDicts
-(
-    const Dictionary& control, const Dictionary& dem, const Material& material
-)
+namespace
 {
-    DemControls c;
+
+//- system/controlDict: times, frame rate, intervals, seed
+void readControl(const Dictionary& control, DemControls& c)
+{
     c.endTime = control.requireRange("endTime", control.lookup<double>("endTime", "s"), 0,
                                      longestTime, false, "s");
     c.sampleDuration = control.requireRange("sampleDuration",
@@ -70,6 +70,12 @@ DemControls DemControls::fromDicts
         throw control.error(msg.str(), "sampleDuration");
     }
 
+}
+
+//- The time step: demDict's (a divisor of the frame period, below the Rayleigh time), else the
+//  largest divisor of the frame period not above rayleighFraction x T_R
+void readTimeStep(const Dictionary& dem, const Material& material, DemControls& c)
+{
     const double framePeriod = 1.0/c.frameRate;
     std::ostringstream why;
     why.precision(6);
@@ -120,6 +126,11 @@ DemControls DemControls::fromDicts
     }
     c.timeStepCriterion = why.str();
 
+}
+
+//- demDict: neighbour skin, decomposition, filling, settling, start-up, statistics rate
+void readRun(const Dictionary& dem, const Material& material, DemControls& c)
+{
     // a skin beyond a few grains only lengthens the neighbour lists (10 d43: every grain of
     // the tutorial's depth a neighbour of every other)
     c.neighbourSkin = dem.requireRange("neighbourSkin",
@@ -138,6 +149,12 @@ DemControls DemControls::fromDicts
         dem.lookupOrDefault<double>("statsRate", "Hz", 1800.0), 0, 1e6, false, "Hz");
     c.framesPerStatsSample = std::max(1L, std::lround(c.frameRate/statsRate));
 
+}
+
+//- demDict steadyState { }: the criterion of Arran et al. and its checks against the run
+void readSteadyState(const Dictionary& dem, DemControls& c)
+{
+    const double framePeriod = 1.0/c.frameRate;
     const Dictionary s = dem.subOrEmptyDict("steadyState");
     c.steady.interval = s.requireRange("interval",
         s.lookupOrDefault<double>("interval", "s", 0.25), 0, longestTime, false, "s");
@@ -168,6 +185,21 @@ DemControls DemControls::fromDicts
     {
         throw s.error("'interval' holds fewer than 4 statistics samples", "interval");
     }
+}
+
+} // namespace
+
+
+DemControls DemControls::fromDicts
+(
+    const Dictionary& control, const Dictionary& dem, const Material& material
+)
+{
+    DemControls c;
+    readControl(control, c);
+    readTimeStep(dem, material, c);
+    readRun(dem, material, c);
+    readSteadyState(dem, c);
     return c;
 }
 

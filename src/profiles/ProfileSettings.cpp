@@ -81,6 +81,93 @@ void readBaseTop(ProfileSettings& s, const CaseTree& tree, const Dictionary* pos
     }
 }
 
+//- binHeight (at least 0.01 d43) and steadyWindow ((t0 t1) or all)
+void readBins(const Dictionary& p, ProfileSettings& s)
+{
+    s.binHeight = p.lookupOrDefault<double>("binHeight", "m", s.d43);
+    if (!(s.binHeight > 0))
+    {
+        throw p.error("binHeight must be positive", "binHeight");
+    }
+    if (!(s.binHeight >= 0.01*s.d43))
+    {
+        // a bin of a hundredth of a grain holds no grain; 1e-12 [m] asked for 1e9 bins
+        std::ostringstream msg;
+        msg << "binHeight " << s.binHeight << " m is below 0.01 d43 (" << 0.01*s.d43
+            << " m): a bin must hold grains (1 d43 is the paper's)";
+        throw p.error(msg.str(), "binHeight");
+    }
+    const Entry* windowEntry = p.findEntry("steadyWindow");
+    if (windowEntry && windowEntry->tokens.size() == 1 && windowEntry->tokens[0].text == "all")
+    {
+        s.steadyWindow = ProfileSettings::allFrames();
+    }
+    else if (p.found("steadyWindow"))
+    {
+        const auto w = p.lookup<std::vector<double>>("steadyWindow", "s");
+        if (w.size() != 2 || !(w[1] > w[0]))
+        {
+            throw p.error("steadyWindow must be (t0 t1) with t1 > t0, in [s]", "steadyWindow");
+        }
+        s.steadyWindow = std::make_pair(w[0], w[1]);
+    }
+
+}
+
+//- steadyState { }: the criterion of the steady window
+void readSteadyState(const Dictionary& p, const std::string& source, ProfileSettings& s)
+{
+    // each entry within its documented range at its line (docs/dictionaries.md), also when
+    // this run does not use it (-transient: steadyState; steady profiles: transient)
+    constexpr double longestTime = 1e4;   // s
+    const Dictionary steady = p.subOrEmptyDict("steadyState");
+    s.steadyState.interval = steady.requireRange("interval",
+        steady.lookupOrDefault<double>("interval", "s", 0.25), 0, longestTime, false, "s");
+    s.steadyState.tolerance = steady.requireRange("tolerance", steady.lookupOrDefault<double>
+    (
+        "tolerance", source == "dem" ? ProfileSettings::demTolerance : ProfileSettings::footageTolerance
+    ), 0, 100);
+    s.steadyState.heightTolerance = steady.requireRange("heightTolerance",
+        steady.lookupOrDefault<double>("heightTolerance", 0.10), 0, 100);
+    s.steadyState.trendDuration = steady.requireRange("trendDuration",
+        steady.lookupOrDefault<double>("trendDuration", "s", 1.0), 0, longestTime, true, "s");
+    s.steadyState.minimumIntervals = steady.lookupOrDefault<int>("minimumIntervals", 2);
+    steady.requireRange("minimumIntervals", s.steadyState.minimumIntervals, 2, 1000, true);
+    s.steadyState.maximumDuration = steady.requireRange("duration",
+        steady.lookupOrDefault<double>("duration", "s", 0.0), 0, longestTime, true, "s");
+
+}
+
+//- transient { } (the -transient maps), the depth of field, crossSlope { }
+void readTransientAndCrossSlope(const Dictionary& p, ProfileSettings& s)
+{
+    const Dictionary transient = p.subOrEmptyDict("transient");
+    const double widest = 1e4*s.d43;   // a column of ten thousand grains is the whole of any chute
+    s.columnWidth = transient.requireRange("columnWidth",
+        transient.lookupOrDefault<double>("columnWidth", "m", ProfileSettings::defaultColumnWidth*s.d43), 0, widest,
+        false, "m");
+    s.regionWidth = transient.requireRange("regionWidth",
+        transient.lookupOrDefault<double>("regionWidth", "m", ProfileSettings::defaultRegionWidth*s.d43), 0, widest,
+        false, "m");
+    if (transient.found("columnCentre"))
+    {
+        s.columnCentre = transient.requireRange("columnCentre",
+            transient.lookup<double>("columnCentre", "m"), -widest, widest, true, "m");
+    }
+
+    s.depthOfField = ProfileSettings::defaultDepthOfField*s.d43;
+
+    // the free surface across the chute (DEM truth of a top view): bins and layer depth,
+    // each between a tenth of a grain and ten thousand grains
+    const Dictionary cross = p.subOrEmptyDict("crossSlope");
+    s.crossSlopeBinWidth = cross.requireRange("binWidth",
+        cross.lookupOrDefault<double>("binWidth", "m", s.d43), 0.1*s.d43, widest, true, "m");
+    s.surfaceLayer = cross.requireRange("surfaceLayer",
+        cross.lookupOrDefault<double>("surfaceLayer", "m", ProfileSettings::defaultSurfaceLayer*s.d43), 0.1*s.d43, widest,
+        true, "m");
+
+}
+
 } // namespace
 
 
@@ -117,78 +204,9 @@ ProfileSettings ProfileSettings::read
 
     const Dictionary empty("postProcessDict");
     const Dictionary& p = post ? *post : empty;
-    s.binHeight = p.lookupOrDefault<double>("binHeight", "m", s.d43);
-    if (!(s.binHeight > 0))
-    {
-        throw p.error("binHeight must be positive", "binHeight");
-    }
-    if (!(s.binHeight >= 0.01*s.d43))
-    {
-        // a bin of a hundredth of a grain holds no grain; 1e-12 [m] asked for 1e9 bins
-        std::ostringstream msg;
-        msg << "binHeight " << s.binHeight << " m is below 0.01 d43 (" << 0.01*s.d43
-            << " m): a bin must hold grains (1 d43 is the paper's)";
-        throw p.error(msg.str(), "binHeight");
-    }
-    const Entry* windowEntry = p.findEntry("steadyWindow");
-    if (windowEntry && windowEntry->tokens.size() == 1 && windowEntry->tokens[0].text == "all")
-    {
-        s.steadyWindow = allFrames();
-    }
-    else if (p.found("steadyWindow"))
-    {
-        const auto w = p.lookup<std::vector<double>>("steadyWindow", "s");
-        if (w.size() != 2 || !(w[1] > w[0]))
-        {
-            throw p.error("steadyWindow must be (t0 t1) with t1 > t0, in [s]", "steadyWindow");
-        }
-        s.steadyWindow = std::make_pair(w[0], w[1]);
-    }
-
-    // each entry within its documented range at its line (docs/dictionaries.md), also when
-    // this run does not use it (-transient: steadyState; steady profiles: transient)
-    constexpr double longestTime = 1e4;   // s
-    const Dictionary steady = p.subOrEmptyDict("steadyState");
-    s.steadyState.interval = steady.requireRange("interval",
-        steady.lookupOrDefault<double>("interval", "s", 0.25), 0, longestTime, false, "s");
-    s.steadyState.tolerance = steady.requireRange("tolerance", steady.lookupOrDefault<double>
-    (
-        "tolerance", source == "dem" ? demTolerance : footageTolerance
-    ), 0, 100);
-    s.steadyState.heightTolerance = steady.requireRange("heightTolerance",
-        steady.lookupOrDefault<double>("heightTolerance", 0.10), 0, 100);
-    s.steadyState.trendDuration = steady.requireRange("trendDuration",
-        steady.lookupOrDefault<double>("trendDuration", "s", 1.0), 0, longestTime, true, "s");
-    s.steadyState.minimumIntervals = steady.lookupOrDefault<int>("minimumIntervals", 2);
-    steady.requireRange("minimumIntervals", s.steadyState.minimumIntervals, 2, 1000, true);
-    s.steadyState.maximumDuration = steady.requireRange("duration",
-        steady.lookupOrDefault<double>("duration", "s", 0.0), 0, longestTime, true, "s");
-
-    const Dictionary transient = p.subOrEmptyDict("transient");
-    const double widest = 1e4*s.d43;   // a column of ten thousand grains is the whole of any chute
-    s.columnWidth = transient.requireRange("columnWidth",
-        transient.lookupOrDefault<double>("columnWidth", "m", defaultColumnWidth*s.d43), 0, widest,
-        false, "m");
-    s.regionWidth = transient.requireRange("regionWidth",
-        transient.lookupOrDefault<double>("regionWidth", "m", defaultRegionWidth*s.d43), 0, widest,
-        false, "m");
-    if (transient.found("columnCentre"))
-    {
-        s.columnCentre = transient.requireRange("columnCentre",
-            transient.lookup<double>("columnCentre", "m"), -widest, widest, true, "m");
-    }
-
-    s.depthOfField = defaultDepthOfField*s.d43;
-
-    // the free surface across the chute (DEM truth of a top view): bins and layer depth,
-    // each between a tenth of a grain and ten thousand grains
-    const Dictionary cross = p.subOrEmptyDict("crossSlope");
-    s.crossSlopeBinWidth = cross.requireRange("binWidth",
-        cross.lookupOrDefault<double>("binWidth", "m", s.d43), 0.1*s.d43, widest, true, "m");
-    s.surfaceLayer = cross.requireRange("surfaceLayer",
-        cross.lookupOrDefault<double>("surfaceLayer", "m", defaultSurfaceLayer*s.d43), 0.1*s.d43, widest,
-        true, "m");
-
+    readBins(p, s);
+    readSteadyState(p, source, s);
+    readTransientAndCrossSlope(p, s);
     if (tree.has("constant/pivCalibration"))
     {
         const auto calibration = readIfPresent(tree, "constant/pivCalibration", s.d43);

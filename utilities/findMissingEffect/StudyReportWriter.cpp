@@ -48,15 +48,11 @@ StudyReportWriter::StudyReportWriter
 {}
 
 
-std::string StudyReportWriter::markdown() const
+namespace
 {
-    const StudyReport& r = report_;
-    std::ostringstream m;
-    m << std::setprecision(4);
-    m << "# findMissingEffect report\n\n";
-    m << "- measured case: `" << context_.measuredCase << "`\n";
-    m << "- model case: `" << context_.modelCase << "`\n";
-    m << "- command: `" << context_.command << "`\n\n";
+
+void verdictSection(std::ostream& m, const StudyReport& r)
+{
     m << "## Verdict\n\n**" << r.verdict.kind;
     auto set = [&r]()
     {
@@ -70,21 +66,29 @@ std::string StudyReportWriter::markdown() const
     for (const std::string& note : r.boundNotes) m << "- " << note << "\n";
     if (!r.boundNotes.empty()) m << "\n";
 
-    if (!context_.aPrioriMismatches.empty())
+}
+
+//- What differs before any run, and the designed further experiments
+void casesSection(std::ostream& m, const ReportContext& c)
+{
+    if (!c.aPrioriMismatches.empty())
     {
         m << "## Before any run: the cases differ in what both state\n\n";
-        for (const std::string& x : context_.aPrioriMismatches) m << "- " << x << "\n";
+        for (const std::string& x : c.aPrioriMismatches) m << "- " << x << "\n";
         m << "\nA gap from these is no missing effect: make the model case match first.\n\n";
     }
-    if (!context_.experiments.empty())
+    if (!c.experiments.empty())
     {
-        m << "## Experiments\n\nThe gap stacks the measured case and " << context_.experiments.size()
+        m << "## Experiments\n\nThe gap stacks the measured case and " << c.experiments.size()
           << " further experiment(s), each compared with the model case run under its conditions"
              " (its observables are named <experiment>/<observable> below):\n\n";
-        for (const std::string& x : context_.experiments) m << "- " << x << "\n";
+        for (const std::string& x : c.experiments) m << "- " << x << "\n";
         m << "\n";
     }
-    const std::string along = layout_.has("boundaryTrace") ? "time" : "depth";
+}
+
+void detectionSection(std::ostream& m, const StudyReport& r, const ReportContext& c, const std::string& along)
+{
     m << "## Detection\n\n| test | statistic | dof | p |\n| --- | --- | --- | --- |\n";
     m << "| omnibus χ² (after re-tuning) | " << r.omnibus << " | " << r.omnibusDof << " | "
       << r.verdict.omnibusP << " |\n";
@@ -92,20 +96,24 @@ std::string StudyReportWriter::markdown() const
       << r.verdict.structureP << " |\n";
     m << "| omnibus χ² with the selected effects | | | " << r.omnibusPAfter << " |\n";
     m << "| structure with the selected effects | | | " << r.structurePAfter << " |\n\n";
-    m << "Significance α = " << context_.significance << " (α/2 per detection test, α/K per candidate).";
-    m << " Noise: " << context_.noiseModel << " of the measured case";
-    if (context_.modelNoise > 0.0)
+    m << "Significance α = " << c.significance << " (α/2 per detection test, α/K per candidate).";
+    m << " Noise: " << c.noiseModel << " of the measured case";
+    if (c.modelNoise > 0.0)
     {
-        m << ", plus the model's own sampling noise, " << context_.modelNoise
-          << " × the measured mean's (the gap's noise is " << 1.0 + context_.modelNoise << " Σ)";
-        if (context_.modelSeeds > 1)
+        m << ", plus the model's own sampling noise, " << c.modelNoise
+          << " × the measured mean's (the gap's noise is " << 1.0 + c.modelNoise << " Σ)";
+        if (c.modelSeeds > 1)
         {
-            m << "; the model is the mean of " << context_.modelSeeds << " runs with different seeds"
-                 " at every trial (modelNoise divided by " << context_.modelSeeds << ")";
+            m << "; the model is the mean of " << c.modelSeeds << " runs with different seeds"
+                 " at every trial (modelNoise divided by " << c.modelSeeds << ")";
         }
     }
     m << ".\n\n";
 
+}
+
+void candidatesSection(std::ostream& m, const StudyReport& r)
+{
     m << "## Candidates\n\n| effect | Δχ² | p | share of structured gap | fitted size | detectable size | eligible | note |\n"
       << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const CandidateScore& c : r.candidates)
@@ -129,6 +137,10 @@ std::string StudyReportWriter::markdown() const
               << " % | " << c.size << " | " << (c.eligible ? "yes" : "no") << " | " << c.note << " |\n";
         }
     }
+}
+
+void calibrationSection(std::ostream& m, const StudyReport& r, const ReportContext& c)
+{
     m << "\n## Re-tuned baseline\n\n";
     for (const auto& [k, v] : r.retuned) m << "- `" << k << "` = " << v << "\n";
     if (!r.effects.empty())
@@ -142,7 +154,7 @@ std::string StudyReportWriter::markdown() const
         }
         if (r.verdict.kind == "named")
         {
-            m << "\nCalibrated model case: `" << context_.calibratedCase << "` with\n\n";
+            m << "\nCalibrated model case: `" << c.calibratedCase << "` with\n\n";
         }
         else
         {
@@ -150,6 +162,10 @@ std::string StudyReportWriter::markdown() const
         }
         for (const auto& [k, v] : r.calibratedBaseline) m << "- `" << k << "` = " << v << "\n";
     }
+}
+
+void gapsSection(std::ostream& m, const StudyReport& r, const std::string& along)
+{
     m << "\n## Gap per observable (whitened χ²) and the confirmation gate\n\n"
       << "| observable | entries | model case | re-tuned | with effect(s) | p after | structure p after | gate |\n"
       << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
@@ -163,16 +179,42 @@ std::string StudyReportWriter::markdown() const
     m << "| all | | | " << r.chi2Before << " | " << r.chi2After << " |\n\n";
     m << "Structured gap (smooth part along " << along << "): " << r.structureBefore << " before, "
       << r.structureAfter << " after.\n\n";
-    if (context_.inProcess)
+}
+
+void runsSection(std::ostream& m, const StudyReport& r, const ReportContext& c)
+{
+    if (c.inProcess)
     {
         m << "## Runs\n\n" << r.runs << " model evaluations in-process (gf::BulkingModel or gf::ContinuumModel, no case"
-          << " copies), budget " << context_.runBudget << ".\n";
+          << " copies), budget " << c.runBudget << ".\n";
     }
     else
     {
-        m << "## Runs\n\n" << r.runs << " model runs (" << context_.reusedRuns
-          << " reused from earlier studies), budget " << context_.runBudget << ".\n";
+        m << "## Runs\n\n" << r.runs << " model runs (" << c.reusedRuns
+          << " reused from earlier studies), budget " << c.runBudget << ".\n";
     }
+}
+
+} // namespace
+
+
+std::string StudyReportWriter::markdown() const
+{
+    const StudyReport& r = report_;
+    std::ostringstream m;
+    m << std::setprecision(4);
+    m << "# findMissingEffect report\n\n";
+    m << "- measured case: `" << context_.measuredCase << "`\n";
+    m << "- model case: `" << context_.modelCase << "`\n";
+    m << "- command: `" << context_.command << "`\n\n";
+    verdictSection(m, r);
+    casesSection(m, context_);
+    const std::string along = layout_.has("boundaryTrace") ? "time" : "depth";
+    detectionSection(m, r, context_, along);
+    candidatesSection(m, r);
+    calibrationSection(m, r, context_);
+    gapsSection(m, r, along);
+    runsSection(m, r, context_);
     return m.str();
 }
 

@@ -416,6 +416,74 @@ double autoBaseTop(const PivSeries& series, const ViewSetup& viewSetup, double p
 }
 
 
+//- -transient: the maps of u and T over time in a column of the PIV fields
+void writeTransientPiv(const CaseTree& tree, const ProfileSettings& s, const std::string& view,
+                       const PivSeries& series, const HeightBins& bins, const PivField& first,
+                       double toSI, const fs::path& dir, Progress& progress, Log& log)
+{
+    const double centre = s.columnCentre.value_or(0.5*(first.x(0) + first.x(first.nx - 1)));
+    TransientProfiles maps(bins, centre, s.columnWidth, s.regionWidth);
+    for (const auto& item : series.items)
+    {
+        const PivField f = PivField::read(item.path);
+        maps.addFrame(item.time, f.validSamples());
+        progress.advance();
+    }
+    progress.finish();
+    atomicWriteText(dir/"transient.dat", ProfileTables::transientText
+    (
+        maps, s.d43, toSI,
+        {"granularProfiles: transient PIV, view " + view + " (valid vectors only)",
+         "columnWidth " + number(s.columnWidth) + " [m] regionWidth " + number(s.regionWidth)
+         + " [m] columnCentre " + number(centre) + " [m]",
+         "binHeight " + number(s.binHeight) + " [m]", "d43 " + number(s.d43) + " [m]"},
+        s.temperatureFactor
+    ));
+    atomicWriteText(dir/"transient.gp", ProfileTables::transientPlot
+    (
+        "transient.dat", "transient.png", "PIV " + view + ": u and T over time"
+    ));
+    drawPlot(dir/"transient.gp", log);
+    log.info("wrote " + tree.display(dir/"transient.dat"));
+}
+
+//- profiles.dat of the steady window (with Tcorrected, the surface layer and the calibration's
+//  checks), steadyState.dat and the plot
+void writePivProfiles(const CaseTree& tree, const ProfileSettings& s, const std::string& view,
+                      const ViewSetup& viewSetup, const WindowedProfiles::Result& r, const std::string& from,
+                      double pixelSize, double frameRate, const fs::path& dir, Log& log)
+{
+    const double toSI = pixelSize*frameRate;
+    const Profile p = r.profiles[0].profile();
+    const std::optional<PivSurfaceLayer> layer = surfaceLayer(viewSetup, s.baseTop, r.flowHeight[0],
+                                                              pixelSize, log);
+    DatTable t = ProfileTables::pivTable(p, s.d43, toSI, s.temperatureFactor, layer);
+    addComments(t, commonComments(s, "PIV, view " + view + " (valid vectors only, eqs 3-4)", r, from));
+    t.addComment("pixelSize " + number(pixelSize) + " [m] frameRate " + number(frameRate) + " [Hz]");
+    addSurfaceComments(t, p, r.flowHeight[0], toSI);
+    if (layer) t.addComment(layer->comment());
+    if (s.temperatureFactor)
+    {
+        t.addComment("temperatureFactor " + number(*s.temperatureFactor) + " from "
+                     + s.pivCalibrationFile);
+        for (const std::string& m : calibrationMismatches(s, viewSetup, view, log))
+        {
+            t.addComment("temperatureFactorMismatch " + m);
+        }
+    }
+    t.write(dir/"profiles.dat");
+    writeSteadyStateTable(dir/"steadyState.dat", r.window, "px/frame");
+    const fs::path demFile = tree.root()/"postProcessing"/utility/("dem" + view)/"profiles.dat";
+    atomicWriteText(dir/"profiles.gp", ProfileTables::pivPlot
+    (
+        "profiles.dat", fs::exists(demFile) ? "../dem" + view + "/profiles.dat" : "",
+        s.temperatureFactor.has_value(), "profiles.png", view
+    ));
+    drawPlot(dir/"profiles.gp", log);
+    log.info("wrote " + tree.display(dir/"profiles.dat") + " (" + std::to_string(t.rows()) + " bins)");
+}
+
+
 int runPiv(const CaseTree& tree, ProfileSettings s, const std::string& view, bool transient,
            bool detect, Log& log)
 {
@@ -442,30 +510,7 @@ int runPiv(const CaseTree& tree, ProfileSettings s, const std::string& view, boo
 
     if (transient)
     {
-        const double centre = s.columnCentre.value_or(0.5*(first.x(0) + first.x(first.nx - 1)));
-        TransientProfiles maps(bins, centre, s.columnWidth, s.regionWidth);
-        for (const auto& item : series.items)
-        {
-            const PivField f = PivField::read(item.path);
-            maps.addFrame(item.time, f.validSamples());
-            progress.advance();
-        }
-        progress.finish();
-        atomicWriteText(dir/"transient.dat", ProfileTables::transientText
-        (
-            maps, s.d43, toSI,
-            {"granularProfiles: transient PIV, view " + view + " (valid vectors only)",
-             "columnWidth " + number(s.columnWidth) + " [m] regionWidth " + number(s.regionWidth)
-             + " [m] columnCentre " + number(centre) + " [m]",
-             "binHeight " + number(s.binHeight) + " [m]", "d43 " + number(s.d43) + " [m]"},
-            s.temperatureFactor
-        ));
-        atomicWriteText(dir/"transient.gp", ProfileTables::transientPlot
-        (
-            "transient.dat", "transient.png", "PIV " + view + ": u and T over time"
-        ));
-        drawPlot(dir/"transient.gp", log);
-        log.info("wrote " + tree.display(dir/"transient.dat"));
+        writeTransientPiv(tree, s, view, series, bins, first, toSI, dir, progress, log);
         return 0;
     }
 
@@ -505,33 +550,7 @@ int runPiv(const CaseTree& tree, ProfileSettings s, const std::string& view, boo
     log.info("steady window " + number(r.window.start) + " to " + number(r.window.end)
              + " s (" + from + "), " + std::to_string(r.frames) + " fields");
 
-    const Profile p = r.profiles[0].profile();
-    const std::optional<PivSurfaceLayer> layer = surfaceLayer(viewSetup, s.baseTop, r.flowHeight[0],
-                                                              pixelSize, log);
-    DatTable t = ProfileTables::pivTable(p, s.d43, toSI, s.temperatureFactor, layer);
-    addComments(t, commonComments(s, "PIV, view " + view + " (valid vectors only, eqs 3-4)", r, from));
-    t.addComment("pixelSize " + number(pixelSize) + " [m] frameRate " + number(frameRate) + " [Hz]");
-    addSurfaceComments(t, p, r.flowHeight[0], toSI);
-    if (layer) t.addComment(layer->comment());
-    if (s.temperatureFactor)
-    {
-        t.addComment("temperatureFactor " + number(*s.temperatureFactor) + " from "
-                     + s.pivCalibrationFile);
-        for (const std::string& m : calibrationMismatches(s, viewSetup, view, log))
-        {
-            t.addComment("temperatureFactorMismatch " + m);
-        }
-    }
-    t.write(dir/"profiles.dat");
-    writeSteadyStateTable(dir/"steadyState.dat", r.window, "px/frame");
-    const fs::path demFile = tree.root()/"postProcessing"/utility/("dem" + view)/"profiles.dat";
-    atomicWriteText(dir/"profiles.gp", ProfileTables::pivPlot
-    (
-        "profiles.dat", fs::exists(demFile) ? "../dem" + view + "/profiles.dat" : "",
-        s.temperatureFactor.has_value(), "profiles.png", view
-    ));
-    drawPlot(dir/"profiles.gp", log);
-    log.info("wrote " + tree.display(dir/"profiles.dat") + " (" + std::to_string(t.rows()) + " bins)");
+    writePivProfiles(tree, s, view, viewSetup, r, from, pixelSize, frameRate, dir, log);
     return 0;
 }
 

@@ -197,6 +197,75 @@ void writeCrossSlope(const CaseTree& tree, const ProfileSettings& s, const Cross
 }
 
 
+//- -transient: the maps of u and T over time of every slice
+void writeTransientDem(const CaseTree& tree, const ProfileSettings& s, const std::vector<fs::path>& frames,
+                       const std::vector<ProfileSettings::Slice>& slices, const std::vector<DemProfile>& dem,
+                       const HeightBins& bins, Progress& progress, Log& log)
+{
+    const double centre = s.columnCentre.value_or(0.5*s.xLength);
+    std::vector<TransientProfiles> maps;
+    for (std::size_t k = 0; k < slices.size(); ++k)
+    {
+        maps.emplace_back(bins, centre, s.columnWidth, s.regionWidth);
+    }
+    for (const auto& path : frames)
+    {
+        const Frame f = readFrame(path);
+        for (std::size_t k = 0; k < slices.size(); ++k) maps[k].addFrame(f.time, dem[k].samples(f));
+        progress.advance();
+    }
+    progress.finish();
+    for (std::size_t k = 0; k < slices.size(); ++k)
+    {
+        const fs::path dir = tree.postProcessing(utility, slices[k].name);
+        atomicWriteText(dir/"transient.dat", ProfileTables::transientText
+        (
+            maps[k], s.d43, 1.0,
+            {"granularProfiles: transient DEM, " + slices[k].description,
+             "columnWidth " + number(s.columnWidth) + " [m] regionWidth "
+             + number(s.regionWidth) + " [m] columnCentre " + number(centre) + " [m]",
+             "binHeight " + number(s.binHeight) + " [m]", "d43 " + number(s.d43) + " [m]"}
+        ));
+        atomicWriteText(dir/"transient.gp", ProfileTables::transientPlot
+        (
+            "transient.dat", "transient.png", "DEM " + slices[k].name + ": u and T over time"
+        ));
+        drawPlot(dir/"transient.gp", log);
+        log.info("wrote " + tree.display(dir/"transient.dat"));
+    }
+}
+
+//- profiles.dat of every slice; the files and titles of the plot
+std::pair<std::vector<std::string>, std::vector<std::string>> writeDemProfiles
+(
+    const CaseTree& tree, const ProfileSettings& s, const std::vector<ProfileSettings::Slice>& slices,
+    const std::vector<DemProfile>& dem, const WindowedProfiles::Result& r, const std::string& from, Log& log
+)
+{
+    std::vector<std::string> files, titles;
+    for (std::size_t k = 0; k < slices.size(); ++k)
+    {
+        const Profile p = r.profiles[k].profile(dem[k].binVolume());
+        DatTable t = ProfileTables::demTable(p, s.d43);
+        addComments(t, commonComments(s, "DEM truth, " + slices[k].name + ": "
+                                         + slices[k].description, r, from));
+        t.addComment(bagnoldComment(t));
+        addSurfaceComments(t, p, r.flowHeight[k], 1.0);
+        if (t.rows() == 0)
+        {
+            log.warning(slices[k].name + ": no flowing particle in " + slices[k].description);
+        }
+        const fs::path dir = tree.postProcessing(utility, slices[k].name);
+        t.write(dir/"profiles.dat");
+        log.info("wrote " + tree.display(dir/"profiles.dat") + " (" + std::to_string(t.rows())
+                 + " bins)");
+        files.push_back("../" + slices[k].name + "/profiles.dat");
+        titles.push_back(slices[k].name);
+    }
+    return {files, titles};
+}
+
+
 int runDem(const CaseTree& tree, const ProfileSettings& s, bool transient, Log& log)
 {
     const auto frames = listFrames(tree.frames());
@@ -225,37 +294,7 @@ int runDem(const CaseTree& tree, const ProfileSettings& s, bool transient, Log& 
 
     if (transient)
     {
-        const double centre = s.columnCentre.value_or(0.5*s.xLength);
-        std::vector<TransientProfiles> maps;
-        for (std::size_t k = 0; k < slices.size(); ++k)
-        {
-            maps.emplace_back(bins, centre, s.columnWidth, s.regionWidth);
-        }
-        for (const auto& path : frames)
-        {
-            const Frame f = readFrame(path);
-            for (std::size_t k = 0; k < slices.size(); ++k) maps[k].addFrame(f.time, dem[k].samples(f));
-            progress.advance();
-        }
-        progress.finish();
-        for (std::size_t k = 0; k < slices.size(); ++k)
-        {
-            const fs::path dir = tree.postProcessing(utility, slices[k].name);
-            atomicWriteText(dir/"transient.dat", ProfileTables::transientText
-            (
-                maps[k], s.d43, 1.0,
-                {"granularProfiles: transient DEM, " + slices[k].description,
-                 "columnWidth " + number(s.columnWidth) + " [m] regionWidth "
-                 + number(s.regionWidth) + " [m] columnCentre " + number(centre) + " [m]",
-                 "binHeight " + number(s.binHeight) + " [m]", "d43 " + number(s.d43) + " [m]"}
-            ));
-            atomicWriteText(dir/"transient.gp", ProfileTables::transientPlot
-            (
-                "transient.dat", "transient.png", "DEM " + slices[k].name + ": u and T over time"
-            ));
-            drawPlot(dir/"transient.gp", log);
-            log.info("wrote " + tree.display(dir/"transient.dat"));
-        }
+        writeTransientDem(tree, s, frames, slices, dem, bins, progress, log);
         return 0;
     }
 
@@ -287,26 +326,7 @@ int runDem(const CaseTree& tree, const ProfileSettings& s, bool transient, Log& 
     log.info("steady window " + number(r.window.start) + " to " + number(r.window.end)
              + " s (" + from + "), " + std::to_string(r.frames) + " frames");
 
-    std::vector<std::string> files, titles;
-    for (std::size_t k = 0; k < slices.size(); ++k)
-    {
-        const Profile p = r.profiles[k].profile(dem[k].binVolume());
-        DatTable t = ProfileTables::demTable(p, s.d43);
-        addComments(t, commonComments(s, "DEM truth, " + slices[k].name + ": "
-                                         + slices[k].description, r, from));
-        t.addComment(bagnoldComment(t));
-        addSurfaceComments(t, p, r.flowHeight[k], 1.0);
-        if (t.rows() == 0)
-        {
-            log.warning(slices[k].name + ": no flowing particle in " + slices[k].description);
-        }
-        const fs::path dir = tree.postProcessing(utility, slices[k].name);
-        t.write(dir/"profiles.dat");
-        log.info("wrote " + tree.display(dir/"profiles.dat") + " (" + std::to_string(t.rows())
-                 + " bins)");
-        files.push_back("../" + slices[k].name + "/profiles.dat");
-        titles.push_back(slices[k].name);
-    }
+    const auto [files, titles] = writeDemProfiles(tree, s, slices, dem, r, from, log);
     writeCrossSlope(tree, s, cross, r, from, log);
     const fs::path dir = tree.postProcessing(utility, "dem");
     writeSteadyStateTable(dir/"steadyState.dat", r.window, "m/s");

@@ -261,6 +261,10 @@ std::string ProfileTables::transientPlot
 {
     std::ostringstream s;
     s << header("transient.gp", "1300,500", png);
+    // an image needs every point of its grid: a bin without grains (nan) must stay a point (the
+    // ternary makes it 1/0, a blank pixel), not be skipped as missing ("Unexpected line of data
+    // in matrix" where the flow's top bins come and go, as in every DEM record)
+    s << "unset datafile missing\n";
     s << "set multiplot layout 1,2 title '" << title << "'\n"
          "set xlabel 'time [s]'\nset ylabel 'height above base [d43]'\n"
          "set logscale cb\nset palette rgb 33,13,10\n"

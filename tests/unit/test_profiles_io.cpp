@@ -22,6 +22,9 @@ Description
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
 
 using namespace gf;
 
@@ -592,4 +595,36 @@ TEST(PivBaseTop, TheStaticBandEndsWhereTheMeanCrossesThePivErrorFloor)
     sliding.write(dir/"sliding.vti");
     const std::string moving = expectError([&] { pivBaseTop({dir/"sliding.vti"}, 0.025); });
     EXPECT_NE(moving.find("no static band"), std::string::npos) << moving;
+}
+
+
+// a DEM record's top bins come and go: a map whose scan lines hold nan must still draw (gnuplot
+// skipped them as missing data and stopped: "Unexpected line of data in matrix encountered",
+// on every DEM -transient map of chuteFixed38; this grid of 450 times fails so too without the mend)
+TEST(ProfileTables, aTransientMapWithEmptyBinsDraws)
+{
+    if (std::system("gnuplot --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
+    const fs::path dir = freshCase("transientMap");
+    std::ofstream dat(dir/"transient.dat");
+    dat << "# t [s] z [m] zD43 [] u [m/s] w [m/s] T [m^2/s^2] columnSamples [] regionSamples []\n";
+    dat << std::setprecision(8);
+    for (int t = 0; t < 450; ++t)
+    {
+        for (int b = 0; b < 22; ++b)
+        {
+            // as a DEM record at 1800 Hz: empty bins above 18-21 d43, their number changing,
+            // and T = 0 where one grain is in a bin
+            const int top = 18 + (t*7 % 11) % 4;
+            const bool empty = b > top;
+            dat << 1.0 + t/1800.0 << " " << 1e-3*(b + 0.5) << " " << b + 0.5 << " ";
+            if (empty) dat << "nan nan nan 0 0\n";
+            else dat << 0.05*(b + 1) << " 0.001 " << (b == top ? 0.0 : 0.001) << " 5 5\n";
+        }
+        dat << "\n";
+    }
+    dat.close();
+    std::ofstream(dir/"transient.gp") << ProfileTables::transientPlot("transient.dat", "transient.png", "map");
+    const std::string run = "cd '" + dir.string() + "' && gnuplot transient.gp > gnuplot.log 2>&1";
+    EXPECT_EQ(std::system(run.c_str()), 0) << std::ifstream(dir/"gnuplot.log").rdbuf();
+    EXPECT_TRUE(fs::exists(dir/"transient.png"));
 }

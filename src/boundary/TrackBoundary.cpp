@@ -78,6 +78,18 @@ TrackBoundary::TrackBoundary(const CaseTree& tree, const TrackBoundaryOptions& o
     d43_ = geometry.d43;
     if (d43_ > 0.0) boundary.setD43(d43_);
 
+    readSettings(boundary, options);
+
+    // px/frame -> m/s: the view's pixel size and frame rate, as pivFoam and granularProfiles
+    velocityScale_ = geometry.velocityScale();
+
+    listInputs();
+    std::sort(inputs_.begin(), inputs_.end(), [](const Input& a, const Input& b) { return a.time < b.time; });
+}
+
+
+void TrackBoundary::readSettings(const Dictionary& boundary, const TrackBoundaryOptions& options)
+{
     // each entry within its documented range at its line (docs/dictionaries.md); the lengths
     // between nothing and ten thousand grains (a column that wide is the whole of any chute),
     // or, with no d43 known, up to a length no laboratory chute reaches
@@ -119,9 +131,12 @@ TrackBoundary::TrackBoundary(const CaseTree& tree, const TrackBoundaryOptions& o
     }
     if (source_ == "dem") binHeight_ = lengthInD43("binHeight", defaultBinHeight);
 
-    // px/frame -> m/s: the view's pixel size and frame rate, as pivFoam and granularProfiles
-    velocityScale_ = geometry.velocityScale();
+}
 
+
+void TrackBoundary::listInputs()
+{
+    const CaseTree& tree = tree_;
     // The frames and their times
     if (source_ == "piv")
     {
@@ -161,7 +176,6 @@ TrackBoundary::TrackBoundary(const CaseTree& tree, const TrackBoundaryOptions& o
         throw Error("no " + source_ + " frames in " + tree.display(dir)
                     + (source_ == "piv" ? " (run pivFoam first)" : " (run demChuteFoam first)"));
     }
-    std::sort(inputs_.begin(), inputs_.end(), [](const Input& a, const Input& b) { return a.time < b.time; });
 }
 
 

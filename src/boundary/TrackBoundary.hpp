@@ -77,6 +77,11 @@ public:
                         std::vector<fs::path>* skipped = nullptr) const;
 
 private:
+    //- boundary { }: the zone settings, the column, the bins of DEM profiles, the bed level
+    void readSettings(const Dictionary& boundary, const TrackBoundaryOptions& options);
+    //- The PIV fields (piv.pvd, else times.dat) or DEM frames, with their times
+    void listInputs();
+
     struct Input
     {
         double time;

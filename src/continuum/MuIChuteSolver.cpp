@@ -41,46 +41,28 @@ double binMean(const std::vector<double>& z, const std::vector<double>& f, doubl
     return sum/samples;
 }
 
-} // namespace
-
-
-MuIChuteSolver::MuIChuteSolver(MuINumerics numerics)
-:
-    numerics_(numerics)
-{}
-
-
-MuIChuteSolution MuIChuteSolver::solve(const MuIProperties& p) const
+//- The fixed point of packing and flow height: φ(I) and h (from the holdup) until φ changes by
+//  less than the tolerance; fills s.z, s.pressure, s.inertialNumber and phi; returns h
+double packing(const MuIProperties& p, const MuIRheology& law, const MuINumerics& numerics,
+               MuIChuteSolution& s, std::vector<double>& phi)
 {
-    p.check();
     const double muR = p.rollingResistance;
-    const MuIRheology law(p.muS + muR, p.mu2 + muR, p.I0);
     const double tanTheta = std::tan(p.slope);
-    if (tanTheta >= law.mu2())
-    {
-        std::ostringstream msg;
-        msg << "slope " << p.slope*180.0/pi << " deg: tan(slope) = " << tanTheta
-            << " is at or above mu2 + rollingResistance = " << law.mu2()
-            << ": no steady mu(I) flow";
-        throw Error(msg.str());
-    }
-
-    const int n = numerics_.gridPoints;
+    const int n = numerics.gridPoints;
     const double phiRest = p.solidFraction - p.rollingDilation*muR;
     const double holdup = p.solidFraction*p.flowHeight;
     const double rhoG = p.density*p.gravity;
     const double wallCoefficient = p.wallFriction > 0.0 ? 2.0*p.wallFriction/p.channelWidth : 0.0;
 
-    MuIChuteSolution s;
-    s.particleDiameter = p.particleDiameter;
-    std::vector<double> phi(n + 1, phiRest), column(n + 1), wallLoad(n + 1), muEff(n + 1);
+    phi.assign(n + 1, phiRest);
+    std::vector<double> column(n + 1), wallLoad(n + 1), muEff(n + 1);
     s.z.assign(n + 1, 0.0);
     s.inertialNumber.assign(n + 1, 0.0);
     s.pressure.assign(n + 1, 0.0);
 
     double h = 0.0;
     bool converged = false;
-    for (int iter = 1; iter <= numerics_.maxIterations; ++iter)
+    for (int iter = 1; iter <= numerics.maxIterations; ++iter)
     {
         // holdup fixes h: ∫_0^1 φ dζ h = holdup
         double meanPhi = 0.0;
@@ -117,7 +99,7 @@ MuIChuteSolution MuIChuteSolver::solve(const MuIProperties& p) const
             phi[i] = phiNew;
         }
         s.iterations = iter;
-        if (change <= numerics_.tolerance)
+        if (change <= numerics.tolerance)
         {
             converged = true;
             break;
@@ -126,9 +108,15 @@ MuIChuteSolution MuIChuteSolver::solve(const MuIProperties& p) const
     if (!converged)
     {
         throw Error("muIChuteSolver: packing and flow height did not converge in "
-                    + std::to_string(numerics_.maxIterations) + " iterations");
+                    + std::to_string(numerics.maxIterations) + " iterations");
     }
 
+    return h;
+}
+
+//- Shear rate, velocity (no slip at z = 0) and temperature on the grid of n + 1 points
+void velocityAndTemperature(const MuIProperties& p, double h, int n, MuIChuteSolution& s)
+{
     // shear rate, velocity (no slip at z = 0) and temperature
     const double dz = h/n;
     const double temperatureScale =
@@ -146,11 +134,12 @@ MuIChuteSolution MuIChuteSolver::solve(const MuIProperties& p) const
             s.u[i] = s.u[i - 1] + 0.5*dz*(shearRate[i - 1] + shearRate[i]);
         }
     }
-    s.solidFraction = phi;
-    s.flowHeight = h;
-    s.surfaceVelocity = s.u[n];
 
-    const double bin = numerics_.binHeight > 0.0 ? numerics_.binHeight : p.particleDiameter;
+}
+
+//- Bin means of u and T over bins of `bin` from the base to h
+void binProfiles(double bin, double h, MuIChuteSolution& s)
+{
     const int bins = int(std::ceil(h/bin - 1e-9));
     for (int k = 0; k < bins; ++k)
     {
@@ -160,6 +149,41 @@ MuIChuteSolution MuIChuteSolver::solve(const MuIProperties& p) const
         s.binU.push_back(binMean(s.z, s.u, lo, hi));
         s.binT.push_back(binMean(s.z, s.T, lo, hi));
     }
+}
+
+} // namespace
+
+
+MuIChuteSolver::MuIChuteSolver(MuINumerics numerics)
+:
+    numerics_(numerics)
+{}
+
+
+MuIChuteSolution MuIChuteSolver::solve(const MuIProperties& p) const
+{
+    p.check();
+    const double muR = p.rollingResistance;
+    const MuIRheology law(p.muS + muR, p.mu2 + muR, p.I0);
+    const double tanTheta = std::tan(p.slope);
+    if (tanTheta >= law.mu2())
+    {
+        std::ostringstream msg;
+        msg << "slope " << p.slope*180.0/pi << " deg: tan(slope) = " << tanTheta
+            << " is at or above mu2 + rollingResistance = " << law.mu2()
+            << ": no steady mu(I) flow";
+        throw Error(msg.str());
+    }
+
+    MuIChuteSolution s;
+    s.particleDiameter = p.particleDiameter;
+    std::vector<double> phi;
+    const double h = packing(p, law, numerics_, s, phi);
+    velocityAndTemperature(p, h, numerics_.gridPoints, s);
+    s.solidFraction = phi;
+    s.flowHeight = h;
+    s.surfaceVelocity = s.u[numerics_.gridPoints];
+    binProfiles(numerics_.binHeight > 0.0 ? numerics_.binHeight : p.particleDiameter, h, s);
     return s;
 }
 

@@ -123,18 +123,11 @@ void MissingEffectStudy::confirm(StudyReport& report, const Selection& s)
 }
 
 
-StudyReport MissingEffectStudy::run()
+MissingEffectStudy::Fit MissingEffectStudy::retunedBaseline(StudyReport& report, Eigen::VectorXd& original)
 {
-    StudyReport report;
-    report.noise = covariance_;
-    runsAtStart_ = model_.runs();
-    const Eigen::Index n = measured_.size();
-    const auto L = choleskyL_.triangularView<Eigen::Lower>();
-
-    // 1. baseline and the nuisance parameters
     Eigen::VectorXd theta0(Eigen::Index(retune_.size()));
     for (std::size_t i = 0; i < retune_.size(); ++i) theta0(Eigen::Index(i)) = model_.baseline(retune_[i].key);
-    const Eigen::VectorXd original = evaluate(values(retune_, theta0, {}));
+    original = evaluate(values(retune_, theta0, {}));
     if (original.size() == 0)
     {
         throw Error("the model case has no solution at its baseline parameters");
@@ -155,28 +148,12 @@ StudyReport MissingEffectStudy::run()
             report.boundNotes.push_back(m.str());
         }
     }
-    // 2. forward selection with joint fits
-    for (const ObservableBlock& b : layout_.blocks())
-    {
-        ObservableGap g;
-        g.name = b.name;
-        g.entries = int(b.size);
-        report.gaps.push_back(g);
-    }
-    const Selection s = expressible_.empty() ? Selection{retune_, base, Verdict()} : select(report, base);
-    if (expressible_.empty())
-    {
-        std::vector<CandidateScore> scores;
-        CandidateFit none;
-        double omnibus = 0.0, structure = 0.0;
-        std::vector<std::size_t> remaining;
-        report.verdict = selectionStep(s.free, s.fit, remaining, scores, none, omnibus, structure);
-        report.omnibus = omnibus;
-        report.structure = structure;
-        report.omnibusDof = lastDof_.first;
-        report.structureDof = lastDof_.second;
-        report.structuredGap = lastStructuredGap_;
-    }
+    return base;
+}
+
+
+void MissingEffectStudy::recordCalibration(StudyReport& report, const Selection& s) const
+{
     for (const auto& e : effects_)
     {
         if (!e->expressibleBy(model_.kind()))
@@ -202,10 +179,14 @@ StudyReport MissingEffectStudy::run()
         report.fittedKey = report.effects.front().key;
     }
 
-    // 3. confirmation of the selected set, and the verdict
-    confirm(report, s);
-    if (!report.effects.empty()) decideSelected(report, s);
+}
 
+
+void MissingEffectStudy::recordGaps(StudyReport& report, const Eigen::VectorXd& original, const Fit& base,
+                                    const Selection& s) const
+{
+    const Eigen::Index n = measured_.size();
+    const auto L = choleskyL_.triangularView<Eigen::Lower>();
     // the gap per observable before and after
     const Eigen::VectorXd wOriginal = L.solve(measured_ - original);
     const Eigen::VectorXd wBefore = L.solve(measured_ - base.model);
@@ -230,6 +211,47 @@ StudyReport MissingEffectStudy::run()
     const Eigen::MatrixXd Jb = base.J.cols() ? Eigen::MatrixXd(L.solve(base.J)) : none;
     report.structureBefore = GapStatistics::compute(wBefore, Jb, Sw, none).structure;
     report.structureAfter = GapStatistics::compute(wAfter, Jb, Sw, none).structure;
+}
+
+
+StudyReport MissingEffectStudy::run()
+{
+    StudyReport report;
+    report.noise = covariance_;
+    runsAtStart_ = model_.runs();
+
+    // 1. baseline and the nuisance parameters
+    Eigen::VectorXd original;
+    const Fit base = retunedBaseline(report, original);
+    // 2. forward selection with joint fits
+    for (const ObservableBlock& b : layout_.blocks())
+    {
+        ObservableGap g;
+        g.name = b.name;
+        g.entries = int(b.size);
+        report.gaps.push_back(g);
+    }
+    const Selection s = expressible_.empty() ? Selection{retune_, base, Verdict()} : select(report, base);
+    if (expressible_.empty())
+    {
+        std::vector<CandidateScore> scores;
+        CandidateFit none;
+        double omnibus = 0.0, structure = 0.0;
+        std::vector<std::size_t> remaining;
+        report.verdict = selectionStep(s.free, s.fit, remaining, scores, none, omnibus, structure);
+        report.omnibus = omnibus;
+        report.structure = structure;
+        report.omnibusDof = lastDof_.first;
+        report.structureDof = lastDof_.second;
+        report.structuredGap = lastStructuredGap_;
+    }
+    recordCalibration(report, s);
+
+    // 3. confirmation of the selected set, and the verdict
+    confirm(report, s);
+    if (!report.effects.empty()) decideSelected(report, s);
+
+    recordGaps(report, original, base, s);
     report.runs = model_.runs() - runsAtStart_;
     return report;
 }

@@ -212,6 +212,14 @@ private:
     void refitSelected(StudyReport& report, Selection& s);
     //- The confirmation gate: per observable (fitted and held out) and overall
     void confirm(StudyReport& report, const Selection& s);
+    //- Step 1 of run(): the baseline's run (`original`) and the nuisance parameters re-tuned,
+    //  with a note for each one left on its bound
+    Fit retunedBaseline(StudyReport& report, Eigen::VectorXd& original);
+    //- The candidates the model cannot express, and the calibrated baseline of the selected set
+    void recordCalibration(StudyReport& report, const Selection& s) const;
+    //- The gap per observable and the structured gap, before and after the selected set
+    void recordGaps(StudyReport& report, const Eigen::VectorXd& original, const Fit& base,
+                    const Selection& s) const;
     //- The verdict of a non-empty selection: named, partly or unexplained (contradicted)
     void decideSelected(StudyReport& report, const Selection& s);
     //- Refines a named candidate's size and adds it to the free parameters

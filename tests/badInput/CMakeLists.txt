@@ -19,7 +19,8 @@ set(badInputGroups
   fme  findMissingEffect "reliability,quick"   #  3 s
   mui  muIChuteFoam      "reliability,quick"   #  2 s
   cam  calibrateCamera   "reliability,quick"   #  4 s
-  gfd  gfDictionary      "reliability,quick")  #  1 s
+  gfd  gfDictionary      "reliability,quick"   #  1 s
+  lab  makeLabFootage    "reliability,quick")  #  1 s
 list(LENGTH badInputGroups n)
 math(EXPR last "${n} - 1")
 foreach(i RANGE 0 ${last} 3)

@@ -55,6 +55,22 @@ std::string number(double v)
     return s.str();
 }
 
+//- An option's number, its default when absent; outside (lo, hi) or not finite: an error naming it
+double optionIn(const ArgList& args, const std::string& name, double deflt, double lo, double hi,
+                const std::string& unit)
+{
+    if (!args.found(name)) return deflt;
+    const double v = args.optionDouble(name);
+    if (!(v >= lo && v <= hi) || (name == "focal" && !(v > 0.0)))
+    {
+        std::ostringstream m;
+        m << "-" << name << " " << args.option(name) << ": must be in " << (name == "focal" ? "(" : "[")
+          << lo << ", " << hi << "]" << (unit.empty() ? "" : " " + unit);
+        throw Error(m.str());
+    }
+    return v;
+}
+
 //- The lens of the footage: focal length f px, principal point at the image centre
 LensCalibration lensOf(cv::Size size, double focal, double k1, double k2)
 {
@@ -216,6 +232,10 @@ int main(int argc, char** argv)
         const double pixelSize = viewInfo.lookup<double>("pixelSize", "m");
         const double frameRate = viewInfo.lookup<double>("frameRate", "Hz");
         const ImageSequence clean = ImageSequence::open(from.images(view));
+        if (args.found("frames") && args.optionInt("frames") < 2)
+        {
+            throw Error("-frames " + args.option("frames") + ": at least 2 frames make footage");
+        }
         const long frames = args.found("frames")
                           ? std::min<long>(args.optionInt("frames"), long(clean.size())) : long(clean.size());
         if (frames < 2) throw Error(from.display(from.images(view)) + " holds fewer than 2 frames");
@@ -225,13 +245,12 @@ int main(int argc, char** argv)
         const cv::Mat first = clean.read(0);
         // video codecs want an even size, as cameras have: the last row or column goes
         const cv::Size camera(first.cols & ~1, first.rows & ~1);
-        const double focal = args.found("focal") ? args.optionDouble("focal") : 700.0;
-        if (!(focal > 0.0 && focal < 1e6)) throw Error("-focal " + args.option("focal") + ": must be in (0, 1e6) px");
-        s.lens = lensOf(camera, focal,
-                        args.found("k1") ? args.optionDouble("k1") : -0.25,
-                        args.found("k2") ? args.optionDouble("k2") : 0.08);
-        s.bits = args.found("bits") ? args.optionInt("bits") : 12;
-        s.seed = args.found("seed") ? unsigned(args.optionInt("seed")) : 1u;
+        const double focal = optionIn(args, "focal", 700.0, 0.0, 1e6, "px");
+        s.lens = lensOf(camera, focal, optionIn(args, "k1", -0.25, -10.0, 10.0, ""),
+                        optionIn(args, "k2", 0.08, -10.0, 10.0, ""));
+        s.bits = int(optionIn(args, "bits", 12, 8, 16, ""));
+        if (args.found("bits") && args.optionInt("bits") != s.bits) throw Error("-bits: an integer in [8, 16]");
+        s.seed = unsigned(optionIn(args, "seed", 1, 0, 4e9, ""));
         s.hazeLength = 1.0*viewInfo.lookupOrDefault<double>("flowD43", "m", 8.754e-4)/pixelSize;
         const LabFootage lab(s, camera);
 

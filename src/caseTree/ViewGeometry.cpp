@@ -206,6 +206,17 @@ ViewGeometry ViewGeometry::fromSources
     // the documented ranges (docs/dictionaries.md, constant/cameraProperties)
     lookupFirst(sources, "pixelSize", "m", smallestPixel, largestLength, true, g.pixelSize, g.pixelSizeFrom);
     lookupFirst(sources, "frameRate", "Hz", 0, fastestCamera, false, g.frameRate, g.frameRateFrom);
+    // the data bits of 16-bit footage (12-bit cameras): an integer, 0 = the container's
+    double bits = 0.0;
+    if (lookupFirst(sources, "bitDepth", "", 8, 16, true, bits, g.bitDepthFrom))
+    {
+        if (bits != std::round(bits))
+        {
+            throw Error("bitDepth " + std::to_string(bits) + " is not an integer number of bits")
+                .at(g.bitDepthFrom.file, g.bitDepthFrom.line).forKeyword("bitDepth");
+        }
+        g.bitDepth = int(bits);
+    }
     lookupFirst(sources, "depthOfField", "m", 0, largestLength, false, g.depthOfField, g.depthOfFieldFrom);
 
     if (const Dictionary* d = sources.owner("origin"))

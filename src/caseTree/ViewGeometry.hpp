@@ -7,7 +7,7 @@ Description
 
     Precedence, the first that gives a value wins:
 
-      pixelSize, frameRate, origin, wall, depthOfField
+      pixelSize, frameRate, origin, wall, depthOfField, bitDepth
         1. images/<view>/viewInfo              (written with the images:
                                                 renderSideViews, the lab case)
         2. constant/cameraProperties views/<view>/<key>   (per view)
@@ -75,6 +75,8 @@ struct ViewGeometry
     Where pixelSizeFrom;
     double frameRate = 0.0;      //!< [Hz]
     Where frameRateFrom;
+    int bitDepth = 0;            //!< data bits of 16-bit footage, 0: the container's
+    Where bitDepthFrom;
 
     bool hasOrigin = false;      //!< origin (x0 z0) given
     double x0 = 0.0, z0 = 0.0;   //!< [m]

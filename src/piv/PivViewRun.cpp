@@ -183,10 +183,10 @@ void ViewRun::openFrames()
         }
     }
     seq_ = ImageSequence::open(source);
-    dataBits();
 
     // Geometry: one precedence for every stage (gf::ViewGeometry)
     g_ = ViewGeometry::resolve(tree_, view_, {&in_.pivDict});
+    dataBits();
     g_.requirePixelSize();
     quarterRule_ = in_.pivDict.lookupChoiceOrDefault("quarterRule", {"warn", "adapt"}, "warn");
     times_ = seq_.times(g_.frameRate);
@@ -203,19 +203,8 @@ void ViewRun::openFrames()
 
 void ViewRun::dataBits()
 {
-    // the data bits of 16-bit footage: the view's bitDepth over the top level's
-    if (in_.cam)
-    {
-        const Dictionary camViews = in_.cam->subOrEmptyDict("views");
-        const Dictionary* d = camViews.isDict(view_) && camViews.subDict(view_).found("bitDepth")
-                            ? &camViews.subDict(view_) : in_.cam->found("bitDepth") ? &*in_.cam : nullptr;
-        if (d)
-        {
-            const int bits = d->lookup<int>("bitDepth");
-            d->requireRange("bitDepth", bits, 8, 16);
-            seq_.setDataBits(bits);
-        }
-    }
+    // the data bits of 16-bit footage: gf::ViewGeometry's bitDepth (the view's over the top level's)
+    if (g_.bitDepth > 0) seq_.setDataBits(g_.bitDepth);
     if (seq_.size() == 0) return;
     seq_.read(0);
     if (seq_.bits() == 16 && seq_.dataBits() == 0 && seq_.largestCount() < 4096.0)

@@ -220,8 +220,9 @@ cv::Mat ImageSequence::toFloat(const cv::Mat& raw, const std::string& what) cons
           + std::to_string(size_.height) + " px images"
         ).at(what);
     }
+    // the counts of 16-bit frames only: whether they fit the data bits, or look like 12-bit data
     double lo = 0.0, hi = 0.0;
-    cv::minMaxLoc(grey, &lo, &hi);
+    if (bits == 16) cv::minMaxLoc(grey, &lo, &hi);
     largest_ = std::max(largest_, hi);
     if (bits == 16 && dataBits_ > 0 && hi > double((1 << dataBits_) - 1))
     {

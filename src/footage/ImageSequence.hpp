@@ -63,7 +63,7 @@ public:
     //  naming the file. 0: the container's full scale
     void setDataBits(int bits);
     int dataBits() const { return dataBits_; }
-    //- The largest count of the frames read so far (of the source's own type)
+    //- The largest count of the 16-bit frames read so far (0 for 8-bit and float sources)
     double largestCount() const { return largest_; }
 
     //- Time of each frame [s]: times.dat when present, else index/frameRate;

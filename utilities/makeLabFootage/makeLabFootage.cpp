@@ -55,16 +55,17 @@ std::string number(double v)
     return s.str();
 }
 
-//- An option's number, its default when absent; outside (lo, hi) or not finite: an error naming it
+//- An option's number, its default when absent; outside [lo, hi] ((lo, hi] when openLow) or not
+//  finite: an error naming it
 double optionIn(const ArgList& args, const std::string& name, double deflt, double lo, double hi,
-                const std::string& unit)
+                bool openLow = false, const std::string& unit = "")
 {
     if (!args.found(name)) return deflt;
     const double v = args.optionDouble(name);
-    if (!(v >= lo && v <= hi) || (name == "focal" && !(v > 0.0)))
+    if (!(openLow ? v > lo : v >= lo) || !(v <= hi))
     {
         std::ostringstream m;
-        m << "-" << name << " " << args.option(name) << ": must be in " << (name == "focal" ? "(" : "[")
+        m << "-" << name << " " << args.option(name) << ": must be in " << (openLow ? "(" : "[")
           << lo << ", " << hi << "]" << (unit.empty() ? "" : " " + unit);
         throw Error(m.str());
     }
@@ -245,13 +246,12 @@ int main(int argc, char** argv)
         const cv::Mat first = clean.read(0);
         // video codecs want an even size, as cameras have: the last row or column goes
         const cv::Size camera(first.cols & ~1, first.rows & ~1);
-        const double focal = optionIn(args, "focal", 700.0, 0.0, 1e6, "px");
-        s.lens = lensOf(camera, focal, optionIn(args, "k1", -0.25, -10.0, 10.0, ""),
-                        optionIn(args, "k2", 0.08, -10.0, 10.0, ""));
-        s.bits = int(optionIn(args, "bits", 12, 8, 16, ""));
-        if (args.found("bits") && args.optionInt("bits") != s.bits) throw Error("-bits: an integer in [8, 16]");
-        s.seed = unsigned(optionIn(args, "seed", 1, 0, 4e9, ""));
-        s.hazeLength = 1.0*viewInfo.lookupOrDefault<double>("flowD43", "m", 8.754e-4)/pixelSize;
+        s.lens = lensOf(camera, optionIn(args, "focal", 700.0, 0.0, 1e6, true, "px"),
+                        optionIn(args, "k1", -0.25, -10.0, 10.0), optionIn(args, "k2", 0.08, -10.0, 10.0));
+        s.bits = args.found("bits") ? args.optionInt("bits") : 12;   // an integer, else an error naming it
+        optionIn(args, "bits", 12, 8, 16);
+        s.seed = unsigned(optionIn(args, "seed", 1, 0, 4e9));
+        s.hazeLength = viewInfo.lookup<double>("flowD43", "m")/pixelSize;   // the glow decays over 1 d43
         const LabFootage lab(s, camera);
 
         const fs::path partial = tree.root() / "footage.partial";

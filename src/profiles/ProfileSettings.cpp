@@ -53,6 +53,13 @@ std::vector<std::string> ProfileSettings::keywords()
 namespace
 {
 
+//- Is the entry the one word (steadyWindow all, baseTop auto) instead of a value?
+bool isWord(const Dictionary& d, const std::string& key, const std::string& word)
+{
+    const Entry* e = d.findEntry(key);
+    return e && e->tokens.size() == 1 && e->tokens[0].text == word;
+}
+
 //- baseTop: postProcessDict's (a height, or `auto`: found by the PIV stage), else the DEM's
 void readBaseTop(ProfileSettings& s, const CaseTree& tree, const Dictionary* post, const std::string& source)
 {
@@ -62,7 +69,7 @@ void readBaseTop(ProfileSettings& s, const CaseTree& tree, const Dictionary* pos
         throw Error("no dem/chuteGeometry and no system/postProcessDict giving d43 and baseTop")
             .at(tree.display(tree.root()/"system/postProcessDict"));
     }
-    if (post->found("baseTop") && post->lookupEntry("baseTop").valueText() == "auto")
+    if (isWord(*post, "baseTop", "auto"))
     {
         s.baseTopAuto = true;
         if (source == "dem" && !s.hasGeometry)
@@ -97,8 +104,7 @@ void readBins(const Dictionary& p, ProfileSettings& s)
             << " m): a bin must hold grains (1 d43 is the paper's)";
         throw p.error(msg.str(), "binHeight");
     }
-    const Entry* windowEntry = p.findEntry("steadyWindow");
-    if (windowEntry && windowEntry->tokens.size() == 1 && windowEntry->tokens[0].text == "all")
+    if (isWord(p, "steadyWindow", "all"))
     {
         s.steadyWindow = ProfileSettings::allFrames();
     }

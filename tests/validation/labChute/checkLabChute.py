@@ -69,23 +69,13 @@ def expect(ok, message):
         problems.append(message)
 
 
-def check(lab, source, given=None):
-    lab, source = pathlib.Path(lab), pathlib.Path(source)
+def frames(lab, source):
+    """the clean frames' pixel size, the lab case's, and z in the lab case -> z of the clean frames
+    (chute frame): row r from the bottom lies at originZ + r p; the camera keeps the top rows of an
+    odd-sized render, so its bottom row is the render's row `dropped`"""
     truth = lab / "footage" / "labFootageTruth"
-    cam = lab / "constant" / "cameraProperties"
     cleanPixel = entry(truth, "pixelSize")
-    rms = entry(cam, "rms")
-    labPixel = entry(cam, "pixelSize")
-    expect(rms < 0.5, f"lens: reprojection error {rms:.3f} px (< 0.5)")
-    expect(abs(labPixel / cleanPixel - 1) < 0.01,
-           f"scale: pixel size {labPixel*1e3:.5f} mm against {cleanPixel*1e3:.5f} mm ({100*(labPixel/cleanPixel-1):+.2f} %, within 1 %)")
-
-    labRows, labMeta = readProfiles(lab / "postProcessing/granularProfiles/pivSV1/profiles.dat")
-    cleanRows, _ = readProfiles(source / "postProcessing/granularProfiles/pivSV1/profiles.dat")
-    demRows, demMeta = readProfiles(source / "postProcessing/granularProfiles/demSV1/profiles.dat")
-    d43 = float(labMeta["d43"][0])
-    # chute-frame z of the clean frames: row r from the bottom at originZ + r p; the camera keeps
-    # the top rows of an odd-sized render, so its bottom row is the render's row `dropped`
+    labPixel = entry(lab / "constant" / "cameraProperties", "pixelSize")
     viewInfo = (source / "images/SV1/viewInfo").read_text()
     originZ = float(re.search(r"^origin\s+\(\s*\S+\s+(\S+)\s*\)", viewInfo, re.M).group(1))
     nz = int(re.search(r"^nz\s+(\d+)", viewInfo, re.M).group(1))
@@ -94,6 +84,29 @@ def check(lab, source, given=None):
 
     def toClean(zLab):
         return originZ + (zLab / labPixel + dropped) * cleanPixel
+
+    def toLab(zClean):
+        return ((zClean - originZ) / cleanPixel - dropped) * labPixel
+
+    return cleanPixel, labPixel, toClean, toLab
+
+
+def check(lab, source, given=None):
+    lab, source = pathlib.Path(lab), pathlib.Path(source)
+    cam = lab / "constant" / "cameraProperties"
+    cleanPixel, labPixel, toClean, _ = frames(lab, source)
+    rms = entry(cam, "rms")
+    expect(rms < 0.5, f"lens: reprojection error {rms:.3f} px (< 0.5)")
+    expect(abs(labPixel / cleanPixel - 1) < 0.01,
+           f"scale: pixel size {labPixel*1e3:.5f} mm against {cleanPixel*1e3:.5f} mm ({100*(labPixel/cleanPixel-1):+.2f} %, within 1 %)")
+
+    labRows, labMeta = readProfiles(lab / "postProcessing/granularProfiles/pivSV1/profiles.dat")
+    cleanRows, cleanMeta = readProfiles(source / "postProcessing/granularProfiles/pivSV1/profiles.dat")
+    # the answer is the same frames' (makeLabFootage -frames N averages another window)
+    expect(labMeta["frames"] == cleanMeta["frames"],
+           f"frames: {labMeta['frames'][0]} PIV fields, the reference's {cleanMeta['frames'][0]}")
+    demRows, demMeta = readProfiles(source / "postProcessing/granularProfiles/demSV1/profiles.dat")
+    d43 = float(labMeta["d43"][0])
 
     labBase = float(labMeta["baseTop"][0])
     demBase = float(demMeta["baseTop"][0])
@@ -153,16 +166,9 @@ def same(a, b):
 def truthBase(lab, source):
     """the DEM's baseTop in the lab case's frame (for a run with the base given, not found)"""
     lab, source = pathlib.Path(lab), pathlib.Path(source)
-    truth = lab / "footage" / "labFootageTruth"
-    cleanPixel = entry(truth, "pixelSize")
-    labPixel = entry(lab / "constant" / "cameraProperties", "pixelSize")
-    viewInfo = (source / "images/SV1/viewInfo").read_text()
-    originZ = float(re.search(r"^origin\s+\(\s*\S+\s+(\S+)\s*\)", viewInfo, re.M).group(1))
-    nz = int(re.search(r"^nz\s+(\d+)", viewInfo, re.M).group(1))
-    camRows = int(re.search(r"imageSize\s*\(\s*\d+\s+(\d+)", truth.read_text()).group(1))
+    _, _, _, toLab = frames(lab, source)
     _, demMeta = readProfiles(source / "postProcessing/granularProfiles/demSV1/profiles.dat")
-    demBase = float(demMeta["baseTop"][0])
-    print("%.9g" % (((demBase - originZ) / cleanPixel - (nz - camRows)) * labPixel))
+    print("%.9g" % toLab(float(demMeta["baseTop"][0])))
 
 
 if len(sys.argv) not in (4, 5) or sys.argv[1] not in ("check", "same", "truthBase"):

@@ -60,13 +60,17 @@ PivBaseTop pivBaseTop
     where << " (mean downslope displacement per row of vectors, " << base.fields << " fields, threshold "
           << threshold << " px/frame)";
     if (u.empty()) throw Error("no valid PIV vectors to find the base in").at(fields.front().string());
-    if (moving(0))
+    // the band starts at the lowest static row; the row at the image's edge (its windows touch
+    // the border, where an undistorted frame repeats its last pixels) may read above the floor
+    const std::size_t bottom = !moving(0) ? 0 : u.size() > 1 && !moving(1) ? 1 : u.size();
+    if (bottom == u.size())
     {
-        throw Error("no static band at the bottom of the view: the lowest row of vectors already moves at "
-                    + std::to_string(u[0]) + " px/frame" + where.str() + "; give baseTop in metres")
+        throw Error("no static band at the bottom of the view: the lowest rows of vectors already move at "
+                    + std::to_string(u[0]) + (u.size() > 1 ? " and " + std::to_string(u[1]) : std::string())
+                    + " px/frame" + where.str() + "; give baseTop in metres")
             .at(fields.front().string());
     }
-    for (std::size_t j = 1; j + std::size_t(persistence) <= u.size(); ++j)
+    for (std::size_t j = bottom + 1; j + std::size_t(persistence) <= u.size(); ++j)
     {
         bool starts = true;
         for (int p = 0; p < persistence; ++p) starts = starts && moving(j + std::size_t(p));

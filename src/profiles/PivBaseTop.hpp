@@ -8,14 +8,18 @@ Description
     displacement of each row of vectors (valid vectors only, every column,
     averaged over up to `maxFields` fields spread evenly over the series) is
     followed from the lowest row up; the static band ends at the first of
-    `persistence` consecutive rows whose |mean| exceeds the threshold, and the
+    `persistence` consecutive rows whose |mean| exceeds the threshold (the
+    search starts at the lowest static row: the row at the image's edge may
+    read above the floor; static rows read 0.019-0.027 px/frame on the lab
+    footage of ctest labChute and its blind variants, so the paper's floor is
+    close to our PIV's own bias there), and the
     static band's top is where the mean crosses it, linearly between that row
     and the one below. A window moves as soon as its upper half reaches the
     moving grains, so the crossing lies about half the last window below the
     grains' top: the base top is the crossing plus `windowHalf` (half the last
-    window, in metres; on the tutorial's footage 0.06 d43 above the DEM's
-    baseTop with it, 0.17 d43 below without; docs/labFootage.md).
-    A lowest row that already moves (no static band in view) and a band that
+    window, in metres; on the CI's lab footage, ctest -R labChute, 0.02 d43
+    above the DEM's baseTop with it, 0.21 d43 below without; docs/labFootage.md).
+    Two lowest rows that already move (no static band in view) and a band that
     never ends (nothing flows) are errors naming the first field.
 
 Usage

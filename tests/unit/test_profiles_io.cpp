@@ -628,3 +628,32 @@ TEST(ProfileTables, aTransientMapWithEmptyBinsDraws)
     EXPECT_EQ(std::system(run.c_str()), 0) << std::ifstream(dir/"gnuplot.log").rdbuf();
     EXPECT_TRUE(fs::exists(dir/"transient.png"));
 }
+
+
+// the row of vectors at the image's edge may read above the floor (0.027 px/frame on a blind lab
+// footage, the rows above it 0.022): the band starts at the lowest static row; two moving rows at
+// the bottom are no static band
+TEST(PivBaseTop, TheEdgeRowMayReadAboveTheFloor)
+{
+    const fs::path dir = freshCase("baseTopEdge");
+    auto write = [&](const std::string& name, double row0, double row1)
+    {
+        const int nx = 3, nz = 8;
+        std::vector<float> u, w(nx*nz, 0.0f), flag(nx*nz, 0.0f);
+        for (int j = 0; j < nz; ++j)
+            for (int i = 0; i < nx; ++i)
+                u.push_back(float(j == 0 ? row0 : j == 1 ? row1 : j < 4 ? 0.01 : 0.2*(j - 3)));
+        VtiImage img(nx, nz, {0.0, 1e-4}, {2e-4, 2e-4});
+        img.addField("u", u);
+        img.addField("w", w);
+        img.addField("flag", flag);
+        img.write(dir/name);
+        return dir/name;
+    };
+    // rows 2-3 static at 0.01, row 4 at 0.2: the crossing of 0.025 lies 0.075 of the way from row 3
+    const PivBaseTop b = pivBaseTop({write("edge.vti", 0.03, 0.01)}, 0.025);
+    EXPECT_NEAR(b.crossing, 1e-4 + 3*2e-4 + (0.015/0.19)*2e-4, 1e-9);
+    EXPECT_NEAR(pivBaseTop({write("plain.vti", 0.01, 0.01)}, 0.025).crossing, b.crossing, 1e-12);
+    const std::string moving = expectError([&] { pivBaseTop({write("moving.vti", 0.03, 0.04)}, 0.025); });
+    EXPECT_NE(moving.find("no static band"), std::string::npos) << moving;
+}

@@ -5,7 +5,8 @@ Description
     erodible bed held by a lip: src/dem/ErodibleRun.hpp),
     LAMMPS driven in process through its C library API. Fill, settle, tilt,
     flow until the paper's steady-state criterion holds, then record frames.
-    See docs/demChuteFoam.md and src/dem/ChuteRun.hpp.
+    The substrate's driver is selected at run time by its name
+    (gf::DemDriver::New, src/dem/DemDriver.hpp). See docs/demChuteFoam.md.
 
     Exit status: 0 frames recorded; 1 bad input or a LAMMPS error; 2 the flow
     was not steady by endTime; 3 the flow stopped (jammed). A fresh run keeps
@@ -19,15 +20,14 @@ Usage
 #include "caseTree/Application.hpp"
 #include "caseTree/CaseTree.hpp"
 #include "caseTree/EarlierOutputs.hpp"
-#include "dem/ChuteRun.hpp"
-#include "dem/ErodibleChute.hpp"
-#include "dem/ErodibleRun.hpp"
+#include "dem/DemDriver.hpp"
 #include "dem/LammpsSession.hpp"
 
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <string>
 
 namespace
@@ -93,29 +93,20 @@ int main(int argc, char** argv)
         messages.progress = log.progressSink();
         messages.setQuiet = [&log](bool q) { log.quiet = q; };
 
-        // substrate { type erodible; }: the finite chute of gf::ErodibleRun
-        const gf::CaseTree tree(args.caseDir());
-        auto drive = [&](auto& run)
+        // the substrate's driver, by constant/chuteProperties substrate/type (gf::DemDriver)
+        const std::unique_ptr<gf::DemDriver> run = gf::DemDriver::New(gf::CaseTree(args.caseDir()),
+                                                                      messages);
+        run->prepare();
+        if (args.found("dryRun"))
         {
-            run.prepare();
-            if (args.found("dryRun"))
-            {
-                log.info("dictionaries are valid (dry run: nothing written)");
-                return 0;
-            }
-            // the handler reads the session's static strings: construct them before
-            // registering it, so that they are destroyed after it runs
-            (void)gf::LammpsSession::currentCommand();
-            (void)gf::LammpsSession::logFile();
-            std::atexit(explainLammpsExit);
-            return run.execute(args.parallel());
-        };
-        if (gf::ErodibleChute::requested(tree.readDict("constant/chuteProperties")))
-        {
-            gf::ErodibleRun run(tree, messages);
-            return drive(run);
+            log.info("dictionaries are valid (dry run: nothing written)");
+            return 0;
         }
-        gf::ChuteRun run(tree, messages);
-        return drive(run);
+        // the handler reads the session's static strings: construct them before
+        // registering it, so that they are destroyed after it runs
+        (void)gf::LammpsSession::currentCommand();
+        (void)gf::LammpsSession::logFile();
+        std::atexit(explainLammpsExit);
+        return run->execute(args.parallel());
     });
 }

@@ -18,44 +18,89 @@ Description
     Outputs: dem/in.lammps dem/log.lammps dem/initial.data dem/chuteGeometry
     dem/frames/ dem/VTK/ dem/restart/ postProcessing/demChuteFoam/flowStats.dat
 
+    The substrate `fixed` of gf::DemDriver, which holds the preparation, the
+    session, restarts and messages; this class adds the phases above.
+
 Usage
-    gf::ChuteRun run(tree, messages);
-    int status = run.execute(parallel);   // 0 sampled, 2 not steady by endTime, 3 stopped
+    auto run = gf::DemDriver::New(tree, messages);   // substrate { type fixed; }
+    int status = run->execute(parallel);   // 0 sampled, 2 not steady by endTime, 3 stopped
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "caseTree/CaseTree.hpp"
-#include "caseTree/Progress.hpp"
+#include "caseTree/DatWriter.hpp"
+#include "dem/DemDriver.hpp"
+#include "dem/FlowStatistics.hpp"
+#include "dem/SteadyStateDetector.hpp"
+#include "granular/ChuteGeometry.hpp"
 
-#include <functional>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace gf
 {
 
-struct RunMessages
-{
-    std::function<void(const std::string&)> info;
-    std::function<void(const std::string&)> warning;
-    Progress::Sink progress;
-    std::function<void(bool)> setQuiet;   //!< silence the non-root ranks
-};
+struct ParticleArrays;
 
-class ChuteRun
+class ChuteRun : public DemDriver
 {
 public:
-    enum Status { sampled = 0, notSteady = 2, stopped = 3 };
-
     ChuteRun(CaseTree tree, RunMessages messages);
 
-    //- Validate everything and print the plan; throws gf::Error, writes nothing
-    void prepare();
-    //- Run (prepare() first); returns a Status
-    int execute(bool parallel);
+    std::string type() const override { return "fixed"; }
 
 private:
-    struct Impl;
-    std::shared_ptr<Impl> impl_;
+    //- The state beside a LAMMPS restart: what the driver needs to continue
+    struct State
+    {
+        long frameCount = 0;          // frame periods since the tilt
+        bool sampling = false;
+        long sampleStart = 0;
+        std::vector<FlowInterval> intervals;
+    };
+    //- What the flow loop works with
+    struct Loop
+    {
+        SteadyStateDetector detector;
+        FlowStatistics stats;
+        DatTable table;
+        std::unique_ptr<Progress> progress;
+        double outputSeconds = 0, frameSeconds = 0;
+        long framesWritten = 0;
+    };
+
+    void readSubstrate(Dictionary& chuteDict) override;
+    std::vector<std::string> chuteKeywords() const override;
+    std::vector<std::string> demKeywords() const override;
+    void schedule(const Dictionary& demDict) override;
+    ChutePacking pack() override;
+    const ChuteGeometry& geometry() const override { return *chute_; }
+    void describe(const ChutePacking& packing) override;
+    std::string timeOrigin() const override { return "the tilt"; }
+    void startFresh(const ChutePacking& packing) override;
+    long readState(const fs::path& file) override;
+    std::string stateText(long frame) override;
+    void loadRestart(const std::string& file) override;
+    int flow(long startFrame, bool resumed) override;
+
+    //- dem/in.lammps with the flow run's length
+    void writeInput(long flowSteps, const std::string& note) const;
+    //- The detector, statistics table and progress of a flow from the restored state
+    Loop startLoop(long k) const;
+    //- The statistics, frame and VTK file of frame k from one gather; true when a
+    //  steady-state interval ended with it
+    bool output(long k, bool statsNow, bool vtkNow, const ParticleArrays& a, Loop& loop);
+    //- Steady at frame k: the sample starts with this frame
+    void startSampling(long k, const ParticleArrays& a, Loop& loop);
+    //- dem/in.lammps as run and the closing messages
+    void report(int status, long k, long firstK, bool resumed, double runSeconds,
+                const Loop& loop) const;
+
+    std::optional<ChuteGeometry> chute_;
+    double baseTop_ = 0;
+    State state_;
+    long framesPerInterval_ = 0, framesToEnd_ = 0;
 };
 
 } // namespace gf

@@ -2,7 +2,7 @@
 Description
     gf::DemOutputs: what a demChuteFoam run (fixed or erodible bed) does with
     the outputs of an earlier run of the case (docs/demChuteFoam.md, "Earlier
-    outputs"), one guard for ChuteRun and ErodibleRun over
+    outputs"), one guard for every substrate (gf::DemDriver) over
     gf::EarlierOutputs (folder <case>/.demChuteFoam.previous):
 
       - a resume (a complete restart pair in dem/restart) continues in place;

@@ -52,17 +52,6 @@ void shift(ChutePacking& p, double dx, double dz)
 } // namespace
 
 
-bool ErodibleChute::requested(const Dictionary& chuteDict)
-{
-    if (!chuteDict.isDict("substrate"))
-    {
-        return false;
-    }
-    const Dictionary& sub = chuteDict.subDict("substrate");
-    return sub.found("type") && sub.lookup<std::string>("type") == "erodible";
-}
-
-
 std::vector<std::string> ErodibleChute::keywords()
 {
     std::vector<std::string> k{"slope", "size", "sizes/*/length", "sizes/*/width", "sizes/*/depth",
@@ -78,32 +67,15 @@ std::vector<std::string> ErodibleChute::keywords()
 
 ErodibleChute ErodibleChute::fromDict(Dictionary& dict, const Material& material)
 {
-    constexpr double pi = 3.14159265358979323846;
     const double d43 = material.psd.d43();
-    dict.setD43(d43);
     ErodibleChute e;
     e.d43 = d43;
     ChuteGeometry& g = e.chute;
-    g.slope = dict.lookup<double>("slope", "rad");
-    if (!(g.slope > 0) || !(g.slope < 60.0*pi/180.0))
-    {
-        throw dict.error("slope " + formatNumber(g.slope*180.0/pi) + " deg is outside (0, 60) deg",
-                         "slope");
-    }
-    g.periodic = dict.lookupOrDefault<bool>("periodic", false);
-    if (g.periodic)
-    {
-        throw dict.error("an erodible bed needs a finite chute: set 'periodic no' (the bed is "
-                         "held by a lip and fed from a release box)", "periodic");
-    }
-    const Dictionary& s = ChuteGeometry::sizeDict(dict, g.size);
+    const Dictionary& s = ChuteGeometry::readShared(dict, g, d43, material.psd.maxDiameter(),
+        false, "an erodible bed needs a finite chute: set 'periodic no' (the bed is held by a "
+               "lip and fed from a release box)");
     e.chuteLength = positiveLength(s, "length");
-    g.width = positiveLength(s, "width");
-    g.packingFraction = dict.requireRange("packingFraction",
-        dict.lookupOrDefault<double>("packingFraction", 0.58), 0.1, 0.74, false, "", true);
-
     const Dictionary& sub = dict.subDict("substrate");
-    g.substrateType = sub.lookupChoice("type", {"erodible", "fixed"});
     e.depth = positiveLength(sub, "depth");
     e.gateOpening = positiveLength(sub, "gateOpening");
     e.lipHeight = positiveLength(sub, "lipHeight");
@@ -113,21 +85,11 @@ ErodibleChute ErodibleChute::fromDict(Dictionary& dict, const Material& material
                                                : defaultOutletD43*d43;
     // the LAMMPS box runs to the end of the outlet: 1e4 d43 (~9 m) is far beyond any flow
     if (sub.found("outletLength")) sub.requireRange("outletLength", e.outletLength, 0, 1e4*d43, false, "m");
-    if (!sub.isDict("psd"))
-    {
-        throw sub.error("sub-dictionary 'psd' (base size distribution) is missing", "psd");
-    }
-    g.basePsd = ParticleSizeDistribution::fromDict(sub.subDict("psd"));
     e.gateThickness = gateThicknessD43*d43;
     e.lipThickness = lipThicknessD43*d43;
     e.largest = std::max(material.psd.maxDiameter(), g.basePsd.maxDiameter());
 
     const double dMax = material.psd.maxDiameter();
-    if (!(g.width >= 2*dMax))
-    {
-        throw s.error("width must be at least two of the largest flow grains ("
-                      + formatNumber(2*dMax) + " m)", "width");
-    }
     if (!(g.basePsd.maxDiameter() < g.width))
     {
         throw sub.subDict("psd").error("the base size distribution reaches "
@@ -136,18 +98,9 @@ ErodibleChute ErodibleChute::fromDict(Dictionary& dict, const Material& material
     }
     ChuteGeometry::checkGrainCount(sub, "depth", (e.chuteLength*e.depth + e.releaseLength*e.releaseHeight)*g.width,
                                    g.packingFraction, d43);
-    for (const char* key : {"depth", "releaseHeight"})
+    for (const char* key : {"depth", "releaseHeight", "releaseLength"})
     {
-        if (!(sub.lookup<double>(key, "m") >= 2*dMax))
-        {
-            throw sub.error(std::string(key) + " must be at least two of the largest flow grains ("
-                            + formatNumber(2*dMax) + " m)", key);
-        }
-    }
-    if (!(e.releaseLength >= 2*dMax))
-    {
-        throw sub.error("releaseLength must be at least two of the largest flow grains ("
-                        + formatNumber(2*dMax) + " m)", "releaseLength");
+        ChuteGeometry::atLeastTwoGrains(sub, key, dMax);
     }
     if (e.gateOpening > e.releaseHeight)
     {

@@ -69,9 +69,6 @@ public:
     //- The keywords of constant/chuteProperties for an erodible bed (psd not looked into)
     static std::vector<std::string> keywords();
 
-    //- True when chuteProperties asks for substrate { type erodible; }
-    static bool requested(const Dictionary& chuteDict);
-
     //- Base layer under the chute, the bed, the release material above the bed
     //  in the box (the last `releaseGrains` particles); every grain clear of the
     //  walls and the lip

@@ -22,34 +22,72 @@ Description
     (periodic no, bedTop, gate, lip, windowCentre) dem/frames/ dem/VTK/
     dem/restart/ postProcessing/demChuteFoam/flowStats.dat
 
+    The substrate `erodible` of gf::DemDriver, which holds the preparation,
+    the session, restarts and messages; this class adds the phases above.
+
 Usage
-    gf::ErodibleRun run(tree, messages);
-    run.prepare();                          // validates, writes nothing
-    int status = run.execute(parallel);     // 0: frames recorded
+    auto run = gf::DemDriver::New(tree, messages);   // substrate { type erodible; }
+    run->prepare();                          // validates, writes nothing
+    int status = run->execute(parallel);     // 0: frames recorded
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "caseTree/CaseTree.hpp"
-#include "dem/ChuteRun.hpp"
+#include "caseTree/DatWriter.hpp"
+#include "dem/DemDriver.hpp"
+#include "dem/ErodibleChute.hpp"
 
-#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace gf
 {
 
-class ErodibleRun
+class ErodibleRun : public DemDriver
 {
 public:
     ErodibleRun(CaseTree tree, RunMessages messages);
 
-    //- Validate everything and print the plan; throws gf::Error, writes nothing
-    void prepare();
-    //- Run (prepare() first); returns 0 when frames were recorded
-    int execute(bool parallel);
+    std::string type() const override { return "erodible"; }
 
 private:
-    struct Impl;
-    std::shared_ptr<Impl> impl_;
+    //- The driver state beside a LAMMPS restart
+    struct State
+    {
+        long frameCount = 0;
+        double bedTop = 0;
+    };
+
+    void readSubstrate(Dictionary& chuteDict) override;
+    std::vector<std::string> chuteKeywords() const override;
+    std::vector<std::string> demKeywords() const override;
+    void schedule(const Dictionary& demDict) override;
+    ChutePacking pack() override;
+    const ChuteGeometry& geometry() const override { return chute_->chute; }
+    void describe(const ChutePacking& packing) override;
+    std::string timeOrigin() const override { return "the gate opened"; }
+    void startFresh(const ChutePacking& packing) override;
+    long readState(const fs::path& file) override;
+    std::string stateText(long frame) override;
+    void loadRestart(const std::string& file) override;
+    int flow(long startFrame, bool resumed) override;
+
+    //- Issue commands that a replay of dem/in.lammps needs too
+    void issue(const std::vector<std::string>& lines);
+    //- dem/in.lammps: the commands up to the opening and the flow run's length
+    void writeInput(long flowSteps, const std::string& note) const;
+    //- postProcessing/demChuteFoam/flowStats.dat, with the rows up to a resumed frame
+    DatTable startTable(bool resumed) const;
+    //- The statistics row, frame and VTK file of frame k; true when every grain is slower
+    //  than stoppedVelocity
+    bool output(long k, DatTable& table);
+
+    std::optional<ErodibleChute> chute_;
+    double relaxTime_ = 0;
+    State state_;
+    std::size_t releaseGrains_ = 0;        //!< the last grains of the packing
+    std::vector<std::string> preFlow_;     //!< the commands up to the opening, for dem/in.lammps
 };
 
 } // namespace gf

@@ -32,11 +32,14 @@ std::vector<std::string> ChuteGeometry::keywords()
 }
 
 
-ChuteGeometry ChuteGeometry::fromDict(Dictionary& dict, double flowD43, double maxFlowDiameter)
+const Dictionary& ChuteGeometry::readShared
+(
+    Dictionary& dict, ChuteGeometry& g, double flowD43, double maxFlowDiameter, bool periodic,
+    const std::string& whyNotPeriodic
+)
 {
     constexpr double pi = 3.14159265358979323846;
     dict.setD43(flowD43);
-    ChuteGeometry g;
     g.slope = dict.lookup<double>("slope", "rad");
     if (!(g.slope > 0) || !(g.slope < 60.0*pi/180.0))
     {
@@ -45,47 +48,69 @@ ChuteGeometry ChuteGeometry::fromDict(Dictionary& dict, double flowD43, double m
         throw dict.error(msg.str(), "slope");
     }
     const Dictionary& s = ChuteGeometry::sizeDict(dict, g.size);
-    g.length = s.lookup<double>("length", "m");
     g.width = s.lookup<double>("width", "m");
-    g.depth = s.lookup<double>("depth", "m");
-    for (const char* key : {"length", "width", "depth"})
-    {
-        const double v = s.lookup<double>(key, "m");
-        if (!(v >= 2.0*maxFlowDiameter))
-        {
-            std::ostringstream msg;
-            msg << "'" << key << "' = " << v << " m must be at least two of the largest flow grains ("
-                << 2.0*maxFlowDiameter << " m)";
-            throw s.error(msg.str(), key);
-        }
-    }
+    atLeastTwoGrains(s, "width", maxFlowDiameter);
     g.packingFraction = dict.requireRange("packingFraction",
         dict.lookupOrDefault<double>("packingFraction", 0.58), 0.1, 0.74, false, "", true);
-    const char* largest = g.depth >= std::max(g.length, g.width) ? "depth" : g.width >= g.length ? "width" : "length";
-    checkGrainCount(s, largest, g.length*g.width*g.depth, g.packingFraction, flowD43);
-    g.periodic = dict.lookupOrDefault<bool>("periodic", true);
-    if (!g.periodic)
+    g.periodic = dict.lookupOrDefault<bool>("periodic", periodic);
+    if (g.periodic != periodic)
     {
-        throw dict.error("only a periodic chute is implemented (periodic yes)", "periodic");
+        throw dict.error(whyNotPeriodic, "periodic");
     }
     if (!dict.isDict("substrate"))
     {
         throw dict.error("sub-dictionary 'substrate' is missing", "substrate");
     }
     const Dictionary& sub = dict.subDict("substrate");
-    g.substrateType = sub.lookupChoice("type", {"fixed"});
+    g.substrateType = sub.lookup<std::string>("type");
     if (!sub.isDict("psd"))
     {
         throw sub.error("sub-dictionary 'psd' (base size distribution) is missing", "psd");
     }
     g.basePsd = ParticleSizeDistribution::fromDict(sub.subDict("psd"));
+    return s;
+}
+
+
+void ChuteGeometry::atLeastTwoGrains(const Dictionary& d, const std::string& key,
+                                     double maxFlowDiameter)
+{
+    const double v = d.lookup<double>(key, "m");
+    if (!(v >= 2.0*maxFlowDiameter))
+    {
+        std::ostringstream msg;
+        msg << "'" << key << "' = " << v << " m must be at least two of the largest flow grains ("
+            << 2.0*maxFlowDiameter << " m)";
+        throw d.error(msg.str(), key);
+    }
+}
+
+
+ChuteGeometry ChuteGeometry::fromDict(Dictionary& dict, double flowD43, double maxFlowDiameter)
+{
+    ChuteGeometry g;
+    const Dictionary& s = readShared(dict, g, flowD43, maxFlowDiameter, true,
+                                     "only a periodic chute is implemented (periodic yes)");
+    if (g.substrateType != "fixed")
+    {
+        throw dict.subDict("substrate").error("a fixed rough base is 'type fixed', not '"
+                                              + g.substrateType + "'", "type");
+    }
+    g.length = s.lookup<double>("length", "m");
+    g.depth = s.lookup<double>("depth", "m");
+    for (const char* key : {"length", "depth"})
+    {
+        atLeastTwoGrains(s, key, maxFlowDiameter);
+    }
+    const char* largest = g.depth >= std::max(g.length, g.width) ? "depth" : g.width >= g.length ? "width" : "length";
+    checkGrainCount(s, largest, g.length*g.width*g.depth, g.packingFraction, flowD43);
     const double smallest = std::min(g.length, g.width);
     if (!(g.basePsd.maxDiameter() < smallest))
     {
         std::ostringstream msg;
         msg << "substrate/psd: the base size distribution reaches " << g.basePsd.maxDiameter()
             << " m, larger than the domain (" << smallest << " m between walls or along x)";
-        throw sub.subDict("psd").error(msg.str(), "d43");
+        throw dict.subDict("substrate").subDict("psd").error(msg.str(), "d43");
     }
     return g;
 }

@@ -39,6 +39,18 @@ public:
     //- `dict` gets setD43(flowD43) so [d43] lengths resolve
     static ChuteGeometry fromDict(Dictionary& dict, double flowD43, double maxFlowDiameter);
 
+    //- What every substrate reads alike from constant/chuteProperties (setD43(flowD43)
+    //  applied): slope in (0, 60) deg, the size chosen and its width (at least two of the
+    //  largest flow grains), packingFraction, periodic (default and required `periodic`:
+    //  `whyNotPeriodic` is the error otherwise), substrate/type and substrate/psd (the base
+    //  grains). Fills those members of `g`; returns the size's sub-dictionary.
+    static const Dictionary& readShared(Dictionary& dict, ChuteGeometry& g, double flowD43,
+                                        double maxFlowDiameter, bool periodic,
+                                        const std::string& whyNotPeriodic);
+    //- Throws naming `key` of `d` when that length is below two of the largest flow grains
+    static void atLeastTwoGrains(const Dictionary& d, const std::string& key,
+                                 double maxFlowDiameter);
+
     //- The keywords of constant/chuteProperties for the fixed base (psd not looked into)
     static std::vector<std::string> keywords();
 

@@ -10,6 +10,7 @@ Description
 #include "caseDict/Dictionary.hpp"
 #include "caseTree/Format.hpp"
 #include "dem/DemControls.hpp"
+#include "dem/DemDriver.hpp"
 #include "dem/ErodibleChute.hpp"
 #include "frames/FrameFile.hpp"
 #include "dem/LammpsInput.hpp"
@@ -24,6 +25,7 @@ Description
 #include <regex>
 
 using gf::test::expectErrorMatching;
+namespace fs = std::filesystem;
 
 namespace
 {
@@ -64,12 +66,25 @@ gf::ErodibleChute chute(const std::string& text)
 } // namespace
 
 
-TEST(ErodibleChute, selectedBySubstrateType)
+// The substrate's driver is chosen by name (gf::DemDriver::New); a misspelt name is an error
+// naming the file, line and keyword, with the names there are
+TEST(DemDriver, theSubstrateIsSelectedByItsName)
 {
-    EXPECT_TRUE(gf::ErodibleChute::requested(gf::Dictionary::parse(chuteText(), "c")));
-    EXPECT_FALSE(gf::ErodibleChute::requested(gf::Dictionary::parse(
-        "substrate { type fixed; }", "c")));
-    EXPECT_FALSE(gf::ErodibleChute::requested(gf::Dictionary::parse("slope 31 [deg];", "c")));
+    const auto dir = gf::test::testDir("dem");
+    const fs::path file = dir / "constant" / "chuteProperties";
+    auto selected = [&](const std::string& text)
+    {
+        gf::test::writeFile(file, text);
+        return gf::DemDriver::New(gf::CaseTree(dir), gf::RunMessages())->type();
+    };
+    EXPECT_EQ(selected(chuteText()), "erodible");
+    EXPECT_EQ(selected("substrate { type fixed; }"), "fixed");
+    // no substrate { }: the fixed base's reader says what is missing
+    EXPECT_EQ(selected("slope 31 [deg];"), "fixed");
+    EXPECT_EQ(gf::DemDriver::substrates(), (std::vector<std::string>{"erodible", "fixed"}));
+    expectErrorMatching([&] { selected("slope 31 [deg];\nsubstrate\n{\n    type erodable;\n}\n"); },
+                        "constant/chuteProperties at line 4: keyword 'type' is 'erodable' but "
+                        "must be one of: erodible, fixed \\(did you mean .erodible.\\?\\)");
 }
 
 
@@ -103,6 +118,11 @@ TEST(ErodibleChute, badInputNamesFileAndKeyword)
                         file + ".*depth.*must be > 0");
     expectErrorMatching([&] { chute(chuteText("depth -2 [mm];")); },
                         file + ".*depth.*must be > 0");
+    for (const char* slope : {"0 [deg]", "60 [deg]", "-5 [deg]"})
+    {
+        expectErrorMatching([&] { chute(chuteText("", std::string("slope ") + slope + ";\n")); },
+                            file + " at line 3: slope .* deg is outside \\(0, 60\\) deg");
+    }
     expectErrorMatching([&] { chute(chuteText("", "periodic yes;\n")); },
                         file + " at line 3: .*finite chute: set .periodic no.");
     expectErrorMatching([&] { chute(chuteText("releaseLength 24 [mm];")); },

@@ -201,194 +201,248 @@ void SideViewRenderer::collect
 }
 
 
+namespace
+{
+
+//- The pixels a disc touches, clipped to the image (empty when c0 > c1 or r0 > r1)
+struct PixelBox
+{
+    int c0, c1, r0, r1;
+};
+
+//- The discs over each tile (indices into discs), tiles row by row
+std::vector<std::vector<int>> binByTile(const std::vector<PixelBox>& boxes,
+                                        int tilesX, int tilesZ)
+{
+    std::vector<std::vector<int>> bins(static_cast<std::size_t>(tilesX)*tilesZ);
+    for (std::size_t d = 0; d < boxes.size(); ++d)
+    {
+        const PixelBox& b = boxes[d];
+        if (b.c0 > b.c1 || b.r0 > b.r1)
+        {
+            continue;
+        }
+        for (int tz = b.r0/tileSize; tz <= b.r1/tileSize; ++tz)
+        {
+            for (int tx = b.c0/tileSize; tx <= b.c1/tileSize; ++tx)
+            {
+                bins[static_cast<std::size_t>(tz)*tilesX + tx].push_back(static_cast<int>(d));
+            }
+        }
+    }
+    return bins;
+}
+
+} // namespace
+
+
+struct SideViewRenderer::Tile
+{
+    Tile(int s, bool truth)
+    :
+        s(s), subSide(tileSize*s),
+        subDepth(static_cast<std::size_t>(subSide)*subSide), subValue(subDepth.size()),
+        pixelDepth(truth ? static_cast<std::size_t>(tileSize)*tileSize : 0),
+        pixelOwner(pixelDepth.size())
+    {}
+
+    //- Start tile (tx, tz) of an nx x nz image
+    void reset(int tx, int tz, int nx, int nz, float background)
+    {
+        pc0 = tx*tileSize;
+        pr0 = tz*tileSize;
+        tileW = std::min(nx, pc0 + tileSize) - pc0;
+        tileH = std::min(nz, pr0 + tileSize) - pr0;
+        const float infinity = std::numeric_limits<float>::infinity();
+        std::fill(subDepth.begin(), subDepth.end(), infinity);
+        std::fill(subValue.begin(), subValue.end(), background);
+        std::fill(pixelDepth.begin(), pixelDepth.end(), infinity);
+        std::fill(pixelOwner.begin(), pixelOwner.end(), -1);
+    }
+
+    //- Each pixel the mean of its s x s sub-samples, added to `accumulate`
+    void resolve(cv::Mat1f& accumulate) const
+    {
+        const float norm = 1.0f/(s*s);
+        for (int pr = 0; pr < tileH; ++pr)
+        {
+            for (int pc = 0; pc < tileW; ++pc)
+            {
+                float sum = 0.0f;
+                for (int j = 0; j < s; ++j)
+                {
+                    const float* row = subValue.data() + static_cast<std::size_t>(pr*s + j)*subSide + pc*s;
+                    for (int i = 0; i < s; ++i)
+                    {
+                        sum += row[i];
+                    }
+                }
+                accumulate(pr0 + pr, pc0 + pc) += sum*norm;
+            }
+        }
+    }
+
+    const int s, subSide;
+    int pc0 = 0, pr0 = 0, tileW = 0, tileH = 0;
+    std::vector<float> subDepth, subValue;
+    std::vector<float> pixelDepth;      //!< truth: the nearest disc's depth per pixel
+    std::vector<int> pixelOwner;        //!< truth: that disc (-1: none)
+};
+
+
 void SideViewRenderer::drawTiles
 (
     const std::vector<Disc>& discs, const CameraView& view,
     cv::Mat1f& accumulate, SideViewImage* truth
 ) const
 {
-    const int s = options_.supersampling;
     const int nx = view.nx, nz = view.nz;
     const int tilesX = (nx + tileSize - 1)/tileSize;
     const int tilesZ = (nz + tileSize - 1)/tileSize;
-
-    std::vector<std::vector<int>> bins(static_cast<std::size_t>(tilesX)*tilesZ);
+    std::vector<PixelBox> boxes(discs.size());
     for (std::size_t d = 0; d < discs.size(); ++d)
     {
         const Disc& disc = discs[d];
-        const int c0 = std::max(0, static_cast<int>(std::floor(disc.column - disc.radius + 0.5)));
-        const int c1 = std::min(nx - 1, static_cast<int>(std::floor(disc.column + disc.radius + 0.5)));
-        const int r0 = std::max(0, static_cast<int>(std::floor(disc.row - disc.radius + 0.5)));
-        const int r1 = std::min(nz - 1, static_cast<int>(std::floor(disc.row + disc.radius + 0.5)));
-        if (c0 > c1 || r0 > r1)
-        {
-            continue;
-        }
-        for (int tz = r0/tileSize; tz <= r1/tileSize; ++tz)
-        {
-            for (int tx = c0/tileSize; tx <= c1/tileSize; ++tx)
-            {
-                bins[static_cast<std::size_t>(tz)*tilesX + tx].push_back(static_cast<int>(d));
-            }
-        }
+        boxes[d] = {std::max(0, static_cast<int>(std::floor(disc.column - disc.radius + 0.5))),
+                    std::min(nx - 1, static_cast<int>(std::floor(disc.column + disc.radius + 0.5))),
+                    std::max(0, static_cast<int>(std::floor(disc.row - disc.radius + 0.5))),
+                    std::min(nz - 1, static_cast<int>(std::floor(disc.row + disc.radius + 0.5)))};
     }
-
-    const int subSide = tileSize*s;
-    const float infinity = std::numeric_limits<float>::infinity();
-    std::vector<float> subDepth(static_cast<std::size_t>(subSide)*subSide);
-    std::vector<float> subValue(subDepth.size());
-    std::vector<float> pixelDepth(static_cast<std::size_t>(tileSize)*tileSize);
-    std::vector<int> pixelOwner(pixelDepth.size());
-
-    const double ambient = options_.ambient, diffuse = options_.diffuse;
-    const auto& light = options_.lightDirection;
-    const bool flat = options_.shading == RenderOptions::Shading::flat;
-    const bool textured = options_.textureAmplitude > 0.0;
-    const double invS = 1.0/s;
+    const std::vector<std::vector<int>> bins = binByTile(boxes, tilesX, tilesZ);
     const float background = static_cast<float>(options_.background);
-
+    Tile tile(options_.supersampling, truth != nullptr);
     for (int tz = 0; tz < tilesZ; ++tz)
     {
         for (int tx = 0; tx < tilesX; ++tx)
         {
             const auto& bin = bins[static_cast<std::size_t>(tz)*tilesX + tx];
-            const int pc0 = tx*tileSize, pr0 = tz*tileSize;
-            const int pc1 = std::min(nx, pc0 + tileSize), pr1 = std::min(nz, pr0 + tileSize);
-            const int tileW = pc1 - pc0, tileH = pr1 - pr0;
-
             if (bin.empty())
             {
-                for (int r = pr0; r < pr1; ++r)
-                    for (int c = pc0; c < pc1; ++c)
+                const int pc0 = tx*tileSize, pr0 = tz*tileSize;
+                for (int r = pr0; r < std::min(nz, pr0 + tileSize); ++r)
+                    for (int c = pc0; c < std::min(nx, pc0 + tileSize); ++c)
                         accumulate(r, c) += background;
                 continue;
             }
-
-            std::fill(subDepth.begin(), subDepth.end(), infinity);
-            std::fill(subValue.begin(), subValue.end(), background);
-            if (truth)
-            {
-                std::fill(pixelDepth.begin(), pixelDepth.end(), infinity);
-                std::fill(pixelOwner.begin(), pixelOwner.end(), -1);
-            }
-
-            // Sub-sample (i, j) of the tile sits at pixel coordinate pc0 + (i + 0.5)/s - 0.5
-            const int si1 = tileW*s, sj1 = tileH*s;
+            tile.reset(tx, tz, nx, nz, background);
             for (int d : bin)
             {
-                const Disc& disc = discs[d];
-                const double r = disc.radius, r2 = r*r, invR = 1.0/r;
-                const std::shared_ptr<const PatternMap> pattern
-                    = textured ? texture_.patternMap(disc.textureId, disc.radiusMetres) : nullptr;
-                const double localCol = disc.column - pc0, localRow = disc.row - pr0;
-                const int j0 = std::max(0, static_cast<int>(std::ceil((localRow - r + 0.5)*s - 0.5)));
-                const int j1 = std::min(sj1 - 1, static_cast<int>(std::floor((localRow + r + 0.5)*s - 0.5)));
-                for (int j = j0; j <= j1; ++j)
-                {
-                    const double dz = (j + 0.5)*invS - 0.5 - localRow;
-                    const double w2 = r2 - dz*dz;
-                    if (w2 <= 0.0)
-                    {
-                        continue;
-                    }
-                    const double w = std::sqrt(w2);
-                    const int i0 = std::max(0, static_cast<int>(std::ceil((localCol - w + 0.5)*s - 0.5)));
-                    const int i1 = std::min(si1 - 1, static_cast<int>(std::floor((localCol + w + 0.5)*s - 0.5)));
-                    float* depthRow = subDepth.data() + static_cast<std::size_t>(j)*subSide;
-                    float* valueRow = subValue.data() + static_cast<std::size_t>(j)*subSide;
-                    // value = albedo*(ambient + diffuse*max(0, n.L)), n = (dx, -dz, h)/r
-                    const float k = flat ? 0.0f : static_cast<float>(disc.albedo*diffuse*invR);
-                    const float base = static_cast<float>(disc.albedo*(flat ? ambient + diffuse : ambient));
-                    const float kx = k*static_cast<float>(light[0]);
-                    const float kz = k*static_cast<float>(-dz*light[1]);
-                    const float kh = k*static_cast<float>(light[2]);
-                    if (textured)
-                    {
-                        spanTextured(depthRow + i0, valueRow + i0, i1 - i0 + 1,
-                                     static_cast<float>((i0 + 0.5)*invS - 0.5 - localCol),
-                                     static_cast<float>(invS), static_cast<float>(w2),
-                                     static_cast<float>(disc.depth), base, kx, kz, kh,
-                                     *pattern, static_cast<float>(invR), static_cast<float>(-dz*invR),
-                                     static_cast<float>(options_.textureAmplitude));
-                        continue;
-                    }
-                    spanLambert(depthRow + i0, valueRow + i0, i1 - i0 + 1,
-                                static_cast<float>((i0 + 0.5)*invS - 0.5 - localCol),
-                                static_cast<float>(invS), static_cast<float>(w2),
-                                static_cast<float>(disc.depth), base, kx, kz, kh);
-                }
-
-                if (truth)
-                {
-                    const int r0 = std::max(0, static_cast<int>(std::ceil(localRow - r)));
-                    const int r1 = std::min(tileH - 1, static_cast<int>(std::floor(localRow + r)));
-                    for (int pr = r0; pr <= r1; ++pr)
-                    {
-                        const double dz = pr - localRow;
-                        const double w2 = r2 - dz*dz;
-                        if (w2 <= 0.0)
-                        {
-                            continue;
-                        }
-                        const double w = std::sqrt(w2);
-                        const int c0 = std::max(0, static_cast<int>(std::ceil(localCol - w)));
-                        const int c1 = std::min(tileW - 1, static_cast<int>(std::floor(localCol + w)));
-                        for (int pc = c0; pc <= c1; ++pc)
-                        {
-                            const double dx = pc - localCol;
-                            const double h2 = w2 - dx*dx;
-                            if (h2 <= 0.0)
-                            {
-                                continue;
-                            }
-                            const float depth = static_cast<float>(disc.depth - std::sqrt(h2));
-                            const std::size_t k = static_cast<std::size_t>(pr)*tileSize + pc;
-                            if (depth < pixelDepth[k])
-                            {
-                                pixelDepth[k] = depth;
-                                pixelOwner[k] = d;
-                            }
-                        }
-                    }
-                }
+                drawDisc(discs[d], tile);
+                if (truth) markOwner(discs[d], d, tile);
             }
+            tile.resolve(accumulate);
+            if (truth) writeTruth(tile, discs, nx, *truth);
+        }
+    }
+}
 
-            const float norm = 1.0f/(s*s);
-            for (int pr = 0; pr < tileH; ++pr)
+
+void SideViewRenderer::drawDisc(const Disc& disc, Tile& tile) const
+{
+    const int s = tile.s;
+    const double invS = 1.0/s;
+    const double ambient = options_.ambient, diffuse = options_.diffuse;
+    const auto& light = options_.lightDirection;
+    const bool flat = options_.shading == RenderOptions::Shading::flat;
+    const bool textured = options_.textureAmplitude > 0.0;
+    const double r = disc.radius, r2 = r*r, invR = 1.0/r;
+    const std::shared_ptr<const PatternMap> pattern
+        = textured ? texture_.patternMap(disc.textureId, disc.radiusMetres) : nullptr;
+    const double localCol = disc.column - tile.pc0, localRow = disc.row - tile.pr0;
+    // Sub-sample (i, j) of the tile sits at pixel coordinate pc0 + (i + 0.5)/s - 0.5
+    const int si1 = tile.tileW*s, sj1 = tile.tileH*s;
+    const int j0 = std::max(0, static_cast<int>(std::ceil((localRow - r + 0.5)*s - 0.5)));
+    const int j1 = std::min(sj1 - 1, static_cast<int>(std::floor((localRow + r + 0.5)*s - 0.5)));
+    for (int j = j0; j <= j1; ++j)
+    {
+        const double dz = (j + 0.5)*invS - 0.5 - localRow;
+        const double w2 = r2 - dz*dz;
+        if (w2 <= 0.0)
+        {
+            continue;
+        }
+        const double w = std::sqrt(w2);
+        const int i0 = std::max(0, static_cast<int>(std::ceil((localCol - w + 0.5)*s - 0.5)));
+        const int i1 = std::min(si1 - 1, static_cast<int>(std::floor((localCol + w + 0.5)*s - 0.5)));
+        float* depthRow = tile.subDepth.data() + static_cast<std::size_t>(j)*tile.subSide;
+        float* valueRow = tile.subValue.data() + static_cast<std::size_t>(j)*tile.subSide;
+        // value = albedo*(ambient + diffuse*max(0, n.L)), n = (dx, -dz, h)/r
+        const float k = flat ? 0.0f : static_cast<float>(disc.albedo*diffuse*invR);
+        const float base = static_cast<float>(disc.albedo*(flat ? ambient + diffuse : ambient));
+        const float kx = k*static_cast<float>(light[0]);
+        const float kz = k*static_cast<float>(-dz*light[1]);
+        const float kh = k*static_cast<float>(light[2]);
+        if (textured)
+        {
+            spanTextured(depthRow + i0, valueRow + i0, i1 - i0 + 1,
+                         static_cast<float>((i0 + 0.5)*invS - 0.5 - localCol),
+                         static_cast<float>(invS), static_cast<float>(w2),
+                         static_cast<float>(disc.depth), base, kx, kz, kh,
+                         *pattern, static_cast<float>(invR), static_cast<float>(-dz*invR),
+                         static_cast<float>(options_.textureAmplitude));
+            continue;
+        }
+        spanLambert(depthRow + i0, valueRow + i0, i1 - i0 + 1,
+                    static_cast<float>((i0 + 0.5)*invS - 0.5 - localCol),
+                    static_cast<float>(invS), static_cast<float>(w2),
+                    static_cast<float>(disc.depth), base, kx, kz, kh);
+    }
+}
+
+
+void SideViewRenderer::markOwner(const Disc& disc, int d, Tile& tile)
+{
+    const double r = disc.radius, r2 = r*r;
+    const double localCol = disc.column - tile.pc0, localRow = disc.row - tile.pr0;
+    const int r0 = std::max(0, static_cast<int>(std::ceil(localRow - r)));
+    const int r1 = std::min(tile.tileH - 1, static_cast<int>(std::floor(localRow + r)));
+    for (int pr = r0; pr <= r1; ++pr)
+    {
+        const double dz = pr - localRow;
+        const double w2 = r2 - dz*dz;
+        if (w2 <= 0.0)
+        {
+            continue;
+        }
+        const double w = std::sqrt(w2);
+        const int c0 = std::max(0, static_cast<int>(std::ceil(localCol - w)));
+        const int c1 = std::min(tile.tileW - 1, static_cast<int>(std::floor(localCol + w)));
+        for (int pc = c0; pc <= c1; ++pc)
+        {
+            const double dx = pc - localCol;
+            const double h2 = w2 - dx*dx;
+            if (h2 <= 0.0)
             {
-                for (int pc = 0; pc < tileW; ++pc)
-                {
-                    float sum = 0.0f;
-                    for (int j = 0; j < s; ++j)
-                    {
-                        const float* row = subValue.data() + static_cast<std::size_t>(pr*s + j)*subSide + pc*s;
-                        for (int i = 0; i < s; ++i)
-                        {
-                            sum += row[i];
-                        }
-                    }
-                    accumulate(pr0 + pr, pc0 + pc) += sum*norm;
-                }
+                continue;
             }
-
-            if (truth)
+            const float depth = static_cast<float>(disc.depth - std::sqrt(h2));
+            const std::size_t k = static_cast<std::size_t>(pr)*tileSize + pc;
+            if (depth < tile.pixelDepth[k])
             {
-                for (int pr = 0; pr < tileH; ++pr)
-                {
-                    for (int pc = 0; pc < tileW; ++pc)
-                    {
-                        const int owner = pixelOwner[static_cast<std::size_t>(pr)*tileSize + pc];
-                        if (owner < 0)
-                        {
-                            continue;
-                        }
-                        const std::size_t k = static_cast<std::size_t>(pr0 + pr)*nx + pc0 + pc;
-                        truth->truthVx[k] = discs[owner].vx;
-                        truth->truthVz[k] = discs[owner].vz;
-                        truth->truthId[k] = discs[owner].id;
-                    }
-                }
+                tile.pixelDepth[k] = depth;
+                tile.pixelOwner[k] = d;
             }
+        }
+    }
+}
+
+
+void SideViewRenderer::writeTruth(const Tile& tile, const std::vector<Disc>& discs, int nx,
+                                  SideViewImage& truth)
+{
+    for (int pr = 0; pr < tile.tileH; ++pr)
+    {
+        for (int pc = 0; pc < tile.tileW; ++pc)
+        {
+            const int owner = tile.pixelOwner[static_cast<std::size_t>(pr)*tileSize + pc];
+            if (owner < 0)
+            {
+                continue;
+            }
+            const std::size_t k = static_cast<std::size_t>(tile.pr0 + pr)*nx + tile.pc0 + pc;
+            truth.truthVx[k] = discs[owner].vx;
+            truth.truthVz[k] = discs[owner].vz;
+            truth.truthId[k] = discs[owner].id;
         }
     }
 }

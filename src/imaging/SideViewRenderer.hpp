@@ -85,6 +85,15 @@ private:
                  double timeShift, std::vector<Disc>& discs) const;
     void drawTiles(const std::vector<Disc>& discs, const CameraView& view,
                    cv::Mat1f& accumulate, SideViewImage* truth) const;
+    //- A tile's sub-sample and truth buffers (SideViewRenderer.cpp)
+    struct Tile;
+    //- The disc's sub-samples of the tile, shaded, nearest first
+    void drawDisc(const Disc& disc, Tile& tile) const;
+    //- The pixels of the tile whose nearest disc is disc d (the truth fields)
+    static void markOwner(const Disc& disc, int d, Tile& tile);
+    //- The tile's truth fields from the owners of its pixels
+    static void writeTruth(const Tile& tile, const std::vector<Disc>& discs, int nx,
+                           SideViewImage& truth);
 
     RenderOptions options_;
     GrainTexture texture_;

@@ -2,7 +2,7 @@
 Description
     gf::BulkingCase (see the header).
 \*---------------------------------------------------------------------------*/
-#include "BulkingCase.hpp"
+#include "discrepancy/BulkingCase.hpp"
 
 #include "bulking/BulkingModels.hpp"
 #include "caseDict/Error.hpp"

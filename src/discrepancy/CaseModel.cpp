@@ -2,7 +2,7 @@
 Description
     gf::CaseModel (see the header).
 \*---------------------------------------------------------------------------*/
-#include "CaseModel.hpp"
+#include "discrepancy/CaseModel.hpp"
 #include "caseTree/Format.hpp"
 
 #include "caseDict/Error.hpp"

@@ -2,7 +2,7 @@
 Description
     gf::StudyReportWriter (see the header).
 \*---------------------------------------------------------------------------*/
-#include "StudyReportWriter.hpp"
+#include "discrepancy/StudyReportWriter.hpp"
 
 #include "caseTree/DatWriter.hpp"
 

@@ -197,6 +197,20 @@ private:
     //- Bracketing search of candidate c's size, the free parameters re-fitted per trial
     CandidateFit fitCandidate(std::size_t c, const std::vector<RetuneParameter>& free,
                               const Fit& current, int refine);
+    //- Candidate c's χ² against its size (MissingEffectFit.cpp)
+    struct SizeProfile;
+    //- The first trial sizes of candidate c: the probe's side of zero, then the other
+    std::vector<double> probeSides(std::size_t c) const;
+    //- The free parameters' response per unit size of candidate c (one run at `side`)
+    Eigen::VectorXd linearResponse(std::size_t c, const std::vector<RetuneParameter>& free,
+                                   const Fit& current, double side);
+    //- The interval that holds the smallest χ², doubled from the best trial downhill
+    std::pair<double, double> bracket(std::size_t c, SizeProfile& profile);
+    //- Why the fit cannot be named: on a bound of the range or of a free parameter ("": it can)
+    std::string boundNote(std::size_t c, const std::vector<RetuneParameter>& free,
+                          const CandidateFit& cf) const;
+    //- x on a finite bound (to round-off)
+    static bool atBound(double x, double bound);
     //- One forward-selection step: scores and decision; the named candidate's fit in `added`
     Verdict selectionStep(const std::vector<RetuneParameter>& free, const Fit& current,
                           std::vector<std::size_t>& remaining, std::vector<CandidateScore>& scores,

@@ -1,0 +1,360 @@
+/*---------------------------------------------------------------------------*\
+Description
+    The fits of gf::MissingEffectStudy (see the header): a model run at
+    given parameter values, the whitened residual and χ², the Jacobian, the
+    bounded Gauss-Newton of the free parameters, and a candidate's size
+    found by a bracketing search over its χ² profile, the free parameters
+    re-fitted at every trial size.
+\*---------------------------------------------------------------------------*/
+#include "discrepancy/MissingEffectStudy.hpp"
+
+#include "caseDict/Error.hpp"
+#include "discrepancy/GapStatistics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace gf
+{
+
+ParameterValues MissingEffectStudy::values
+(
+    const std::vector<RetuneParameter>& free, const Eigen::VectorXd& x, const ParameterValues& fixed
+) const
+{
+    ParameterValues v;
+    for (std::size_t i = 0; i < free.size(); ++i) v[free[i].key] = x(Eigen::Index(i));
+    for (const auto& [k, value] : fixed) v[k] = value;
+    return v;
+}
+
+
+Eigen::VectorXd MissingEffectStudy::clamp(const std::vector<RetuneParameter>& free, Eigen::VectorXd x) const
+{
+    for (std::size_t i = 0; i < free.size(); ++i)
+    {
+        x(Eigen::Index(i)) = std::clamp(x(Eigen::Index(i)), free[i].minimum, free[i].maximum);
+    }
+    return x;
+}
+
+
+Eigen::VectorXd MissingEffectStudy::evaluate(const ParameterValues& values)
+{
+    if (model_.runs() - runsAtStart_ + int(layout_.experiments()) > settings_.runBudget)
+    {
+        throw Error("run budget " + std::to_string(settings_.runBudget) + " exhausted: raise"
+                    " runBudget (finished runs are kept and reused)");
+    }
+    try
+    {
+        std::vector<ChuteObservables> observables;
+        for (const ParameterValues& conditions : settings_.experiments)
+        {
+            ParameterValues v = values;
+            for (const auto& [key, value] : conditions) v[key] = value;
+            observables.push_back(model_.run(v));
+        }
+        return layout_.stack(observables);
+    }
+    catch (const Error&)
+    {
+        return Eigen::VectorXd();   // no solution there (e.g. no steady flow)
+    }
+}
+
+
+Eigen::VectorXd MissingEffectStudy::whitenedResidual(const Eigen::VectorXd& m) const
+{
+    const Eigen::VectorXd d = measured_(fitRows_) - m(fitRows_);
+    return fitCholeskyL_.triangularView<Eigen::Lower>().solve(d);
+}
+
+
+Eigen::MatrixXd MissingEffectStudy::whitenedColumns(const Eigen::MatrixXd& A) const
+{
+    const Eigen::MatrixXd rows = A(fitRows_, Eigen::all);
+    if (rows.cols() == 0) return rows;
+    return fitCholeskyL_.triangularView<Eigen::Lower>().solve(rows);
+}
+
+
+double MissingEffectStudy::chi2(const Eigen::VectorXd& m) const
+{
+    if (m.size() == 0) return HUGE_VAL;
+    return whitenedResidual(m).squaredNorm();
+}
+
+
+Eigen::MatrixXd MissingEffectStudy::jacobian
+(
+    const std::vector<RetuneParameter>& free, const Fit& at, const ParameterValues& fixed
+)
+{
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(measured_.size(), Eigen::Index(free.size()));
+    for (std::size_t i = 0; i < free.size(); ++i)
+    {
+        const Eigen::Index c = Eigen::Index(i);
+        Eigen::VectorXd x = at.x;
+        double step = free[i].step;
+        if (x(c) + step > free[i].maximum) step = -step;
+        x(c) += step;
+        Eigen::VectorXd m = evaluate(values(free, x, fixed));
+        if (m.size() == 0)
+        {
+            x(c) -= 2.0*step;
+            step = -step;
+            m = evaluate(values(free, x, fixed));
+        }
+        if (m.size()) J.col(c) = (m - at.model)/step;   // else no direction: left zero
+    }
+    return J;
+}
+
+
+MissingEffectStudy::Fit MissingEffectStudy::solve
+(
+    const std::vector<RetuneParameter>& free, const Eigen::VectorXd& start, const ParameterValues& fixed,
+    int maxIterations, Eigen::VectorXd startModel
+)
+{
+    Fit f;
+    f.x = clamp(free, start);
+    f.model = startModel.size() ? startModel : evaluate(values(free, f.x, fixed));
+    f.J = Eigen::MatrixXd::Zero(measured_.size(), Eigen::Index(free.size()));
+    if (f.model.size() == 0) return f;
+    f.chi2 = chi2(f.model);
+    if (free.empty() || maxIterations <= 0) return f;
+    f.J = jacobian(free, f, fixed);
+    const Eigen::Index p = Eigen::Index(free.size());
+    for (int it = 0; it < maxIterations; ++it)
+    {
+        const Eigen::MatrixXd Jw = whitenedColumns(f.J);
+        const Eigen::VectorXd rw = whitenedResidual(f.model);
+        // bounded Gauss-Newton: a parameter on a bound that the step pushes outward is
+        // held there and the step solved again for the others
+        std::vector<Eigen::Index> active;
+        for (Eigen::Index i = 0; i < p; ++i) active.push_back(i);
+        Eigen::VectorXd delta = Eigen::VectorXd::Zero(p);
+        for (int pass = 0; pass < 2 && !active.empty(); ++pass)
+        {
+            const Eigen::VectorXd d = Jw(Eigen::all, active).colPivHouseholderQr().solve(rw);
+            delta.setZero();
+            for (std::size_t k = 0; k < active.size(); ++k) delta(active[k]) = d(Eigen::Index(k));
+            std::vector<Eigen::Index> inside;
+            for (Eigen::Index i : active)
+            {
+                const RetuneParameter& q = free[std::size_t(i)];
+                const bool out = (atBound(f.x(i), q.maximum) && delta(i) > 0.0)
+                              || (atBound(f.x(i), q.minimum) && delta(i) < 0.0);
+                if (!out) inside.push_back(i);
+            }
+            if (inside.size() == active.size()) break;
+            active = inside;
+            if (active.empty()) delta.setZero();
+        }
+        bool improved = false;
+        for (int halving = 0; halving < 5 && !improved && delta.norm() > 0.0; ++halving, delta *= 0.5)
+        {
+            const Eigen::VectorXd x = clamp(free, f.x + delta);
+            const Eigen::VectorXd m = evaluate(values(free, x, fixed));
+            const double value = chi2(m);
+            if (value < f.chi2)
+            {
+                f.x = x;
+                f.model = m;
+                f.chi2 = value;
+                improved = true;
+            }
+        }
+        bool small = true;
+        for (Eigen::Index i = 0; i < p; ++i)
+        {
+            small &= std::abs(delta(i)) < 0.02*std::abs(free[std::size_t(i)].step);
+        }
+        if (!improved || small) break;
+        f.J = jacobian(free, f, fixed);
+    }
+    return f;
+}
+
+
+//- A candidate's χ² against its size: each trial a joint fit of the free parameters,
+//  started from the nearest trial shifted by their linear response to the effect
+struct MissingEffectStudy::SizeProfile
+{
+    MissingEffectStudy& study;
+    const std::vector<RetuneParameter>& free;
+    const std::string& key;
+    double base;
+    std::vector<std::pair<double, Fit>> trials;
+    Eigen::VectorXd perSize;
+
+    //- χ² at size s (a trial made once)
+    double operator()(double s)
+    {
+        const std::pair<double, Fit>* nearest = nullptr;
+        for (const auto& t : trials)
+        {
+            if (t.first == s) return t.second.chi2;
+            if (std::isfinite(t.second.chi2)
+             && (!nearest || std::abs(t.first - s) < std::abs(nearest->first - s))) nearest = &t;
+        }
+        const Eigen::VectorXd start = nearest->second.x + (s - nearest->first)*perSize;
+        Fit f = study.solve(free, start, {{key, base + s}}, study.settings_.candidateRetuneIterations);
+        trials.emplace_back(s, std::move(f));
+        return trials.back().second.chi2;
+    }
+
+    //- The size of the smallest χ² so far
+    double best() const
+    {
+        return std::min_element(trials.begin(), trials.end(),
+            [](const auto& a, const auto& b) { return a.second.chi2 < b.second.chi2; })->first;
+    }
+};
+
+
+std::vector<double> MissingEffectStudy::probeSides(std::size_t c) const
+{
+    // both sides of zero within the range, the probe's own side first
+    const Effect& e = *expressible_[c];
+    const double lo = e.minimumSize(), hi = e.maximumSize();
+    const double h = std::abs(probeStep(c));
+    std::vector<double> sides;
+    const double first = probeStep(c) > 0.0 ? std::min(h, hi) : std::max(-h, lo);
+    const double second = probeStep(c) > 0.0 ? std::max(-h, lo) : std::min(h, hi);
+    if (first != 0.0) sides.push_back(first);
+    if (second != 0.0 && second*first < 0.0) sides.push_back(second);
+    return sides;
+}
+
+
+Eigen::VectorXd MissingEffectStudy::linearResponse
+(
+    std::size_t c, const std::vector<RetuneParameter>& free, const Fit& current, double side
+)
+{
+    // the free parameters' linear response to the effect, -s J⁺g, from one run of the
+    // effect alone: each trial starts from the nearest trial shifted by it, so that a
+    // large effect is fitted where the free parameters compensate it
+    Eigen::VectorXd perSize = Eigen::VectorXd::Zero(Eigen::Index(free.size()));
+    if (free.empty() || side == 0.0 || !current.J.cols())
+    {
+        return perSize;
+    }
+    const std::string& key = keys_[c];
+    const Eigen::VectorXd m = evaluate(values(free, current.x, {{key, model_.baseline(key) + side}}));
+    if (m.size())
+    {
+        const Eigen::VectorXd g = (m - current.model)/side;
+        perSize = -whitenedColumns(current.J).colPivHouseholderQr().solve(
+                      Eigen::VectorXd(whitenedColumns(g)));
+    }
+    return perSize;
+}
+
+
+std::pair<double, double> MissingEffectStudy::bracket(std::size_t c, SizeProfile& profile)
+{
+    // expand the downhill side by doubling until χ² rises or the range ends
+    const Effect& e = *expressible_[c];
+    const double lo = e.minimumSize(), hi = e.maximumSize();
+    const double h = std::abs(probeStep(c));
+    const double best = profile.best();
+    auto ordered = [](double a, double b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
+    if (best == 0.0)
+    {
+        return ordered(std::max(-h, lo), std::min(h, hi));
+    }
+    double previous = 0.0, at = best;
+    for (int k = 0; k < settings_.bracketSteps; ++k)
+    {
+        const double next = std::clamp(2.0*at, lo, hi);
+        if (next == at) break;
+        if (profile(next) >= profile(at))
+        {
+            return ordered(previous, next);
+        }
+        previous = at;
+        at = next;
+    }
+    return ordered(previous, at);
+}
+
+
+std::string MissingEffectStudy::boundNote
+(
+    std::size_t c, const std::vector<RetuneParameter>& free, const CandidateFit& cf
+) const
+{
+    // a fit on a bound is never named: of the effect's range, or of a free parameter
+    const Effect& e = *expressible_[c];
+    std::ostringstream note;
+    if (cf.size != 0.0 && (atBound(cf.size, e.maximumSize()) || atBound(cf.size, e.minimumSize())))
+    {
+        note << "fit on the bound of its range (" << cf.size << "): the effect would be larger";
+    }
+    for (std::size_t i = 0; i < free.size() && cf.size != 0.0; ++i)
+    {
+        const double x = cf.fit.x(Eigen::Index(i));
+        if (onBound(free, i, x))
+        {
+            note << (note.tellp() > 0 ? "; " : "") << "pushes " << free[i].key << " onto its bound ("
+                 << x << ")";
+        }
+    }
+    return note.str();
+}
+
+
+MissingEffectStudy::CandidateFit MissingEffectStudy::fitCandidate
+(
+    std::size_t c, const std::vector<RetuneParameter>& free, const Fit& current, int refine
+)
+{
+    const std::vector<double> sides = probeSides(c);
+    const std::string& key = keys_[c];
+    SizeProfile profile{*this, free, key, model_.baseline(key), {{0.0, current}},
+                        linearResponse(c, free, current, sides.empty() ? 0.0 : sides.front())};
+    CandidateFit cf;
+    for (double s : sides) profile(s);
+    // signature from the first probe (re-fitted: its projection is the effect's own)
+    for (const auto& t : profile.trials)
+    {
+        if (t.first != 0.0 && t.second.model.size())
+        {
+            cf.signature = (t.second.model - current.model)/t.first;
+            break;
+        }
+    }
+    if (cf.signature.size() == 0) cf.signature = Eigen::VectorXd::Zero(measured_.size());
+
+    // a one-sided effect that only raises χ² has nothing to refine
+    const bool nothing = profile.best() == 0.0 && expressible_[c]->oneSided();
+    const auto [a, b] = bracket(c, profile);
+    if (refine >= 2 && b > a && !nothing)
+    {
+        // by reference: the trials it makes are the profile's
+        SizeSearch(refine).minimise([&profile](double s) { return profile(s); }, a, b, 1.0);
+    }
+
+    const double best = profile.best();
+    for (const auto& t : profile.trials)
+    {
+        cf.trials.trace.emplace_back(t.first, t.second.chi2);
+        if (t.first == best) { cf.size = best; cf.fit = t.second; cf.chi2 = t.second.chi2; }
+    }
+    cf.trials.evaluations = int(profile.trials.size()) - 1;
+    cf.trials.size = cf.size;
+    cf.trials.chi2 = cf.chi2;
+    if (cf.size != 0.0 && cf.fit.model.size())
+    {
+        cf.signature = (cf.fit.model - current.model)/cf.size;
+    }
+    cf.note = boundNote(c, free, cf);
+    return cf;
+}
+
+} // namespace gf

@@ -48,6 +48,100 @@ std::string readFileText(const std::string& path)
 } // namespace
 
 
+namespace
+{
+
+//- Past a comment starting at i (// to the end of the line, /* to */): true when there is one
+bool skipComment(const std::string& text, std::size_t& i, int& line, const std::string& fileName)
+{
+    const std::size_t n = text.size();
+    if (text[i] != '/' || i + 1 >= n)
+    {
+        return false;
+    }
+    if (text[i + 1] == '/')
+    {
+        while (i < n && text[i] != '\n') ++i;
+        return true;
+    }
+    if (text[i + 1] != '*')
+    {
+        return false;
+    }
+    const int startLine = line;
+    i += 2;
+    while (i + 1 < n && !(text[i] == '*' && text[i + 1] == '/'))
+    {
+        if (text[i] == '\n') ++line;
+        ++i;
+    }
+    if (i + 1 >= n)
+    {
+        throw Error("unterminated comment '/*'").at(fileName, startLine);
+    }
+    i += 2;
+    return true;
+}
+
+//- The string whose opening quote is at i (escapes resolved, on one line); i past its close
+std::string quotedString(const std::string& text, std::size_t& i, int line, const std::string& fileName)
+{
+    const std::size_t n = text.size();
+    ++i;
+    std::string value;
+    while (i < n)
+    {
+        if (text[i] == '\\' && i + 1 < n)
+        {
+            value += text[i + 1];
+            i += 2;
+            continue;
+        }
+        if (text[i] == '"')
+        {
+            ++i;
+            return value;
+        }
+        if (text[i] == '\n')
+        {
+            break;
+        }
+        value += text[i++];
+    }
+    throw Error("unterminated string").at(fileName, line);
+}
+
+//- The end of the word starting at i: up to a space, punctuation, a quote or a comment
+//  (${...} keeps its braces inside the word)
+std::size_t wordEnd(const std::string& text, std::size_t i, int line, const std::string& fileName)
+{
+    const std::size_t n = text.size();
+    std::size_t j = i;
+    while
+    (
+        j < n && !std::isspace(static_cast<unsigned char>(text[j]))
+     && !isPunctuation(text[j]) && text[j] != '"'
+     && !(text[j] == '/' && j + 1 < n && (text[j + 1] == '/' || text[j + 1] == '*'))
+    )
+    {
+        if (text[j] == '$' && j + 1 < n && text[j + 1] == '{')
+        {
+            const std::size_t close = text.find('}', j);
+            if (close == std::string::npos)
+            {
+                throw Error("unterminated '${'").at(fileName, line);
+            }
+            j = close + 1;
+            continue;
+        }
+        ++j;
+    }
+    return j;
+}
+
+} // namespace
+
+
 std::vector<SourceToken> tokenize(const std::string& text, const std::string& fileName)
 {
     std::vector<SourceToken> tokens;
@@ -59,25 +153,8 @@ std::vector<SourceToken> tokenize(const std::string& text, const std::string& fi
         const char c = text[i];
         if (c == '\n') { ++line; ++i; continue; }
         if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
-        if (c == '/' && i + 1 < n && text[i + 1] == '/')
+        if (skipComment(text, i, line, fileName))
         {
-            while (i < n && text[i] != '\n') ++i;
-            continue;
-        }
-        if (c == '/' && i + 1 < n && text[i + 1] == '*')
-        {
-            const int startLine = line;
-            i += 2;
-            while (i + 1 < n && !(text[i] == '*' && text[i + 1] == '/'))
-            {
-                if (text[i] == '\n') ++line;
-                ++i;
-            }
-            if (i + 1 >= n)
-            {
-                throw Error("unterminated comment '/*'").at(fileName, startLine);
-            }
-            i += 2;
             continue;
         }
         SourceToken token;
@@ -93,64 +170,15 @@ std::vector<SourceToken> tokenize(const std::string& text, const std::string& fi
         else if (c == '"')
         {
             token.kind = Token::Kind::string;
-            ++i;
-            std::string value;
-            bool closed = false;
-            while (i < n)
-            {
-                if (text[i] == '\\' && i + 1 < n)
-                {
-                    value += text[i + 1];
-                    i += 2;
-                    continue;
-                }
-                if (text[i] == '"') { closed = true; ++i; break; }
-                if (text[i] == '\n')
-                {
-                    break;
-                }
-                value += text[i++];
-            }
-            if (!closed)
-            {
-                throw Error("unterminated string").at(fileName, token.line);
-            }
-            token.text = value;
+            token.text = quotedString(text, i, line, fileName);
         }
         else
         {
-            std::size_t j = i;
-            while
-            (
-                j < n && !std::isspace(static_cast<unsigned char>(text[j]))
-             && !isPunctuation(text[j]) && text[j] != '"'
-             && !(text[j] == '/' && j + 1 < n && (text[j + 1] == '/' || text[j + 1] == '*'))
-            )
-            {
-                // ${...} keeps its braces inside the word
-                if (text[j] == '$' && j + 1 < n && text[j + 1] == '{')
-                {
-                    const std::size_t close = text.find('}', j);
-                    if (close == std::string::npos)
-                    {
-                        throw Error("unterminated '${'").at(fileName, line);
-                    }
-                    j = close + 1;
-                    continue;
-                }
-                ++j;
-            }
+            const std::size_t j = wordEnd(text, i, line, fileName);
             token.text = text.substr(i, j - i);
             bool integer = false;
-            if (looksLikeNumber(token.text, &integer))
-            {
-                token.kind = Token::Kind::number;
-                token.integer = integer;
-            }
-            else
-            {
-                token.kind = Token::Kind::word;
-            }
+            token.kind = looksLikeNumber(token.text, &integer) ? Token::Kind::number : Token::Kind::word;
+            token.integer = integer;
             i = j;
         }
         token.end = i;

@@ -1,7 +1,7 @@
 /*---------------------------------------------------------------------------*\
 Description
     gf::sideViewRun: the DEM frames a renderSideViews run renders
-    (gf::SideViewSequence): every header of dem/frames/frame_NNNNNN.gfr read
+    (gf::RenderSideViewsCase): every header of dem/frames/frame_NNNNNN.gfr read
     first (a bad file stops the stage before any rendering), the DEM sampling
     rate from their times (evenly spaced), the stride (DEM frames per camera
     frame: the camera frameRate must divide the sampling rate) and the frames

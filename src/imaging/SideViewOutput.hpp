@@ -1,7 +1,7 @@
 /*---------------------------------------------------------------------------*\
 Description
     gf::sideViewRun: what renderSideViews writes into a view's staging
-    folder (gf::SideViewSequence), and the swap of a finished staging folder
+    folder (gf::RenderSideViewsCase), and the swap of a finished staging folder
     onto images/<view>/:
 
         img_NNNNNN.png|.tif   imageName, writeImage (OpenCV; PNG compression 1)

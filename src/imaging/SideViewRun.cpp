@@ -222,7 +222,7 @@ void SequenceRun::removeStaging() const
     }
 }
 
-SideViewSequence::Summary SequenceRun::finish()
+RenderSideViewsCase::Summary SequenceRun::finish()
 {
     const long nImages = summary_.images;
     summary_.readSeconds = cost_.read;

@@ -1,7 +1,7 @@
 /*---------------------------------------------------------------------------*\
 Description
     gf::sideViewRun::SequenceRun: a renderSideViews run
-    (gf::SideViewSequence::run) as named steps called in order: readCamera
+    (gf::RenderSideViewsCase::run) as named steps called in order: readCamera
     (chuteGeometry, cameraProperties, the views), selectFrames (headers,
     sampling rate, stride; SideViewFrames.hpp), resolveFieldOfView (default
     origin and grid, one common top for the views without a resolution),
@@ -25,7 +25,7 @@ Usage
 #include "imaging/ChuteWalls.hpp"
 #include "imaging/SideViewFrames.hpp"
 #include "imaging/SideViewRenderer.hpp"
-#include "imaging/SideViewSequence.hpp"
+#include "imaging/RenderSideViewsCase.hpp"
 
 #include <chrono>
 #include <string>
@@ -60,7 +60,7 @@ public:
     //- The staging folders removed (after an error)
     void removeStaging() const;
     //- The summary: phase times, grains drawn per image, wall time
-    SideViewSequence::Summary finish();
+    RenderSideViewsCase::Summary finish();
 
 private:
     //- Thread-seconds of one image's phases, and the grains drawn in its views
@@ -92,7 +92,7 @@ private:
     const bool forceTruth_;
     const std::chrono::steady_clock::time_point start_;
 
-    SideViewSequence::Summary summary_;
+    RenderSideViewsCase::Summary summary_;
     ChuteWalls walls_;
     CameraProperties cam_;
     std::vector<CameraProperties::ViewSpec> specs_;

@@ -14,7 +14,7 @@ namespace gf
 namespace pivRun
 {
 
-FrameRange frameRange(const Dictionary& frames, const PivCase::Options& options)
+FrameRange frameRange(const Dictionary& frames, const PivFoamCase::Options& options)
 {
     FrameRange r;
     r.start = options.start ? *options.start : frames.lookupOrDefault<long>("start", 0);
@@ -40,7 +40,7 @@ FrameRange frameRange(const Dictionary& frames, const PivCase::Options& options)
 std::vector<std::pair<long, long>> rangePairs
 (
     const FrameRange& r, const std::string& pairing, const ImageSequence& seq,
-    const std::string& view, const Dictionary& frames, const PivCase::Options& options
+    const std::string& view, const Dictionary& frames, const PivFoamCase::Options& options
 )
 {
     const long images = static_cast<long>(seq.size());

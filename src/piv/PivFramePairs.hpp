@@ -1,6 +1,6 @@
 /*---------------------------------------------------------------------------*\
 Description
-    gf::pivRun: the image pairs of a pivFoam run (gf::PivCase): the frame
+    gf::pivRun: the image pairs of a pivFoam run (gf::PivFoamCase): the frame
     range of the command line over pivDict `frames { start; end; stride; }`,
     the pairs it selects (timeResolved: 0-1, 1-2, ...; pairwise: 0-1, 2-3,
     ...) as positions in the sequence, and the check that every pair has a
@@ -15,7 +15,7 @@ Usage
 
 #include "caseDict/Dictionary.hpp"
 #include "footage/ImageSequence.hpp"
-#include "piv/PivCase.hpp"
+#include "piv/PivFoamCase.hpp"
 
 #include <string>
 #include <utility>
@@ -34,14 +34,14 @@ struct FrameRange
 };
 
 //- The options of the command line over pivDict frames { start; end; stride; }, each checked
-FrameRange frameRange(const Dictionary& frames, const PivCase::Options& options);
+FrameRange frameRange(const Dictionary& frames, const PivFoamCase::Options& options);
 
 //- The pairs of the range (positions in the sequence); a range that selects no pair is an
 //  error naming the option or the pivDict frames entry, and the number of images
 std::vector<std::pair<long, long>> rangePairs
 (
     const FrameRange& r, const std::string& pairing, const ImageSequence& seq,
-    const std::string& view, const Dictionary& frames, const PivCase::Options& options
+    const std::string& view, const Dictionary& frames, const PivFoamCase::Options& options
 );
 
 //- Every pair of the run must have a positive time interval

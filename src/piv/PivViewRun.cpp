@@ -89,7 +89,7 @@ double validSharePerPair(const Dictionary& validation)
 //- Views: the option, pivDict `views`, else every folder of images/ and every footage entry
 std::vector<std::string> viewsOf
 (
-    const CaseTree& tree, const PivCase::Options& options, const Dictionary& pivDict,
+    const CaseTree& tree, const PivFoamCase::Options& options, const Dictionary& pivDict,
     const std::optional<Dictionary>& cam
 )
 {
@@ -136,11 +136,11 @@ std::vector<std::string> viewsOf
 } // namespace
 
 
-RunInputs readRunInputs(const CaseTree& tree, const PivCase::Options& options)
+RunInputs readRunInputs(const CaseTree& tree, const PivFoamCase::Options& options)
 {
     RunInputs in;
     in.pivDict = tree.readDict("system/pivDict");
-    in.pivDict.checkKeywords(PivCase::pivDictKeywords());
+    in.pivDict.checkKeywords(PivFoamCase::pivDictKeywords());
     if (tree.has("constant/cameraProperties")) in.cam = tree.readDict("constant/cameraProperties");
     in.views = viewsOf(tree, options, in.pivDict, in.cam);
     in.pairing = options.pairing.empty()
@@ -301,7 +301,7 @@ void ViewRun::subtractBackground()
 void ViewRun::adaptFirstWindow()
 {
     if (quarterRule_ != "adapt" || allPairs_.empty()) return;
-    const std::size_t count = std::min<std::size_t>(PivCase::quarterRuleProbes, allPairs_.size());
+    const std::size_t count = std::min<std::size_t>(PivFoamCase::quarterRuleProbes, allPairs_.size());
     std::vector<FramePair> probes(count);
     for (std::size_t p = 0; p < count; ++p)
     {

@@ -1,6 +1,6 @@
 /*---------------------------------------------------------------------------*\
 Description
-    gf::pivRun::ViewRun: one view of a pivFoam run (gf::PivCase::run), as
+    gf::pivRun::ViewRun: one view of a pivFoam run (gf::PivFoamCase::run), as
     named steps called in order: openFrames (images/<view>/ or the view's
     footage, geometry by gf::ViewGeometry, times), readSettings (PIV,
     preprocessing, masks, lens), selectPairs (the range, this rank's share;
@@ -27,7 +27,7 @@ Usage
 #include "footage/ImageSequence.hpp"
 #include "footage/LensCalibration.hpp"
 #include "piv/ImagePreprocessor.hpp"
-#include "piv/PivCase.hpp"
+#include "piv/PivFoamCase.hpp"
 #include "piv/PivFramePairs.hpp"
 #include "piv/PivImage.hpp"
 #include "piv/PivMaskBuilder.hpp"
@@ -61,15 +61,15 @@ struct RunInputs
 
 //- system/pivDict (keywords checked), cameraProperties, the views (the option, pivDict `views`,
 //  else every folder of images/ and every footage entry), pairing, range, minValidFraction
-RunInputs readRunInputs(const CaseTree& tree, const PivCase::Options& options);
+RunInputs readRunInputs(const CaseTree& tree, const PivFoamCase::Options& options);
 
 
-//- One view of a run, step by step (PivCase::run calls them in order)
+//- One view of a run, step by step (PivFoamCase::run calls them in order)
 class ViewRun
 {
 public:
-    ViewRun(const CaseTree& tree, const PivCase::Options& options, const RunInputs& in,
-            const std::string& view, const PivCase::Warn& warn)
+    ViewRun(const CaseTree& tree, const PivFoamCase::Options& options, const RunInputs& in,
+            const std::string& view, const PivFoamCase::Warn& warn)
     :
         tree_(tree), options_(options), in_(in), view_(view), warn_(warn)
     {
@@ -98,7 +98,7 @@ public:
     //  others' pairs of this range), and pivSetup the settings of the fields
     void writeCollection();
 
-    const PivCase::ViewSummary& summary() const { return vs_; }
+    const PivFoamCase::ViewSummary& summary() const { return vs_; }
 
 private:
     //- A frame as read, undistorted with the lens when there is one
@@ -112,12 +112,12 @@ private:
                     const fs::path& target);
 
     const CaseTree& tree_;
-    const PivCase::Options& options_;
+    const PivFoamCase::Options& options_;
     const RunInputs& in_;
     const std::string view_;
-    const PivCase::Warn& warn_;
+    const PivFoamCase::Warn& warn_;
 
-    PivCase::ViewSummary vs_;
+    PivFoamCase::ViewSummary vs_;
     ImageSequence seq_;
     ViewGeometry g_;
     std::string quarterRule_;

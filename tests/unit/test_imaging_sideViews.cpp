@@ -1,7 +1,7 @@
 /*---------------------------------------------------------------------------*\
 Description
     Unit tests of the renderSideViews stage on hand-made cases under
-    GF_TEST_TMP (src/imaging/SideViewSequence, CameraProperties, ChuteWalls):
+    GF_TEST_TMP (src/imaging/RenderSideViewsCase, CameraProperties, ChuteWalls):
     the images/<view>/ interface (img_NNNNNN.png, times.dat, viewInfo,
     truth/NNNNNN.vti), the frame-rate divisor rule, and bad input (missing frames
     folder, truncated frame, unknown view) giving a gf::Error that names the
@@ -13,7 +13,7 @@ Description
 #include "caseTree/VtkWriter.hpp"
 #include "frames/FrameFile.hpp"
 #include "imaging/SideViewOutput.hpp"
-#include "imaging/SideViewSequence.hpp"
+#include "imaging/RenderSideViewsCase.hpp"
 
 #include <gtest/gtest.h>
 
@@ -107,7 +107,7 @@ std::vector<fs::path> filesMatching(const fs::path& dir, const std::string& patt
 //- Run and return the error text ("" when it succeeds)
 std::string runError(const fs::path& dir, const std::vector<std::string>& views = {})
 {
-    SideViewSequence sequence{CaseTree(dir)};
+    RenderSideViewsCase sequence{CaseTree(dir)};
     sequence.selectViews(views);
     try
     {
@@ -123,12 +123,12 @@ std::string runError(const fs::path& dir, const std::vector<std::string>& views 
 } // namespace
 
 
-TEST(SideViewSequence, WritesImagesTimesAndViewInfo)
+TEST(RenderSideViewsCase, WritesImagesTimesAndViewInfo)
 {
     const fs::path dir = makeCase("good", 6, 1800.0);
-    SideViewSequence sequence{CaseTree(dir)};
+    RenderSideViewsCase sequence{CaseTree(dir)};
     sequence.forceTruth(true);
-    const SideViewSequence::Summary s = sequence.run(silent());
+    const RenderSideViewsCase::Summary s = sequence.run(silent());
     EXPECT_EQ(s.images, 6);
     EXPECT_EQ(s.stride, 1);
     EXPECT_NEAR(s.samplingRate, 1800.0, 1e-6);
@@ -188,12 +188,12 @@ TEST(SideViewSequence, WritesImagesTimesAndViewInfo)
 }
 
 
-TEST(SideViewSequence, FrameRateMustDivideTheSamplingRate)
+TEST(RenderSideViewsCase, FrameRateMustDivideTheSamplingRate)
 {
     std::string camera = cameraText;
     const fs::path half = makeCase("halfRate", 6, 1800.0, camera + "frameRate 900 [Hz];\n");
-    SideViewSequence sequence{CaseTree(half)};
-    const SideViewSequence::Summary s = sequence.run(silent());
+    RenderSideViewsCase sequence{CaseTree(half)};
+    const RenderSideViewsCase::Summary s = sequence.run(silent());
     EXPECT_EQ(s.stride, 2);
     EXPECT_EQ(s.images, 3);
     const DatTable times = DatTable::read(half / "images" / "SV1" / "times.dat");
@@ -212,12 +212,12 @@ TEST(SideViewSequence, FrameRateMustDivideTheSamplingRate)
 }
 
 
-TEST(SideViewSequence, SixteenBitTiffAndExplicitGrid)
+TEST(RenderSideViewsCase, SixteenBitTiffAndExplicitGrid)
 {
     std::string camera = cameraText;
     camera += "imageFormat tiff16;\norigin (1e-3 1e-3) [m];\nresolution (64 48);\n";
     const fs::path dir = makeCase("tiff", 2, 1800.0, camera);
-    SideViewSequence sequence{CaseTree(dir)};
+    RenderSideViewsCase sequence{CaseTree(dir)};
     sequence.selectViews({"SV2"});
     sequence.run(silent());
     EXPECT_FALSE(fs::exists(dir / "images" / "SV1"));
@@ -232,7 +232,7 @@ TEST(SideViewSequence, SixteenBitTiffAndExplicitGrid)
 }
 
 
-TEST(SideViewSequence, MissingFramesFolderNamesIt)
+TEST(RenderSideViewsCase, MissingFramesFolderNamesIt)
 {
     const fs::path dir = makeCase("noFrames", 1, 1800.0);
     fs::remove_all(dir / "dem" / "frames");
@@ -243,11 +243,11 @@ TEST(SideViewSequence, MissingFramesFolderNamesIt)
 }
 
 
-TEST(SideViewSequence, TruncatedFrameNamesTheFileAndLeavesNoImage)
+TEST(RenderSideViewsCase, TruncatedFrameNamesTheFileAndLeavesNoImage)
 {
     const fs::path dir = makeCase("truncated", 8, 1800.0);
     // a good earlier run must survive the failed one untouched
-    SideViewSequence{CaseTree(dir)}.run(silent());
+    RenderSideViewsCase{CaseTree(dir)}.run(silent());
     const auto before = fs::last_write_time(dir / "images" / "SV1" / "img_000007.png");
 
     const fs::path victim = dir / "dem" / "frames" / frameFileName(150);
@@ -266,10 +266,10 @@ TEST(SideViewSequence, TruncatedFrameNamesTheFileAndLeavesNoImage)
 }
 
 
-TEST(SideViewSequence, ACommitAKillInterruptedIsUndoneByTheNextRun)
+TEST(RenderSideViewsCase, ACommitAKillInterruptedIsUndoneByTheNextRun)
 {
     const fs::path dir = makeCase("killedCommit", 8, 1800.0);
-    SideViewSequence{CaseTree(dir)}.run(silent());
+    RenderSideViewsCase{CaseTree(dir)}.run(silent());
     const fs::path sv1 = dir / "images" / "SV1", sv2 = dir / "images" / "SV2";
     const auto earlier = fs::file_size(sv1 / "img_000003.png");
     // the state a kill inside commitFolders leaves: both earlier views set aside, the new SV1
@@ -290,14 +290,14 @@ TEST(SideViewSequence, ACommitAKillInterruptedIsUndoneByTheNextRun)
     EXPECT_EQ(sideViewRun::recoverInterruptedCommit(dir, {"SV1"}), 1u);
     EXPECT_EQ(filesMatching(sv2, "^img_").size(), 8u);
     // a run after the recovery commits over the earlier views and leaves nothing aside
-    SideViewSequence{CaseTree(dir)}.run(silent());
+    RenderSideViewsCase{CaseTree(dir)}.run(silent());
     EXPECT_FALSE(fs::exists(held.parent_path()));
     EXPECT_EQ(filesMatching(sv1, "^img_").size(), 8u);
     EXPECT_TRUE(filesMatching(dir / "images", "tmp").empty());
 }
 
 
-TEST(SideViewSequence, UnknownViewNamesTheDictionaryAndListsViews)
+TEST(RenderSideViewsCase, UnknownViewNamesTheDictionaryAndListsViews)
 {
     const fs::path dir = makeCase("unknownView", 2, 1800.0);
     const std::string error = runError(dir, {"SV3"});
@@ -308,7 +308,7 @@ TEST(SideViewSequence, UnknownViewNamesTheDictionaryAndListsViews)
 }
 
 
-TEST(SideViewSequence, BadDictionaryValuesAreErrors)
+TEST(RenderSideViewsCase, BadDictionaryValuesAreErrors)
 {
     std::string camera = cameraText;
     const fs::path noUnit = makeCase("noUnit", 2, 1800.0, camera + "pixelSize 0.04;\n");
@@ -326,7 +326,7 @@ TEST(SideViewSequence, BadDictionaryValuesAreErrors)
 }
 
 
-TEST(SideViewSequence, ImagesDoNotDependOnTheThreadCount)
+TEST(RenderSideViewsCase, ImagesDoNotDependOnTheThreadCount)
 {
     std::string camera = cameraText;
     camera += "render { noise { sigma 0.02; seed 5; } albedoSpread 0.1; }\n";
@@ -337,7 +337,7 @@ TEST(SideViewSequence, ImagesDoNotDependOnTheThreadCount)
 #ifdef _OPENMP
         omp_set_num_threads(threads);
 #endif
-        SideViewSequence{CaseTree(dir)}.run(silent());
+        RenderSideViewsCase{CaseTree(dir)}.run(silent());
         for (long k = 0; k < 8; ++k)
         {
             char name[32];
@@ -350,11 +350,11 @@ TEST(SideViewSequence, ImagesDoNotDependOnTheThreadCount)
 }
 
 
-TEST(SideViewSequence, MissingCameraPropertiesMeansThePapersDefaults)
+TEST(RenderSideViewsCase, MissingCameraPropertiesMeansThePapersDefaults)
 {
     const fs::path dir = makeCase("defaults", 2, 1800.0);
     fs::remove(dir / "constant" / "cameraProperties");
-    const SideViewSequence::Summary s = SideViewSequence{CaseTree(dir)}.run(silent());
+    const RenderSideViewsCase::Summary s = RenderSideViewsCase{CaseTree(dir)}.run(silent());
     ASSERT_EQ(s.views.size(), 2u);
     EXPECT_EQ(s.views[0].name, "SV1");
     EXPECT_EQ(s.views[0].wall, CameraView::Wall::yLow);
@@ -367,9 +367,9 @@ TEST(SideViewSequence, MissingCameraPropertiesMeansThePapersDefaults)
     EXPECT_TRUE(fs::is_regular_file(dir / "images" / "SV2" / "img_000001.png"));
 
     // one view alone gets the same height as when rendered with the others
-    SideViewSequence alone{CaseTree(dir)};
+    RenderSideViewsCase alone{CaseTree(dir)};
     alone.selectViews({"SV2"});
-    const SideViewSequence::Summary a = alone.run(silent());
+    const RenderSideViewsCase::Summary a = alone.run(silent());
     ASSERT_EQ(a.views.size(), 1u);
     EXPECT_EQ(a.views[0].nz, s.views[1].nz);
 }

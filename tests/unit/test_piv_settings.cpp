@@ -5,7 +5,7 @@ Description
     image, dynamic intensity threshold).
 \*---------------------------------------------------------------------------*/
 #include "piv/ImagePreprocessor.hpp"
-#include "piv/PivCase.hpp"
+#include "piv/PivFoamCase.hpp"
 #include "piv/PivMaskBuilder.hpp"
 #include "piv/PivSettings.hpp"
 #include "caseDict/Dictionary.hpp"
@@ -207,7 +207,7 @@ TEST(PivSettings, WindowLargerThanTheImageIsLocatedAtWindowSizes)
 // issue 17: unknown and misplaced pivDict keywords are errors; every pivDict of the project passes
 TEST(PivDictKeywords, UnknownAndMisplacedKeywordsAreErrorsWithTheNearestValidOne)
 {
-    const std::vector<std::string> known = PivCase::pivDictKeywords();
+    const std::vector<std::string> known = PivFoamCase::pivDictKeywords();
     expectErrorMatching([&] { parse("windowSize (64 32) [px];").checkKeywords(known); },
                         "^file: system/pivDict at line 2: unknown keyword 'windowSize' in dictionary 'pivDict'"
                         " \\(did you mean 'windowSizes'\\?\\)$");
@@ -232,7 +232,7 @@ TEST(PivDictKeywords, EveryPivDictOfTheProjectIsValid)
         for (const auto& e : std::filesystem::recursive_directory_iterator(top / folder))
         {
             if (e.path().filename() != "pivDict") continue;
-            EXPECT_NO_THROW(Dictionary::read(e.path().string()).checkKeywords(PivCase::pivDictKeywords()))
+            EXPECT_NO_THROW(Dictionary::read(e.path().string()).checkKeywords(PivFoamCase::pivDictKeywords()))
                 << e.path();
             ++checked;
         }

@@ -29,7 +29,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 #include "caseTree/Application.hpp"
 #include "caseTree/Format.hpp"
-#include "piv/PivCase.hpp"
+#include "piv/PivFoamCase.hpp"
 
 #include <cstdio>
 #include <tuple>
@@ -41,7 +41,7 @@ namespace
 
 //- The summary of a view: pairs, windows, the grid (that of the existing fields when every
 //  pair was done already; left out when none can be read) and, of computed pairs, % valid
-std::string viewLine(const PivCase::ViewSummary& v)
+std::string viewLine(const PivFoamCase::ViewSummary& v)
 {
     std::string windows;
     for (int w : v.windowSizes) windows += (windows.empty() ? "" : "/") + std::to_string(w);
@@ -75,7 +75,7 @@ int main(int argc, char** argv)
 
     return runApplication(spec, argc, argv, [](const ArgList& args, Log& log)
     {
-        PivCase::Options options;
+        PivFoamCase::Options options;
         if (args.found("view")) options.views = {args.option("view")};
         if (args.found("start")) options.start = args.optionInt("start");
         if (args.found("end")) options.end = args.optionInt("end");
@@ -84,21 +84,21 @@ int main(int argc, char** argv)
         options.overwrite = args.found("overwrite");
         if (args.parallel())
         {
-            std::tie(options.rank, options.ranks) = PivCase::launcherRank();
+            std::tie(options.rank, options.ranks) = PivFoamCase::launcherRank();
             log.info("rank " + std::to_string(options.rank) + " of " + std::to_string(options.ranks)
                      + ": pairs p with p mod " + std::to_string(options.ranks) + " = "
                      + std::to_string(options.rank));
         }
 
         const CaseTree tree(args.caseDir());
-        const PivCase pivCase(tree, options);   // checks the options before the case is locked
-        // one lock per rank: <case>/.pivFoam.lock, .pivFoam.rankN.lock (PivCase::lockFile)
+        const PivFoamCase pivCase(tree, options);   // checks the options before the case is locked
+        // one lock per rank: <case>/.pivFoam.lock, .pivFoam.rankN.lock (PivFoamCase::lockFile)
         const StageLock lock(tree, "pivFoam", {options.rank == 0 ? "" : "rank" + std::to_string(options.rank)}, log);
-        const PivCase::Summary s = pivCase.run
+        const PivFoamCase::Summary s = pivCase.run
         (
             log.progressSink(), [&log](const std::string& w) { log.warning(w); }
         );
-        for (const PivCase::ViewSummary& v : s.views)
+        for (const PivFoamCase::ViewSummary& v : s.views)
         {
             log.info(viewLine(v));
             if (v.adaptedFrom > 0 && v.adaptedFrom != v.windowSizes[0])
@@ -106,7 +106,7 @@ int main(int argc, char** argv)
                 log.info("view " + v.name + ": quarterRule adapt: first window " + std::to_string(v.adaptedFrom)
                          + " -> " + std::to_string(v.windowSizes[0]) + " px (largest displacement "
                          + formatFixed(v.probeDisplacement, 2) + " px on "
-                         + std::to_string(gf::PivCase::quarterRuleProbes) + " probe pairs)");
+                         + std::to_string(gf::PivFoamCase::quarterRuleProbes) + " probe pairs)");
             }
             else if (v.adaptedFrom > 0)
             {

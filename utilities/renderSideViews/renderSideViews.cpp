@@ -20,7 +20,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 #include "caseTree/Application.hpp"
 #include "caseTree/Format.hpp"
-#include "imaging/SideViewSequence.hpp"
+#include "imaging/RenderSideViewsCase.hpp"
 
 #include <cstdio>
 
@@ -40,7 +40,7 @@ int main(int argc, char** argv)
     return runApplication(spec, argc, argv, [](const ArgList& args, Log& log)
     {
         const CaseTree tree(args.caseDir());
-        SideViewSequence sequence{tree};
+        RenderSideViewsCase sequence{tree};
         if (args.found("view"))
         {
             sequence.selectViews({args.option("view")});
@@ -48,7 +48,7 @@ int main(int argc, char** argv)
         sequence.forceTruth(args.found("truth"));
         const StageLock lock(tree, "renderSideViews", log);
 
-        const SideViewSequence::Summary s = sequence.run(log.progressSink());
+        const RenderSideViewsCase::Summary s = sequence.run(log.progressSink());
         for (const std::string& w : s.warnings)
         {
             log.warning(w);

@@ -1,8 +1,8 @@
 /*---------------------------------------------------------------------------*\
 Description
-    gf::PivCase (see PivCase.hpp).
+    gf::PivFoamCase (see PivFoamCase.hpp).
 \*---------------------------------------------------------------------------*/
-#include "piv/PivCase.hpp"
+#include "piv/PivFoamCase.hpp"
 
 #include "caseDict/Dictionary.hpp"
 #include "piv/PivViewRun.hpp"
@@ -13,7 +13,7 @@ Description
 namespace gf
 {
 
-PivCase::PivCase(const CaseTree& tree, const Options& options)
+PivFoamCase::PivFoamCase(const CaseTree& tree, const Options& options)
 :
     tree_(tree), options_(options)
 {
@@ -43,7 +43,7 @@ PivCase::PivCase(const CaseTree& tree, const Options& options)
     }
 }
 
-std::vector<std::string> PivCase::pivDictKeywords()
+std::vector<std::string> PivFoamCase::pivDictKeywords()
 {
     std::vector<std::string> keywords = {
         "views", "d43", "pairing", "quarterRule", "frames/start", "frames/end", "frames/stride",
@@ -54,7 +54,7 @@ std::vector<std::string> PivCase::pivDictKeywords()
     return keywords;
 }
 
-std::pair<int, int> PivCase::launcherRank()
+std::pair<int, int> PivFoamCase::launcherRank()
 {
     const char* pairs[][2] = {
         {"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE"}, {"PMI_RANK", "PMI_SIZE"},
@@ -69,7 +69,7 @@ std::pair<int, int> PivCase::launcherRank()
 }
 
 
-PivCase::Summary PivCase::run(const Progress::Sink& progressSink, const Warn& warn) const
+PivFoamCase::Summary PivFoamCase::run(const Progress::Sink& progressSink, const Warn& warn) const
 {
     const pivRun::RunInputs in = pivRun::readRunInputs(tree_, options_);
     Summary summary;

@@ -1,6 +1,6 @@
 /*---------------------------------------------------------------------------*\
 Description
-    gf::SideViewSequence: the whole renderSideViews stage for one case.
+    gf::RenderSideViewsCase: the whole renderSideViews stage for one case.
 
     Reads dem/chuteGeometry, constant/cameraProperties and dem/frames/frame_NNNNNN.gfr;
     checks that the camera frame rate divides the DEM sampling rate (taken from
@@ -22,10 +22,10 @@ Description
     The steps are gf::sideViewRun::SequenceRun's (SideViewRun.hpp).
 
 Usage
-    gf::SideViewSequence sequence(gf::CaseTree(caseDir));
+    gf::RenderSideViewsCase sequence(gf::CaseTree(caseDir));
     sequence.selectViews({"SV1"});      // default: every view of cameraProperties
     sequence.forceTruth(true);
-    gf::SideViewSequence::Summary s = sequence.run(log.progressSink());
+    gf::RenderSideViewsCase::Summary s = sequence.run(log.progressSink());
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -39,7 +39,7 @@ Usage
 namespace gf
 {
 
-class SideViewSequence
+class RenderSideViewsCase
 {
 public:
     struct Summary
@@ -57,7 +57,7 @@ public:
         std::vector<std::string> warnings;
     };
 
-    explicit SideViewSequence(CaseTree tree);
+    explicit RenderSideViewsCase(CaseTree tree);
 
     void selectViews(const std::vector<std::string>& names) { viewNames_ = names; }
     void forceTruth(bool truth) { forceTruth_ = truth; }

@@ -1,6 +1,6 @@
 /*---------------------------------------------------------------------------*\
 Description
-    gf::PivCase: pivFoam's work on a case directory. For every view it opens
+    gf::PivFoamCase: pivFoam's work on a case directory. For every view it opens
     the image sequence (images/<view>/, or the view's `footage` file named in
     constant/cameraProperties), forms the pairs, runs MultiPassPiv on each and
     writes piv/<view>/NNNNNN.vti (NNNNNN = index of the first image) and
@@ -40,9 +40,9 @@ Description
     2 masked/no data), peakRatio, correlation.
 
 Usage
-    gf::PivCase::Options o;  o.views = {"SV1"};
-    gf::PivCase piv(gf::CaseTree(caseDir), o);
-    gf::PivCase::Summary s = piv.run(log.progressSink(), [&](auto& w) { log.warning(w); });
+    gf::PivFoamCase::Options o;  o.views = {"SV1"};
+    gf::PivFoamCase piv(gf::CaseTree(caseDir), o);
+    gf::PivFoamCase::Summary s = piv.run(log.progressSink(), [&](auto& w) { log.warning(w); });
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -57,7 +57,7 @@ Usage
 namespace gf
 {
 
-class PivCase
+class PivFoamCase
 {
 public:
     //- quarterRule adapt: pairs the first window is measured on
@@ -104,7 +104,7 @@ public:
 
     using Warn = std::function<void(const std::string&)>;
 
-    PivCase(const CaseTree& tree, const Options& options);
+    PivFoamCase(const CaseTree& tree, const Options& options);
 
     //- Every keyword of system/pivDict, as slash paths ("deformation/interpolation")
     static std::vector<std::string> pivDictKeywords();

@@ -1,23 +1,23 @@
 /*---------------------------------------------------------------------------*\
 Description
-    gf::SideViewSequence (see SideViewSequence.hpp): the stage as the steps
+    gf::RenderSideViewsCase (see RenderSideViewsCase.hpp): the stage as the steps
     of gf::sideViewRun::SequenceRun (SideViewRun.hpp), with the staging
     folders removed on any error once they exist.
 \*---------------------------------------------------------------------------*/
-#include "imaging/SideViewSequence.hpp"
+#include "imaging/RenderSideViewsCase.hpp"
 
 #include "imaging/SideViewRun.hpp"
 
 namespace gf
 {
 
-SideViewSequence::SideViewSequence(CaseTree tree)
+RenderSideViewsCase::RenderSideViewsCase(CaseTree tree)
 :
     tree_(std::move(tree))
 {}
 
 
-SideViewSequence::Summary SideViewSequence::run(const Progress::Sink& sink) const
+RenderSideViewsCase::Summary RenderSideViewsCase::run(const Progress::Sink& sink) const
 {
     sideViewRun::SequenceRun r(tree_, viewNames_, forceTruth_);
     r.readCamera();

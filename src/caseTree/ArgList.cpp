@@ -28,6 +28,11 @@ void ArgSpec::addArgument(const std::string& name, const std::string& help)
     arguments_.emplace_back(name, help);
 }
 
+void ArgSpec::addRemainingArguments(const std::string& name, const std::string& help)
+{
+    remaining_ = {name, help};
+}
+
 void ArgSpec::addDictionary(const std::string& relativePath)
 {
     dictionaries_.push_back(relativePath);
@@ -43,11 +48,14 @@ std::string ArgSpec::usage() const
     std::ostringstream out;
     out << "Usage: " << executable_ << " [OPTIONS]";
     for (const auto& [name, help] : arguments_) out << " <" << name << ">";
+    if (!remaining_.first.empty()) out << " [<" << remaining_.first << ">...]";
     out << "\n\n" << description_ << "\n";
-    if (!arguments_.empty())
+    auto arguments = arguments_;
+    if (!remaining_.first.empty()) arguments.push_back(remaining_);
+    if (!arguments.empty())
     {
         out << "\nArguments:\n";
-        for (const auto& [name, help] : arguments_)
+        for (const auto& [name, help] : arguments)
         {
             out << "  <" << name << ">" << std::string(name.size() < 20 ? 20 - name.size() : 1, ' ')
                 << help << "\n";
@@ -135,9 +143,12 @@ ArgList::ArgList(const ArgSpec& spec, int argc, char** argv)
             arguments_.push_back(arg);
         }
     }
-    if (!help_ && !version_ && arguments_.size() != spec.arguments_.size())
+    const bool counted = spec.remaining_.first.empty() ? arguments_.size() == spec.arguments_.size()
+                                                       : arguments_.size() >= spec.arguments_.size();
+    if (!help_ && !version_ && !counted)
     {
-        throw Error(spec.executable_ + " takes " + std::to_string(spec.arguments_.size())
+        throw Error(spec.executable_ + " takes " + (spec.remaining_.first.empty() ? "" : "at least ")
+                    + std::to_string(spec.arguments_.size())
                     + " argument(s), got " + std::to_string(arguments_.size())
                     + " (see " + spec.executable_ + " -help)");
     }

@@ -31,6 +31,8 @@ public:
     void addOption(const std::string& name, const std::string& metavar, const std::string& help);
     void addBoolOption(const std::string& name, const std::string& help);
     void addArgument(const std::string& name, const std::string& help);  //!< positional, required
+    //- Any number (none too) of positional arguments after the required ones
+    void addRemainingArguments(const std::string& name, const std::string& help);
     void addDictionary(const std::string& relativePath);  //!< listed under -help
     void addExample(const std::string& commandLine);
     void allowParallel() { parallel_ = true; }
@@ -47,6 +49,7 @@ private:
     std::string executable_, description_;
     std::vector<Option> options_;
     std::vector<std::pair<std::string, std::string>> arguments_;
+    std::pair<std::string, std::string> remaining_;   //!< name empty: none
     std::vector<std::string> dictionaries_, examples_;
     bool parallel_ = false;
     bool caseOption_ = true;

@@ -6,6 +6,7 @@ Description
 #include "caseTree/Format.hpp"
 
 #include "caseDict/Error.hpp"
+#include "caseTree/CaseVariant.hpp"
 #include "caseTree/DatWriter.hpp"
 
 #include <algorithm>
@@ -22,19 +23,6 @@ namespace gf
 namespace
 {
 
-//- "constant/muIProperties/wallFriction" -> ("constant/muIProperties", "wallFriction")
-std::pair<std::string, std::string> splitKey(const std::string& key)
-{
-    const auto first = key.find('/');
-    const auto second = first == std::string::npos ? first : key.find('/', first + 1);
-    if (second == std::string::npos)
-    {
-        throw Error("parameter '" + key + "' is not a dictionary path such as"
-                    " constant/muIProperties/muS");
-    }
-    return {key.substr(0, second), key.substr(second + 1)};
-}
-
 std::string changesText(const ParameterValues& values)
 {
     std::ostringstream s;
@@ -42,15 +30,6 @@ std::string changesText(const ParameterValues& values)
     s << std::setprecision(17);
     for (const auto& [key, value] : values) s << "\"" << key << "\" " << value << ";\n";
     return s.str();
-}
-
-//- Whether `item` (a file or folder at the top of a case) is one of its inputs: constant/,
-//  system/ and the top-level files but its logs (what copyCase copies)
-bool isInput(const fs::directory_entry& item)
-{
-    const std::string name = item.path().filename().string();
-    return item.is_directory() ? (name == "constant" || name == "system")
-                               : item.is_regular_file() && name.rfind("log.", 0) != 0;
 }
 
 fs::path projectDirAbove(const fs::path& start)
@@ -68,22 +47,7 @@ fs::path projectDirAbove(const fs::path& start)
 
 std::string CaseModel::writtenUnit(const fs::path& path, const std::string& entry)
 {
-    if (!fs::exists(path)) return "";
-    const Dictionary dict = Dictionary::read(path.string());
-    const std::size_t slash = entry.rfind('/');
-    const Entry* parent = slash == std::string::npos ? nullptr : dict.findPath(entry.substr(0, slash));
-    const Dictionary* owner = slash == std::string::npos ? &dict : parent && parent->isDict() ? parent->dict.get() : nullptr;
-    const std::string key = slash == std::string::npos ? entry : entry.substr(slash + 1);
-    if (!owner || !owner->found(key)) return "";
-    try
-    {
-        const Quantity q = owner->lookupQuantity(key);
-        return q.hasUnit ? q.unit.text : "";
-    }
-    catch (const Error&)
-    {
-        return "";   // not a number: nothing to keep
-    }
+    return CaseVariant::writtenUnit(path, entry);
 }
 
 
@@ -131,7 +95,7 @@ ChuteObservables CaseModel::read(const fs::path& dir) const
 
 double CaseModel::baseline(const std::string& key) const
 {
-    const auto [file, entry] = splitKey(key);
+    const auto [file, entry] = CaseVariant::splitKey(key);
     const Dictionary dict = Dictionary::read((modelCase_ / file).string());
     const Entry* e = dict.findPath(entry);
     if (!e || e->isDict() || e->tokens.empty() || e->tokens.front().kind != Token::Kind::number)
@@ -148,60 +112,26 @@ void CaseModel::copyCase
     const std::map<std::string, std::string>& units
 )
 {
-    fs::create_directories(target);
-    for (const auto& item : fs::directory_iterator(source))
-    {
-        if (!isInput(item)) continue;
-        const std::string name = item.path().filename().string();
-        fs::copy(item.path(), target / name,
-                 fs::copy_options::recursive | fs::copy_options::overwrite_existing);
-    }
+    CaseVariant::copyInputs(source, target);
     for (const auto& [key, value] : values)
     {
-        const auto [file, entry] = splitKey(key);
-        const fs::path path = target / file;
+        const auto [file, entry] = CaseVariant::splitKey(key);
         const auto unit = units.find(key);
         // the unit of the value: the one listed, else the one the entry is written in
         // (`width 6 [d43];` set to 12 stays in d43)
-        const std::string written = unit == units.end() ? CaseModel::writtenUnit(path, entry) : unit->second;
-        const std::string text = formatNumber(value, 17) + (written.empty() ? std::string() : " [" + written + "]");
-        const std::string edited = setEntryInText(readTextFile(path), path.string(), entry, text);
-        Dictionary::parse(edited, path.string());
-        atomicWriteText(path, edited);
+        const std::string written = unit == units.end() ? CaseVariant::writtenUnit(target / file, entry)
+                                                        : unit->second;
+        CaseVariant::setEntry(target, key, formatNumber(value, 17)
+                                           + (written.empty() ? std::string() : " [" + written + "]"));
     }
 }
 
 
 std::string CaseModel::inputsText(const fs::path& modelCase)
 {
-    std::vector<fs::path> files;
-    for (const auto& item : fs::directory_iterator(modelCase))
-    {
-        if (!isInput(item)) continue;
-        if (item.is_regular_file())
-        {
-            files.push_back(item.path());
-            continue;
-        }
-        for (const auto& f : fs::recursive_directory_iterator(item.path()))
-        {
-            if (f.is_regular_file()) files.push_back(f.path());
-        }
-    }
     // the study's own dictionary is read by findMissingEffect, not by the model's Allrun: a
     // new modelNoise or candidate list must not make the runs stale
-    const fs::path studyDict = fs::path("system") / "findMissingEffectDict";
-    files.erase(std::remove_if(files.begin(), files.end(), [&](const fs::path& f)
-                { return fs::relative(f, modelCase) == studyDict; }), files.end());
-    std::sort(files.begin(), files.end());
-    std::string text;
-    for (const fs::path& f : files)
-    {
-        const std::string body = readTextFile(f);
-        text += "==> " + fs::relative(f, modelCase).generic_string() + " ("
-              + std::to_string(body.size()) + " bytes) <==\n" + body + "\n";
-    }
-    return text;
+    return CaseVariant::inputsText(modelCase, {"system/findMissingEffectDict"});
 }
 
 

@@ -1,6 +1,7 @@
 /*---------------------------------------------------------------------------*\
 Description
-    gf::CaseModel: a gf::Model that works on case directories (DESIGN.md §7).
+    gf::CaseModel: a gf::Model that works on case directories (DESIGN.md §7;
+    the copies and edits are gf::CaseVariant's).
     Each run is a copy of the model case under
     <modelCase>/findMissingEffect/runs/NNN with the changed dictionary
     entries written into it (source-preserving edits) and listed in its file

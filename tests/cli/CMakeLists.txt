@@ -45,3 +45,21 @@ add_test(NAME plotCase.noScripts COMMAND ${expectError}
   "no gnuplot scripts \\(\\*\\.gp\\) below"
   $<TARGET_FILE:plotCase> -case ${PROJECT_SOURCE_DIR} -dir tests/cli/data)
 set_tests_properties(plotCase.noPostProcessing plotCase.noScripts PROPERTIES LABELS "quick;cli")
+
+# caseVariant: a change that is not FILE/ENTRY=VALUE, a file the source lacks, a value that
+# breaks the file (its line in the source), no -to; each exits 1 with one line, writes nothing
+set(variantSource ${PROJECT_SOURCE_DIR}/cases/chuteFixed38)
+set(variantDir ${CMAKE_BINARY_DIR}/testTmp/cli/caseVariant)
+add_test(NAME caseVariant.notAChange COMMAND ${expectError}
+  "'system/pivDict' is not a change FILE/ENTRY=VALUE"
+  $<TARGET_FILE:caseVariant> -case ${variantSource} -to ${variantDir}/a system/pivDict)
+add_test(NAME caseVariant.noSuchDictionary COMMAND ${expectError}
+  "chuteFixed38/system/noDict: no dictionary system/noDict for the change of 'x'"
+  $<TARGET_FILE:caseVariant> -case ${variantSource} -to ${variantDir}/b system/noDict/x=1)
+add_test(NAME caseVariant.breaksTheFile COMMAND ${expectError}
+  "chuteFixed38/system/pivDict at line [0-9]+: .*windowSizes"
+  $<TARGET_FILE:caseVariant> -case ${variantSource} -to ${variantDir}/c "system/pivDict/windowSizes=(4 2")
+add_test(NAME caseVariant.noTo COMMAND ${expectError} "caseVariant needs -to DIR"
+  $<TARGET_FILE:caseVariant> -case ${variantSource} system/pivDict/overlap=0.5)
+set_tests_properties(caseVariant.notAChange caseVariant.noSuchDictionary caseVariant.breaksTheFile
+  caseVariant.noTo PROPERTIES LABELS "quick;cli")

@@ -12,6 +12,17 @@ if(TARGET demChuteFoam AND TARGET renderSideViews AND TARGET pivFoam AND TARGET 
     LABELS "validation;dem;piv;profiles;long" TIMEOUT 5400)
 endif()
 
+# pivStudy's variants are caseVariant's (issue 18, item 5): five configurations on 4 pairs of
+# the CI's chuteFixed38, a rerun that runs nothing, all made again after the source changed
+if(TARGET demChuteFoam AND TARGET caseVariant)
+  add_test(NAME pivCalibration.studyVariants
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/studyVariants.sh ${CMAKE_SOURCE_DIR}
+            ${CMAKE_BINARY_DIR}/testTmp/validation/chuteFixed38
+            ${CMAKE_BINARY_DIR}/testTmp/pivStudyVariants $<TARGET_FILE_DIR:pivFoam>)
+  set_tests_properties(pivCalibration.studyVariants PROPERTIES LABELS "validation;piv;profiles"
+    TIMEOUT 600 FIXTURES_REQUIRED chuteFixed38Run PASS_REGULAR_EXPRESSION "PASS: 5 configurations")
+endif()
+
 add_test(NAME pivCalibration.studyUsage
   COMMAND bash ${CMAKE_SOURCE_DIR}/cases/pivCalibration/pivStudy nonsense . .)
 set_tests_properties(pivCalibration.studyUsage PROPERTIES LABELS "validation;quick"

@@ -2,6 +2,7 @@
 
 #include "caseDict/Dictionary.hpp"
 #include "caseDict/Error.hpp"
+#include "caseTree/Format.hpp"
 #include "dem/ChutePacking.hpp"
 #include "dem/LammpsSession.hpp"
 #include "frames/FrameFile.hpp"
@@ -26,20 +27,9 @@ double seconds(Clock::time_point a, Clock::time_point b)
     return std::chrono::duration<double>(b - a).count();
 }
 
-std::string fmt(double v, int precision = 4)
-{
-    std::ostringstream os;
-    os << std::setprecision(precision) << v;
-    return os.str();
-}
+std::string fmt(double v, int precision = 4) { return formatNumber(v, precision); }
 
 } // namespace
-
-
-ChuteRun::ChuteRun(CaseTree tree, RunMessages messages)
-:
-    DemDriver(std::move(tree), std::move(messages))
-{}
 
 
 std::string ChuteRun::stateText(long frame)

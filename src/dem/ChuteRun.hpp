@@ -46,7 +46,7 @@ struct ParticleArrays;
 class ChuteRun : public DemDriver
 {
 public:
-    ChuteRun(CaseTree tree, RunMessages messages);
+    using DemDriver::DemDriver;
 
     std::string type() const override { return "fixed"; }
 

@@ -76,6 +76,8 @@ public:
     //- The substrate names New() knows
     static std::vector<std::string> substrates();
 
+    //- Of a substrate's class (DemDriver itself is abstract); New() picks the class
+    DemDriver(CaseTree tree, RunMessages messages);
     virtual ~DemDriver();
     DemDriver(const DemDriver&) = delete;
     DemDriver& operator=(const DemDriver&) = delete;
@@ -88,8 +90,6 @@ public:
     int execute(bool parallel);
 
 protected:
-    DemDriver(CaseTree tree, RunMessages messages);
-
     // ---- the phases a substrate adds, in the order they run
     //- Its geometry from constant/chuteProperties (setD43 applied), keywords not checked
     virtual void readSubstrate(Dictionary& chuteDict) = 0;

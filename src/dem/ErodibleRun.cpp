@@ -63,12 +63,6 @@ FrameStats statsOf(const ParticleArrays& a)
 } // namespace
 
 
-ErodibleRun::ErodibleRun(CaseTree tree, RunMessages messages)
-:
-    DemDriver(std::move(tree), std::move(messages))
-{}
-
-
 std::string ErodibleRun::stateText(long frame)
 {
     state_.frameCount = frame;

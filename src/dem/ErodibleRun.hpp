@@ -47,7 +47,7 @@ namespace gf
 class ErodibleRun : public DemDriver
 {
 public:
-    ErodibleRun(CaseTree tree, RunMessages messages);
+    using DemDriver::DemDriver;
 
     std::string type() const override { return "erodible"; }
 

@@ -163,11 +163,26 @@ std::string CaseVariant::record() const
 }
 
 
-void CaseVariant::check() const
+void CaseVariant::check(const fs::path& dir) const
 {
     if (!fs::is_directory(source_))
     {
         throw Error("no source case " + source_.string() + " to make a variant of");
+    }
+    // not the source itself, nor inside what is copied (a copy of system/ into system/x)
+    const fs::path from = fs::weakly_canonical(source_), to = fs::weakly_canonical(dir);
+    if (to == from)
+    {
+        throw Error("the variant " + dir.string() + " is the source case itself");
+    }
+    for (const char* input : {"constant", "system"})
+    {
+        const fs::path inside = fs::relative(to, from / input);
+        if (!inside.empty() && *inside.begin() != "..")
+        {
+            throw Error("the variant " + dir.string() + " is inside the source's " + input
+                        + "/, which it copies: put it beside the source");
+        }
     }
     for (const std::string& l : links_)
     {
@@ -207,7 +222,7 @@ void CaseVariant::build(const fs::path& dir) const
 
 CaseVariant::State CaseVariant::make(const fs::path& dir) const
 {
-    check();
+    check(dir);
     State state = State::made;
     if (fs::exists(dir))
     {

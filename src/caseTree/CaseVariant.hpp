@@ -82,8 +82,9 @@ public:
     static std::string inputsText(const fs::path& caseDir, const std::vector<std::string>& without = {});
 
 private:
-    //- The source, its links and every change made on its text: nothing written
-    void check() const;
+    //- The source, its links, the folder (not the source, not inside its inputs) and every
+    //  change made on the source's text: nothing written
+    void check(const fs::path& dir) const;
     void build(const fs::path& dir) const;
 
     fs::path source_;

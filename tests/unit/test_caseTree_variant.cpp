@@ -130,6 +130,11 @@ TEST(CaseVariant, aBadChangeNamesTheSourcesFileAndWritesNothing)
                         "has no dem to link");
     expectErrorMatching([&] { gf::CaseVariant(dir / "nowhere", {}).make(dir / "x"); },
                         "no source case .*nowhere");
+    // not the source itself, nor inside what it copies
+    expectErrorMatching([&] { windows(source).make(source); }, "is the source case itself");
+    expectErrorMatching([&] { windows(source).make(source / "system" / "x"); },
+                        "is inside the source's system/, which it copies");
+    EXPECT_FALSE(fs::exists(source / "system" / "x.tmp"));
     EXPECT_FALSE(fs::exists(dir / "x"));
     EXPECT_FALSE(fs::exists(dir / "x.tmp"));
     EXPECT_FALSE(fs::exists(dir / "w421.tmp"));

@@ -77,11 +77,6 @@ int main(int argc, char** argv)
             throw Error("caseVariant needs -to DIR (the variant's folder)");
         }
         const fs::path source = args.caseDir(), dir = args.option("to");
-        if (fs::exists(dir) && fs::exists(source)
-         && fs::equivalent(fs::absolute(dir), fs::absolute(source)))
-        {
-            throw Error("-to " + dir.string() + " is the source case itself");
-        }
         std::vector<EntryChange> changes;
         for (const std::string& a : args.arguments()) changes.push_back(change(a));
         const CaseVariant variant(source, changes, words(args.optionOrDefault("link", "")),

@@ -8,6 +8,7 @@ Description
 #include "caseDict/Error.hpp"
 
 #include <algorithm>
+#include <map>
 
 namespace gf
 {
@@ -163,7 +164,7 @@ std::string CaseVariant::record() const
 }
 
 
-void CaseVariant::check(const fs::path& dir) const
+std::map<std::string, std::string> CaseVariant::check(const fs::path& dir) const
 {
     if (!fs::is_directory(source_))
     {
@@ -191,7 +192,9 @@ void CaseVariant::check(const fs::path& dir) const
             throw Error("the source case " + source_.string() + " has no " + l + " to link");
         }
     }
-    // every change made on the source's text first: an error names the source's file and line
+    // every change made on the source's text first (several on one file in turn): an error
+    // names the source's file and line; the edited texts are what build() writes
+    std::map<std::string, std::string> edited;
     for (const EntryChange& c : changes_)
     {
         const auto [file, entry] = splitKey(c.key);
@@ -200,29 +203,37 @@ void CaseVariant::check(const fs::path& dir) const
         {
             throw Error("no dictionary " + file + " for the change of '" + entry + "'").at(path.string());
         }
-        Dictionary::parse(setEntryInText(readTextFile(path), path.string(), entry, c.value), path.string());
+        auto text = edited.find(file);
+        if (text == edited.end()) text = edited.emplace(file, readTextFile(path)).first;
+        text->second = setEntryInText(text->second, path.string(), entry, c.value);
+        Dictionary::parse(text->second, path.string());
     }
+    return edited;
 }
 
 
-void CaseVariant::build(const fs::path& dir) const
+void CaseVariant::build
+(
+    const fs::path& dir, const std::map<std::string, std::string>& edited, const std::string& record
+) const
 {
     copyInputs(source_, dir, without_);
     for (const std::string& l : links_)
     {
         fs::create_directory_symlink(fs::absolute(source_ / l), dir / l);
     }
-    for (const EntryChange& c : changes_)
+    for (const auto& [file, text] : edited)
     {
-        setEntry(dir, c.key, c.value);
+        atomicWriteText(dir / file, text);
     }
-    atomicWriteText(dir / recordName, record());
+    atomicWriteText(dir / recordName, record);
 }
 
 
 CaseVariant::State CaseVariant::make(const fs::path& dir) const
 {
-    check(dir);
+    const std::map<std::string, std::string> edited = check(dir);
+    const std::string record = this->record();
     State state = State::made;
     if (fs::exists(dir))
     {
@@ -231,7 +242,7 @@ CaseVariant::State CaseVariant::make(const fs::path& dir) const
             throw Error(dir.string() + " exists and is not a variant of a case (no "
                         + recordName + "): remove it or choose another folder");
         }
-        if (readTextFile(dir / recordName) == record())
+        if (readTextFile(dir / recordName) == record)
         {
             return State::upToDate;
         }
@@ -242,7 +253,7 @@ CaseVariant::State CaseVariant::make(const fs::path& dir) const
     fs::remove_all(tmp);
     try
     {
-        build(tmp);
+        build(tmp, edited, record);
     }
     catch (...)
     {

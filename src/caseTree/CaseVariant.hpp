@@ -36,6 +36,7 @@ Usage
 
 #include "caseTree/CaseTree.hpp"
 
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -83,9 +84,12 @@ public:
 
 private:
     //- The source, its links, the folder (not the source, not inside its inputs) and every
-    //  change made on the source's text: nothing written
-    void check(const fs::path& dir) const;
-    void build(const fs::path& dir) const;
+    //  change made on the source's text: nothing written; returns the edited text of each
+    //  changed file (by its path in the case)
+    std::map<std::string, std::string> check(const fs::path& dir) const;
+    //- The variant in `dir`: the inputs, links, edited files and record
+    void build(const fs::path& dir, const std::map<std::string, std::string>& edited,
+               const std::string& record) const;
 
     fs::path source_;
     std::vector<EntryChange> changes_;

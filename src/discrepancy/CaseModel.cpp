@@ -45,12 +45,6 @@ fs::path projectDirAbove(const fs::path& start)
 } // namespace
 
 
-std::string CaseModel::writtenUnit(const fs::path& path, const std::string& entry)
-{
-    return CaseVariant::writtenUnit(path, entry);
-}
-
-
 CaseModel::CaseModel
 (
     const fs::path& modelCase, std::string kind, std::vector<std::string> profiles,

@@ -52,18 +52,14 @@ public:
     std::string kind() const override { return kind_; }
     double baseline(const std::string& key) const override;
 
-    //- Copy the inputs of `source` (constant/, system/, top-level files but logs) to
+    //- Copy the inputs of `source` (gf::CaseVariant::copyInputs) to
     //  `target` and set `values` there, each with its `units` when listed (`lambda 1.9 [m^-1];`)
     static void copyCase(const fs::path& source, const fs::path& target, const ParameterValues& values,
                          const std::map<std::string, std::string>& units = {});
 
-    //- The unit an entry's number is written in ("d43" for `width 6 [d43];`), "" when none
-    //  (or the file or entry does not exist); a run's value is written in it
-    static std::string writtenUnit(const fs::path& path, const std::string& entry);
-
     int reused() const { return reused_; }
-    //- The inputs of a case (constant/, system/, top-level files but logs), path and text of
-    //  each in path order: what a run's `modelInputs` must equal to be reused
+    //- The inputs of a case but the study's own findMissingEffectDict
+    //  (gf::CaseVariant::inputsText): what a run's `modelInputs` must equal to be reused
     static std::string inputsText(const fs::path& modelCase);
     std::function<void(const std::string&)> log;   //!< one line per run, when set
 

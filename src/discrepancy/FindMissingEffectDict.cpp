@@ -6,9 +6,9 @@ Description
 
 #include "caseDict/Dictionary.hpp"
 #include "caseDict/Error.hpp"
+#include "caseTree/CaseVariant.hpp"
 #include "caseTree/Format.hpp"
 #include "discrepancy/BlockBootstrapNoiseModel.hpp"
-#include "discrepancy/CaseModel.hpp"
 #include "discrepancy/ContinuumModel.hpp"
 #include "discrepancy/ReplicateNoiseModel.hpp"
 
@@ -159,7 +159,7 @@ double experimentValue(const Dictionary& set, const Entry& e, const CaseTree& mo
         return MuIProperties::read(Dictionary::parse(edited, file.string())).get(ContinuumModel::keyword(key));
     }
     const std::string unit = q.hasUnit ? q.unit.text : "";
-    const std::string written = CaseModel::writtenUnit(file, entry);
+    const std::string written = CaseVariant::writtenUnit(file, entry);
     if (!unit.empty() && unit != written)
     {
         throw set.error("experiments: '" + key + "' is given in [" + unit + "], the model case writes it in "

@@ -55,6 +55,21 @@ gf::CaseVariant windows(const fs::path& source, const std::string& value = "(4 2
                            {"constant/pivCalibration"});
 }
 
+// Two changes of one file land both, each in its place
+TEST(CaseVariant, twoChangesOfOneFileLandBoth)
+{
+    const fs::path dir = testDir("caseTree");
+    const fs::path source = makeSource(dir), variant = dir / "two";
+    const gf::CaseVariant v(source, {{"system/pivDict/windowSizes", "(4 2) [d43]"},
+                                     {"system/pivDict/overlap", "0.75"}});
+    ASSERT_EQ(v.make(variant), gf::CaseVariant::State::made);
+    const gf::Dictionary d = gf::Dictionary::read((variant / "system" / "pivDict").string());
+    EXPECT_EQ(d.lookupEntry("windowSizes").valueText(), "(4 2) [d43]");
+    EXPECT_EQ(d.lookup<double>("overlap"), 0.75);
+    EXPECT_NE(gf::readTextFile(variant / "system" / "pivDict").find("// the paper's best configuration"),
+              std::string::npos);
+}
+
 } // namespace
 
 

@@ -243,9 +243,9 @@ DatTable ErodibleRun::startTable(bool resumed) const
     if (resumed && fs::exists(file))
     {
         const DatTable old = DatTable::read(file);
+        const double last = state_.frameCount*framePeriod() + 0.5*framePeriod();
         for (std::size_t i = 0; i < old.rows(); ++i)
         {
-            const double last = state_.frameCount*framePeriod() + 0.5*framePeriod();
             if (old.row(i)[0] <= last) table.addRow(old.row(i));
         }
     }

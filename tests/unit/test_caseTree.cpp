@@ -913,6 +913,29 @@ TEST(ArgList, ArgumentCounts)
     }
 }
 
+// Any number of arguments after the required ones (caseVariant's changes)
+TEST(ArgList, RemainingArguments)
+{
+    gf::ArgSpec spec("caseVariant", "make a variant");
+    spec.addArgument("first", "one that is required");
+    spec.addRemainingArguments("FILE/ENTRY=VALUE", "the changes");
+    {
+        Argv a{"caseVariant"};
+        EXPECT_GF_ERROR(gf::ArgList(spec, a.argc(), a.argv()),
+                        Eq("caseVariant takes at least 1 argument(s), got 0 (see caseVariant -help)"));
+    }
+    for (std::size_t n : {1u, 2u, 4u})
+    {
+        std::vector<std::string> words{"caseVariant"};
+        for (std::size_t i = 0; i < n; ++i) words.push_back("a/b/c=" + std::to_string(i));
+        std::vector<char*> argv;
+        for (std::string& w : words) argv.push_back(w.data());
+        EXPECT_EQ(gf::ArgList(spec, int(argv.size()), argv.data()).arguments().size(), n);
+    }
+    EXPECT_NE(spec.usage().find("Usage: caseVariant [OPTIONS] <first> [<FILE/ENTRY=VALUE>...]"),
+              std::string::npos) << spec.usage();
+}
+
 TEST(ArgList, HelpAndVersionSkipTheArgumentCount)
 {
     gf::ArgSpec spec = pivSpec();

@@ -25,6 +25,10 @@ Description
         wrong names over all classes <= 1 %.
     RATE lines give each class's outcome, the fitted size against the truth
     and the gap before and after, for docs/validation.md.
+    Noise the engine was not developed on: GF_BLIND_RHO (the views' correlation
+    along depth, 0.5 unless set) and GF_BLIND_NOISE_SHAPE (uniform: one σ per
+    profile; base: σ growing 3-fold towards the base; the mean σ kept);
+    GF_SHARE sets the attribution's shareThreshold (0.5 unless set).
     A designed second experiment (the same chute twice as wide, side views
     only) is tested in SecondWidthSeparatesTheFrictions; GF_BLIND_SECOND_WIDTH=2
     runs every class with one. NoisyModelNamesNoWrongEffect: a model with
@@ -88,8 +92,14 @@ MuIProperties chute()
 
 std::string key(const std::string& k) { return "constant/muIProperties/" + k; }
 
+//- The noise of one view. GF_BLIND_RHO sets the profiles' correlation along depth
+//  (0.5 unless set); GF_BLIND_NOISE_SHAPE=uniform gives each profile one σ, the mean of
+//  the shaped one, and =base one growing 3-fold towards the base (mean kept): noise
+//  structures the engine was not developed on
 Eigen::MatrixXd viewCovariance(const ObservableLayout& layout, const Eigen::VectorXd& truth)
 {
+    const double correlation = std::getenv("GF_BLIND_RHO") ? std::atof(std::getenv("GF_BLIND_RHO")) : 0.5;
+    const std::string shape = std::getenv("GF_BLIND_NOISE_SHAPE") ? std::getenv("GF_BLIND_NOISE_SHAPE") : "";
     Eigen::VectorXd sigma(truth.size());
     std::map<std::string, double> rho;
     for (const ObservableBlock& b : layout.blocks())
@@ -107,7 +117,19 @@ Eigen::MatrixXd viewCovariance(const ObservableLayout& layout, const Eigen::Vect
             if (b.name == "holdup") s = 0.005*v;
             sigma(Eigen::Index(b.begin + k)) = noiseScale*s;
         }
-        if (b.profile) rho[b.name] = 0.5;
+        if (b.profile && b.size > 1 && !shape.empty())
+        {
+            auto block = sigma.segment(Eigen::Index(b.begin), Eigen::Index(b.size));
+            const double mean = block.mean();
+            for (Eigen::Index k = 0; k < block.size(); ++k)
+            {
+                // bins run from the base up: weight 3 at the base, 1 at the top
+                const double w = shape == "base" ? 3.0 - 2.0*double(k)/double(block.size() - 1) : 1.0;
+                block(k) = w;
+            }
+            block *= mean/block.mean();
+        }
+        if (b.profile) rho[b.name] = correlation;
     }
     return NoiseCovariance::build(layout, sigma, rho).matrix;
 }
@@ -275,6 +297,7 @@ Outcome study(const Truth& truth, unsigned seed, const std::vector<std::string>&
     StudySettings settings;
     settings.attribution.runnerMustFit = design.modelNoise == 0.0;   // as findMissingEffect
     settings.attribution.decisiveLead = design.decisiveLead;
+    if (std::getenv("GF_SHARE")) settings.attribution.shareThreshold = std::atof(std::getenv("GF_SHARE"));
     // one effect at most, as the DEM studies (cases/hiddenEffect/model: maxEffects 1)
     if (design.modelNoise > 0.0) settings.maxEffects = 1;
     settings.nullSamples = 150;

@@ -90,6 +90,7 @@ void FindMissingEffectCase::makeModel()
     trace_ = kind_ == "bulkingModels";
     observables_ = dict_.lookup<std::vector<std::string>>("observables");
     missingEffectDict::checkObservables(dict_, observables_, trace_);
+    candidates_ = missingEffectDict::readCandidates(dict_);
 
     // measurement and its noise
     const Dictionary& measuredDict = this->measuredDict();
@@ -205,9 +206,8 @@ MissingEffectStudy FindMissingEffectCase::makeStudy()
     retune_ = missingEffectDict::readRetune(dict_, model());
     settings_ = missingEffectDict::readStudySettings(dict_, observables_, noiseSettings_.modelNoise,
                                                      experiments_);
-    const auto candidates = dict_.lookup<std::vector<std::string>>("candidates");
     MissingEffectStudy study(model(), noise_->layout, noise_->means, *noise_->noise, retune_,
-                             candidates, settings_);
+                             candidates_, settings_);
     log_.info("comparing " + std::to_string(noise_->layout.size()) + " observable entries of "
               + measuredCase_.display(measuredCase_.root()) + further + " with " + modelDir_.string()
               + "; at least " + std::to_string(study.minimumRuns()) + " runs, budget "

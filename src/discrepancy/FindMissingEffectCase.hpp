@@ -85,6 +85,7 @@ private:
     std::string kind_, noiseType_;
     bool trace_ = false, inProcess_ = false;
     std::vector<std::string> observables_;
+    std::vector<std::string> candidates_;    //!< checked against the catalogue on reading
     std::unique_ptr<CaseModel> caseModel_;
     std::unique_ptr<BulkingCase> bulkingCase_;
     std::unique_ptr<ContinuumModel> continuum_;

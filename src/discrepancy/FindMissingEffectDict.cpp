@@ -10,6 +10,7 @@ Description
 #include "caseTree/Format.hpp"
 #include "discrepancy/BlockBootstrapNoiseModel.hpp"
 #include "discrepancy/ContinuumModel.hpp"
+#include "discrepancy/EffectRegistry.hpp"
 #include "discrepancy/ReplicateNoiseModel.hpp"
 
 #include <algorithm>
@@ -78,6 +79,28 @@ void checkObservables(const Dictionary& dict, const std::vector<std::string>& ob
     }
 }
 
+std::vector<std::string> readCandidates(const Dictionary& dict)
+{
+    const auto candidates = dict.lookup<std::vector<std::string>>("candidates");
+    const std::vector<std::string> valid = EffectRegistry::instance().names();
+    for (std::size_t c = 0; c < candidates.size(); ++c)
+    {
+        if (std::find(valid.begin(), valid.end(), candidates[c]) == valid.end())
+        {
+            std::string list;
+            for (const std::string& v : valid) list += " " + v;
+            throw dict.error("candidates: unknown effect '" + candidates[c] + "'; valid effects:" + list,
+                             "candidates");
+        }
+        if (std::find(candidates.begin(), candidates.begin() + std::ptrdiff_t(c), candidates[c])
+            != candidates.begin() + std::ptrdiff_t(c))
+        {
+            throw dict.error("candidates: '" + candidates[c] + "' is listed twice", "candidates");
+        }
+    }
+    return candidates;
+}
+
 //- Entries that both cases state (chute slope, grain size, density) and that differ by more
 //  than 0.1 %: reported before any run (a file or entry either case lacks, or cannot be
 //  read in these units, is skipped)
@@ -130,6 +153,19 @@ std::vector<ChuteObservables> measuredViews(const Dictionary& measuredDict, cons
                                      + " does not exist", "views");
         }
         views.push_back(ChuteObservables::fromFile(path, uColumn, TColumn));
+    }
+    try
+    {
+        ChuteObservables::mean(views);   // the views' bins agree
+    }
+    catch (const Error& error)
+    {
+        std::string files;
+        for (const std::string& v : measuredDict.lookup<std::vector<std::string>>("views"))
+        {
+            files += (files.empty() ? "" : ", ") + measuredCase.display(measuredCase.root() / v);
+        }
+        throw measuredDict.error("views: " + error.message() + " (" + files + ")", "views");
     }
     return views;
 }

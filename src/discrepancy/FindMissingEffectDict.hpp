@@ -59,6 +59,10 @@ std::vector<std::string> wordOrList(const Dictionary& dict, const std::string& k
 //- observables: known names; boundaryTrace is the one observable of a bulkingModels model
 void checkObservables(const Dictionary& dict, const std::vector<std::string>& observables, bool trace);
 
+//- candidates: effects of the catalogue (gf::EffectRegistry), each once; an error names
+//  the dictionary's file and line before any run
+std::vector<std::string> readCandidates(const Dictionary& dict);
+
 //- Entries that both cases state (chute slope, grain size, density) and that differ by more
 //  than 0.1 %: reported before any run
 std::vector<std::string> aPrioriMismatches(const CaseTree& measured, const CaseTree& model);

@@ -131,21 +131,51 @@ double ChuteObservables::valueAt(const std::vector<double>& z, const std::vector
 }
 
 
-ChuteObservables ChuteObservables::mean(const std::vector<ChuteObservables>& views)
+namespace
+{
+//- views may end at different bins (a table stops at its last bin with data): the longest
+//  sets the bins
+std::size_t longestView(const std::vector<ChuteObservables>& views)
 {
     if (views.empty())
     {
         throw Error("no profiles to average");
     }
-    // views may end at different bins (a table stops at its last bin with data): the
-    // longest sets the bins, a bin missing from a view has no data (NaN) in the mean
     std::size_t longest = 0;
     for (std::size_t v = 1; v < views.size(); ++v)
     {
         if (views[v].z.size() > views[longest].z.size()) longest = v;
     }
+    return longest;
+}
+} // namespace
+
+
+void ChuteObservables::requireSameBins(const std::vector<ChuteObservables>& views)
+{
+    const std::vector<double>& z = views[longestView(views)].z;
+    const double binHeight = z.size() > 1 ? z[1] - z[0] : z.size() == 1 ? 2.0*z[0] : 0.0;   // none: a trace
+    for (const ChuteObservables& view : views)
+    {
+        for (std::size_t k = 0; k < view.z.size(); ++k)
+        {
+            if (std::abs(view.z[k] - z[k]) > 0.01*binHeight)
+            {
+                throw Error("profiles of different views have different bins (bin "
+                            + std::to_string(k) + " at z = " + std::to_string(view.z[k]) + " and "
+                            + std::to_string(z[k]) + " m)");
+            }
+        }
+    }
+}
+
+
+ChuteObservables ChuteObservables::mean(const std::vector<ChuteObservables>& views)
+{
+    requireSameBins(views);
+    // a bin missing from a view that ends lower has no data (NaN) in the mean
     ChuteObservables m;
-    m.z = views[longest].z;
+    m.z = views[longestView(views)].z;
     const std::size_t bins = m.z.size();
     m.u.assign(bins, 0.0);
     m.T.assign(bins, 0.0);
@@ -156,16 +186,6 @@ ChuteObservables ChuteObservables::mean(const std::vector<ChuteObservables>& vie
     const double n = double(views.size());
     for (const ChuteObservables& view : views)
     {
-        const double binHeight = bins > 1 ? m.z[1] - m.z[0] : bins == 1 ? 2.0*m.z[0] : 0.0;   // none: a trace
-        for (std::size_t k = 0; k < view.z.size(); ++k)
-        {
-            if (std::abs(view.z[k] - m.z[k]) > 0.01*binHeight)
-            {
-                throw Error("profiles of different views have different bins (bin "
-                            + std::to_string(k) + " at z = " + std::to_string(view.z[k]) + " and "
-                            + std::to_string(m.z[k]) + " m)");
-            }
-        }
         for (std::size_t k = 0; k < bins; ++k)
         {
             m.u[k] += (k < view.z.size() ? view.u[k] : std::nan(""))/n;

@@ -87,6 +87,9 @@ struct ChuteObservables
     //  data (NaN) in the bins above its last one
     static ChuteObservables mean(const std::vector<ChuteObservables>& views);
 
+    //- The error mean() gives for views whose bins differ (one may end lower)
+    static void requireSameBins(const std::vector<ChuteObservables>& views);
+
     //- Height where `samples` falls to half its bulk level (see above)
     static double occupancyHeight
     (

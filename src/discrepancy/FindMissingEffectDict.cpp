@@ -82,15 +82,15 @@ void checkObservables(const Dictionary& dict, const std::vector<std::string>& ob
 std::vector<std::string> readCandidates(const Dictionary& dict)
 {
     const auto candidates = dict.lookup<std::vector<std::string>>("candidates");
-    const std::vector<std::string> valid = EffectRegistry::instance().names();
     for (std::size_t c = 0; c < candidates.size(); ++c)
     {
-        if (std::find(valid.begin(), valid.end(), candidates[c]) == valid.end())
+        try
         {
-            std::string list;
-            for (const std::string& v : valid) list += " " + v;
-            throw dict.error("candidates: unknown effect '" + candidates[c] + "'; valid effects:" + list,
-                             "candidates");
+            EffectRegistry::instance().create(candidates[c]);   // its error lists the valid names
+        }
+        catch (const Error& error)
+        {
+            throw dict.error("candidates: " + error.message(), "candidates");
         }
         if (std::find(candidates.begin(), candidates.begin() + std::ptrdiff_t(c), candidates[c])
             != candidates.begin() + std::ptrdiff_t(c))
@@ -144,6 +144,7 @@ std::vector<ChuteObservables> measuredViews(const Dictionary& measuredDict, cons
     const std::string uColumn = measuredDict.lookupOrDefault<std::string>("velocity", "u");
     const std::string TColumn = measuredDict.lookupOrDefault<std::string>("temperature", "T");
     std::vector<ChuteObservables> views;
+    std::string files;
     for (const std::string& v : measuredDict.lookup<std::vector<std::string>>("views"))
     {
         const fs::path path = measuredCase.root() / v;
@@ -153,18 +154,14 @@ std::vector<ChuteObservables> measuredViews(const Dictionary& measuredDict, cons
                                      + " does not exist", "views");
         }
         views.push_back(ChuteObservables::fromFile(path, uColumn, TColumn));
+        files += (files.empty() ? "" : ", ") + measuredCase.display(path);
     }
     try
     {
-        ChuteObservables::mean(views);   // the views' bins agree
+        ChuteObservables::requireSameBins(views);
     }
     catch (const Error& error)
     {
-        std::string files;
-        for (const std::string& v : measuredDict.lookup<std::vector<std::string>>("views"))
-        {
-            files += (files.empty() ? "" : ", ") + measuredCase.display(measuredCase.root() / v);
-        }
         throw measuredDict.error("views: " + error.message() + " (" + files + ")", "views");
     }
     return views;

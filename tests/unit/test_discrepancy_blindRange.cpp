@@ -100,6 +100,10 @@ Eigen::MatrixXd viewCovariance(const ObservableLayout& layout, const Eigen::Vect
 {
     const double correlation = std::getenv("GF_BLIND_RHO") ? std::atof(std::getenv("GF_BLIND_RHO")) : 0.5;
     const std::string shape = std::getenv("GF_BLIND_NOISE_SHAPE") ? std::getenv("GF_BLIND_NOISE_SHAPE") : "";
+    if (!shape.empty() && shape != "uniform" && shape != "base")
+    {
+        throw Error("GF_BLIND_NOISE_SHAPE '" + shape + "': uniform or base");
+    }
     Eigen::VectorXd sigma(truth.size());
     std::map<std::string, double> rho;
     for (const ObservableBlock& b : layout.blocks())
@@ -693,16 +697,17 @@ TEST(BlindRange, TwoEffectsAtOnce)
     const double s = std::min(0.75, 1.5*det.at("pivSpatialAveraging"));
     // restitution raised 2x (its size one-sided in effect, as the class RestitutionRaised)
     const double e = directionalSize("restitution", 1, 2*det.at("restitution"));
-    const double base = chute().get(keyword.at("restitution"));
-    struct Pair { std::string a, b; double sa, sb; const std::vector<std::string>& candidates; double offsetB = 0.0; };
+    struct Pair { std::string a, b; double sa, sb; const std::vector<std::string>& candidates; };
     for (const Pair& p : {Pair{"rollingResistance", "sidewallFriction", mur, muw, frictionsAndPiv},
                           Pair{"rollingResistance", "pivSpatialAveraging", mur, s, frictionsAndPiv},
                           Pair{"sidewallFriction", "pivSpatialAveraging", muw, s, frictionsAndPiv},
-                          Pair{"rollingResistance", "restitution", mur, e, frictionsAndRestitution, base},
-                          Pair{"sidewallFriction", "restitution", muw, e, frictionsAndRestitution, base}})
+                          Pair{"rollingResistance", "restitution", mur, e, frictionsAndRestitution},
+                          Pair{"sidewallFriction", "restitution", muw, e, frictionsAndRestitution}})
     {
         const std::string name = p.a + " + " + p.b;
-        const Rates r = replicate(name, {{{keyword.at(p.a), p.sa}, {keyword.at(p.b), p.offsetB + p.sb}}, {}},
+        // each size from the chute's own value (0 for the frictions and PIV, 0.6 for restitution)
+        const double a = chute().get(keyword.at(p.a)) + p.sa, b = chute().get(keyword.at(p.b)) + p.sb;
+        const Rates r = replicate(name, {{{keyword.at(p.a), a}, {keyword.at(p.b), b}}, {}},
                                   {p.a, p.b}, p.candidates, 6000, {{p.a, p.sa}, {p.b, p.sb}});
         EXPECT_GE(r.right, (7*r.n + 9)/10) << name;
         EXPECT_EQ(r.wrong, 0) << name;

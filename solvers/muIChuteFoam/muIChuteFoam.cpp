@@ -7,7 +7,9 @@ Description
     2005, 2006) with optional sidewall friction and a rolling-resistance
     proxy: the cheap continuum model of findMissingEffect. It writes the
     observables of the DEM chain: velocity and granular-temperature profiles
-    in 1 d43 bins, flow height and surface velocity. Model and closures:
+    in 1 d43 bins, flow height and surface velocity, and the solid fraction
+    per bin and the holdup (measured in a lab by weighing, in the DEM from the
+    grains), which findMissingEffect can hold out. Model and closures:
     src/continuum/MuIChuteSolver.hpp and docs/muIChuteFoam.md.
 
 Usage
@@ -15,8 +17,8 @@ Usage
 
     Reads constant/muIProperties and system/controlDict; writes
     postProcessing/muIChuteFoam/profiles.dat (columns z [m], zD43 [],
-    u [m/s], T [m^2/s^2]; comments flowHeight, surfaceVelocity,
-    particleDiameter).
+    u [m/s], T [m^2/s^2], phi []; comments flowHeight, surfaceVelocity,
+    holdup, particleDiameter).
 \*---------------------------------------------------------------------------*/
 #include "caseTree/Application.hpp"
 #include "caseTree/CaseTree.hpp"
@@ -47,7 +49,7 @@ int main(int argc, char** argv)
         const MuIChuteSolution s = MuIChuteSolver(numerics).solve(properties);
 
         const double d = properties.particleDiameter;
-        DatTable table({{"z", "m"}, {"zD43", ""}, {"u", "m/s"}, {"T", "m^2/s^2"}});
+        DatTable table({{"z", "m"}, {"zD43", ""}, {"u", "m/s"}, {"T", "m^2/s^2"}, {"phi", ""}});
         auto comment = [&table](const std::string& key, double value, const std::string& units)
         {
             std::ostringstream line;
@@ -59,10 +61,11 @@ int main(int argc, char** argv)
                          + std::to_string(numerics.binHeight/d) + " d43");
         comment("flowHeight", s.flowHeight, "m");
         comment("surfaceVelocity", s.surfaceVelocity, "m/s");
+        comment("holdup", s.holdup, "m");
         comment("particleDiameter", d, "m");
         for (std::size_t k = 0; k < s.binZ.size(); ++k)
         {
-            table.addRow({s.binZ[k], s.binZ[k]/d, s.binU[k], s.binT[k]});
+            table.addRow({s.binZ[k], s.binZ[k]/d, s.binU[k], s.binT[k], s.binPhi[k]});
         }
         const fs::path out = tree.postProcessing("muIChuteFoam") / "profiles.dat";
         table.write(out);

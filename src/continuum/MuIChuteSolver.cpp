@@ -137,7 +137,7 @@ void velocityAndTemperature(const MuIProperties& p, double h, int n, MuIChuteSol
 
 }
 
-//- Bin means of u and T over bins of `bin` from the base to h
+//- Bin means of u, T and φ over bins of `bin` from the base to h
 void binProfiles(double bin, double h, MuIChuteSolution& s)
 {
     const int bins = int(std::ceil(h/bin - 1e-9));
@@ -148,6 +148,7 @@ void binProfiles(double bin, double h, MuIChuteSolution& s)
         s.binZ.push_back((k + 0.5)*bin);
         s.binU.push_back(binMean(s.z, s.u, lo, hi));
         s.binT.push_back(binMean(s.z, s.T, lo, hi));
+        s.binPhi.push_back(binMean(s.z, s.solidFraction, lo, hi));
     }
 }
 
@@ -183,6 +184,10 @@ MuIChuteSolution MuIChuteSolver::solve(const MuIProperties& p) const
     s.solidFraction = phi;
     s.flowHeight = h;
     s.surfaceVelocity = s.u[numerics_.gridPoints];
+    for (std::size_t i = 1; i < s.z.size(); ++i)
+    {
+        s.holdup += 0.5*(s.solidFraction[i] + s.solidFraction[i - 1])*(s.z[i] - s.z[i - 1]);
+    }
     binProfiles(numerics_.binHeight > 0.0 ? numerics_.binHeight : p.particleDiameter, h, s);
     return s;
 }

@@ -59,7 +59,9 @@ struct MuIChuteSolution
     std::vector<double> z, u, T, inertialNumber, solidFraction, pressure;
 
     // Bin averages (binZ = bin centres [m])
-    std::vector<double> binZ, binU, binT;
+    std::vector<double> binZ, binU, binT, binPhi;
+
+    double holdup = 0.0;            //!< ∫_0^h φ dz [m] (trapezoid on the grid)
 
     double flowHeight = 0.0;        //!< m
     double surfaceVelocity = 0.0;   //!< m/s

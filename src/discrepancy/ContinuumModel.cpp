@@ -43,12 +43,7 @@ ChuteObservables ContinuumModel::observables(const MuIChuteSolution& s)
     o.pointU = s.u;
     o.pointT = s.T;
     o.pointPhi = s.solidFraction;
-    // holdup ∫φ dz (trapezoid on the grid)
-    o.holdup = 0.0;
-    for (std::size_t i = 1; i < s.z.size(); ++i)
-    {
-        o.holdup += 0.5*(s.solidFraction[i] + s.solidFraction[i - 1])*(s.z[i] - s.z[i - 1]);
-    }
+    o.holdup = s.holdup;
     return o;
 }
 

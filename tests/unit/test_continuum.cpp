@@ -167,13 +167,15 @@ TEST(MuIChuteSolver, RollingResistanceAndDilatancy)
     p.dilatancy = 0.3;
     const MuIChuteSolution dilated = MuIChuteSolver().solve(p);
     EXPECT_GT(dilated.flowHeight, p.flowHeight);
-    double holdup = 0.0;
-    for (std::size_t i = 1; i < dilated.z.size(); ++i)
-    {
-        holdup += 0.5*(dilated.solidFraction[i] + dilated.solidFraction[i - 1])
-                 *(dilated.z[i] - dilated.z[i - 1]);
-    }
-    EXPECT_NEAR(holdup, 0.6*p.flowHeight, 1e-9*p.flowHeight);
+    // the holdup the solution reports (what muIChuteFoam writes) is the fixed one
+    EXPECT_NEAR(dilated.holdup, 0.6*p.flowHeight, 1e-9*p.flowHeight);
+    EXPECT_NEAR(base.holdup, 0.6*p.flowHeight, 1e-9*p.flowHeight);
+    // the solid fraction per bin: φ = 0.6 - a I with I constant along depth without walls,
+    // so every bin holds the same φ, below 0.6 by a·I_θ (Bagnold)
+    ASSERT_EQ(dilated.binPhi.size(), dilated.binZ.size());
+    const double tanTheta = std::tan(p.slope);
+    const double iTheta = p.I0*(tanTheta - p.muS)/(p.mu2 - tanTheta);
+    for (double phi : dilated.binPhi) EXPECT_NEAR(phi, 0.6 - 0.3*iTheta, 1e-3);
 
     // restitution and PIV loss scale T only
     p.dilatancy = 0.0;

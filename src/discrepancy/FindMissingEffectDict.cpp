@@ -271,7 +271,7 @@ NoiseSettings readNoiseSettings(const Dictionary& dict, const Dictionary& measur
         measuredDict.lookupOrDefault<double>("resolutionWeight", noiseSettings.resolutionWeight), 0,
         largestMultiple, true);
     const Dictionary resolution = measuredDict.subOrEmptyDict("resolution");
-    for (const char* scalar : {"flowHeight", "surfaceVelocity"})
+    for (const char* scalar : {"flowHeight", "surfaceVelocity", "holdup"})
     {
         noiseSettings.scalarResolution[scalar] = resolution.requireRange(scalar,
             resolution.lookupOrDefault<double>(scalar, noiseSettings.scalarResolution[scalar]), 0, 1, false);
@@ -437,8 +437,8 @@ std::vector<double> readSeeds(const Dictionary& modelDict)
 
 
 //- The keywords of system/findMissingEffectDict (docs/dictionaries.md): an unknown one is an
-//  error before any run (probeSteps, measured/resolution and experiments/*/set hold names of
-//  candidates, observables and model entries, not looked into)
+//  error before any run (probeSteps and experiments/*/set hold names of candidates and model
+//  entries, not looked into)
 std::vector<std::string> keywords()
 {
     std::vector<std::string> k{"observables", "candidates", "retune", "runBudget", "significance",
@@ -452,7 +452,8 @@ std::vector<std::string> keywords()
         k.push_back(std::string("model/") + m);
     }
     for (const char* m : {"noiseModel", "views", "velocity", "temperature", "halfWindow", "profileFloor",
-                          "resolution", "resolutionWeight", "blockLength"})
+                          "resolution/flowHeight", "resolution/surfaceVelocity", "resolution/holdup",
+                          "resolutionWeight", "blockLength"})
     {
         k.push_back(std::string("measured/") + m);
     }

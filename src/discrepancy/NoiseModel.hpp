@@ -56,7 +56,7 @@ struct NoiseSettings
     int halfWindow = 3;                 //!< bins each side pooled for a profile σ
     double profileFloor = 0.01;         //!< σ >= this × RMS of the profile
     std::map<std::string, double> scalarResolution =  //!< r: relative σ of the mean
-        {{"flowHeight", 0.005}, {"surfaceVelocity", 0.005}};
+        {{"flowHeight", 0.005}, {"surfaceVelocity", 0.005}, {"holdup", 0.005}};
     double resolutionWeight = 4.0;      //!< ν_0
     double maxCorrelation = 0.9;
     //- ρ of the profiles shrunk towards their pooled value by how much they

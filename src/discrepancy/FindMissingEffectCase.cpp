@@ -250,17 +250,28 @@ std::string FindMissingEffectCase::writeCalibrated(const StudyReport& report) co
     std::string with;
     for (const SelectedEffect& e : report.effects) with += (with.empty() ? "" : "And") + capitalised(e.name);
     const fs::path calibrated = modelDir_.string() + ".with" + with;
-    fs::remove_all(calibrated);
+    // written in a staging folder and renamed into place: studies of several measured cases
+    // against one model, run at once, each leave a whole case (the last one's)
+    const fs::path staging = temporaryPathFor(calibrated);
+    fs::remove_all(staging);
     if (bulkingCase_)
     {
         const ParameterValues entries = bulkingCase_->caseEntries(report.calibratedBaseline);
-        CaseModel::copyCase(modelDir_, calibrated, entries, bulkingCase_->units(entries));
+        CaseModel::copyCase(modelDir_, staging, entries, bulkingCase_->units(entries));
     }
     else
     {
-        CaseModel::copyCase(modelDir_, calibrated, report.calibratedBaseline);
+        CaseModel::copyCase(modelDir_, staging, report.calibratedBaseline);
     }
-    return calibrated.string();
+    std::error_code ec;
+    for (int attempt = 0; attempt < 5; ++attempt)
+    {
+        fs::remove_all(calibrated, ec);
+        fs::rename(staging, calibrated, ec);
+        if (!ec) return calibrated.string();
+    }
+    fs::remove_all(staging);
+    throw Error("cannot move the calibrated model case into place: " + ec.message()).at(calibrated.string());
 }
 
 

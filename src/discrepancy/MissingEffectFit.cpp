@@ -89,7 +89,8 @@ double MissingEffectStudy::chi2(const Eigen::VectorXd& m) const
 
 Eigen::MatrixXd MissingEffectStudy::jacobian
 (
-    const std::vector<RetuneParameter>& free, const Fit& at, const ParameterValues& fixed
+    const std::vector<RetuneParameter>& free, const Fit& at, const ParameterValues& fixed,
+    double fraction, bool central
 )
 {
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(measured_.size(), Eigen::Index(free.size()));
@@ -97,7 +98,20 @@ Eigen::MatrixXd MissingEffectStudy::jacobian
     {
         const Eigen::Index c = Eigen::Index(i);
         Eigen::VectorXd x = at.x;
-        double step = free[i].step;
+        double step = fraction*free[i].step;
+        if (central && x(c) + step <= free[i].maximum && x(c) - step >= free[i].minimum)
+        {
+            Eigen::VectorXd lo = x, hi = x;
+            lo(c) -= step;
+            hi(c) += step;
+            const Eigen::VectorXd mLo = evaluate(values(free, lo, fixed));
+            const Eigen::VectorXd mHi = evaluate(values(free, hi, fixed));
+            if (mLo.size() && mHi.size())
+            {
+                J.col(c) = (mHi - mLo)/(2.0*step);
+                continue;
+            }
+        }
         if (x(c) + step > free[i].maximum) step = -step;
         x(c) += step;
         Eigen::VectorXd m = evaluate(values(free, x, fixed));
@@ -128,6 +142,7 @@ MissingEffectStudy::Fit MissingEffectStudy::solve
     if (free.empty() || maxIterations <= 0) return f;
     f.J = jacobian(free, f, fixed);
     const Eigen::Index p = Eigen::Index(free.size());
+    bool refined = false;
     for (int it = 0; it < maxIterations; ++it)
     {
         const Eigen::MatrixXd Jw = whitenedColumns(f.J);
@@ -168,12 +183,19 @@ MissingEffectStudy::Fit MissingEffectStudy::solve
                 improved = true;
             }
         }
+        if (!improved && settings_.attribution.runnerMustFit && !refined)
+        {
+            f.J = jacobian(free, f, fixed, 0.125, true);
+            refined = true;
+            continue;
+        }
         bool small = true;
         for (Eigen::Index i = 0; i < p; ++i)
         {
             small &= std::abs(delta(i)) < 0.02*std::abs(free[std::size_t(i)].step);
         }
         if (!improved || small) break;
+        refined = false;
         f.J = jacobian(free, f, fixed);
     }
     return f;

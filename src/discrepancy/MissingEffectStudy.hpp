@@ -189,11 +189,16 @@ private:
         std::vector<std::string> onBound;    //!< parameters of the final fit on a bound
     };
 
-    //- Bounded Gauss-Newton on the free parameters, `fixed` values held
+    //- Bounded Gauss-Newton on the free parameters, `fixed` values held. For a model
+    //  without sampling noise a step that does not lower χ² is tried once more with the
+    //  central-difference Jacobian of steps an eighth as long (a narrow valley near a
+    //  flow that nearly stops, where the one-sided secant is not a descent direction)
     Fit solve(const std::vector<RetuneParameter>& free, const Eigen::VectorXd& start,
               const ParameterValues& fixed, int maxIterations, Eigen::VectorXd startModel = {});
+    //- The model's derivatives by the free parameters: one-sided differences of each
+    //  parameter's step, or central ones of `fraction` of it
     Eigen::MatrixXd jacobian(const std::vector<RetuneParameter>& free, const Fit& at,
-                             const ParameterValues& fixed);
+                             const ParameterValues& fixed, double fraction = 1.0, bool central = false);
     //- Bracketing search of candidate c's size, the free parameters re-fitted per trial
     CandidateFit fitCandidate(std::size_t c, const std::vector<RetuneParameter>& free,
                               const Fit& current, int refine);

@@ -62,7 +62,9 @@ NoiseCovariance NoiseModel::pooled
             sigma(begin) = std::sqrt((variance(begin) + nu*r*r)/(1.0 + nu));
             if (!(sigma(begin) > 0.0))
             {
-                throw Error("observable '" + b.name + "' has zero noise: give it a resolution");
+                throw Error("observable '" + b.name + "' has zero noise: its views agree exactly and its"
+                            " value is " + std::to_string(magnitude(begin)) + ", so a relative"
+                            " resolution gives none (is it measured? does the flow move?)");
             }
             continue;
         }

@@ -1,0 +1,51 @@
+#!/bin/bash
+# Description: the blind sweep of cases/muIChute/blind/Allrun (2 seeds per class, seeds of
+#   its own: -offset 70000), run in a copy through the findMissingEffect utility, with the
+#   tutorial's dictionary. Asserts what issue 15 asks of every blind set: no wrong name
+#   anywhere (null, 0.5x, pairs, effects outside the catalogue), the catalogue effects at
+#   1x and above and the pairs right in at least 85 % together, and the null "none" in at
+#   least 3 of 4. Then a careless user's options are refused with a message.
+# Usage: blind.sh SOURCE DEST BIN_DIR PROJECT_DIR
+set -u
+src=$1; dest=$2; bin=$3; top=$4
+rm -rf "$dest"; mkdir -p "$dest" || exit 1
+cp -r "$src"/constant "$src"/system "$src"/MeasuredFunctions "$src"/blind "$dest"/ || exit 1
+export PATH="$bin:$top/build/bin:$PATH"
+export GF_PROJECT_DIR="$top"
+cd "$dest/blind" || exit 1
+./Allclean
+start=$(date +%s)
+./Allrun -seeds 2 -offset 70000 > log.Allrun 2>&1 || { echo "blind/Allrun failed"; tail -20 log.Allrun; exit 1; }
+echo "blind/Allrun -seeds 2: $(( $(date +%s) - start )) s"
+cat summary.md
+python3 - summary.md <<'PY' || exit 1
+import sys
+rows = {}
+for line in open(sys.argv[1]):
+    f = [c.strip() for c in line.strip().strip("|").split("|")]
+    if len(f) >= 9 and f[1].isdigit():
+        rows[f[0]] = dict(zip(["studies", "right", "wrong", "one", "partly", "ambiguous", "unexplained", "none"],
+                              map(int, f[1:9])))
+ok = True
+wrong = sum(r["wrong"] for r in rows.values())
+if wrong:
+    print(f"FAIL: {wrong} wrong names"); ok = False
+graded = [t for t in rows if not t.startswith(("null", "outside")) and not t.endswith("0.5x")]
+right = sum(rows[t]["right"] for t in graded); total = sum(rows[t]["studies"] for t in graded)
+print(f"1x and above, and pairs: right {right} of {total}")
+if total < 15 or right < 0.85*total:
+    print("FAIL: fewer than 85 % right (or too few classes ran)"); ok = False
+outside = [t for t in rows if t.startswith("outside")]
+if len(outside) < 6:
+    print(f"FAIL: {len(outside)} kinds outside the catalogue ran, 6 at least"); ok = False
+if rows.get("null", {}).get("none", 0) < 3:
+    print("FAIL: the null case is not 'none' in 3 of 4"); ok = False
+sys.exit(0 if ok else 1)
+PY
+# a careless user's options
+for bad in "-seeds 0" "-seeds ten" "-heldOut maybe" "-jobs 2" "-noise x" "-muS 0.3"; do
+    ./Allrun $bad > log.bad 2>&1 && { echo "FAIL: blind/Allrun $bad was accepted"; exit 1; }
+    grep -q "blind/Allrun:" log.bad || { echo "FAIL: no message for $bad"; cat log.bad; exit 1; }
+    echo "blind/Allrun $bad: $(head -1 log.bad)"
+done
+echo PASS

@@ -4,7 +4,8 @@
 #   tutorial's dictionary. Asserts what issue 15 asks of every blind set: no wrong name
 #   anywhere (null, 0.5x, pairs, effects outside the catalogue), the catalogue effects at
 #   1x and above and the pairs right in at least 85 % together, and the null "none" in at
-#   least 3 of 4. Then a careless user's options are refused with a message.
+#   least 3 of 4. Then a careless user's options are refused with a message, and so are
+#   options other than those the folder's studies were made with.
 # Usage: blind.sh SOURCE DEST BIN_DIR PROJECT_DIR
 set -u
 src=$1; dest=$2; bin=$3; top=$4
@@ -43,7 +44,8 @@ if rows.get("null", {}).get("none", 0) < 3:
 sys.exit(0 if ok else 1)
 PY
 # a careless user's options
-for bad in "-seeds 0" "-seeds ten" "-heldOut maybe" "-jobs 2" "-noise x" "-muS 0.3"; do
+# (the last: other options than the folder's studies were made with)
+for bad in "-seeds 0" "-seeds ten" "-seeds" "-heldOut maybe" "-jobs 2" "-noise x" "-muS 0.3" "-seeds 2 -noise 2"; do
     ./Allrun $bad > log.bad 2>&1 && { echo "FAIL: blind/Allrun $bad was accepted"; exit 1; }
     grep -q "blind/Allrun:" log.bad || { echo "FAIL: no message for $bad"; cat log.bad; exit 1; }
     echo "blind/Allrun $bad: $(head -1 log.bad)"

@@ -43,6 +43,14 @@ if rows.get("null", {}).get("none", 0) < 3:
     print("FAIL: the null case is not 'none' in 3 of 4"); ok = False
 sys.exit(0 if ok else 1)
 PY
+# restitution among the candidates (a folder of its own: other options)
+cd "$dest" && cp -r blind blindRestitution && cd blindRestitution && ./Allclean || exit 1
+./Allrun -seeds 1 -offset 70000 -restitution -only "rest1x|rest2x" > log.Allrun 2>&1 \
+    || { echo "blind/Allrun -restitution failed"; tail -20 log.Allrun; exit 1; }
+grep -q "^| rest2x | 1 | " summary.md && grep -q "candidates.*restitution" model/system/findMissingEffectDict \
+    || { echo "FAIL: -restitution ran no restitution class"; cat summary.md; exit 1; }
+echo "blind/Allrun -restitution: $(grep -E '^\| rest[12]x' summary.md | tr '\n' ' ')"
+cd "$dest/blind" || exit 1
 # a careless user's options
 # (the last: other options than the folder's studies were made with)
 for bad in "-seeds 0" "-seeds ten" "-seeds" "-heldOut maybe" "-jobs 2" "-noise x" "-muS 0.3" "-seeds 2 -noise 2"; do

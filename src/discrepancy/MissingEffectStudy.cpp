@@ -564,6 +564,17 @@ MissingEffectStudy::Selection MissingEffectStudy::select(StudyReport& report, co
             {
                 s.rival = Verdict();
                 refitSelected(report, s);
+                // the decision that ended the discarded selection does not apply to this
+                // one: the residual after the pair is tested again for what is left
+                s.stopped = Verdict();
+                if (!all.empty())
+                {
+                    std::vector<CandidateScore> scores;
+                    CandidateFit added;
+                    double omnibus = 0.0, structure = 0.0;
+                    s.stopped = selectionStep(s.free, s.fit, all, scores, added, omnibus, structure);
+                    report.steps.push_back(scores);
+                }
                 return s;
             }
             report.effects.clear();

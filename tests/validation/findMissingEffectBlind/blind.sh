@@ -19,27 +19,23 @@ start=$(date +%s)
 ./Allrun -seeds 2 -offset 70000 > log.Allrun 2>&1 || { echo "blind/Allrun failed"; tail -20 log.Allrun; exit 1; }
 echo "blind/Allrun -seeds 2: $(( $(date +%s) - start )) s"
 cat summary.md
-python3 - summary.md <<'PY' || exit 1
-import sys
-rows = {}
-for line in open(sys.argv[1]):
-    f = [c.strip() for c in line.strip().strip("|").split("|")]
-    if len(f) >= 9 and f[1].isdigit():
-        rows[f[0]] = dict(zip(["studies", "right", "wrong", "one", "partly", "ambiguous", "unexplained", "none"],
-                              map(int, f[1:9])))
+python3 - summary.json <<'PY' || exit 1
+import json, sys
+rows = json.load(open(sys.argv[1]))
+count = lambda t, k: rows[t].get(k, 0)
 ok = True
-wrong = sum(r["wrong"] for r in rows.values())
+wrong = sum(count(t, "wrong") for t in rows)
 if wrong:
     print(f"FAIL: {wrong} wrong names"); ok = False
 graded = [t for t in rows if not t.startswith(("null", "outside")) and not t.endswith("0.5x")]
-right = sum(rows[t]["right"] for t in graded); total = sum(rows[t]["studies"] for t in graded)
+right = sum(count(t, "right") for t in graded); total = sum(count(t, "studies") for t in graded)
 print(f"1x and above, and pairs: right {right} of {total}")
 if total < 15 or right < 0.85*total:
     print("FAIL: fewer than 85 % right (or too few classes ran)"); ok = False
 outside = [t for t in rows if t.startswith("outside")]
 if len(outside) < 6:
     print(f"FAIL: {len(outside)} kinds outside the catalogue ran, 6 at least"); ok = False
-if rows.get("null", {}).get("none", 0) < 3:
+if "null" not in rows or count("null", "none") < 3:
     print("FAIL: the null case is not 'none' in 3 of 4"); ok = False
 sys.exit(0 if ok else 1)
 PY
@@ -47,7 +43,7 @@ PY
 cd "$dest" && cp -r blind blindRestitution && cd blindRestitution && ./Allclean || exit 1
 ./Allrun -seeds 1 -offset 70000 -restitution -only "rest1x|rest2x" > log.Allrun 2>&1 \
     || { echo "blind/Allrun -restitution failed"; tail -20 log.Allrun; exit 1; }
-grep -q "^| rest2x | 1 | " summary.md && grep -q "candidates.*restitution" model/system/findMissingEffectDict \
+python3 -c 'import json, sys; sys.exit(json.load(open("summary.json")).get("rest2x", {}).get("studies") != 1)' && grep -q "candidates.*restitution" model/system/findMissingEffectDict \
     || { echo "FAIL: -restitution ran no restitution class"; cat summary.md; exit 1; }
 echo "blind/Allrun -restitution: $(grep -E '^\| rest[12]x' summary.md | tr '\n' ' ')"
 cd "$dest/blind" || exit 1

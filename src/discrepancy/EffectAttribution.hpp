@@ -104,6 +104,8 @@ struct Verdict
     //- ambiguous: the alternative fits better but on a bound (of its range or a
     //  nuisance's); the pair is resolved only if both are selected
     bool boundedRival = false;
+    //- ambiguous: the alternative is a look-alike outside the candidates (StudySettings::lookAlikes)
+    bool lookAlike = false;
 };
 
 class EffectAttribution

@@ -416,6 +416,32 @@ StudySettings readStudySettings(const Dictionary& dict, const std::vector<std::s
             }
         }
     }
+    if (dict.found("lookAlikes"))
+    {
+        const auto candidates = readCandidates(dict);
+        settings.lookAlikes = dict.lookup<std::vector<std::string>>("lookAlikes");
+        for (std::size_t c = 0; c < settings.lookAlikes->size(); ++c)
+        {
+            const std::string& name = (*settings.lookAlikes)[c];
+            try
+            {
+                EffectRegistry::instance().create(name);   // its error lists the valid names
+            }
+            catch (const Error& error)
+            {
+                throw dict.error("lookAlikes: " + error.message(), "lookAlikes");
+            }
+            if (std::find(candidates.begin(), candidates.end(), name) != candidates.end())
+            {
+                throw dict.error("lookAlikes: '" + name + "' is a candidate; a look-alike is an"
+                                 " effect outside the candidates", "lookAlikes");
+            }
+            if (std::count(settings.lookAlikes->begin(), settings.lookAlikes->end(), name) > 1)
+            {
+                throw dict.error("lookAlikes: '" + name + "' is listed twice", "lookAlikes");
+            }
+        }
+    }
     const Dictionary probeSteps = dict.subOrEmptyDict("probeSteps");
     for (const Entry& e : probeSteps.entries())
     {
@@ -445,7 +471,7 @@ std::vector<std::string> keywords()
         "shareThreshold", "beatMargin", "ambiguityCosine", "decisiveLead", "detectionMargin", "surfaceMargin",
         "nullSamples", "seed", "modelNoise", "probeSteps", "bracketSteps", "refineEvaluations",
         "calibrationEvaluations", "candidateRetuneIterations", "maxEffects", "refitIterations",
-        "secantProbes", "heldOut", "experiments/*/measured", "experiments/*/set"};
+        "secantProbes", "heldOut", "lookAlikes", "experiments/*/measured", "experiments/*/set"};
     for (const char* m : {"kind", "profiles", "law", "velocity", "temperature", "inProcess", "seeds",
                           "seedEntry"})
     {

@@ -231,8 +231,8 @@ StudyReport MissingEffectStudy::run()
         g.entries = int(b.size);
         report.gaps.push_back(g);
     }
-    const Selection s = expressible_.empty() ? Selection{retune_, base, Verdict()} : select(report, base);
-    if (expressible_.empty())
+    const Selection s = candidates_ == 0 ? Selection{retune_, base, Verdict()} : select(report, base);
+    if (candidates_ == 0)
     {
         std::vector<CandidateScore> scores;
         CandidateFit none;
@@ -250,6 +250,7 @@ StudyReport MissingEffectStudy::run()
     // 3. confirmation of the selected set, and the verdict
     confirm(report, s);
     if (!report.effects.empty()) decideSelected(report, s);
+    if (report.verdict.kind == "named") checkLookAlikes(report, s);
 
     recordGaps(report, original, base, s);
     report.runs = model_.runs() - runsAtStart_;

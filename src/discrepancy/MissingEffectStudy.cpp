@@ -67,12 +67,32 @@ MissingEffectStudy::MissingEffectStudy
         throw Error("none of the candidate effects can be expressed by a "
                     + model_.kind() + " model");
     }
+    candidates_ = expressible_.size();
+    const std::vector<std::string> lookAlikes = settings_.lookAlikes
+        ? *settings_.lookAlikes : EffectRegistry::instance().names();
+    for (const std::string& name : lookAlikes)
+    {
+        if (std::find(candidates.begin(), candidates.end(), name) != candidates.end())
+        {
+            if (settings_.lookAlikes) throw Error("lookAlikes: '" + name + "' is a candidate");
+            continue;
+        }
+        lookAlikeEffects_.push_back(EffectRegistry::instance().create(name));
+        const Effect* e = lookAlikeEffects_.back().get();
+        if (e->expressibleBy(model_.kind()))
+        {
+            expressible_.push_back(e);
+            keys_.push_back(e->key(model_.kind()));
+        }
+    }
     for (const auto& [name, step] : settings_.probeSteps)
     {
-        if (std::none_of(effects_.begin(), effects_.end(),
+        if (std::none_of(expressible_.begin(), expressible_.end(),
+                         [&name](const Effect* e) { return e->name() == name; })
+         && std::none_of(effects_.begin(), effects_.end(),
                          [&name](const auto& e) { return e->name() == name; }))
         {
-            throw Error("probeSteps: '" + name + "' is not a candidate");
+            throw Error("probeSteps: '" + name + "' is neither a candidate nor a look-alike");
         }
         if (!(step != 0.0))
         {
@@ -149,7 +169,7 @@ int MissingEffectStudy::minimumRuns() const
     // with one re-tuning step), one run more
     const int p = int(retune_.size());
     return int(layout_.experiments())
-        *(1 + (p > 0 ? 1 + p : 0) + int(expressible_.size())*2*(p > 0 ? 2 + p : 1) + 1);
+        *(1 + (p > 0 ? 1 + p : 0) + int(candidates_)*2*(p > 0 ? 2 + p : 1) + 1);
 }
 
 
@@ -173,7 +193,7 @@ void MissingEffectStudy::checkBudget() const
     if (settings_.runBudget < minimumRuns())
     {
         throw Error("run budget " + std::to_string(settings_.runBudget) + " is too small for "
-                    + std::to_string(expressible_.size()) + " candidate(s) and "
+                    + std::to_string(candidates_) + " candidate(s) and "
                     + std::to_string(retune_.size()) + " re-tuned parameter(s): at least "
                     + std::to_string(minimumRuns()) + " runs are needed");
     }
@@ -333,7 +353,7 @@ bool MissingEffectStudy::pairLookAhead
     std::sort(order.begin(), order.end(),
               [&](std::size_t a, std::size_t b) { return scores[a].deltaChi2 > scores[b].deltaChi2; });
     if (order.size() > 4) order.resize(4);
-    const double level = settings_.attribution.significance/double(std::max<std::size_t>(1, expressible_.size()));
+    const double level = settings_.attribution.significance/double(std::max<std::size_t>(1, candidates_));
     const double dof = double(fitRows_.size()) - double(s.free.size() + 2);
     struct Pair { std::size_t a = 0, b = 0; Fit fit; std::vector<RetuneParameter> free; };
     std::vector<Pair> passed;
@@ -447,7 +467,7 @@ void MissingEffectStudy::eliminate(StudyReport& report, Selection& s)
     // with every other parameter re-fitted, does not raise χ² significantly at α/K)
     // is dropped, the least needed first
     const std::size_t p = retune_.size();
-    const double level = settings_.attribution.significance/double(std::max<std::size_t>(1, expressible_.size()));
+    const double level = settings_.attribution.significance/double(std::max<std::size_t>(1, candidates_));
     while (report.effects.size() > 1)
     {
         double worstP = -1.0;
@@ -499,7 +519,7 @@ MissingEffectStudy::Selection MissingEffectStudy::select(StudyReport& report, co
     s.free = retune_;
     s.fit = base;
     std::vector<std::size_t> remaining;
-    for (std::size_t c = 0; c < expressible_.size(); ++c) remaining.push_back(c);
+    for (std::size_t c = 0; c < candidates_; ++c) remaining.push_back(c);
     for (int step = 0; step < std::max(1, settings_.maxEffects); ++step)
     {
         std::vector<CandidateScore> scores;
@@ -559,7 +579,7 @@ MissingEffectStudy::Selection MissingEffectStudy::select(StudyReport& report, co
             s.free = retune_;
             s.fit = base;
             std::vector<std::size_t> all;
-            for (std::size_t c = 0; c < expressible_.size(); ++c) all.push_back(c);
+            for (std::size_t c = 0; c < candidates_; ++c) all.push_back(c);
             if (pairLookAhead(report, s, report.steps.front(), all))
             {
                 s.rival = Verdict();

@@ -53,6 +53,7 @@ Usage
 #include <cmath>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -91,6 +92,11 @@ struct StudySettings
     //  experiment, the entries set on top of every trial (e.g. the chute width of a
     //  designed second experiment); empty for one experiment as the model case is
     std::vector<ParameterValues> experiments;
+    //- Catalogue effects outside the candidates that a named set is checked against
+    //  (look-alikes: never named, but a named effect that one of them replaces as well
+    //  is "ambiguous"); unset: every catalogue effect the model can express that is
+    //  not a candidate; empty: none
+    std::optional<std::vector<std::string>> lookAlikes;
 };
 
 struct ObservableGap
@@ -241,6 +247,11 @@ private:
                     const Selection& s) const;
     //- The verdict of a non-empty selection: named, partly or unexplained (contradicted)
     void decideSelected(StudyReport& report, const Selection& s);
+    //- A named set checked against the look-alikes outside the candidates: each named
+    //  effect replaced by each look-alike (its size by the same bracketing search, the
+    //  other free parameters re-fitted); one that fits as well (χ² within beatMargin
+    //  null scales) makes the verdict "ambiguous" (MissingEffectLookAlikes.cpp)
+    void checkLookAlikes(StudyReport& report, const Selection& s);
     //- Refines a named candidate's size and adds it to the free parameters
     SelectedEffect calibrate(std::size_t c, const CandidateFit& cf, Selection& s);
     RetuneParameter effectParameter(std::size_t c) const;
@@ -271,8 +282,11 @@ private:
     Eigen::MatrixXd choleskyL_, fitCholeskyL_;
     std::vector<RetuneParameter> retune_;
     std::vector<std::unique_ptr<Effect>> effects_;
+    //- The candidates the model can express, then the look-alikes (from candidates_ on)
     std::vector<const Effect*> expressible_;
     std::vector<std::string> keys_;
+    std::size_t candidates_ = 0;                 //!< expressible candidates (the rest look-alikes)
+    std::vector<std::unique_ptr<Effect>> lookAlikeEffects_;
     StudySettings settings_;
     int runsAtStart_ = 0;
     double omnibusScale_ = 1.0;                  //!< null scale of the omnibus statistic

@@ -61,7 +61,11 @@ void verdictSection(std::ostream& m, const StudyReport& r)
         return names;
     };
     if (r.verdict.kind == "named" || r.verdict.kind == "partly") m << ": " << set();
-    if (r.verdict.kind == "ambiguous") m << ": " << r.verdict.effect << " or " << r.verdict.alternative;
+    if (r.verdict.kind == "ambiguous")
+    {
+        m << ": " << r.verdict.effect << " or " << r.verdict.alternative
+          << (r.verdict.lookAlike ? " (not a candidate)" : "");
+    }
     m << "**\n\n" << r.verdict.message << "\n\n";
     for (const std::string& note : r.boundNotes) m << "- " << note << "\n";
     if (!r.boundNotes.empty()) m << "\n";
@@ -226,6 +230,7 @@ std::string StudyReportWriter::json() const
     j << "{\n  \"verdict\": {\"kind\": " << quoted(r.verdict.kind)
       << ", \"effect\": " << quoted(r.verdict.effect)
       << ", \"alternative\": " << quoted(r.verdict.alternative)
+      << ", \"lookAlike\": " << (r.verdict.lookAlike ? "true" : "false")
       << ", \"separatingObservable\": " << quoted(r.verdict.separatingObservable)
       << ", \"message\": " << quoted(r.verdict.message) << ", \"effects\": [";
     for (std::size_t i = 0; i < r.effects.size(); ++i)

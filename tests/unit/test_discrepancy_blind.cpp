@@ -184,7 +184,9 @@ double detectableSize(const std::string& effectName, const std::vector<std::stri
     return std::abs(z/s.signatureNorm[0]);
 }
 
-struct Rates { int right = 0, wrong = 0, none = 0, ambiguous = 0, unexplained = 0, fell = 0, n = 0; };
+//- lookAlike: ambiguous between the truth and a look-alike outside the candidates that
+//  changes the observables alike (restitution lowered scales T as PIV averaging does)
+struct Rates { int right = 0, wrong = 0, none = 0, ambiguous = 0, unexplained = 0, fell = 0, n = 0, lookAlike = 0; };
 
 //- `seeds` studies of one truth; prints a RATE line
 Rates replicate(const std::string& name, const Truth& truth, const std::string& expected,
@@ -231,7 +233,7 @@ void effectAtSizes(const std::string& effect)
     {
         const Rates r = replicate(effect + " at " + std::to_string(factor).substr(0, 3) + "x",
                                   {{{k, base + factor*size}}, {}}, effect);
-        EXPECT_GE(r.right, (9*r.n + 9)/10) << effect << " at " << factor << "x";
+        EXPECT_GE(r.right + r.lookAlike, (9*r.n + 9)/10) << effect << " at " << factor << "x";
         EXPECT_EQ(r.wrong, 0);
         EXPECT_EQ(r.fell, r.right) << "named, but the structured gap did not fall by half";
     }
@@ -267,12 +269,18 @@ Rates replicate(const std::string& name, const Truth& truth, const std::string& 
         else if (v.kind == "none") ++r.none;
         else if (v.kind == "ambiguous" && !expected.empty() && v.effect != expected
               && v.alternative != expected) ++r.wrong;
-        else if (v.kind == "ambiguous") ++r.ambiguous;
+        else if (v.kind == "ambiguous")
+        {
+            ++r.ambiguous;
+            if (v.lookAlike && v.effect == expected) ++r.lookAlike;
+        }
         else ++r.unexplained;
     }
     std::cout << "RATE " << name << ": named right " << r.right << "/" << r.n
               << ", wrong " << r.wrong << ", none " << r.none << ", ambiguous " << r.ambiguous
-              << ", unexplained " << r.unexplained << "; gap fell >= 50 % in " << r.fell
+              << ", unexplained " << r.unexplained
+              << (r.lookAlike ? " (ambiguous with a look-alike outside the candidates: "
+                                + std::to_string(r.lookAlike) + ")" : std::string()) << "; gap fell >= 50 % in " << r.fell
               << "/" << r.right + r.wrong << " named" << std::endl;
     return r;
 }

@@ -183,6 +183,9 @@ struct Design
     //- GF_BLIND_SECOND_WIDTH=F: every class with a second experiment F times as wide
     std::vector<double> furtherWidths = std::getenv("GF_BLIND_SECOND_WIDTH")
         ? std::vector<double>{std::atof(std::getenv("GF_BLIND_SECOND_WIDTH"))*12*d} : std::vector<double>{};
+    //- An effect of the catalogue hidden while not a candidate (an outside kind): an
+    //  ambiguous verdict with it as the look-alike is not wrong
+    std::string hiddenLookAlike;
 };
 
 //- A model with sampling noise of its own: the exact model's observables plus noise of
@@ -342,6 +345,10 @@ struct Rates
     int n = 0, right = 0, wrong = 0, partly = 0, ambiguous = 0, unexplained = 0, none = 0;
     int named = 0, fell = 0, passed = 0;
     int notTried = 0;                    //!< seeds whose size lay beyond the effect's range
+    //- ambiguous between the truth and a look-alike outside the candidates that changes the
+    //  observables alike (PIV averaging and a lower restitution both scale T alone): right
+    //  as far as the observables can tell
+    int lookAlike = 0;
     std::vector<double> sizeRatio;       //!< fitted / true size of the right names
     double gapBefore = 0.0, gapAfter = 0.0, runs = 0.0;
 };
@@ -389,7 +396,9 @@ Rates replicateEach(const std::string& name, const std::function<SeedTruth(int)>
         {
             for (const std::string& e : set) wrong |= !expected.count(e);
         }
-        if (v.kind == "ambiguous")
+        const bool lookAlike = v.kind == "ambiguous" && v.lookAlike
+            && (expected.count(v.effect) || v.alternative == design.hiddenLookAlike);
+        if (v.kind == "ambiguous" && !lookAlike)
         {
             wrong = !expected.count(v.effect) && !expected.count(v.alternative);
             wrong |= expected.empty();
@@ -434,7 +443,7 @@ Rates replicateEach(const std::string& name, const std::function<SeedTruth(int)>
             }
         }
         else if (v.kind == "partly") ++r.partly;
-        else if (v.kind == "ambiguous") ++r.ambiguous;
+        else if (v.kind == "ambiguous") { ++r.ambiguous; if (lookAlike) ++r.lookAlike; }
         else if (v.kind == "unexplained") ++r.unexplained;
         else ++r.none;
         if (wrong) ++r.wrong;
@@ -451,6 +460,8 @@ Rates replicateEach(const std::string& name, const std::function<SeedTruth(int)>
     std::cout << "RATE " << name << ": right " << r.right << "/" << r.n << ", wrong " << r.wrong
               << ", partly " << r.partly << ", ambiguous " << r.ambiguous << ", unexplained "
               << r.unexplained << ", none " << r.none
+              << (r.lookAlike ? " (ambiguous with a look-alike outside the candidates: "
+                                + std::to_string(r.lookAlike) + ")" : std::string())
               << (r.notTried ? "; " + std::to_string(r.notTried) + " beyond the range, not run" : std::string())
               << "; named " << r.named << " (gap fell >= 50 % in "
               << r.fell << ", residual passed in " << r.passed << ")";
@@ -616,7 +627,7 @@ void effectAtSizes(const std::string& effect, const std::vector<std::string>& ca
         name << effect << (sign > 0 ? " raised " : " lowered ") << factor << "x (" << s << ")";
         const Rates r = replicate(name.str(), {{{keyword.at(effect), base + s}}, {}}, {effect},
                                   candidates, firstSeed + unsigned(100*factor), {{effect, s}});
-        EXPECT_GE(r.right, (9*r.n + 9)/10) << name.str();
+        EXPECT_GE(r.right + r.lookAlike, (9*r.n + 9)/10) << name.str();
         EXPECT_EQ(r.wrong, 0) << name.str();
         expectNamedAreClean(r, name.str());
     }
@@ -654,7 +665,7 @@ void effectAtOwnDetectable(const std::string& effect, double sign)
         t.tried = s > e->minimumSize() && s < e->maximumSize() && flows(t.truth);
         return t;
     }, {effect}, candidates, n.firstSeed.at(effect));
-    EXPECT_GE(r.right, (7*r.n + 9)/10) << name;
+    EXPECT_GE(r.right + r.lookAlike, (7*r.n + 9)/10) << name;
     EXPECT_EQ(r.wrong, 0) << name;
     // the gap's fall and the residual are printed, not gated: at its own detectable size a
     // named restitution's structured gap halves in 8 of 9 on the CI seeds
@@ -818,13 +829,19 @@ TEST(BlindRange, EffectsOutsideTheCatalogueAreNeverNamed)
         {"slope +0.5 deg", {{{"slope", c.slope + 0.5*pi/180}}, {}}, frictionsAndPiv},
         {"restitution 0.6 -> 0.8, not a candidate", {{{"restitution", 0.8}}, {}}, frictionsAndPiv},
         {"non-local temperature (+25 % of max T)", {{}, nonLocal}, frictionsAndPiv},
+        // T lowered as PIV averaging lowers it: ambiguous with restitution, the look-alike
+        // outside the candidates, or nothing
+        {"restitution 0.6 -> 0.45, not a candidate", {{{"restitution", 0.45}}, {}}, frictionsAndPiv},
     };
     unsigned seed = 7000;
     for (const Outside& k : kinds)
     {
-        const Rates r = replicate("outside: " + k.name, k.truth, {}, k.candidates, seed += 100);
+        Design design;
+        if (k.truth.hidden.count("restitution")) design.hiddenLookAlike = "restitution";
+        const Rates r = replicate("outside: " + k.name, k.truth, {}, k.candidates, seed += 100, {},
+                                  nullptr, 1, design);
         EXPECT_EQ(r.named, 0) << k.name;
-        EXPECT_EQ(r.ambiguous, 0) << k.name;
+        EXPECT_EQ(r.ambiguous - r.lookAlike, 0) << k.name;
         EXPECT_EQ(r.wrong, 0) << k.name;
     }
 }

@@ -24,6 +24,7 @@ Usage
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <optional>
 
 #include <cmath>
 #include <random>
@@ -240,7 +241,7 @@ TEST(MissingEffectStudy, ProbeStepsOfTheStudy)
     s.probeSteps = {{"cohesion", 0.01}};
     expectErrorMatching([&] { MissingEffectStudy(model, layout, measured, noise, {},
                                                  {"sidewallFriction"}, s); },
-                        "probeSteps: 'cohesion' is not a candidate");
+                        "probeSteps: 'cohesion' is neither a candidate nor a look-alike");
     s.probeSteps = {{"sidewallFriction", 0.0}};
     expectErrorMatching([&] { MissingEffectStudy(model, layout, measured, noise, {},
                                                  {"sidewallFriction"}, s); },
@@ -256,6 +257,76 @@ TEST(MissingEffectStudy, ProbeStepsOfTheStudy)
     const StudyReport r = study.run();
     ASSERT_FALSE(r.candidates.empty());
     EXPECT_DOUBLE_EQ(r.candidates.front().probeStep, 0.03);
+}
+
+
+TEST(MissingEffectStudy, LookAlikeOutsideTheCandidatesMakesTheNameAmbiguous)
+{
+    // a lower restitution scales T as PIV averaging does; with PIV averaging a candidate and
+    // restitution not, PIV averaging fits, and so does restitution in its place
+    MuIProperties p;
+    p.slope = 25*3.14159265358979323846/180;
+    p.particleDiameter = d;
+    p.flowHeight = 20*d;
+    p.channelWidth = 10*d;
+    ContinuumModel model(p);
+    const std::string restitution = "constant/muIProperties/restitution";
+    const std::string piv = "constant/muIProperties/pivTemperatureLoss";
+    auto studyOf = [&](const ParameterValues& truth, const std::optional<std::vector<std::string>>& lookAlikes)
+    {
+        const ChuteObservables measured = model.run(truth);
+        const ObservableLayout layout = ObservableLayout::forMeasured({"velocity", "temperature", "flowHeight"}, measured);
+        ChuteObservables other = measured;
+        for (std::size_t k = 0; k < other.u.size(); ++k)
+        {
+            other.u[k] *= k % 2 ? 1.02 : 0.98;
+            other.T[k] *= k % 2 ? 0.94 : 1.06;
+        }
+        for (std::size_t k = 0; k < other.pointU.size(); ++k)
+        {
+            other.pointU[k] *= k % 2 ? 1.02 : 0.98;
+            other.pointT[k] *= k % 2 ? 0.94 : 1.06;
+        }
+        other.flowHeight *= 1.002;
+        const ReplicateNoiseModel noise(layout, measured, other);
+        StudySettings s;
+        s.runBudget = 400;
+        s.lookAlikes = lookAlikes;
+        MissingEffectStudy study(model, layout, measured, noise, {}, {"sidewallFriction", "pivSpatialAveraging"}, s);
+        return study.run();
+    };
+    const ParameterValues lower{{restitution, model.baseline(restitution) - 0.15}};
+    const StudyReport seen = studyOf(lower, std::nullopt);
+    EXPECT_EQ(seen.verdict.kind, "ambiguous") << seen.verdict.message;
+    EXPECT_TRUE(seen.verdict.lookAlike);
+    EXPECT_EQ(seen.verdict.effect, "pivSpatialAveraging");
+    EXPECT_EQ(seen.verdict.alternative, "restitution");
+    EXPECT_TEXT(seen.verdict.message, HasSubstr("outside the candidates restitution"));
+    auto note = [](const StudyReport& r, const std::string& start)
+    {
+        for (const std::string& n : r.boundNotes) if (n.find(start) != std::string::npos) return n;
+        return std::string();
+    };
+    EXPECT_TEXT(note(seen, "restitution in place of pivSpatialAveraging"), HasSubstr("as good a fit"));
+    // rolling resistance, not a candidate either, is checked too and cannot
+    EXPECT_TEXT(note(seen, "rollingResistance in place of pivSpatialAveraging"), HasSubstr("a worse fit"));
+
+    // none checked: PIV averaging is named, as before look-alikes were
+    const StudyReport unchecked = studyOf(lower, std::vector<std::string>{});
+    EXPECT_EQ(unchecked.verdict.kind, "named") << unchecked.verdict.message;
+    EXPECT_EQ(unchecked.verdict.effect, "pivSpatialAveraging");
+    EXPECT_FALSE(unchecked.verdict.lookAlike);
+
+    // T halved: restitution, at most 0.6 lower (e = 0), lowers T by 36 % only: PIV averaging
+    // is named, and the note says why restitution cannot replace it
+    const StudyReport halved = studyOf({{piv, 0.5}}, std::nullopt);
+    EXPECT_EQ(halved.verdict.kind, "named") << halved.verdict.message;
+    EXPECT_EQ(halved.verdict.effect, "pivSpatialAveraging");
+    EXPECT_TEXT(note(halved, "restitution in place of pivSpatialAveraging"), HasSubstr("on the bound of its range"));
+
+    // a candidate cannot be a look-alike
+    expectErrorMatching([&] { studyOf(lower, std::vector<std::string>{"pivSpatialAveraging"}); },
+                        "lookAlikes: 'pivSpatialAveraging' is a candidate");
 }
 
 

@@ -1,0 +1,82 @@
+/*---------------------------------------------------------------------------*\
+Description
+    gf::MissingEffectStudy (see the header): a named set checked against the
+    catalogue effects outside the candidates. Two effects can change the
+    compared observables alike (PIV averaging and a lower restitution both
+    scale T alone), and the user's candidates need not hold the one that
+    made the gap; naming the candidate would then be a confident wrong name.
+    Each named effect is replaced by each look-alike, whose size is found by
+    the candidates' own bracketing search (the other free parameters
+    re-fitted per trial); a look-alike that fits as well, inside its range
+    and the free parameters' bounds, makes the verdict "ambiguous".
+\*---------------------------------------------------------------------------*/
+#include "discrepancy/MissingEffectStudy.hpp"
+
+#include <sstream>
+
+namespace gf
+{
+
+void MissingEffectStudy::checkLookAlikes(StudyReport& report, const Selection& s)
+{
+    if (expressible_.size() == candidates_) return;
+    const std::size_t p = retune_.size();
+    const double margin = settings_.attribution.beatMargin*omnibusScale_;
+    std::vector<std::string> alike;
+    std::ostringstream found;
+    for (std::size_t i = p; i < s.free.size(); ++i)
+    {
+        const std::string named = report.effects[i - p].name;
+        // the set without this effect (at the model case's value), re-fitted
+        std::vector<RetuneParameter> free = s.free;
+        free.erase(free.begin() + std::ptrdiff_t(i));
+        Eigen::VectorXd start(Eigen::Index(free.size()));
+        for (std::size_t k = 0, j = 0; k < s.free.size(); ++k)
+        {
+            if (k != i) start(Eigen::Index(j++)) = s.fit.x(Eigen::Index(k));
+        }
+        const Fit without = solve(free, start, {}, settings_.maxRetuneIterations);
+        for (std::size_t c = candidates_; c < expressible_.size(); ++c)
+        {
+            const CandidateFit cf = fitCandidate(c, free, without, settings_.refineEvaluations);
+            const std::string& other = expressible_[c]->name();
+            std::ostringstream note;
+            note << "look-alike outside the candidates: " << other << " in place of " << named;
+            if (cf.size == 0.0 || !std::isfinite(cf.chi2))
+            {
+                note << " explains nothing of the gap";
+            }
+            else
+            {
+                note << " fitted to " << cf.size << ", χ² " << cf.chi2 << " against " << s.fit.chi2;
+                if (!cf.note.empty()) note << " (" << cf.note << ": it cannot)";
+                else if (cf.chi2 <= s.fit.chi2 + margin)
+                {
+                    note << ": as good a fit";
+                    alike.push_back(other);
+                    found << (found.tellp() > 0 ? "; " : "") << other << " " << cf.size
+                          << " in place of " << named << " (χ² " << cf.chi2 << " against "
+                          << s.fit.chi2 << "; to tell them apart: " << expressible_[c]->separationHint()
+                          << ")";
+                    if (alike.size() == 1)
+                    {
+                        report.verdict.effect = named;
+                        report.verdict.alternative = other;
+                    }
+                }
+                else note << ": a worse fit";
+            }
+            report.boundNotes.push_back(note.str());
+        }
+    }
+    if (alike.empty()) return;
+    Verdict& v = report.verdict;
+    v.kind = "ambiguous";
+    v.lookAlike = true;
+    std::string names;
+    for (const SelectedEffect& e : report.effects) names += (names.empty() ? "" : " + ") + e.name;
+    v.message = "ambiguous: " + names + ", or outside the candidates " + found.str()
+              + ". With the candidates alone: " + v.message;
+}
+
+} // namespace gf

@@ -7,8 +7,8 @@ Description
     made the gap; naming the candidate would then be a confident wrong name.
     Each named effect is replaced by each look-alike, whose size is found by
     the candidates' own bracketing search (the other free parameters
-    re-fitted per trial); a look-alike that fits as well, inside its range
-    and the free parameters' bounds, makes the verdict "ambiguous".
+    re-fitted per trial); a look-alike that fits as well (also on a bound of
+    its range, where it would never be named) makes the verdict "ambiguous".
 \*---------------------------------------------------------------------------*/
 #include "discrepancy/MissingEffectStudy.hpp"
 
@@ -48,9 +48,11 @@ void MissingEffectStudy::checkLookAlikes(StudyReport& report, const Selection& s
             }
             else
             {
+                // on a bound (of its range, or pushing a re-tuned parameter onto one) it is
+                // never named, but a fit that good there explains the data as well
                 note << " fitted to " << cf.size << ", χ² " << cf.chi2 << " against " << s.fit.chi2;
-                if (!cf.note.empty()) note << " (" << cf.note << ": it cannot)";
-                else if (cf.chi2 <= s.fit.chi2 + margin)
+                if (!cf.note.empty()) note << " (" << cf.note << ")";
+                if (cf.chi2 <= s.fit.chi2 + margin)
                 {
                     note << ": as good a fit";
                     alike.push_back(other);

@@ -92,6 +92,17 @@ AlternatingNoise alternatingNoise(int n, const Eigen::MatrixXd& G, const Eigen::
     return {layout, NullCalibration(noise, Eigen::MatrixXd(n, 0), S, G, 200, 1)};
 }
 
+//- A 25° chute 20 d43 deep between walls 10 d43 apart
+MuIProperties narrowChute()
+{
+    MuIProperties p;
+    p.slope = 25*3.14159265358979323846/180;
+    p.particleDiameter = d;
+    p.flowHeight = 20*d;
+    p.channelWidth = 10*d;
+    return p;
+}
+
 } // namespace
 
 
@@ -223,12 +234,7 @@ TEST(NoiseModel, ModelNoiseScalesTheGapCovarianceAndItsSimulation)
 
 TEST(MissingEffectStudy, ProbeStepsOfTheStudy)
 {
-    MuIProperties p;
-    p.slope = 25*3.14159265358979323846/180;
-    p.particleDiameter = d;
-    p.flowHeight = 20*d;
-    p.channelWidth = 10*d;
-    ContinuumModel model(p);
+    ContinuumModel model(narrowChute());
     const ChuteObservables measured = model.run({});
     const ObservableLayout layout = ObservableLayout::forMeasured({"velocity", "flowHeight"}, measured);
     ChuteObservables other = measured;
@@ -264,12 +270,7 @@ TEST(MissingEffectStudy, LookAlikeOutsideTheCandidatesMakesTheNameAmbiguous)
 {
     // a lower restitution scales T as PIV averaging does; with PIV averaging a candidate and
     // restitution not, PIV averaging fits, and so does restitution in its place
-    MuIProperties p;
-    p.slope = 25*3.14159265358979323846/180;
-    p.particleDiameter = d;
-    p.flowHeight = 20*d;
-    p.channelWidth = 10*d;
-    ContinuumModel model(p);
+    ContinuumModel model(narrowChute());
     const std::string restitution = "constant/muIProperties/restitution";
     const std::string piv = "constant/muIProperties/pivTemperatureLoss";
     auto studyOf = [&](const ParameterValues& truth, const std::optional<std::vector<std::string>>& lookAlikes)

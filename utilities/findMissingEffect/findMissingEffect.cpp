@@ -66,6 +66,10 @@ int main(int argc, char** argv)
                     "   (experiments { wide { measured wide; set { constant/muIProperties/channelWidth"
                     " 20 [d43]; } } } -- a designed second experiment: the same chute twice as wide,"
                     " measured in sidewallFriction/wide)");
+    spec.addExample("cd cases/muIChute/hidden/pivSpatialAveraging && findMissingEffect -model ../model"
+                    "   (a named effect is checked against the catalogue's other effects: \"ambiguous:"
+                    " pivSpatialAveraging or restitution (not a candidate)\"; lookAlikes (); when the"
+                    " grains' restitution is known)");
     spec.addExample("findMissingEffect -case erodibleMeasured -model erodibleModel"
                     "   (model { kind bulkingModels; }, observables (boundaryTrace);)");
 

@@ -44,7 +44,7 @@ Eigen::VectorXd MissingEffectStudy::evaluate(const ParameterValues& values)
 {
     if (model_.runs() - runsAtStart_ + int(layout_.experiments()) > settings_.runBudget)
     {
-        throw Error("run budget " + std::to_string(settings_.runBudget) + " exhausted: raise"
+        throw RunBudgetExhausted("run budget " + std::to_string(settings_.runBudget) + " exhausted: raise"
                     " runBudget (finished runs are kept and reused)");
     }
     try

@@ -17,58 +17,82 @@ Description
 namespace gf
 {
 
+void MissingEffectStudy::replaceByLookAlikes
+(
+    StudyReport& report, const Selection& s, std::size_t i, std::vector<std::string>& alike,
+    std::ostringstream& found
+)
+{
+    const std::string named = report.effects[i - retune_.size()].name;
+    const double margin = settings_.attribution.beatMargin*omnibusScale_;
+    // the set without this effect (at the model case's value), re-fitted
+    std::vector<RetuneParameter> free = s.free;
+    free.erase(free.begin() + std::ptrdiff_t(i));
+    Eigen::VectorXd start(Eigen::Index(free.size()));
+    for (std::size_t k = 0, j = 0; k < s.free.size(); ++k)
+    {
+        if (k != i) start(Eigen::Index(j++)) = s.fit.x(Eigen::Index(k));
+    }
+    const Fit without = solve(free, start, {}, settings_.maxRetuneIterations);
+    for (std::size_t c = candidates_; c < expressible_.size(); ++c)
+    {
+        const CandidateFit cf = fitCandidate(c, free, without, settings_.refineEvaluations);
+        const std::string& other = expressible_[c]->name();
+        std::ostringstream note;
+        note << "look-alike outside the candidates: " << other << " in place of " << named;
+        if (cf.size == 0.0 || !std::isfinite(cf.chi2))
+        {
+            note << " explains nothing of the gap";
+        }
+        else
+        {
+            // on a bound (of its range, or pushing a re-tuned parameter onto one) it is
+            // never named, but a fit that good there explains the data as well
+            note << " fitted to " << cf.size << ", χ² " << cf.chi2 << " against " << s.fit.chi2;
+            if (!cf.note.empty()) note << " (" << cf.note << ")";
+            if (cf.chi2 <= s.fit.chi2 + margin)
+            {
+                note << ": as good a fit";
+                alike.push_back(other);
+                found << (found.tellp() > 0 ? "; " : "") << other << " " << cf.size << " in place of "
+                      << named << " (χ² " << cf.chi2 << " against " << s.fit.chi2
+                      << "; to tell them apart: " << expressible_[c]->separationHint() << ")";
+                if (alike.size() == 1)
+                {
+                    report.verdict.effect = named;
+                    report.verdict.alternative = other;
+                }
+            }
+            else note << ": a worse fit";
+        }
+        report.boundNotes.push_back(note.str());
+    }
+}
+
+
 void MissingEffectStudy::checkLookAlikes(StudyReport& report, const Selection& s)
 {
     if (expressible_.size() == candidates_) return;
-    const std::size_t p = retune_.size();
-    const double margin = settings_.attribution.beatMargin*omnibusScale_;
     std::vector<std::string> alike;
     std::ostringstream found;
-    for (std::size_t i = p; i < s.free.size(); ++i)
+    try
     {
-        const std::string named = report.effects[i - p].name;
-        // the set without this effect (at the model case's value), re-fitted
-        std::vector<RetuneParameter> free = s.free;
-        free.erase(free.begin() + std::ptrdiff_t(i));
-        Eigen::VectorXd start(Eigen::Index(free.size()));
-        for (std::size_t k = 0, j = 0; k < s.free.size(); ++k)
-        {
-            if (k != i) start(Eigen::Index(j++)) = s.fit.x(Eigen::Index(k));
-        }
-        const Fit without = solve(free, start, {}, settings_.maxRetuneIterations);
+        for (std::size_t i = retune_.size(); i < s.free.size(); ++i) replaceByLookAlikes(report, s, i, alike, found);
+    }
+    catch (const RunBudgetExhausted& e)
+    {
+        // a name not (fully) checked keeps its verdict, which says so, not only the notes
+        std::string names;
         for (std::size_t c = candidates_; c < expressible_.size(); ++c)
         {
-            const CandidateFit cf = fitCandidate(c, free, without, settings_.refineEvaluations);
-            const std::string& other = expressible_[c]->name();
-            std::ostringstream note;
-            note << "look-alike outside the candidates: " << other << " in place of " << named;
-            if (cf.size == 0.0 || !std::isfinite(cf.chi2))
-            {
-                note << " explains nothing of the gap";
-            }
-            else
-            {
-                // on a bound (of its range, or pushing a re-tuned parameter onto one) it is
-                // never named, but a fit that good there explains the data as well
-                note << " fitted to " << cf.size << ", χ² " << cf.chi2 << " against " << s.fit.chi2;
-                if (!cf.note.empty()) note << " (" << cf.note << ")";
-                if (cf.chi2 <= s.fit.chi2 + margin)
-                {
-                    note << ": as good a fit";
-                    alike.push_back(other);
-                    found << (found.tellp() > 0 ? "; " : "") << other << " " << cf.size
-                          << " in place of " << named << " (χ² " << cf.chi2 << " against "
-                          << s.fit.chi2 << "; to tell them apart: " << expressible_[c]->separationHint()
-                          << ")";
-                    if (alike.size() == 1)
-                    {
-                        report.verdict.effect = named;
-                        report.verdict.alternative = other;
-                    }
-                }
-                else note << ": a worse fit";
-            }
-            report.boundNotes.push_back(note.str());
+            names += (names.empty() ? "" : ", ") + expressible_[c]->name();
+        }
+        report.boundNotes.push_back("look-alikes outside the candidates not all checked: " + e.message());
+        if (alike.empty())
+        {
+            report.verdict.message += "; not checked against the look-alikes outside the candidates ("
+                                    + names + "): " + e.message();
+            return;
         }
     }
     if (alike.empty()) return;

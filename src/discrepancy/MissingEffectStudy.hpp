@@ -45,12 +45,14 @@ Usage
 \*---------------------------------------------------------------------------*/
 #pragma once
 
+#include "caseDict/Error.hpp"
 #include "discrepancy/EffectAttribution.hpp"
 #include "discrepancy/Model.hpp"
 #include "discrepancy/NoiseModel.hpp"
 #include "discrepancy/SizeSearch.hpp"
 
 #include <cmath>
+#include <iosfwd>
 #include <map>
 #include <memory>
 #include <optional>
@@ -59,6 +61,13 @@ Usage
 
 namespace gf
 {
+
+//- The study reached StudySettings::runBudget (its finished runs are kept)
+class RunBudgetExhausted : public Error
+{
+public:
+    using Error::Error;
+};
 
 //- A free parameter of a fit: a nuisance parameter (re-tuned baseline entry) or
 //  a selected effect's entry, by absolute value
@@ -252,6 +261,10 @@ private:
     //  other free parameters re-fitted); one that fits as well (χ² within beatMargin
     //  null scales) makes the verdict "ambiguous" (MissingEffectLookAlikes.cpp)
     void checkLookAlikes(StudyReport& report, const Selection& s);
+    //- Free parameter i (a named effect) replaced by each look-alike in turn; those that
+    //  fit as well are added to `alike`, with their sizes and χ² in `found`
+    void replaceByLookAlikes(StudyReport& report, const Selection& s, std::size_t i,
+                             std::vector<std::string>& alike, std::ostringstream& found);
     //- Refines a named candidate's size and adds it to the free parameters
     SelectedEffect calibrate(std::size_t c, const CandidateFit& cf, Selection& s);
     RetuneParameter effectParameter(std::size_t c) const;

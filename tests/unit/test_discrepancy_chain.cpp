@@ -273,7 +273,8 @@ TEST(MissingEffectStudy, LookAlikeOutsideTheCandidatesMakesTheNameAmbiguous)
     ContinuumModel model(narrowChute());
     const std::string restitution = "constant/muIProperties/restitution";
     const std::string piv = "constant/muIProperties/pivTemperatureLoss";
-    auto studyOf = [&](const ParameterValues& truth, const std::optional<std::vector<std::string>>& lookAlikes)
+    auto studyOf = [&](const ParameterValues& truth, const std::optional<std::vector<std::string>>& lookAlikes,
+                       int runBudget = 400)
     {
         const ChuteObservables measured = model.run(truth);
         const ObservableLayout layout = ObservableLayout::forMeasured({"velocity", "temperature", "flowHeight"}, measured);
@@ -291,7 +292,7 @@ TEST(MissingEffectStudy, LookAlikeOutsideTheCandidatesMakesTheNameAmbiguous)
         other.flowHeight *= 1.002;
         const ReplicateNoiseModel noise(layout, measured, other);
         StudySettings s;
-        s.runBudget = 400;
+        s.runBudget = runBudget;
         s.lookAlikes = lookAlikes;
         MissingEffectStudy study(model, layout, measured, noise, {}, {"sidewallFriction", "pivSpatialAveraging"}, s);
         return study.run();
@@ -317,6 +318,12 @@ TEST(MissingEffectStudy, LookAlikeOutsideTheCandidatesMakesTheNameAmbiguous)
     EXPECT_EQ(unchecked.verdict.kind, "named") << unchecked.verdict.message;
     EXPECT_EQ(unchecked.verdict.effect, "pivSpatialAveraging");
     EXPECT_FALSE(unchecked.verdict.lookAlike);
+
+    // a budget that the study fits in but its check does not: the name stands, and says so
+    const StudyReport short_ = studyOf(lower, std::nullopt, unchecked.runs + 3);
+    EXPECT_EQ(short_.verdict.kind, "named") << short_.verdict.message;
+    EXPECT_TEXT(short_.verdict.message, HasSubstr("not checked against the look-alikes outside the candidates"
+                                                  " (restitution, rollingResistance): run budget"));
 
     // T halved: restitution, at most 0.6 lower (e = 0), lowers T by 36 % only: PIV averaging
     // is named, and the note says why restitution cannot replace it

@@ -79,10 +79,17 @@ MissingEffectStudy::MissingEffectStudy
         }
         lookAlikeEffects_.push_back(EffectRegistry::instance().create(name));
         const Effect* e = lookAlikeEffects_.back().get();
-        if (e->expressibleBy(model_.kind()))
+        if (!e->expressibleBy(model_.kind())) continue;
+        // an entry an experiment sets is its condition, a re-tuned one is fitted already:
+        // no look-alike can vary it
+        const std::string key = e->key(model_.kind());
+        if (std::none_of(settings_.experiments.begin(), settings_.experiments.end(),
+                         [&key](const ParameterValues& x) { return x.count(key) > 0; })
+         && std::none_of(retune_.begin(), retune_.end(),
+                         [&key](const RetuneParameter& q) { return q.key == key; }))
         {
             expressible_.push_back(e);
-            keys_.push_back(e->key(model_.kind()));
+            keys_.push_back(key);
         }
     }
     for (const auto& [name, step] : settings_.probeSteps)
@@ -112,7 +119,8 @@ MissingEffectStudy::MissingEffectStudy
     {
         for (const auto& [key, value] : e)
         {
-            const bool fitted = std::find(keys_.begin(), keys_.end(), key) != keys_.end()
+            const auto candidateKeys = keys_.begin() + std::ptrdiff_t(candidates_);
+            const bool fitted = std::find(keys_.begin(), candidateKeys, key) != candidateKeys
                 || std::any_of(retune_.begin(), retune_.end(), [&](const RetuneParameter& p) { return p.key == key; });
             if (fitted)
             {

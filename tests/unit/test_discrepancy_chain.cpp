@@ -332,6 +332,25 @@ TEST(MissingEffectStudy, LookAlikeOutsideTheCandidatesMakesTheNameAmbiguous)
     EXPECT_EQ(halved.verdict.effect, "pivSpatialAveraging");
     EXPECT_TEXT(note(halved, "restitution in place of pivSpatialAveraging"), HasSubstr("on the bound of its range"));
 
+    // a re-tuned entry is no look-alike (it is fitted already)
+    {
+        const ChuteObservables measured = model.run({{piv, 0.2}});
+        const ObservableLayout layout = ObservableLayout::forMeasured({"velocity", "temperature"}, measured);
+        ChuteObservables other = measured;
+        for (std::size_t k = 0; k < other.pointT.size(); ++k) other.pointT[k] *= k % 2 ? 0.94 : 1.06;
+        for (std::size_t k = 0; k < other.T.size(); ++k) other.T[k] *= k % 2 ? 0.94 : 1.06;
+        const ReplicateNoiseModel noise(layout, measured, other);
+        StudySettings s;
+        s.runBudget = 400;
+        const double e = model.baseline(restitution);
+        MissingEffectStudy study(model, layout, measured, noise, {{restitution, 0.002, e - 0.01, e + 0.01}},
+                                 {"pivSpatialAveraging"}, s);
+        const StudyReport r = study.run();
+        EXPECT_EQ(r.verdict.kind, "named") << r.verdict.message;
+        EXPECT_NE(note(r, "rollingResistance in place of"), "") << "the look-alikes were not checked";
+        EXPECT_EQ(note(r, "restitution in place of"), "") << r.verdict.message;
+    }
+
     // a candidate cannot be a look-alike
     expectErrorMatching([&] { studyOf(lower, std::vector<std::string>{"pivSpatialAveraging"}); },
                         "lookAlikes: 'pivSpatialAveraging' is a candidate");

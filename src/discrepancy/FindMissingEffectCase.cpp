@@ -206,6 +206,7 @@ MissingEffectStudy FindMissingEffectCase::makeStudy()
     retune_ = missingEffectDict::readRetune(dict_, model());
     settings_ = missingEffectDict::readStudySettings(dict_, observables_, noiseSettings_.modelNoise,
                                                      experiments_);
+    settings_.lookAlikes = missingEffectDict::readLookAlikes(dict_, candidates_);
     MissingEffectStudy study(model(), noise_->layout, noise_->means, *noise_->noise, retune_,
                              candidates_, settings_);
     log_.info("comparing " + std::to_string(noise_->layout.size()) + " observable entries of "

@@ -15,6 +15,7 @@ Description
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <tuple>
 
@@ -79,26 +80,49 @@ void checkObservables(const Dictionary& dict, const std::vector<std::string>& ob
     }
 }
 
-std::vector<std::string> readCandidates(const Dictionary& dict)
+//- A list of effect names under `keyword`: each of the catalogue, each once (an error
+//  names the dictionary's file and line)
+std::vector<std::string> readEffectNames(const Dictionary& dict, const std::string& keyword)
 {
-    const auto candidates = dict.lookup<std::vector<std::string>>("candidates");
-    for (std::size_t c = 0; c < candidates.size(); ++c)
+    const auto names = dict.lookup<std::vector<std::string>>(keyword);
+    for (std::size_t c = 0; c < names.size(); ++c)
     {
         try
         {
-            EffectRegistry::instance().create(candidates[c]);   // its error lists the valid names
+            EffectRegistry::instance().create(names[c]);   // its error lists the valid names
         }
         catch (const Error& error)
         {
-            throw dict.error("candidates: " + error.message(), "candidates");
+            throw dict.error(keyword + ": " + error.message(), keyword);
         }
-        if (std::find(candidates.begin(), candidates.begin() + std::ptrdiff_t(c), candidates[c])
-            != candidates.begin() + std::ptrdiff_t(c))
+        if (std::find(names.begin(), names.begin() + std::ptrdiff_t(c), names[c])
+            != names.begin() + std::ptrdiff_t(c))
         {
-            throw dict.error("candidates: '" + candidates[c] + "' is listed twice", "candidates");
+            throw dict.error(keyword + ": '" + names[c] + "' is listed twice", keyword);
         }
     }
-    return candidates;
+    return names;
+}
+
+std::vector<std::string> readCandidates(const Dictionary& dict)
+{
+    return readEffectNames(dict, "candidates");
+}
+
+std::optional<std::vector<std::string>> readLookAlikes(const Dictionary& dict,
+                                                       const std::vector<std::string>& candidates)
+{
+    if (!dict.found("lookAlikes")) return std::nullopt;
+    const std::vector<std::string> names = readEffectNames(dict, "lookAlikes");
+    for (const std::string& name : names)
+    {
+        if (std::find(candidates.begin(), candidates.end(), name) != candidates.end())
+        {
+            throw dict.error("lookAlikes: '" + name + "' is a candidate; a look-alike is an"
+                             " effect outside the candidates", "lookAlikes");
+        }
+    }
+    return names;
 }
 
 //- Entries that both cases state (chute slope, grain size, density) and that differ by more
@@ -413,32 +437,6 @@ StudySettings readStudySettings(const Dictionary& dict, const std::vector<std::s
             {
                 throw dict.error("heldOut: '" + h + "' is not in observables; a held-out"
                                  " observable must be compared too", "heldOut");
-            }
-        }
-    }
-    if (dict.found("lookAlikes"))
-    {
-        const auto candidates = readCandidates(dict);
-        settings.lookAlikes = dict.lookup<std::vector<std::string>>("lookAlikes");
-        for (std::size_t c = 0; c < settings.lookAlikes->size(); ++c)
-        {
-            const std::string& name = (*settings.lookAlikes)[c];
-            try
-            {
-                EffectRegistry::instance().create(name);   // its error lists the valid names
-            }
-            catch (const Error& error)
-            {
-                throw dict.error("lookAlikes: " + error.message(), "lookAlikes");
-            }
-            if (std::find(candidates.begin(), candidates.end(), name) != candidates.end())
-            {
-                throw dict.error("lookAlikes: '" + name + "' is a candidate; a look-alike is an"
-                                 " effect outside the candidates", "lookAlikes");
-            }
-            if (std::count(settings.lookAlikes->begin(), settings.lookAlikes->end(), name) > 1)
-            {
-                throw dict.error("lookAlikes: '" + name + "' is listed twice", "lookAlikes");
             }
         }
     }

@@ -18,6 +18,7 @@ Usage
 #include "discrepancy/NoiseModel.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,12 @@ void checkObservables(const Dictionary& dict, const std::vector<std::string>& ob
 //- candidates: effects of the catalogue (gf::EffectRegistry), each once; an error names
 //  the dictionary's file and line before any run
 std::vector<std::string> readCandidates(const Dictionary& dict);
+
+//- lookAlikes: unset (nullopt: every catalogue effect the model can express that is not a
+//  candidate) or effects of the catalogue, each once, none a candidate; an error names the
+//  dictionary's file and line before any run
+std::optional<std::vector<std::string>> readLookAlikes(const Dictionary& dict,
+                                                       const std::vector<std::string>& candidates);
 
 //- Entries that both cases state (chute slope, grain size, density) and that differ by more
 //  than 0.1 %: reported before any run

@@ -21,4 +21,11 @@ std::string formatFixed(double value, int decimals)
     return text;
 }
 
+std::string joined(const std::vector<std::string>& words, const std::string& separator)
+{
+    std::string s;
+    for (const std::string& w : words) s += (s.empty() ? "" : separator) + w;
+    return s;
+}
+
 } // namespace gf

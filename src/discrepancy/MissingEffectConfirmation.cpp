@@ -7,6 +7,7 @@ Description
 #include "discrepancy/MissingEffectStudy.hpp"
 
 #include "caseDict/Error.hpp"
+#include "caseTree/Format.hpp"
 #include "discrepancy/GapStatistics.hpp"
 #include "discrepancy/NullCalibration.hpp"
 
@@ -69,12 +70,6 @@ double heldOutP
     return ScaledChiSquared::matchWithEstimatedNoise(null, double(rows.size())).survival(chi2);
 }
 
-std::string joined(const std::vector<std::string>& names, const std::string& separator = ", ")
-{
-    std::string s;
-    for (const std::string& n : names) s += (s.empty() ? "" : separator) + n;
-    return s;
-}
 
 } // namespace
 

@@ -12,6 +12,8 @@ Description
 \*---------------------------------------------------------------------------*/
 #include "discrepancy/MissingEffectStudy.hpp"
 
+#include "caseTree/Format.hpp"
+
 #include <sstream>
 
 namespace gf
@@ -82,16 +84,13 @@ void MissingEffectStudy::checkLookAlikes(StudyReport& report, const Selection& s
     catch (const RunBudgetExhausted& e)
     {
         // a name not (fully) checked keeps its verdict, which says so, not only the notes
-        std::string names;
-        for (std::size_t c = candidates_; c < expressible_.size(); ++c)
-        {
-            names += (names.empty() ? "" : ", ") + expressible_[c]->name();
-        }
+        std::vector<std::string> names;
+        for (std::size_t c = candidates_; c < expressible_.size(); ++c) names.push_back(expressible_[c]->name());
         report.boundNotes.push_back("look-alikes outside the candidates not all checked: " + e.message());
         if (alike.empty())
         {
             report.verdict.message += "; not checked against the look-alikes outside the candidates ("
-                                    + names + "): " + e.message();
+                                    + joined(names) + "): " + e.message();
             return;
         }
     }
@@ -99,9 +98,7 @@ void MissingEffectStudy::checkLookAlikes(StudyReport& report, const Selection& s
     Verdict& v = report.verdict;
     v.kind = "ambiguous";
     v.lookAlike = true;
-    std::string names;
-    for (const SelectedEffect& e : report.effects) names += (names.empty() ? "" : " + ") + e.name;
-    v.message = "ambiguous: " + names + ", or outside the candidates " + found.str()
+    v.message = "ambiguous: " + joined(v.effects, " + ") + ", or outside the candidates " + found.str()
               + ". With the candidates alone: " + v.message;
 }
 

@@ -234,6 +234,9 @@ void effectAtSizes(const std::string& effect)
         const Rates r = replicate(effect + " at " + std::to_string(factor).substr(0, 3) + "x",
                                   {{{k, base + factor*size}}, {}}, effect);
         EXPECT_GE(r.right + r.lookAlike, (9*r.n + 9)/10) << effect << " at " << factor << "x";
+        // only PIV averaging has a look-alike (restitution lowered: T alone, as
+        // BlindRange.WhichObservablesEachEffectChanges asserts); a friction has none
+        if (effect != "pivSpatialAveraging") EXPECT_EQ(r.lookAlike, 0) << effect << " at " << factor << "x";
         EXPECT_EQ(r.wrong, 0);
         EXPECT_EQ(r.fell, r.right) << "named, but the structured gap did not fall by half";
     }

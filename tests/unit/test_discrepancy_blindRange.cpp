@@ -355,6 +355,11 @@ struct Rates
 
 int wrongNamesOverall = 0, studiesOverall = 0;
 
+//- The effects that change T alone, each the other's look-alike (WhichObservablesEachEffectChanges
+//  asserts it); "ambiguous with a look-alike outside the candidates" counts as right for them
+//  only: any other effect has marks no look-alike of the catalogue can make
+const std::set<std::string> temperatureAlone = {"pivSpatialAveraging", "restitution"};
+
 //- A named (or partly named) set is right when it is `expected`, wrong when it holds an
 //  effect that is not there; a subset of `expected` under "partly" is neither
 //- A truth per study: what is hidden in the k-th seed's flow, and its true sizes
@@ -628,6 +633,7 @@ void effectAtSizes(const std::string& effect, const std::vector<std::string>& ca
         const Rates r = replicate(name.str(), {{{keyword.at(effect), base + s}}, {}}, {effect},
                                   candidates, firstSeed + unsigned(100*factor), {{effect, s}});
         EXPECT_GE(r.right + r.lookAlike, (9*r.n + 9)/10) << name.str();
+        if (!temperatureAlone.count(effect)) EXPECT_EQ(r.lookAlike, 0) << name.str();
         EXPECT_EQ(r.wrong, 0) << name.str();
         expectNamedAreClean(r, name.str());
     }
@@ -666,6 +672,7 @@ void effectAtOwnDetectable(const std::string& effect, double sign)
         return t;
     }, {effect}, candidates, n.firstSeed.at(effect));
     EXPECT_GE(r.right + r.lookAlike, (7*r.n + 9)/10) << name;
+    if (!temperatureAlone.count(effect)) EXPECT_EQ(r.lookAlike, 0) << name;
     EXPECT_EQ(r.wrong, 0) << name;
     // the gap's fall and the residual are printed, not gated: at its own detectable size a
     // named restitution's structured gap halves in 8 of 9 on the CI seeds

@@ -127,6 +127,23 @@ Eigen::MatrixXd MissingEffectStudy::jacobian
 }
 
 
+Eigen::MatrixXd MissingEffectStudy::testJacobian(const std::vector<RetuneParameter>& free, const Fit& current)
+{
+    // once an effect is fitted with the nuisance parameters: near a flow that nearly
+    // stops μ_s and a friction effect are nearly collinear, the one-sided difference of
+    // the full step is dominated there by the curvature, and the difference of the two
+    // columns makes up a direction in which no re-fit lowers χ² (the tests would take
+    // the residual as removable). The first step (nuisance parameters alone) and a model
+    // with sampling noise of its own, which a shorter step would only add noise to, keep
+    // the fit's Jacobian
+    if (!settings_.attribution.runnerMustFit || free.size() <= retune_.size() || current.model.size() == 0)
+    {
+        return current.J;
+    }
+    return jacobian(free, current, {}, 0.125, true);
+}
+
+
 MissingEffectStudy::Fit MissingEffectStudy::solve
 (
     const std::vector<RetuneParameter>& free, const Eigen::VectorXd& start, const ParameterValues& fixed,

@@ -230,6 +230,7 @@ Verdict MissingEffectStudy::selectionStep
     std::vector<CandidateScore>& scores, CandidateFit& added, double& omnibus, double& structure
 )
 {
+    const Eigen::MatrixXd Jtest = testJacobian(free, current);
     const Eigen::MatrixXd S = structureBasis(fitLayout_, settings_.structureDegree);
     std::vector<CandidateFit> fits;
     Eigen::MatrixXd G(measured_.size(), Eigen::Index(remaining.size()));
@@ -245,7 +246,7 @@ Verdict MissingEffectStudy::selectionStep
     }
     const Eigen::MatrixXd Sw = fitCholeskyL_.triangularView<Eigen::Lower>().solve(S);
     GapStatistics stats = GapStatistics::compute(whitenedResidual(current.model),
-                                                 whitenedColumns(current.J), Sw, whitenedColumns(G));
+                                                 whitenedColumns(Jtest), Sw, whitenedColumns(G));
     std::vector<double> linear = stats.size;
     for (std::size_t k = 0; k < fits.size(); ++k)
     {
@@ -257,7 +258,7 @@ Verdict MissingEffectStudy::selectionStep
             stats.size[k] = fits[k].size;
         }
     }
-    const Eigen::MatrixXd Jrows = current.J(fitRows_, Eigen::all);
+    const Eigen::MatrixXd Jrows = Jtest(fitRows_, Eigen::all);
     const Eigen::MatrixXd Grows = G(fitRows_, Eigen::all);
     const NullCalibration null(noise_, Jrows, S, Grows, settings_.nullSamples, settings_.seed,
                                fitRows_);

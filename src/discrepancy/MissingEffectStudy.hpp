@@ -214,6 +214,11 @@ private:
     //  parameter's step, or central ones of `fraction` of it
     Eigen::MatrixXd jacobian(const std::vector<RetuneParameter>& free, const Fit& at,
                              const ParameterValues& fixed, double fraction = 1.0, bool central = false);
+    //- The Jacobian the detection tests of a selection step remove from the residual (what
+    //  a re-fit of the free parameters can still explain): once an effect is among them and
+    //  for a model without sampling noise central differences of an eighth of each step,
+    //  else the fit's own
+    Eigen::MatrixXd testJacobian(const std::vector<RetuneParameter>& free, const Fit& current);
     //- Bracketing search of candidate c's size, the free parameters re-fitted per trial
     CandidateFit fitCandidate(std::size_t c, const std::vector<RetuneParameter>& free,
                               const Fit& current, int refine);

@@ -739,6 +739,27 @@ TEST(BlindRange, TwoEffectsAtOnce)
 }
 
 
+//- Two effects where the flow nearly stops: rolling resistance that brings μ_s + μ_r within
+//  0.02 of tan θ, with PIV averaging. μ_s and μ_r are nearly collinear there; after rolling
+//  resistance alone the residual is far above the noise, and the detection tests must see it
+//  (with one-sided differences of the full retune step they took it as removable by a re-fit
+//  that none makes: "partly explained by rollingResistance", docs/validation.md)
+TEST(BlindRange, TwoEffectsNearTheStoppingPoint)
+{
+    const double mur = std::tan(chute().slope) - truthMuS - 0.02;
+    const double s = std::min(0.75, 1.5*nullRuns().detectable.at("pivSpatialAveraging"));
+    const std::string name = "rollingResistance + pivSpatialAveraging near the stopping point";
+    const Rates r = replicate(name, {{{keyword.at("rollingResistance"), mur}, {keyword.at("pivSpatialAveraging"), s}}, {}},
+                              {"rollingResistance", "pivSpatialAveraging"}, frictionsAndPiv, 11000,
+                              {{"rollingResistance", mur}, {"pivSpatialAveraging", s}});
+    // 90 %, not the pairs' 70 %: with the one-sided Jacobian 8 of the CI's 10 seeds were
+    // right (18 of 30), with the central one 10 (29 of 30)
+    EXPECT_GE(r.right, (9*r.n + 9)/10) << name;
+    EXPECT_EQ(r.wrong, 0) << name;
+    expectNamedAreClean(r, name);
+}
+
+
 TEST(BlindRange, SecondWidthSeparatesTheFrictions)
 {
     // item 5 of issue 15: measured by side views only (the velocity and temperature

@@ -354,6 +354,9 @@ struct Rates
 };
 
 int wrongNamesOverall = 0, studiesOverall = 0;
+//- Over the whole set: the named studies, those whose structured gap fell by half, and
+//  those whose residual passes the true noise (the "whenever an effect is named")
+int namedOverall = 0, fellOverall = 0, passedOverall = 0;
 
 //- The effects that change T alone, each the other's look-alike (WhichObservablesEachEffectChanges
 //  asserts it); "ambiguous with a look-alike outside the candidates" counts as right for them
@@ -461,6 +464,9 @@ Rates replicateEach(const std::string& name, const std::function<SeedTruth(int)>
     }
     wrongNamesOverall += r.wrong;
     studiesOverall += r.n;
+    namedOverall += r.named;
+    fellOverall += r.fell;
+    passedOverall += r.passed;
     std::sort(r.sizeRatio.begin(), r.sizeRatio.end());
     std::cout << "RATE " << name << ": right " << r.right << "/" << r.n << ", wrong " << r.wrong
               << ", partly " << r.partly << ", ambiguous " << r.ambiguous << ", unexplained "
@@ -879,8 +885,13 @@ TEST(BlindRange, WrongNamesOverTheWholeSetAtMostOnePercent)
 {
     // runs last (gtest keeps the order of a file): the tally of every class above
     std::cout << "RATE whole blind set: " << wrongNamesOverall << " wrong of " << studiesOverall
-              << std::endl;
+              << "; named " << namedOverall << ", the structured gap fell by half in " << fellOverall
+              << ", the residual passed the true noise in " << passedOverall << std::endl;
     EXPECT_LE(100*wrongNamesOverall, studiesOverall);
+    // whenever an effect is named, over the whole set (one class may fall short: the
+    // rolling resistance + restitution pair passes in 89-93 %, docs/validation.md)
+    EXPECT_GE(10*fellOverall, 9*namedOverall);
+    EXPECT_GE(10*passedOverall, 9*namedOverall);
 }
 
 

@@ -127,19 +127,31 @@ Eigen::MatrixXd MissingEffectStudy::jacobian
 }
 
 
-Eigen::MatrixXd MissingEffectStudy::testJacobian(const std::vector<RetuneParameter>& free, const Fit& current)
+bool MissingEffectStudy::exactJacobian(const std::vector<RetuneParameter>& free) const
 {
     // once an effect is fitted with the nuisance parameters: near a flow that nearly
     // stops μ_s and a friction effect are nearly collinear, the one-sided difference of
     // the full step is dominated there by the curvature, and the difference of the two
     // columns makes up a direction in which no re-fit lowers χ² (the tests would take
-    // the residual as removable). The first step (nuisance parameters alone) and a model
-    // with sampling noise of its own, which a shorter step would only add noise to, keep
-    // the fit's Jacobian
-    if (!settings_.attribution.runnerMustFit || free.size() <= retune_.size() || current.model.size() == 0)
-    {
-        return current.J;
-    }
+    // the residual as removable, and Gauss-Newton crawls along the valley). The
+    // nuisance parameters alone, and a model with sampling noise of its own (which a
+    // shorter step would only add noise to), keep the one-sided full step
+    return settings_.attribution.runnerMustFit && free.size() > retune_.size();
+}
+
+
+Eigen::MatrixXd MissingEffectStudy::fitJacobian
+(
+    const std::vector<RetuneParameter>& free, const Fit& at, const ParameterValues& fixed
+)
+{
+    return exactJacobian(free) ? jacobian(free, at, fixed, 0.125, true) : jacobian(free, at, fixed);
+}
+
+
+Eigen::MatrixXd MissingEffectStudy::testJacobian(const std::vector<RetuneParameter>& free, const Fit& current)
+{
+    if (!exactJacobian(free) || current.model.size() == 0) return current.J;
     return jacobian(free, current, {}, 0.125, true);
 }
 
@@ -157,7 +169,7 @@ MissingEffectStudy::Fit MissingEffectStudy::solve
     if (f.model.size() == 0) return f;
     f.chi2 = chi2(f.model);
     if (free.empty() || maxIterations <= 0) return f;
-    f.J = jacobian(free, f, fixed);
+    f.J = fitJacobian(free, f, fixed);
     const Eigen::Index p = Eigen::Index(free.size());
     bool refined = false;
     for (int it = 0; it < maxIterations; ++it)
@@ -200,7 +212,7 @@ MissingEffectStudy::Fit MissingEffectStudy::solve
                 improved = true;
             }
         }
-        if (!improved && settings_.attribution.runnerMustFit && !refined)
+        if (!improved && settings_.attribution.runnerMustFit && !refined && !exactJacobian(free))
         {
             f.J = jacobian(free, f, fixed, 0.125, true);
             refined = true;
@@ -213,7 +225,7 @@ MissingEffectStudy::Fit MissingEffectStudy::solve
         }
         if (!improved || small) break;
         refined = false;
-        f.J = jacobian(free, f, fixed);
+        f.J = fitJacobian(free, f, fixed);
     }
     return f;
 }

@@ -380,7 +380,21 @@ bool MissingEffectStudy::pairLookAhead
                 x(Eigen::Index(pair.free.size() - 1)) = std::clamp(model_.baseline(keys_[c]) + scores[order[k]].size,
                     pair.free.back().minimum, pair.free.back().maximum);
             }
+            // from both single sizes, and (a model without sampling noise, whose runs are
+            // cheap) from each with the other at zero: each alone took the whole gap (near a
+            // flow that nearly stops, side-wall friction alone 10× its share), and from their
+            // sum Gauss-Newton does not reach the pair's valley
             pair.fit = solve(pair.free, x, {}, 2*settings_.maxRetuneIterations);
+            for (std::size_t k : {i, j})
+            {
+                if (!settings_.attribution.runnerMustFit) break;
+                Eigen::VectorXd start = x;
+                const Eigen::Index at = Eigen::Index(s.free.size() + (k == i ? 0 : 1));
+                start(at) = std::clamp(model_.baseline(keys_[remaining[order[k]]]),
+                                       pair.free[std::size_t(at)].minimum, pair.free[std::size_t(at)].maximum);
+                Fit f = solve(pair.free, start, {}, 2*settings_.maxRetuneIterations);
+                if (f.chi2 < pair.fit.chi2) pair.fit = std::move(f);
+            }
             if (!std::isfinite(pair.fit.chi2)) continue;
             bool bound = false;
             for (std::size_t k = 0; k < pair.free.size(); ++k)

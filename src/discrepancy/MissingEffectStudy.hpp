@@ -214,9 +214,14 @@ private:
     //  parameter's step, or central ones of `fraction` of it
     Eigen::MatrixXd jacobian(const std::vector<RetuneParameter>& free, const Fit& at,
                              const ParameterValues& fixed, double fraction = 1.0, bool central = false);
+    //- Whether derivatives by `free` are taken by central differences of an eighth of each
+    //  step: for a model without sampling noise once an effect is among them
+    bool exactJacobian(const std::vector<RetuneParameter>& free) const;
+    //- The Jacobian of a Gauss-Newton step: central (exactJacobian) or one-sided differences
+    Eigen::MatrixXd fitJacobian(const std::vector<RetuneParameter>& free, const Fit& at,
+                                const ParameterValues& fixed);
     //- The Jacobian the detection tests of a selection step remove from the residual (what
-    //  a re-fit of the free parameters can still explain): once an effect is among them and
-    //  for a model without sampling noise central differences of an eighth of each step,
+    //  a re-fit of the free parameters can still explain): central where exactJacobian,
     //  else the fit's own
     Eigen::MatrixXd testJacobian(const std::vector<RetuneParameter>& free, const Fit& current);
     //- Bracketing search of candidate c's size, the free parameters re-fitted per trial

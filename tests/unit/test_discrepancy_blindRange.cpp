@@ -763,6 +763,20 @@ TEST(BlindRange, TwoEffectsNearTheStoppingPoint)
     EXPECT_GE(r.right, (9*r.n + 9)/10) << name;
     EXPECT_EQ(r.wrong, 0) << name;
     expectNamedAreClean(r, name);
+
+    // the two frictions there (side-wall friction at 2x, rolling resistance for the rest of
+    // the margin): each alone pushes μ_s onto its bound, so only the pair look-ahead can
+    // name them, and from the sum of the single sizes Gauss-Newton did not reach the pair
+    const double muw = 2*nullRuns().detectable.at("sidewallFriction");
+    const std::string both = "rollingResistance + sidewallFriction near the stopping point";
+    const Rates f = replicate(both, {{{keyword.at("rollingResistance"), mur - 0.01}, {keyword.at("sidewallFriction"), muw}}, {}},
+                              {"rollingResistance", "sidewallFriction"}, frictionsAndPiv, 12000,
+                              {{"rollingResistance", mur - 0.01}, {"sidewallFriction", muw}});
+    // one-sided Jacobians and the pair from the single sizes only: 6 of the CI's 10 right
+    // (18 of 30, 17 at offset 20000); central ones and three starts: 7 (24, 27)
+    EXPECT_GE(f.right, (7*f.n + 9)/10) << both;
+    EXPECT_EQ(f.wrong, 0) << both;
+    expectNamedAreClean(f, both);
 }
 
 

@@ -10,6 +10,7 @@ Description
 #include "discrepancy/BasalRoughnessEffect.hpp"
 #include "discrepancy/CohesionEffect.hpp"
 #include "discrepancy/DebulkingEffect.hpp"
+#include "discrepancy/DilatancyEffect.hpp"
 #include "discrepancy/PivSpatialAveragingEffect.hpp"
 #include "discrepancy/RestitutionEffect.hpp"
 #include "discrepancy/RollingResistanceEffect.hpp"
@@ -32,6 +33,7 @@ EffectRegistry::EffectRegistry()
     add("basalRoughness", factory<BasalRoughnessEffect>());
     add("cohesion", factory<CohesionEffect>());
     add("debulking", factory<DebulkingEffect>());
+    add("dilatancy", factory<DilatancyEffect>());
     add("pivSpatialAveraging", factory<PivSpatialAveragingEffect>());
     add("restitution", factory<RestitutionEffect>());
     add("rollingResistance", factory<RollingResistanceEffect>());

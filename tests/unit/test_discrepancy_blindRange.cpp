@@ -886,6 +886,7 @@ TEST(BlindRange, EffectsOutsideTheCatalogueAreNeverNamed)
     {
         Design design;
         if (k.truth.hidden.count("restitution")) design.hiddenLookAlike = "restitution";
+        if (k.truth.hidden.count("dilatancy")) design.hiddenLookAlike = "dilatancy";
         const Rates r = replicate("outside: " + k.name, k.truth, {}, k.candidates, seed += 100, {},
                                   nullptr, 1, design);
         EXPECT_EQ(r.named, 0) << k.name;
@@ -924,6 +925,7 @@ TEST(BlindRange, WhichObservablesEachEffectChanges)
         {"sidewallFriction",    "velocity - temperature - flowHeight - surfaceVelocity - solidFraction + holdup 0"},
         {"pivSpatialAveraging", "velocity 0 temperature - flowHeight 0 surfaceVelocity 0 solidFraction 0 holdup 0"},
         {"restitution",         "velocity 0 temperature - flowHeight 0 surfaceVelocity 0 solidFraction 0 holdup 0"},
+        {"dilatancy",           "velocity + temperature + flowHeight + surfaceVelocity + solidFraction - holdup 0"},
     };
     for (const auto& [effect, signs] : expected)
     {

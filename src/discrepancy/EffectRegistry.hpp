@@ -1,7 +1,7 @@
 /*---------------------------------------------------------------------------*\
 Description
     gf::EffectRegistry: run-time selection of gf::Effect classes by name.
-    The built-in catalogue (basalRoughness, cohesion, debulking,
+    The built-in catalogue (basalRoughness, cohesion, debulking, dilatancy,
     pivSpatialAveraging, restitution, rollingResistance, sidewallFriction) is
     registered on first use; other code adds effects with add(). An unknown
     name is an error that lists the valid names, sorted.

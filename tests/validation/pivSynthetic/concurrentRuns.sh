@@ -35,8 +35,10 @@ grep -q "11 pairs (11 computed" "$dir/log.first" || fail "the first run did not 
 "$pivFoam" -case "$dir" -overwrite > "$dir/log.killed" 2>&1 &
 killed=$!
 waitForLock $killed
-sleep 1
-kill -9 $killed
+# a moment into the run (some pairs under way), not a fixed second: the whole run takes
+# 0.9 s on a fast machine, and a kill after it has ended tests nothing
+sleep 0.2
+kill -9 $killed 2>/dev/null || fail "the run ended within 0.2 s of taking the lock: nothing to kill"
 wait $killed 2>/dev/null
 out=$("$pivFoam" -case "$dir" 2>&1) || fail "the run after the kill failed: $out"
 printf '%s' "$out" | grep -q "warning: took over .*\.pivFoam\.lock from pid $killed on host $host, which no longer runs" \

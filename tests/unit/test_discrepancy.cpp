@@ -424,7 +424,7 @@ TEST(EffectRegistry, CatalogueAndRegistration)
 
     const std::string e = errorOf([&] { registry.create("rollingFriction"); });
     EXPECT_NE(e.find("unknown effect 'rollingFriction'; valid effects: basalRoughness cohesion"
-                     " debulking pivSpatialAveraging restitution rollingResistance"),
+                     " debulking dilatancy pivSpatialAveraging restitution rollingResistance"),
               std::string::npos) << e;
 
     for (std::string name : {"cohesion", "basalRoughness", "debulking"})

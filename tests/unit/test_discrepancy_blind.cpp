@@ -234,9 +234,13 @@ void effectAtSizes(const std::string& effect)
         const Rates r = replicate(effect + " at " + std::to_string(factor).substr(0, 3) + "x",
                                   {{{k, base + factor*size}}, {}}, effect);
         EXPECT_GE(r.right + r.lookAlike, (9*r.n + 9)/10) << effect << " at " << factor << "x";
-        // only PIV averaging has a look-alike (restitution lowered: T alone, as
-        // BlindRange.WhichObservablesEachEffectChanges asserts); a friction has none
-        if (effect != "pivSpatialAveraging") EXPECT_EQ(r.lookAlike, 0) << effect << " at " << factor << "x";
+        // PIV averaging has a look-alike (restitution lowered: T alone, as
+        // BlindRange.WhichObservablesEachEffectChanges asserts), and so has rolling resistance
+        // here, where neither the solid fraction nor the holdup is measured: with μ_s re-tuned
+        // it is a looser packing, as a larger dilatancy is (19 of 20 at 1x, 15 at 2x are
+        // "ambiguous: rollingResistance, or outside the candidates dilatancy"); side-wall
+        // friction has none
+        if (effect == "sidewallFriction") EXPECT_EQ(r.lookAlike, 0) << effect << " at " << factor << "x";
         EXPECT_EQ(r.wrong, 0);
         EXPECT_EQ(r.fell, r.right) << "named, but the structured gap did not fall by half";
     }

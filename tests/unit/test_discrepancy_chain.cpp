@@ -323,7 +323,7 @@ TEST(MissingEffectStudy, LookAlikeOutsideTheCandidatesMakesTheNameAmbiguous)
     const StudyReport short_ = studyOf(lower, std::nullopt, unchecked.runs + 3);
     EXPECT_EQ(short_.verdict.kind, "named") << short_.verdict.message;
     EXPECT_TEXT(short_.verdict.message, HasSubstr("not checked against the look-alikes outside the candidates"
-                                                  " (restitution, rollingResistance): run budget"));
+                                                  " (dilatancy, restitution, rollingResistance): run budget"));
 
     // T halved: restitution, at most 0.6 lower (e = 0), lowers T by 36 % only: PIV averaging
     // is named, and the note says why restitution cannot replace it

@@ -145,14 +145,14 @@ Eigen::MatrixXd MissingEffectStudy::fitJacobian
     const std::vector<RetuneParameter>& free, const Fit& at, const ParameterValues& fixed
 )
 {
-    return exactJacobian(free) ? jacobian(free, at, fixed, 0.125, true) : jacobian(free, at, fixed);
+    return exactJacobian(free) ? jacobian(free, at, fixed, exactStepFraction, true) : jacobian(free, at, fixed);
 }
 
 
 Eigen::MatrixXd MissingEffectStudy::testJacobian(const std::vector<RetuneParameter>& free, const Fit& current)
 {
     if (!exactJacobian(free) || current.model.size() == 0) return current.J;
-    return jacobian(free, current, {}, 0.125, true);
+    return fitJacobian(free, current, {});
 }
 
 
@@ -214,7 +214,7 @@ MissingEffectStudy::Fit MissingEffectStudy::solve
         }
         if (!improved && settings_.attribution.runnerMustFit && !refined && !exactJacobian(free))
         {
-            f.J = jacobian(free, f, fixed, 0.125, true);
+            f.J = jacobian(free, f, fixed, exactStepFraction, true);
             refined = true;
             continue;
         }

@@ -388,10 +388,11 @@ bool MissingEffectStudy::pairLookAhead
             for (std::size_t k : {i, j})
             {
                 if (!settings_.attribution.runnerMustFit) break;
-                Eigen::VectorXd start = x;
+                // the effect k at its baseline (zero), the other at its single size
                 const Eigen::Index at = Eigen::Index(s.free.size() + (k == i ? 0 : 1));
-                start(at) = std::clamp(model_.baseline(keys_[remaining[order[k]]]),
-                                       pair.free[std::size_t(at)].minimum, pair.free[std::size_t(at)].maximum);
+                const RetuneParameter& q = pair.free[std::size_t(at)];
+                Eigen::VectorXd start = x;
+                start(at) = std::clamp(model_.baseline(q.key), q.minimum, q.maximum);
                 Fit f = solve(pair.free, start, {}, 2*settings_.maxRetuneIterations);
                 if (f.chi2 < pair.fit.chi2) pair.fit = std::move(f);
             }

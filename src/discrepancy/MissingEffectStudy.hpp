@@ -214,6 +214,9 @@ private:
     //  parameter's step, or central ones of `fraction` of it
     Eigen::MatrixXd jacobian(const std::vector<RetuneParameter>& free, const Fit& at,
                              const ParameterValues& fixed, double fraction = 1.0, bool central = false);
+    //- The share of each parameter's step of the central differences (exactJacobian, and
+    //  the retry of a step that did not lower χ²)
+    static constexpr double exactStepFraction = 0.125;
     //- Whether derivatives by `free` are taken by central differences of an eighth of each
     //  step: for a model without sampling noise once an effect is among them
     bool exactJacobian(const std::vector<RetuneParameter>& free) const;

@@ -128,7 +128,8 @@ void velocityAndTemperature(const MuIProperties& p, double h, int n, MuIChuteSol
     {
         shearRate[i] = s.inertialNumber[i]*std::sqrt(s.pressure[i]/p.density)/p.particleDiameter;
         const double gd = shearRate[i]*p.particleDiameter;
-        s.T[i] = temperatureScale*gd*gd;
+        // PIV's random displacement error adds its variance to every bin alike
+        s.T[i] = temperatureScale*gd*gd + p.pivNoiseFloor*p.gravity*p.particleDiameter;
         if (i > 0)
         {
             s.u[i] = s.u[i - 1] + 0.5*dz*(shearRate[i - 1] + shearRate[i]);

@@ -46,6 +46,7 @@ const std::map<std::string, Member>& memberTable()
         {"temperatureCoefficient", &MuIProperties::temperatureCoefficient},
         {"restitution", &MuIProperties::restitution},
         {"pivTemperatureLoss", &MuIProperties::pivTemperatureLoss},
+        {"pivNoiseFloor", &MuIProperties::pivNoiseFloor},
     };
     return table;
 }
@@ -116,6 +117,7 @@ MuIProperties MuIProperties::read(const Dictionary& source)
         dict.lookupOrDefault<double>("temperatureCoefficient", p.temperatureCoefficient);
     p.restitution = dict.lookupOrDefault<double>("restitution", p.restitution);
     p.pivTemperatureLoss = dict.lookupOrDefault<double>("pivTemperatureLoss", p.pivTemperatureLoss);
+    p.pivNoiseFloor = dict.lookupOrDefault<double>("pivNoiseFloor", p.pivNoiseFloor);
 
     // the documented ranges (docs/dictionaries.md), each at its keyword's line; the lower
     // bounds are those of problems(), which checks the values set in memory too
@@ -138,6 +140,7 @@ MuIProperties MuIProperties::read(const Dictionary& source)
         {"temperatureCoefficient", 0, 100, true, false, ""},
         {"restitution", 0, 1, true, true, ""},
         {"pivTemperatureLoss", 0, 1, true, true, ""},
+        {"pivNoiseFloor", 0, 10, true, false, ""},
     };
     for (const Range& r : ranges)
     {
@@ -209,6 +212,7 @@ std::vector<std::pair<std::string, std::string>> MuIProperties::problems() const
     if (!(restitution >= 0.0 && restitution < 1.0)) found.push_back({"restitution", "restitution must be in [0, 1)"});
     if (!(pivTemperatureLoss >= 0.0 && pivTemperatureLoss < 1.0))
         found.push_back({"pivTemperatureLoss", "pivTemperatureLoss must be in [0, 1)"});
+    if (!(pivNoiseFloor >= 0.0)) found.push_back({"pivNoiseFloor", "pivNoiseFloor must not be negative"});
     if (!(muS >= 0.0 && mu2 > muS && I0 > 0.0)) found.push_back({"muS", "need 0 <= muS < mu2 and I0 > 0"});
     return found;
 }

@@ -21,6 +21,7 @@ Description
     temperatureCoefficient | k_T in T = k_T (γ̇ d)^2/(1 - e^2)              | no  | 0.1  |
     restitution            | e                                              | no  | 0.6  |
     pivTemperatureLoss     | s: reported T = (1 - s) T (PIV averaging)      | no  | 0    |
+    pivNoiseFloor          | f: reported T += f g d (PIV random error)      | no  | 0    |
 
     system/controlDict
     binHeight      | height of the output bins      | no | 1 [d43] | m or d43
@@ -74,6 +75,7 @@ public:
     double temperatureCoefficient = 0.1;
     double restitution = 0.6;
     double pivTemperatureLoss = 0.0;
+    double pivNoiseFloor = 0.0;          //!< in units of g d
 
     //- Read constant/muIProperties; unknown keywords are returned in `warnings`
     //- An unknown keyword or a value out of range is an error at its line

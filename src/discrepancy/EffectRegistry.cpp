@@ -11,6 +11,7 @@ Description
 #include "discrepancy/CohesionEffect.hpp"
 #include "discrepancy/DebulkingEffect.hpp"
 #include "discrepancy/DilatancyEffect.hpp"
+#include "discrepancy/PivNoiseFloorEffect.hpp"
 #include "discrepancy/PivSpatialAveragingEffect.hpp"
 #include "discrepancy/RestitutionEffect.hpp"
 #include "discrepancy/RollingResistanceEffect.hpp"
@@ -34,6 +35,7 @@ EffectRegistry::EffectRegistry()
     add("cohesion", factory<CohesionEffect>());
     add("debulking", factory<DebulkingEffect>());
     add("dilatancy", factory<DilatancyEffect>());
+    add("pivNoiseFloor", factory<PivNoiseFloorEffect>());
     add("pivSpatialAveraging", factory<PivSpatialAveragingEffect>());
     add("restitution", factory<RestitutionEffect>());
     add("rollingResistance", factory<RollingResistanceEffect>());

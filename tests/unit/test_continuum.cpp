@@ -184,6 +184,21 @@ TEST(MuIChuteSolver, RollingResistanceAndDilatancy)
     const MuIChuteSolution scaled = MuIChuteSolver().solve(p);
     EXPECT_NEAR(scaled.surfaceVelocity, base.surfaceVelocity, 1e-12);
     EXPECT_NEAR(scaled.binT[3], base.binT[3]*(1 - 0.36)/(1 - 0.64)*0.75, 1e-9*base.binT[3]);
+
+    // PIV's noise floor adds f g d to every bin's T and changes nothing else
+    p.restitution = 0.6;
+    p.pivTemperatureLoss = 0.0;
+    p.pivNoiseFloor = 0.004;
+    const MuIChuteSolution floored = MuIChuteSolver().solve(p);
+    EXPECT_NEAR(floored.surfaceVelocity, base.surfaceVelocity, 1e-12);
+    ASSERT_EQ(floored.binT.size(), base.binT.size());
+    for (std::size_t k = 0; k < base.binT.size(); ++k)
+    {
+        EXPECT_NEAR(floored.binT[k], base.binT[k] + 0.004*p.gravity*p.particleDiameter, 1e-9*base.binT[k]) << k;
+        EXPECT_NEAR(floored.binPhi[k], base.binPhi[k], 1e-12) << k;
+    }
+    p.pivNoiseFloor = -0.001;
+    EXPECT_THROW(p.check(), Error);
 }
 
 

@@ -418,13 +418,14 @@ TEST(EffectRegistry, CatalogueAndRegistration)
 {
     EffectRegistry& registry = EffectRegistry::instance();
     const std::vector<std::string> builtIn =
-        {"basalRoughness", "cohesion", "debulking", "pivSpatialAveraging", "restitution",
-         "rollingResistance", "sidewallFriction"};
+        {"basalRoughness", "cohesion", "debulking", "dilatancy", "pivNoiseFloor",
+         "pivSpatialAveraging", "restitution", "rollingResistance", "sidewallFriction"};
     for (const std::string& name : builtIn) EXPECT_TRUE(registry.found(name)) << name;
 
     const std::string e = errorOf([&] { registry.create("rollingFriction"); });
     EXPECT_NE(e.find("unknown effect 'rollingFriction'; valid effects: basalRoughness cohesion"
-                     " debulking dilatancy pivSpatialAveraging restitution rollingResistance"),
+                     " debulking dilatancy pivNoiseFloor pivSpatialAveraging restitution rollingResistance"
+                     " sidewallFriction"),
               std::string::npos) << e;
 
     for (std::string name : {"cohesion", "basalRoughness", "debulking"})

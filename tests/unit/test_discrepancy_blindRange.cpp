@@ -361,7 +361,7 @@ int namedOverall = 0, fellOverall = 0, passedOverall = 0;
 //- The effects that change T alone, each the other's look-alike (WhichObservablesEachEffectChanges
 //  asserts it); "ambiguous with a look-alike outside the candidates" counts as right for them
 //  only: any other effect has marks no look-alike of the catalogue can make
-const std::set<std::string> temperatureAlone = {"pivSpatialAveraging", "restitution"};
+const std::set<std::string> temperatureAlone = {"pivNoiseFloor", "pivSpatialAveraging", "restitution"};
 
 //- A named (or partly named) set is right when it is `expected`, wrong when it holds an
 //  effect that is not there; a subset of `expected` under "partly" is neither
@@ -733,7 +733,11 @@ TEST(BlindRange, TwoEffectsAtOnce)
         const double a = chute().get(keyword.at(p.a)) + p.sa, b = chute().get(keyword.at(p.b)) + p.sb;
         const Rates r = replicate(name, {{{keyword.at(p.a), a}, {keyword.at(p.b), b}}, {}},
                                   {p.a, p.b}, p.candidates, 6000, {{p.a, p.sa}, {p.b, p.sb}});
-        EXPECT_GE(r.right, (7*r.n + 9)/10) << name;
+        // with restitution, "ambiguous with a look-alike outside the candidates" counts with
+        // the right names: with the friction re-fitted, PIV's noise floor in place of
+        // restitution fits as well in 3 of the CI's 10 wall + restitution studies
+        // (docs/validation.md); that is no name, and an honest one
+        EXPECT_GE(r.right + (temperatureAlone.count(p.b) ? r.lookAlike : 0), (7*r.n + 9)/10) << name;
         EXPECT_EQ(r.wrong, 0) << name;
         // with restitution the residual's check by the true noise is printed, not gated:
         // a study that names the friction alone (restitution's own test passes after it,
@@ -854,7 +858,9 @@ TEST(BlindRange, NoisyModelNamesNoWrongEffect)
 TEST(BlindRange, EffectsOutsideTheCatalogueAreNeverNamed)
 {
     const MuIProperties c = chute();
-    struct Outside { std::string name; Truth truth; std::vector<std::string> candidates; };
+    //- lookAlike: the catalogue effect, not a candidate, that makes the truth (by default the
+    //  hidden muIProperties entry's own, when it is one)
+    struct Outside { std::string name; Truth truth; std::vector<std::string> candidates; std::string lookAlike; };
     auto slip = [](ChuteObservables& o)
     {
         const double u = 0.1*o.surfaceVelocity;
@@ -880,6 +886,10 @@ TEST(BlindRange, EffectsOutsideTheCatalogueAreNeverNamed)
         // T lowered as PIV averaging lowers it: ambiguous with restitution, the look-alike
         // outside the candidates, or nothing
         {"restitution 0.6 -> 0.45, not a candidate", {{{"restitution", 0.45}}, {}}, frictionsAndPiv},
+        // with restitution a candidate, an offset of T was named restitution (3 of 10 through
+        // cases/muIChute/blind -restitution): ambiguous with PIV's noise floor, or nothing
+        {"non-local temperature (+25 % of max T), restitution a candidate", {{}, nonLocal},
+         frictionsAndRestitution, "pivNoiseFloor"},
     };
     unsigned seed = 7000;
     for (const Outside& k : kinds)
@@ -887,6 +897,7 @@ TEST(BlindRange, EffectsOutsideTheCatalogueAreNeverNamed)
         Design design;
         if (k.truth.hidden.count("restitution")) design.hiddenLookAlike = "restitution";
         if (k.truth.hidden.count("dilatancy")) design.hiddenLookAlike = "dilatancy";
+        if (!k.lookAlike.empty()) design.hiddenLookAlike = k.lookAlike;
         const Rates r = replicate("outside: " + k.name, k.truth, {}, k.candidates, seed += 100, {},
                                   nullptr, 1, design);
         EXPECT_EQ(r.named, 0) << k.name;
@@ -926,6 +937,7 @@ TEST(BlindRange, WhichObservablesEachEffectChanges)
         {"pivSpatialAveraging", "velocity 0 temperature - flowHeight 0 surfaceVelocity 0 solidFraction 0 holdup 0"},
         {"restitution",         "velocity 0 temperature - flowHeight 0 surfaceVelocity 0 solidFraction 0 holdup 0"},
         {"dilatancy",           "velocity + temperature + flowHeight + surfaceVelocity + solidFraction - holdup 0"},
+        {"pivNoiseFloor",       "velocity 0 temperature + flowHeight 0 surfaceVelocity 0 solidFraction 0 holdup 0"},
     };
     for (const auto& [effect, signs] : expected)
     {

@@ -323,7 +323,7 @@ TEST(MissingEffectStudy, LookAlikeOutsideTheCandidatesMakesTheNameAmbiguous)
     const StudyReport short_ = studyOf(lower, std::nullopt, unchecked.runs + 3);
     EXPECT_EQ(short_.verdict.kind, "named") << short_.verdict.message;
     EXPECT_TEXT(short_.verdict.message, HasSubstr("not checked against the look-alikes outside the candidates"
-                                                  " (dilatancy, restitution, rollingResistance): run budget"));
+                                                  " (dilatancy, pivNoiseFloor, restitution, rollingResistance): run budget"));
 
     // T halved: restitution, at most 0.6 lower (e = 0), lowers T by 36 % only: PIV averaging
     // is named, and the note says why restitution cannot replace it
@@ -354,6 +354,64 @@ TEST(MissingEffectStudy, LookAlikeOutsideTheCandidatesMakesTheNameAmbiguous)
     // a candidate cannot be a look-alike
     expectErrorMatching([&] { studyOf(lower, std::vector<std::string>{"pivSpatialAveraging"}); },
                         "lookAlikes: 'pivSpatialAveraging' is a candidate");
+}
+
+
+TEST(MissingEffectStudy, NoiseFloorTellsAnOffsetOfTFromRestitution)
+{
+    // PIV's noise adds the same T to every bin; a higher restitution scales T. With
+    // restitution a candidate, an offset of T (outside the candidates) must not be named
+    // restitution when the noise floor is checked as a look-alike, and a higher restitution
+    // must still be named: the floor fits it worse (T is 3x smaller at the free surface)
+    ContinuumModel model(narrowChute());
+    const std::string restitution = "constant/muIProperties/restitution";
+    const std::string floorKey = "constant/muIProperties/pivNoiseFloor";
+    // T's replicates 30 % apart, the velocity's 4 %
+    auto studyOf = [&](const ParameterValues& truth, const std::optional<std::vector<std::string>>& lookAlikes)
+    {
+        const ChuteObservables measured = model.run(truth);
+        const ObservableLayout layout = ObservableLayout::forMeasured({"velocity", "temperature", "flowHeight"}, measured);
+        ChuteObservables other = measured;
+        for (std::size_t k = 0; k < other.u.size(); ++k)
+        {
+            other.u[k] *= k % 2 ? 1.02 : 0.98;
+            other.T[k] *= k % 2 ? 0.85 : 1.15;
+        }
+        for (std::size_t k = 0; k < other.pointU.size(); ++k)
+        {
+            other.pointU[k] *= k % 2 ? 1.02 : 0.98;
+            other.pointT[k] *= k % 2 ? 0.85 : 1.15;
+        }
+        other.flowHeight *= 1.002;
+        const ReplicateNoiseModel noise(layout, measured, other);
+        StudySettings s;
+        s.runBudget = 400;
+        s.lookAlikes = lookAlikes;
+        MissingEffectStudy study(model, layout, measured, noise, {}, {"sidewallFriction", "restitution"}, s);
+        return study.run();
+    };
+    auto note = [](const StudyReport& r, const std::string& start)
+    {
+        for (const std::string& n : r.boundNotes) if (n.find(start) != std::string::npos) return n;
+        return std::string();
+    };
+    const ChuteObservables base = model.run({});
+    const double maxT = *std::max_element(base.T.begin(), base.T.end());
+    const double gd = 9.81*narrowChute().get("particleDiameter");
+
+    const StudyReport raised = studyOf({{restitution, model.baseline(restitution) + 0.1}}, std::nullopt);
+    EXPECT_EQ(raised.verdict.kind, "named") << raised.verdict.message;
+    EXPECT_EQ(raised.verdict.effect, "restitution");
+    EXPECT_TEXT(note(raised, "pivNoiseFloor in place of restitution"), HasSubstr("a worse fit"));
+
+    // an offset of a tenth and a quarter of the largest T: at this noise restitution leaves
+    // structure in T ("partly"); never a plain name (the noisier blind sweeps, where the two
+    // fit alike, are BlindRange.EffectsOutsideTheCatalogueAreNeverNamed's last class)
+    for (double share : {0.1, 0.25})
+    {
+        const StudyReport seen = studyOf({{floorKey, share*maxT/gd}}, std::nullopt);
+        EXPECT_NE(seen.verdict.kind, "named") << share << ": " << seen.verdict.message;
+    }
 }
 
 

@@ -37,6 +37,10 @@ public:
     const std::string& separationHint() const { return separationHint_; }
     //- Sizes must be positive (the effect cannot be negative)
     bool oneSided() const { return minimumSize_ >= 0.0; }
+    //- Checked against a named set as a look-alike, never a candidate itself (why: the
+    //  reason, "" for an effect that may be a candidate)
+    bool lookAlikeOnly() const { return !lookAlikeOnlyReason_.empty(); }
+    const std::string& lookAlikeOnlyReason() const { return lookAlikeOnlyReason_; }
 
     //- Case-relative dictionary path of the entry that carries the effect in a
     //  model of this kind ("constant/muIProperties/wallFriction"), "" when the
@@ -45,7 +49,7 @@ public:
     bool expressibleBy(const std::string& modelKind) const { return !key(modelKind).empty(); }
 
 protected:
-    std::string name_, description_, units_, separationHint_;
+    std::string name_, description_, units_, separationHint_, lookAlikeOnlyReason_;
     double minimumSize_ = 0.0, maximumSize_ = 1.0, probeStep_ = 0.1;
 };
 

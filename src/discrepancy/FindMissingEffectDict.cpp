@@ -106,7 +106,16 @@ std::vector<std::string> readEffectNames(const Dictionary& dict, const std::stri
 
 std::vector<std::string> readCandidates(const Dictionary& dict)
 {
-    return readEffectNames(dict, "candidates");
+    const std::vector<std::string> names = readEffectNames(dict, "candidates");
+    for (const std::string& name : names)
+    {
+        const auto e = EffectRegistry::instance().create(name);
+        if (e->lookAlikeOnly())
+        {
+            throw dict.error("candidates: '" + name + "' is " + e->lookAlikeOnlyReason(), "candidates");
+        }
+    }
+    return names;
 }
 
 std::optional<std::vector<std::string>> readLookAlikes(const Dictionary& dict,

@@ -226,7 +226,7 @@ StudyReport MissingEffectStudy::run()
         g.entries = int(b.size);
         report.gaps.push_back(g);
     }
-    const Selection s = candidates_ == 0 ? Selection{retune_, base, Verdict()} : select(report, base);
+    const Selection s = candidates_ == 0 ? Selection{retune_, base, Verdict(), Verdict(), {}} : select(report, base);
     if (candidates_ == 0)
     {
         std::vector<CandidateScore> scores;

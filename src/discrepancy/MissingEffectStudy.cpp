@@ -56,6 +56,7 @@ MissingEffectStudy::MissingEffectStudy
     {
         effects_.push_back(EffectRegistry::instance().create(name));
         const Effect* e = effects_.back().get();
+        if (e->lookAlikeOnly()) throw Error("candidates: '" + name + "' is " + e->lookAlikeOnlyReason());
         if (e->expressibleBy(model_.kind()))
         {
             expressible_.push_back(e);

@@ -240,7 +240,7 @@ void effectAtSizes(const std::string& effect)
         // it is a looser packing, as a larger dilatancy is (19 of 20 at 1x, 15 at 2x are
         // "ambiguous: rollingResistance, or outside the candidates dilatancy"); side-wall
         // friction has none
-        if (effect == "sidewallFriction") EXPECT_EQ(r.lookAlike, 0) << effect << " at " << factor << "x";
+        if (effect == "sidewallFriction") { EXPECT_EQ(r.lookAlike, 0) << effect << " at " << factor << "x"; }
         EXPECT_EQ(r.wrong, 0);
         EXPECT_EQ(r.fell, r.right) << "named, but the structured gap did not fall by half";
     }

@@ -361,7 +361,7 @@ int namedOverall = 0, fellOverall = 0, passedOverall = 0;
 //- The effects that change T alone, each the other's look-alike (WhichObservablesEachEffectChanges
 //  asserts it); "ambiguous with a look-alike outside the candidates" counts as right for them
 //  only: any other effect has marks no look-alike of the catalogue can make
-const std::set<std::string> temperatureAlone = {"pivNoiseFloor", "pivSpatialAveraging", "restitution"};
+const std::set<std::string> temperatureAlone = {"pivSpatialAveraging", "restitution"};
 
 //- A named (or partly named) set is right when it is `expected`, wrong when it holds an
 //  effect that is not there; a subset of `expected` under "partly" is neither
@@ -421,6 +421,7 @@ Rates replicateEach(const std::string& name, const std::function<SeedTruth(int)>
                           << (g.heldOut ? " held out" : "") << "\n";
             }
             for (const auto& [k, x] : o.report.calibratedBaseline) std::cout << "    " << k << " = " << x << "\n";
+            for (const std::string& n : o.report.boundNotes) std::cout << "    note " << n << "\n";
             for (const auto& step : o.report.steps)
             {
                 for (const CandidateScore& c : step)
@@ -639,7 +640,7 @@ void effectAtSizes(const std::string& effect, const std::vector<std::string>& ca
         const Rates r = replicate(name.str(), {{{keyword.at(effect), base + s}}, {}}, {effect},
                                   candidates, firstSeed + unsigned(100*factor), {{effect, s}});
         EXPECT_GE(r.right + r.lookAlike, (9*r.n + 9)/10) << name.str();
-        if (!temperatureAlone.count(effect)) EXPECT_EQ(r.lookAlike, 0) << name.str();
+        if (!temperatureAlone.count(effect)) { EXPECT_EQ(r.lookAlike, 0) << name.str(); }
         EXPECT_EQ(r.wrong, 0) << name.str();
         expectNamedAreClean(r, name.str());
     }
@@ -678,7 +679,7 @@ void effectAtOwnDetectable(const std::string& effect, double sign)
         return t;
     }, {effect}, candidates, n.firstSeed.at(effect));
     EXPECT_GE(r.right + r.lookAlike, (7*r.n + 9)/10) << name;
-    if (!temperatureAlone.count(effect)) EXPECT_EQ(r.lookAlike, 0) << name;
+    if (!temperatureAlone.count(effect)) { EXPECT_EQ(r.lookAlike, 0) << name; }
     EXPECT_EQ(r.wrong, 0) << name;
     // the gap's fall and the residual are printed, not gated: at its own detectable size a
     // named restitution's structured gap halves in 8 of 9 on the CI seeds
@@ -858,8 +859,7 @@ TEST(BlindRange, NoisyModelNamesNoWrongEffect)
 TEST(BlindRange, EffectsOutsideTheCatalogueAreNeverNamed)
 {
     const MuIProperties c = chute();
-    //- lookAlike: the catalogue effect, not a candidate, that makes the truth (by default the
-    //  hidden muIProperties entry's own, when it is one)
+    //- lookAlike: the catalogue effect, not a candidate, that makes the truth ("": none)
     struct Outside { std::string name; Truth truth; std::vector<std::string> candidates; std::string lookAlike; };
     auto slip = [](ChuteObservables& o)
     {
@@ -876,16 +876,16 @@ TEST(BlindRange, EffectsOutsideTheCatalogueAreNeverNamed)
     };
     const std::vector<Outside> kinds =
     {
-        {"holdup +10 %", {{{"flowHeight", 1.1*c.flowHeight}}, {}}, frictionsAndPiv},
-        {"grain size +10 %", {{{"particleDiameter", 1.1*c.particleDiameter}}, {}}, frictionsAndPiv},
-        {"basal slip 10 % of the surface velocity", {{}, slip}, frictionsAndPiv},
-        {"dilatancy 0.2 -> 0.4", {{{"dilatancy", 0.4}}, {}}, frictionsAndPiv},
-        {"slope +0.5 deg", {{{"slope", c.slope + 0.5*pi/180}}, {}}, frictionsAndPiv},
-        {"restitution 0.6 -> 0.8, not a candidate", {{{"restitution", 0.8}}, {}}, frictionsAndPiv},
-        {"non-local temperature (+25 % of max T)", {{}, nonLocal}, frictionsAndPiv},
+        {"holdup +10 %", {{{"flowHeight", 1.1*c.flowHeight}}, {}}, frictionsAndPiv, ""},
+        {"grain size +10 %", {{{"particleDiameter", 1.1*c.particleDiameter}}, {}}, frictionsAndPiv, ""},
+        {"basal slip 10 % of the surface velocity", {{}, slip}, frictionsAndPiv, ""},
+        {"dilatancy 0.2 -> 0.4", {{{"dilatancy", 0.4}}, {}}, frictionsAndPiv, "dilatancy"},
+        {"slope +0.5 deg", {{{"slope", c.slope + 0.5*pi/180}}, {}}, frictionsAndPiv, ""},
+        {"restitution 0.6 -> 0.8, not a candidate", {{{"restitution", 0.8}}, {}}, frictionsAndPiv, "restitution"},
+        {"non-local temperature (+25 % of max T)", {{}, nonLocal}, frictionsAndPiv, "pivNoiseFloor"},
         // T lowered as PIV averaging lowers it: ambiguous with restitution, the look-alike
         // outside the candidates, or nothing
-        {"restitution 0.6 -> 0.45, not a candidate", {{{"restitution", 0.45}}, {}}, frictionsAndPiv},
+        {"restitution 0.6 -> 0.45, not a candidate", {{{"restitution", 0.45}}, {}}, frictionsAndPiv, "restitution"},
         // with restitution a candidate, an offset of T was named restitution (3 of 10 through
         // cases/muIChute/blind -restitution): ambiguous with PIV's noise floor, or nothing
         {"non-local temperature (+25 % of max T), restitution a candidate", {{}, nonLocal},
@@ -895,9 +895,7 @@ TEST(BlindRange, EffectsOutsideTheCatalogueAreNeverNamed)
     for (const Outside& k : kinds)
     {
         Design design;
-        if (k.truth.hidden.count("restitution")) design.hiddenLookAlike = "restitution";
-        if (k.truth.hidden.count("dilatancy")) design.hiddenLookAlike = "dilatancy";
-        if (!k.lookAlike.empty()) design.hiddenLookAlike = k.lookAlike;
+        design.hiddenLookAlike = k.lookAlike;
         const Rates r = replicate("outside: " + k.name, k.truth, {}, k.candidates, seed += 100, {},
                                   nullptr, 1, design);
         EXPECT_EQ(r.named, 0) << k.name;

@@ -412,6 +412,16 @@ TEST(MissingEffectStudy, NoiseFloorTellsAnOffsetOfTFromRestitution)
         const StudyReport seen = studyOf({{floorKey, share*maxT/gd}}, std::nullopt);
         EXPECT_NE(seen.verdict.kind, "named") << share << ": " << seen.verdict.message;
     }
+
+    // the floor is a look-alike only: as a candidate it is refused, saying why and what to do
+    const ChuteObservables measured = model.run({});
+    const ObservableLayout layout = ObservableLayout::forMeasured({"velocity", "temperature"}, measured);
+    ChuteObservables other = measured;
+    for (std::size_t k = 0; k < other.T.size(); ++k) other.T[k] *= k % 2 ? 0.94 : 1.06;
+    const ReplicateNoiseModel noise(layout, measured, other);
+    expectErrorMatching([&] { MissingEffectStudy(model, layout, measured, noise, {}, {"restitution", "pivNoiseFloor"},
+                                                 StudySettings()); },
+                        "candidates: 'pivNoiseFloor' is a look-alike only .*still bed.*constant/muIProperties/pivNoiseFloor");
 }
 
 

@@ -279,7 +279,7 @@ Verdict EffectAttribution::decide
     const GapStatistics& stats, const NullCalibration& null,
     const std::vector<const Effect*>& candidates, const std::vector<std::string>& keys,
     const ObservableLayout& layout, std::vector<CandidateScore>& scores,
-    const std::vector<std::string>& vetoes, const std::vector<double>& residualP
+    const std::vector<std::string>& vetoes, const std::vector<double>& residualP, std::size_t family
 ) const
 {
     Verdict v;
@@ -288,10 +288,10 @@ Verdict EffectAttribution::decide
     v.structureP = null.structure.survival(stats.structure);
     v.detected = v.omnibusP < 0.5*alpha || v.structureP < 0.5*alpha;
 
-    const std::size_t K = candidates.size();
+    const std::size_t K = std::max(family, candidates.size());
     const double perCandidate = K > 0 ? alpha/double(K) : alpha;
     scores.clear();
-    for (std::size_t c = 0; c < K; ++c)
+    for (std::size_t c = 0; c < candidates.size(); ++c)
     {
         scores.push_back(score(c, *candidates[c], keys[c], stats, null, perCandidate, vetoes, residualP));
     }

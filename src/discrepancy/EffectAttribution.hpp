@@ -119,12 +119,16 @@ public:
     //  becomes its note. "ambiguous" needs a detection test to have fired, and a
     //  runner-up that is a viable explanation: `residualP[c]`, the p of the omnibus
     //  test of the residual with candidate c fitted, at least α/2 (empty: all viable).
+    //  `family`: the number K of candidates α is shared over (0: those given); a later
+    //  step of a forward selection keeps the first step's K, so that an effect added
+    //  after others is tested as strictly as the first.
     Verdict decide
     (
         const GapStatistics& stats, const NullCalibration& null,
         const std::vector<const Effect*>& candidates, const std::vector<std::string>& keys,
         const ObservableLayout& layout, std::vector<CandidateScore>& scores,
-        const std::vector<std::string>& vetoes = {}, const std::vector<double>& residualP = {}
+        const std::vector<std::string>& vetoes = {}, const std::vector<double>& residualP = {},
+        std::size_t family = 0
     ) const;
 
     //- " (omnibus p = .., structure p = ..)": both detection tests, for every message

@@ -274,7 +274,7 @@ Verdict MissingEffectStudy::selectionStep
             ? ScaledChiSquared{null.omnibus.scale, dof - 1.0}.survival(f.chi2) : 0.0);
     }
     const Verdict v = EffectAttribution(settings_.attribution)
-        .decide(stats, null, candidates, keys, fitLayout_, scores, vetoes, residualP);
+        .decide(stats, null, candidates, keys, fitLayout_, scores, vetoes, residualP, candidates_);
     for (std::size_t k = 0; k < fits.size(); ++k)
     {
         scores[k].probeStep = probeStep(remaining[k]);

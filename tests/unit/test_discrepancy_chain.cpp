@@ -458,6 +458,51 @@ TEST(EffectAttribution, BackwardsLookAlikeIsUnexplained)
 }
 
 
+TEST(EffectAttribution, LaterStepKeepsTheFirstStepsFamily)
+{
+    // a forward selection's later step tests fewer candidates; α is still shared over the
+    // first step's K (`family`), or a third effect fitted to what two fits left would pass a
+    // test twice as lax as the first (cases/muIChute/blind on a 27° chute: side-wall friction
+    // 0.0075 added after rolling resistance + restitution, p 0.0045 against α/1)
+    const int n = 12;
+    const Eigen::MatrixXd G = twoSignatures(n, 1.0, 0.6);
+    const Eigen::MatrixXd none(n, 0);
+    Eigen::MatrixXd S(n, 1);
+    S.col(0) = Eigen::VectorXd::Ones(n);
+    const AlternatingNoise noise = alternatingNoise(n, G, S);
+    auto rolling = EffectRegistry::instance().create("rollingResistance");
+    auto wall = EffectRegistry::instance().create("sidewallFriction");
+    const double alpha = AttributionSettings().significance;
+    const auto decide = [&](double scale, std::size_t family, std::vector<CandidateScore>& scores)
+    {
+        const GapStatistics stats = GapStatistics::compute(scale*G.col(0), none, S, G);
+        return EffectAttribution(AttributionSettings()).decide(stats, noise.null, {rolling.get(), wall.get()},
+                                                               {"a", "b"}, noise.layout, scores, {}, {}, family);
+    };
+    // the gap whose rolling-resistance p lies between α/6 and α/2
+    double scale = 0.0;
+    std::vector<CandidateScore> scores;
+    for (double s = 0.2; s < 20.0 && scale == 0.0; s *= 1.02)
+    {
+        decide(s, 0, scores);
+        if (scores[0].pValue < 0.5*alpha && scores[0].pValue > alpha/6.0) scale = s;
+    }
+    ASSERT_GT(scale, 0.0) << "no gap with p between alpha/6 and alpha/2";
+    const Verdict two = decide(scale, 0, scores);
+    EXPECT_EQ(two.kind, "named") << two.message;
+    EXPECT_EQ(two.effect, "rollingResistance");
+    std::vector<CandidateScore> six;
+    const Verdict strict = decide(scale, 6, six);
+    EXPECT_NE(strict.kind, "named") << strict.message;
+    EXPECT_DOUBLE_EQ(six[0].pValue, scores[0].pValue);
+    EXPECT_FALSE(six[0].significant);
+    // a family no larger than the candidates given changes nothing
+    std::vector<CandidateScore> same;
+    EXPECT_EQ(decide(scale, 2, same).kind, "named");
+    EXPECT_DOUBLE_EQ(same[0].detectableSize, scores[0].detectableSize);
+}
+
+
 TEST(EffectAttribution, NoisyModelNamesParallelLookAlikeWhenTheResidualsDifferBeyondTheirNoise)
 {
     // two nearly parallel signatures (cosine 0.99): g1 = g0 + 0.14 h, h orthogonal to g0. The

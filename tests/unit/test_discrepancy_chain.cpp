@@ -266,6 +266,47 @@ TEST(MissingEffectStudy, ProbeStepsOfTheStudy)
 }
 
 
+namespace
+{
+//- A study of `truth` measured by two views of the model's flow that differ per bin by ±2 %
+//  in u and ±tSpread in T (velocity, T and flow height compared)
+StudyReport twoViewStudy
+(
+    ContinuumModel& model, const ParameterValues& truth, const std::vector<std::string>& candidates,
+    const std::optional<std::vector<std::string>>& lookAlikes, double tSpread, int runBudget = 400
+)
+{
+    const ChuteObservables measured = model.run(truth);
+    const ObservableLayout layout = ObservableLayout::forMeasured({"velocity", "temperature", "flowHeight"}, measured);
+    ChuteObservables other = measured;
+    for (std::size_t k = 0; k < other.u.size(); ++k)
+    {
+        other.u[k] *= k % 2 ? 1.02 : 0.98;
+        other.T[k] *= k % 2 ? 1.0 - tSpread : 1.0 + tSpread;
+    }
+    for (std::size_t k = 0; k < other.pointU.size(); ++k)
+    {
+        other.pointU[k] *= k % 2 ? 1.02 : 0.98;
+        other.pointT[k] *= k % 2 ? 1.0 - tSpread : 1.0 + tSpread;
+    }
+    other.flowHeight *= 1.002;
+    const ReplicateNoiseModel noise(layout, measured, other);
+    StudySettings s;
+    s.runBudget = runBudget;
+    s.lookAlikes = lookAlikes;
+    MissingEffectStudy study(model, layout, measured, noise, {}, candidates, s);
+    return study.run();
+}
+
+//- The report's note that holds `start` ("" if none)
+std::string noteWith(const StudyReport& r, const std::string& start)
+{
+    for (const std::string& n : r.boundNotes) if (n.find(start) != std::string::npos) return n;
+    return std::string();
+}
+} // namespace
+
+
 TEST(MissingEffectStudy, LookAlikeOutsideTheCandidatesMakesTheNameAmbiguous)
 {
     // a lower restitution scales T as PIV averaging does; with PIV averaging a candidate and
@@ -276,26 +317,7 @@ TEST(MissingEffectStudy, LookAlikeOutsideTheCandidatesMakesTheNameAmbiguous)
     auto studyOf = [&](const ParameterValues& truth, const std::optional<std::vector<std::string>>& lookAlikes,
                        int runBudget = 400)
     {
-        const ChuteObservables measured = model.run(truth);
-        const ObservableLayout layout = ObservableLayout::forMeasured({"velocity", "temperature", "flowHeight"}, measured);
-        ChuteObservables other = measured;
-        for (std::size_t k = 0; k < other.u.size(); ++k)
-        {
-            other.u[k] *= k % 2 ? 1.02 : 0.98;
-            other.T[k] *= k % 2 ? 0.94 : 1.06;
-        }
-        for (std::size_t k = 0; k < other.pointU.size(); ++k)
-        {
-            other.pointU[k] *= k % 2 ? 1.02 : 0.98;
-            other.pointT[k] *= k % 2 ? 0.94 : 1.06;
-        }
-        other.flowHeight *= 1.002;
-        const ReplicateNoiseModel noise(layout, measured, other);
-        StudySettings s;
-        s.runBudget = runBudget;
-        s.lookAlikes = lookAlikes;
-        MissingEffectStudy study(model, layout, measured, noise, {}, {"sidewallFriction", "pivSpatialAveraging"}, s);
-        return study.run();
+        return twoViewStudy(model, truth, {"sidewallFriction", "pivSpatialAveraging"}, lookAlikes, 0.06, runBudget);
     };
     const ParameterValues lower{{restitution, model.baseline(restitution) - 0.15}};
     const StudyReport seen = studyOf(lower, std::nullopt);
@@ -304,11 +326,7 @@ TEST(MissingEffectStudy, LookAlikeOutsideTheCandidatesMakesTheNameAmbiguous)
     EXPECT_EQ(seen.verdict.effect, "pivSpatialAveraging");
     EXPECT_EQ(seen.verdict.alternative, "restitution");
     EXPECT_TEXT(seen.verdict.message, HasSubstr("outside the candidates restitution"));
-    auto note = [](const StudyReport& r, const std::string& start)
-    {
-        for (const std::string& n : r.boundNotes) if (n.find(start) != std::string::npos) return n;
-        return std::string();
-    };
+    const auto note = noteWith;
     EXPECT_TEXT(note(seen, "restitution in place of pivSpatialAveraging"), HasSubstr("as good a fit"));
     // rolling resistance, not a candidate either, is checked too and cannot
     EXPECT_TEXT(note(seen, "rollingResistance in place of pivSpatialAveraging"), HasSubstr("a worse fit"));
@@ -369,32 +387,9 @@ TEST(MissingEffectStudy, NoiseFloorTellsAnOffsetOfTFromRestitution)
     // T's replicates 30 % apart, the velocity's 4 %
     auto studyOf = [&](const ParameterValues& truth, const std::optional<std::vector<std::string>>& lookAlikes)
     {
-        const ChuteObservables measured = model.run(truth);
-        const ObservableLayout layout = ObservableLayout::forMeasured({"velocity", "temperature", "flowHeight"}, measured);
-        ChuteObservables other = measured;
-        for (std::size_t k = 0; k < other.u.size(); ++k)
-        {
-            other.u[k] *= k % 2 ? 1.02 : 0.98;
-            other.T[k] *= k % 2 ? 0.85 : 1.15;
-        }
-        for (std::size_t k = 0; k < other.pointU.size(); ++k)
-        {
-            other.pointU[k] *= k % 2 ? 1.02 : 0.98;
-            other.pointT[k] *= k % 2 ? 0.85 : 1.15;
-        }
-        other.flowHeight *= 1.002;
-        const ReplicateNoiseModel noise(layout, measured, other);
-        StudySettings s;
-        s.runBudget = 400;
-        s.lookAlikes = lookAlikes;
-        MissingEffectStudy study(model, layout, measured, noise, {}, {"sidewallFriction", "restitution"}, s);
-        return study.run();
+        return twoViewStudy(model, truth, {"sidewallFriction", "restitution"}, lookAlikes, 0.15);
     };
-    auto note = [](const StudyReport& r, const std::string& start)
-    {
-        for (const std::string& n : r.boundNotes) if (n.find(start) != std::string::npos) return n;
-        return std::string();
-    };
+    const auto note = noteWith;
     const ChuteObservables base = model.run({});
     const double maxT = *std::max_element(base.T.begin(), base.T.end());
     const double gd = 9.81*narrowChute().get("particleDiameter");

@@ -92,6 +92,26 @@ AlternatingNoise alternatingNoise(int n, const Eigen::MatrixXd& G, const Eigen::
     return {layout, NullCalibration(noise, Eigen::MatrixXd(n, 0), S, G, 200, 1)};
 }
 
+//- Rolling resistance and side-wall friction as candidates whose signatures are
+//  twoSignatures(n, sign, lean), with a constant structure basis, no nuisance and the
+//  alternating noise
+struct TwoCandidates
+{
+    Eigen::MatrixXd G, none, S;
+    AlternatingNoise noise;
+    std::unique_ptr<Effect> rolling, wall;
+};
+
+TwoCandidates twoCandidates(int n, double sign, double lean)
+{
+    const Eigen::MatrixXd G = twoSignatures(n, sign, lean);
+    Eigen::MatrixXd S(n, 1);
+    S.col(0) = Eigen::VectorXd::Ones(n);
+    return {G, Eigen::MatrixXd(n, 0), S, alternatingNoise(n, G, S),
+            EffectRegistry::instance().create("rollingResistance"),
+            EffectRegistry::instance().create("sidewallFriction")};
+}
+
 //- A 25° chute 20 d43 deep between walls 10 d43 apart
 MuIProperties narrowChute()
 {
@@ -426,21 +446,14 @@ TEST(EffectAttribution, BackwardsLookAlikeIsUnexplained)
     // other way, g1 = -g0 + 0.6 h (h orthogonal to g0, as long), so sidewallFriction fits
     // it with a positive size and explains 1/1.36 = 74 % of it: eligible, but it must not
     // be named, as the backwards look-alike fits clearly better
-    const int n = 12;
-    const Eigen::MatrixXd G = twoSignatures(n, -1.0, 0.6);
-    const Eigen::VectorXd r = -3.0*G.col(0);
-    const Eigen::MatrixXd none(n, 0);
-    Eigen::MatrixXd S(n, 1);
-    S.col(0) = Eigen::VectorXd::Ones(n);
-    const GapStatistics stats = GapStatistics::compute(r, none, S, G);
-
     // null distributions of the noise of two views that differ by ±2 per bin
-    const AlternatingNoise noise = alternatingNoise(n, G, S);
-    const ObservableLayout& layout = noise.layout;
-    const NullCalibration& null = noise.null;
-
-    auto rolling = EffectRegistry::instance().create("rollingResistance");
-    auto wall = EffectRegistry::instance().create("sidewallFriction");
+    const TwoCandidates t = twoCandidates(12, -1.0, 0.6);
+    const Eigen::MatrixXd& G = t.G;
+    const GapStatistics stats = GapStatistics::compute(-3.0*G.col(0), t.none, t.S, G);
+    const ObservableLayout& layout = t.noise.layout;
+    const NullCalibration& null = t.noise.null;
+    const auto& rolling = t.rolling;
+    const auto& wall = t.wall;
     std::vector<CandidateScore> scores;
     const Verdict v = EffectAttribution(AttributionSettings())
         .decide(stats, null, {rolling.get(), wall.get()}, {"a", "b"}, layout, scores);
@@ -459,20 +472,13 @@ TEST(EffectAttribution, LaterStepKeepsTheFirstStepsFamily)
     // first step's K (`family`), or a third effect fitted to what two fits left would pass a
     // test twice as lax as the first (cases/muIChute/blind on a 27° chute: side-wall friction
     // 0.0075 added after rolling resistance + restitution, p 0.0045 against α/1)
-    const int n = 12;
-    const Eigen::MatrixXd G = twoSignatures(n, 1.0, 0.6);
-    const Eigen::MatrixXd none(n, 0);
-    Eigen::MatrixXd S(n, 1);
-    S.col(0) = Eigen::VectorXd::Ones(n);
-    const AlternatingNoise noise = alternatingNoise(n, G, S);
-    auto rolling = EffectRegistry::instance().create("rollingResistance");
-    auto wall = EffectRegistry::instance().create("sidewallFriction");
+    const TwoCandidates t = twoCandidates(12, 1.0, 0.6);
     const double alpha = AttributionSettings().significance;
     const auto decide = [&](double scale, std::size_t family, std::vector<CandidateScore>& scores)
     {
-        const GapStatistics stats = GapStatistics::compute(scale*G.col(0), none, S, G);
-        return EffectAttribution(AttributionSettings()).decide(stats, noise.null, {rolling.get(), wall.get()},
-                                                               {"a", "b"}, noise.layout, scores, {}, {}, family);
+        const GapStatistics stats = GapStatistics::compute(scale*t.G.col(0), t.none, t.S, t.G);
+        return EffectAttribution(AttributionSettings()).decide(stats, t.noise.null, {t.rolling.get(), t.wall.get()},
+                                                               {"a", "b"}, t.noise.layout, scores, {}, {}, family);
     };
     // the gap whose rolling-resistance p lies between α/6 and α/2
     double scale = 0.0;
@@ -505,16 +511,14 @@ TEST(EffectAttribution, NoisyModelNamesParallelLookAlikeWhenTheResidualsDifferBe
     // For a model with sampling noise of its own (runnerMustFit off) the cosine alone made
     // this "ambiguous"; with decisiveLead the lead names the better fit once it exceeds 3
     // standard deviations of the two residual χ² (each 2n + 4λ), and only then
-    const int n = 12;
-    const Eigen::MatrixXd G = twoSignatures(n, 1.0, 0.14);
-    const Eigen::MatrixXd none(n, 0);
-    Eigen::MatrixXd S(n, 1);
-    S.col(0) = Eigen::VectorXd::Ones(n);
-    const AlternatingNoise noise = alternatingNoise(n, G, S);
-    const ObservableLayout& layout = noise.layout;
-    const NullCalibration& null = noise.null;
-    auto rolling = EffectRegistry::instance().create("rollingResistance");
-    auto wall = EffectRegistry::instance().create("sidewallFriction");
+    const TwoCandidates t = twoCandidates(12, 1.0, 0.14);
+    const Eigen::MatrixXd& G = t.G;
+    const Eigen::MatrixXd& none = t.none;
+    const Eigen::MatrixXd& S = t.S;
+    const ObservableLayout& layout = t.noise.layout;
+    const NullCalibration& null = t.noise.null;
+    const auto& rolling = t.rolling;
+    const auto& wall = t.wall;
 
     const auto decide = [&](double scale, bool runnerMustFit, double decisiveLead)
     {

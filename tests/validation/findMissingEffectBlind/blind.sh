@@ -39,13 +39,23 @@ if "null" not in rows or count("null", "none") < 3:
     print("FAIL: the null case is not 'none' in 3 of 4"); ok = False
 sys.exit(0 if ok else 1)
 PY
-# restitution among the candidates (a folder of its own: other options)
+# restitution among the candidates (a folder of its own: other options), with the offset of T
+# outside the candidates, which PIV's noise floor as a look-alike keeps from being named
+# restitution (seed 96004 of these was, before it)
 cd "$dest" && cp -r blind blindRestitution && cd blindRestitution && ./Allclean || exit 1
-./Allrun -seeds 1 -offset 70000 -restitution -only "rest1x|rest2x" > log.Allrun 2>&1 \
+./Allrun -seeds 4 -offset 70000 -restitution -only "rest1x|rest2x|nonlocal" > log.Allrun 2>&1 \
     || { echo "blind/Allrun -restitution failed"; tail -20 log.Allrun; exit 1; }
-python3 -c 'import json, sys; sys.exit(json.load(open("summary.json")).get("rest2x", {}).get("studies") != 1)' && grep -q "candidates.*restitution" model/system/findMissingEffectDict \
+python3 -c 'import json, sys; sys.exit(json.load(open("summary.json")).get("rest2x", {}).get("studies") != 4)' && grep -q "candidates.*restitution" model/system/findMissingEffectDict \
     || { echo "FAIL: -restitution ran no restitution class"; cat summary.md; exit 1; }
-echo "blind/Allrun -restitution: $(grep -E '^\| rest[12]x' summary.md | tr '\n' ' ')"
+python3 - summary.json <<'PY' || { cat summary.md; exit 1; }
+import json, sys
+rows = json.load(open(sys.argv[1]))
+wrong = sum(r.get("wrong", 0) for r in rows.values())
+ran = rows.get("outside.nonlocalT", {}).get("studies", 0)
+print(f"blind/Allrun -restitution: {wrong} wrong names; the offset of T ran {ran} times")
+sys.exit(1 if wrong or ran != 4 else 0)
+PY
+echo "blind/Allrun -restitution: $(grep -E '^\| (rest[12]x|outside.nonlocalT)' summary.md | tr '\n' ' ')"
 cd "$dest/blind" || exit 1
 # a careless user's options
 # (the last: other options than the folder's studies were made with)

@@ -47,6 +47,9 @@ public:
     //  model cannot express it
     virtual std::string key(const std::string& modelKind) const = 0;
     bool expressibleBy(const std::string& modelKind) const { return !key(modelKind).empty(); }
+    //- The one compared observable the effect changes in a model of this kind ("": it
+    //  changes several); a name on that observable alone says "it scaled", not "why"
+    virtual std::string changesAlone(const std::string& /*modelKind*/) const { return ""; }
 
 protected:
     std::string name_, description_, units_, separationHint_, lookAlikeOnlyReason_;

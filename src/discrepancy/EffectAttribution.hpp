@@ -92,6 +92,8 @@ struct Verdict
     std::vector<std::string> residualIn;     //!< partly: observables whose residual is structured
     std::vector<std::string> contradictedBy; //!< held-out observables that contradict the fit
     std::string separatingObservable;
+    //- named: the one observable every named effect changes alone ("": several)
+    std::string changesAlone;
     std::string message;
     double omnibusP = 1.0, structureP = 1.0;
     bool detected = false;

@@ -8,6 +8,7 @@ Description
 
 #include "caseDict/Error.hpp"
 #include "caseTree/Format.hpp"
+#include "discrepancy/EffectRegistry.hpp"
 #include "discrepancy/GapStatistics.hpp"
 #include "discrepancy/NullCalibration.hpp"
 
@@ -321,6 +322,22 @@ void MissingEffectStudy::decideSelected(StudyReport& report, const Selection& s)
         m << "named " << joined(names, " + ") << " (" << sizes.str() << "); the residual is"
           << " consistent with the noise in every observable (omnibus p = " << report.omnibusPAfter
           << ", structure p = " << report.structurePAfter << ")";
+        // a name on one observable alone: what it measured is that observable's change
+        const auto changesAlone = [this](const SelectedEffect& e)
+        {
+            return EffectRegistry::instance().create(e.name)->changesAlone(model_.kind());
+        };
+        std::string alone = changesAlone(report.effects.front());
+        for (const SelectedEffect& e : report.effects)
+        {
+            if (changesAlone(e) != alone) { alone.clear(); break; }
+        }
+        if (!alone.empty())
+        {
+            v.changesAlone = alone;
+            m << "; named on " << alone << " alone: " << joined(names, " + ") << " changes nothing"
+              << " else compared, so any cause that changes " << alone << " as it does fits as well";
+        }
     }
     m << EffectAttribution::tests(v) << ". First step: " << firstStep;
     v.message = m.str();

@@ -32,4 +32,10 @@ std::string PivNoiseFloorEffect::key(const std::string& modelKind) const
     return "";
 }
 
+
+std::string PivNoiseFloorEffect::changesAlone(const std::string& modelKind) const
+{
+    return expressibleBy(modelKind) ? "temperature" : "";   // a measurement of T
+}
+
 } // namespace gf

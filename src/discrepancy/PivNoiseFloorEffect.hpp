@@ -22,6 +22,7 @@ class PivNoiseFloorEffect : public Effect
 public:
     PivNoiseFloorEffect();
     std::string key(const std::string& modelKind) const override;
+    std::string changesAlone(const std::string& modelKind) const override;
 };
 
 } // namespace gf

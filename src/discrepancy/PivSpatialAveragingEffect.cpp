@@ -28,4 +28,10 @@ std::string PivSpatialAveragingEffect::key(const std::string& modelKind) const
     return "";
 }
 
+
+std::string PivSpatialAveragingEffect::changesAlone(const std::string& modelKind) const
+{
+    return expressibleBy(modelKind) ? "temperature" : "";   // a measurement of T
+}
+
 } // namespace gf

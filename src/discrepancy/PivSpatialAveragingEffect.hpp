@@ -19,6 +19,7 @@ class PivSpatialAveragingEffect : public Effect
 public:
     PivSpatialAveragingEffect();
     std::string key(const std::string& modelKind) const override;
+    std::string changesAlone(const std::string& modelKind) const override;
 };
 
 } // namespace gf

@@ -26,4 +26,11 @@ std::string RestitutionEffect::key(const std::string& modelKind) const
     return "";
 }
 
+
+std::string RestitutionEffect::changesAlone(const std::string& modelKind) const
+{
+    // T = k_T (γ̇ d)²/(1 - e²): the continuum model's flow does not feel e; the DEM's does
+    return modelKind == "muIChuteFoam" ? "temperature" : "";
+}
+
 } // namespace gf

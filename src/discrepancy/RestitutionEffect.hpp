@@ -18,6 +18,7 @@ class RestitutionEffect : public Effect
 public:
     RestitutionEffect();
     std::string key(const std::string& modelKind) const override;
+    std::string changesAlone(const std::string& modelKind) const override;
 };
 
 } // namespace gf

@@ -232,6 +232,7 @@ std::string StudyReportWriter::json() const
       << ", \"alternative\": " << quoted(r.verdict.alternative)
       << ", \"lookAlike\": " << (r.verdict.lookAlike ? "true" : "false")
       << ", \"separatingObservable\": " << quoted(r.verdict.separatingObservable)
+      << ", \"changesAlone\": " << quoted(r.verdict.changesAlone)
       << ", \"message\": " << quoted(r.verdict.message) << ", \"effects\": [";
     for (std::size_t i = 0; i < r.effects.size(); ++i)
     {

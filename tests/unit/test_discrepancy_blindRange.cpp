@@ -952,5 +952,15 @@ TEST(BlindRange, WhichObservablesEachEffectChanges)
         }
         std::cout << "SIGNS " << effect << " (+" << 2.0*e->probeStep() << "): " << got << std::endl;
         EXPECT_EQ(got, signs) << effect;
+        // the one observable it changes alone, as the verdict reports it
+        std::string alone;
+        int changed = 0;
+        for (const ObservableBlock& b : layout.blocks())
+        {
+            const double before = y0.segment(Eigen::Index(b.begin), Eigen::Index(b.size)).mean();
+            const double change = y.segment(Eigen::Index(b.begin), Eigen::Index(b.size)).mean() - before;
+            if (std::abs(change) >= 1e-3*std::abs(before)) { ++changed; alone = b.name; }
+        }
+        EXPECT_EQ(e->changesAlone("muIChuteFoam"), changed == 1 ? alone : std::string()) << effect;
     }
 }

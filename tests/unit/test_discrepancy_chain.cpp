@@ -418,6 +418,13 @@ TEST(MissingEffectStudy, NoiseFloorTellsAnOffsetOfTFromRestitution)
     EXPECT_EQ(raised.verdict.kind, "named") << raised.verdict.message;
     EXPECT_EQ(raised.verdict.effect, "restitution");
     EXPECT_TEXT(note(raised, "pivNoiseFloor in place of restitution"), HasSubstr("a worse fit"));
+    // restitution changes T alone in this model: the name says so
+    EXPECT_EQ(raised.verdict.changesAlone, "temperature");
+    EXPECT_TEXT(raised.verdict.message, HasSubstr("named on temperature alone: restitution changes nothing else"));
+    const StudyReport wall = studyOf({{"constant/muIProperties/wallFriction", 0.03}}, std::nullopt);
+    EXPECT_EQ(wall.verdict.kind, "named") << wall.verdict.message;
+    EXPECT_EQ(wall.verdict.changesAlone, "");
+    EXPECT_EQ(wall.verdict.message.find("alone:"), std::string::npos) << wall.verdict.message;
 
     // an offset of a tenth and a quarter of the largest T: at this noise restitution leaves
     // structure in T ("partly"); never a plain name (the noisier blind sweeps, where the two

@@ -8,7 +8,6 @@ Description
 
 #include "caseDict/Error.hpp"
 #include "caseTree/Format.hpp"
-#include "discrepancy/EffectRegistry.hpp"
 #include "discrepancy/GapStatistics.hpp"
 #include "discrepancy/NullCalibration.hpp"
 
@@ -325,14 +324,11 @@ void MissingEffectStudy::decideSelected(StudyReport& report, const Selection& s)
         // a name on one observable alone: what it measured is that observable's change
         const auto changesAlone = [this](const SelectedEffect& e)
         {
-            return EffectRegistry::instance().create(e.name)->changesAlone(model_.kind());
+            return expressible_[index(e.name)]->changesAlone(model_.kind());
         };
-        std::string alone = changesAlone(report.effects.front());
-        for (const SelectedEffect& e : report.effects)
-        {
-            if (changesAlone(e) != alone) { alone.clear(); break; }
-        }
-        if (!alone.empty())
+        const std::string alone = changesAlone(report.effects.front());
+        if (!alone.empty() && std::all_of(report.effects.begin(), report.effects.end(),
+                                          [&](const SelectedEffect& e) { return changesAlone(e) == alone; }))
         {
             v.changesAlone = alone;
             m << "; named on " << alone << " alone: " << joined(names, " + ") << " changes nothing"

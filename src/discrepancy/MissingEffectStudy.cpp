@@ -386,14 +386,13 @@ bool MissingEffectStudy::pairLookAhead
             // flow that nearly stops, side-wall friction alone 10× its share), and from their
             // sum Gauss-Newton does not reach the pair's valley
             pair.fit = solve(pair.free, x, {}, 2*settings_.maxRetuneIterations);
-            for (std::size_t k : {i, j})
+            // the pair's two effects follow the selected set in pair.free
+            for (std::size_t at = s.free.size(); settings_.attribution.runnerMustFit && at < pair.free.size(); ++at)
             {
-                if (!settings_.attribution.runnerMustFit) break;
-                // the effect k at its baseline (zero), the other at its single size
-                const Eigen::Index at = Eigen::Index(s.free.size() + (k == i ? 0 : 1));
-                const RetuneParameter& q = pair.free[std::size_t(at)];
+                // this one at its baseline (zero), the other at its single size
+                const RetuneParameter& q = pair.free[at];
                 Eigen::VectorXd start = x;
-                start(at) = std::clamp(model_.baseline(q.key), q.minimum, q.maximum);
+                start(Eigen::Index(at)) = std::clamp(model_.baseline(q.key), q.minimum, q.maximum);
                 Fit f = solve(pair.free, start, {}, 2*settings_.maxRetuneIterations);
                 if (f.chi2 < pair.fit.chi2) pair.fit = std::move(f);
             }

@@ -739,6 +739,8 @@ TEST(BlindRange, TwoEffectsAtOnce)
         // restitution fits as well in 3 of the CI's 10 wall + restitution studies
         // (docs/validation.md); that is no name, and an honest one
         EXPECT_GE(r.right + (temperatureAlone.count(p.b) ? r.lookAlike : 0), (7*r.n + 9)/10) << name;
+        // ... and both named outright in at least half (CI seeds: 7 and 6 of 10)
+        EXPECT_GE(r.right, (r.n + 1)/2) << name;
         EXPECT_EQ(r.wrong, 0) << name;
         // with restitution the residual's check by the true noise is printed, not gated:
         // a study that names the friction alone (restitution's own test passes after it,

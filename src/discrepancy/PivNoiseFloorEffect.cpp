@@ -17,10 +17,11 @@ PivNoiseFloorEffect::PivNoiseFloorEffect()
     separationHint_ = "it does not depend on the flow: measure PIV's noise on a still bed"
                       " (or a rigidly moved image pair) with the same windows and frame interval";
     // a uniform offset of T is what a noise estimated from two views misjudges most: with
-    // the floor a candidate, null studies named it in 1 of 60 per seed set (8x alpha/K;
-    // docs/validation.md). A measured floor belongs in the model case instead.
+    // the floor a candidate, null studies named it in 1 of 60 per seed set (2 of 120, 6.7
+    // times alpha/K = 0.01/4; docs/validation.md). A measured floor belongs in the model
+    // case instead.
     lookAlikeOnlyReason_ = "a look-alike only (its null is not calibrated: with it a candidate,"
-                           " null studies named it 8 times as often as alpha/K allows); measure"
+                           " null studies named it about 7 times as often as alpha/K allows); measure"
                            " PIV's noise floor on a still bed and give it in the model case"
                            " (constant/muIProperties/pivNoiseFloor)";
 }

@@ -267,8 +267,11 @@ std::string StudyReportWriter::json() const
     }
     j << "\n  ],\n  \"experiments\": [";
     for (std::size_t i = 0; i < context_.experiments.size(); ++i) j << (i ? ", " : "") << quoted(context_.experiments[i]);
-    j << "], \"modelSeeds\": " << context_.modelSeeds << ",\n  \"retuned\": {";
+    j << "], \"modelSeeds\": " << context_.modelSeeds << ",\n  \"noiseCorrelation\": {";
     bool first = true;
+    for (const auto& [k, rho] : r.noise.correlation) { j << (first ? "" : ", ") << quoted(k) << ": " << number(rho); first = false; }
+    j << "},\n  \"retuned\": {";
+    first = true;
     for (const auto& [k, v] : r.retuned) { j << (first ? "" : ", ") << quoted(k) << ": " << number(v); first = false; }
     j << "},\n  \"fit\": ";
     if (r.verdict.kind == "named")

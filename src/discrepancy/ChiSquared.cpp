@@ -127,6 +127,25 @@ double ScaledChiSquared::survival(double x) const
 }
 
 
+double ScaledChiSquared::criticalValue(double p) const
+{
+    if (!(p > 0.0 && p < 1.0))
+    {
+        throw Error("a critical value needs 0 < p < 1");
+    }
+    // survival falls from 1 to 0 over x > 0; bracket in powers of 2 of the mean
+    double lo = mean() > 0.0 ? mean() : 1.0, hi = lo;
+    while (survival(lo) < p) lo *= 0.5;
+    while (survival(hi) > p) hi *= 2.0;
+    for (int i = 0; i < 60 && hi > lo*(1.0 + 1e-12); ++i)
+    {
+        const double mid = std::sqrt(lo*hi);
+        (survival(mid) > p ? lo : hi) = mid;
+    }
+    return std::sqrt(lo*hi);
+}
+
+
 ScaledChiSquared ScaledChiSquared::matchWithEstimatedNoise(const std::vector<double>& samples, double dof)
 {
     const ScaledChiSquared plain = match(samples);

@@ -44,6 +44,8 @@ struct ScaledChiSquared
         return denominatorDof > 2.0 ? scale*dof*denominatorDof/(denominatorDof - 2.0) : scale*dof;
     }
     double survival(double x) const;
+    //- The x whose survival is p (0 < p < 1), by bisection in log x
+    double criticalValue(double p) const;
 
     //- c and ν with c ν = mean and 2 c² ν = variance of the samples
     static ScaledChiSquared match(const std::vector<double>& samples);

@@ -87,7 +87,6 @@ CandidateScore EffectAttribution::score
     const std::vector<double>& residualP
 ) const
 {
-    const double zCritical = normalQuantile(1.0 - 0.5*perCandidate);
     CandidateScore s;
     s.name = e.name();
     s.key = key;
@@ -107,9 +106,7 @@ CandidateScore EffectAttribution::score
     s.residualP = c < residualP.size() ? residualP[c] : 1.0;
     s.eligible = s.significant && s.signOk && s.share >= settings_.shareThreshold && veto.empty();
     const double norm = stats.signatureNorm[c];
-    s.detectableSize = norm > 0.0
-        ? (zCritical + settings_.detectionMargin)*std::sqrt(null.candidates[c].scale)/norm
-        : HUGE_VAL;
+    s.detectableSize = norm > 0.0 ? detectableSignal(null.candidates[c], perCandidate)/norm : HUGE_VAL;
     if (norm <= 0.0) s.note = "no signature left after re-tuning the baseline";
     else if (!veto.empty()) s.note = veto;
     else if (!s.signOk) s.note = "fitted size has the wrong sign";
@@ -119,6 +116,23 @@ CandidateScore EffectAttribution::score
                 + "detectable size outside the effect's range";
     }
     return s;
+}
+
+
+double EffectAttribution::detectableSignal(const ScaledChiSquared& null, double perCandidate) const
+{
+    // the null is c F(1, ν₂) = c t²_ν₂ (c χ²_1 when ν₂ is 0): an effect of whitened size δ√c
+    // gives c ((Z + δ)/√V)², V = χ²_ν₂/ν₂. It passes t_crit with the power of a margin of m
+    // standard deviations when δ = t_crit E[√V] + m sd(Z - t_crit √V) (normal approximation,
+    // E √V ≈ 1 - 1/(4ν₂), var √V ≈ 1/(2ν₂)): z_{1-α/(2K)} + m for an exactly known noise
+    const double c = null.scale*null.dof;
+    const double t = std::sqrt(null.criticalValue(perCandidate)/c);
+    const double m = settings_.detectionMargin;
+    const double nu2 = null.denominatorDof;
+    const double delta = nu2 > 0.0
+        ? t*(1.0 - 0.25/nu2) + m*std::sqrt(1.0 + 0.5*t*t/nu2)
+        : t + m;
+    return std::sqrt(c)*delta;
 }
 
 

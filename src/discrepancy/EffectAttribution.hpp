@@ -30,8 +30,10 @@ Description
     the best eligible one by beatMargin, the gap has the shape of an effect
     run backwards, which the catalogue cannot hold: "unexplained".
 
-    Detectable size of c: the size whose signal √(Δχ²) reaches
-    z_{1-α/(2K)} + detectionMargin null standard deviations.
+    Detectable size of c: the size whose signal √(Δχ²) passes the test with the
+    power of detectionMargin standard deviations beyond its critical value,
+    z_{1-α/(2K)} + detectionMargin for an exactly known noise; with an estimated
+    one (null c F(1, ν₂)) the margin grows with the spread of that estimate.
 
 Usage
     gf::Verdict v = gf::EffectAttribution(settings).decide(stats, null, candidates, layout, scores);
@@ -137,6 +139,10 @@ public:
     static std::string tests(const Verdict& v);
 
 private:
+    //- The whitened signal √Δχ² at which a candidate whose Δχ² has `null` passes its test
+    //  at `perCandidate` with the power of detectionMargin standard deviations
+    double detectableSignal(const ScaledChiSquared& null, double perCandidate) const;
+
     //- Candidate c's score (its tests at α/K = perCandidate, detectable size, note)
     CandidateScore score(std::size_t c, const Effect& e, const std::string& key,
                          const GapStatistics& stats, const NullCalibration& null, double perCandidate,

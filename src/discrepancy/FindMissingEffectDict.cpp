@@ -295,6 +295,9 @@ NoiseSettings readNoiseSettings(const Dictionary& dict, const Dictionary& measur
     measuredDict.requireRange("halfWindow", noiseSettings.halfWindow, 0, mostBins, true);
     noiseSettings.profileFloor = measuredDict.requireRange("profileFloor",
         measuredDict.lookupOrDefault<double>("profileFloor", noiseSettings.profileFloor), 0, 1, true);
+    noiseSettings.correlationBiasDraws = measuredDict.lookupOrDefault<int>("correlationBiasDraws",
+                                                                          noiseSettings.correlationBiasDraws);
+    measuredDict.requireRange("correlationBiasDraws", noiseSettings.correlationBiasDraws, 0, mostSamples, true);
     // a model with its own sampling noise (the DEM chain): its variance, as a
     // multiple of the measured mean's, is added to the noise of the gap
     noiseSettings.modelNoise = dict.requireRange("modelNoise", dict.lookupOrDefault<double>("modelNoise", 0.0),
@@ -404,7 +407,7 @@ StudySettings readStudySettings(const Dictionary& dict, const std::vector<std::s
     // a model with sampling noise of its own: one run per trial size, so a look-alike is
     // judged by the shape of its signature, not by the χ² its one run happened to reach
     settings.attribution.runnerMustFit = modelNoise == 0.0;
-    settings.nullSamples = dict.lookupOrDefault<int>("nullSamples", 300);
+    settings.nullSamples = dict.lookupOrDefault<int>("nullSamples", 1000);
     settings.seed = unsigned(dict.requireRange("seed", dict.lookupOrDefault<int>("seed", 1), 0, largestSeed, true));
     settings.bracketSteps = dict.lookupOrDefault<int>("bracketSteps", settings.bracketSteps);
     settings.calibrationEvaluations =
@@ -485,6 +488,7 @@ std::vector<std::string> keywords()
         k.push_back(std::string("model/") + m);
     }
     for (const char* m : {"noiseModel", "views", "velocity", "temperature", "halfWindow", "profileFloor",
+                          "correlationBiasDraws",
                           "resolution/flowHeight", "resolution/surfaceVelocity", "resolution/holdup",
                           "resolutionWeight", "blockLength"})
     {

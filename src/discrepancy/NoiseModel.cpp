@@ -5,6 +5,7 @@ Description
 #include "discrepancy/NoiseModel.hpp"
 
 #include "caseDict/Error.hpp"
+#include "discrepancy/ChiSquared.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -27,17 +28,122 @@ NoiseCovariance NoiseCovariance::build
     {
         const auto it = correlation.find(b.name);
         const double rho = it == correlation.end() ? 0.0 : it->second;
+        std::vector<double> power(b.size, 1.0);                 // ρ^lag
+        for (std::size_t lag = 1; lag < b.size; ++lag) power[lag] = power[lag - 1]*rho;
         for (std::size_t j = 0; j < b.size; ++j)
         {
             for (std::size_t k = 0; k < b.size; ++k)
             {
                 const Eigen::Index J = Eigen::Index(b.begin + j), K = Eigen::Index(b.begin + k);
-                c.matrix(J, K) = sigma(J)*sigma(K)
-                    *std::pow(rho, double(j > k ? j - k : k - j));
+                c.matrix(J, K) = sigma(J)*sigma(K)*power[j > k ? j - k : k - j];
             }
         }
     }
     return c;
+}
+
+
+void NoiseModel::profileSigma
+(
+    const ObservableBlock& b, const Eigen::VectorXd& variance, const Eigen::VectorXd& magnitude,
+    Eigen::VectorXd& sigma
+) const
+{
+    const Eigen::Index begin = Eigen::Index(b.begin), size = Eigen::Index(b.size);
+    const int w = settings_.halfWindow;
+    const double rms = magnitude.segment(begin, size).norm()/std::sqrt(double(size));
+    const double floor = settings_.profileFloor*rms;
+    // the 2w + 1 bins nearest k: a window shifted inwards at the ends of the profile, so
+    // that an end bin's σ is pooled over as many bins as any other's
+    const Eigen::Index width = std::min<Eigen::Index>(size, 2*w + 1);
+    for (Eigen::Index k = 0; k < size; ++k)
+    {
+        const Eigen::Index lo = std::clamp<Eigen::Index>(k - w, 0, size - width);
+        const double mean = variance.segment(begin + lo, width).mean();
+        sigma(begin + k) = std::max(std::sqrt(mean), floor);
+    }
+}
+
+
+double NoiseModel::rawCorrelation
+(
+    const ObservableBlock& b, const std::vector<Eigen::VectorXd>& deviations, const Eigen::VectorXd& sigma
+)
+{
+    const Eigen::Index begin = Eigen::Index(b.begin), size = Eigen::Index(b.size);
+    // lag-1 correlation of the standardised deviations, pooled over samples
+    double lag0 = 0.0, lag1 = 0.0;
+    for (const Eigen::VectorXd& d : deviations)
+    {
+        for (Eigen::Index k = 0; k < size; ++k)
+        {
+            const double zk = d(begin + k)/sigma(begin + k);
+            lag0 += zk*zk;
+            if (k + 1 < size) lag1 += zk*d(begin + k + 1)/sigma(begin + k + 1);
+        }
+    }
+    return lag0 > 0.0 && size > 1 ? lag1/lag0*double(size)/double(size - 1) : 0.0;
+}
+
+
+namespace
+{
+    constexpr double heterogeneityLevel = 0.01;
+    constexpr double biasGridStep = 0.05;
+    constexpr int biasGridPoints = 20;      // ρ = 0, 0.05, … 0.95
+}
+
+
+void NoiseModel::calibrateCorrelationBias(const Eigen::VectorXd& sigmaOfMean, const Eigen::VectorXd& magnitude)
+{
+    correlationBias_.clear();
+    const int draws = settings_.correlationBiasDraws;
+    if (draws <= 0) return;
+    std::mt19937_64 rng(20261225u);
+    std::normal_distribution<double> normal;
+    for (const ObservableBlock& b : layout_.blocks())
+    {
+        if (!b.profile || b.size < 3) continue;
+        const Eigen::Index begin = Eigen::Index(b.begin), size = Eigen::Index(b.size);
+        std::vector<double> mean(biasGridPoints, 0.0);
+        Eigen::VectorXd d = Eigen::VectorXd::Zero(magnitude.size()), variance = d, sigma = d;
+        Eigen::VectorXd z(size);
+        for (int m = 0; m < draws; ++m)
+        {
+            for (Eigen::Index k = 0; k < size; ++k) z(k) = normal(rng);
+            for (int g = 0; g < biasGridPoints; ++g)
+            {
+                // one difference of two views: twice the mean's σ, AR(1) along depth
+                const double rho = g*biasGridStep, c = std::sqrt(1.0 - rho*rho);
+                double e = z(0);
+                for (Eigen::Index k = 0; k < size; ++k)
+                {
+                    if (k > 0) e = rho*e + c*z(k);
+                    d(begin + k) = 2.0*sigmaOfMean(begin + k)*e;
+                    variance(begin + k) = 0.25*d(begin + k)*d(begin + k);
+                }
+                profileSigma(b, variance, magnitude, sigma);
+                mean[std::size_t(g)] += rawCorrelation(b, {d}, sigma)/draws;
+            }
+        }
+        // common random numbers make the curve nearly monotone; make it so
+        for (std::size_t g = 1; g < mean.size(); ++g) mean[g] = std::max(mean[g], mean[g - 1] + 1e-6);
+        correlationBias_[b.name] = mean;
+    }
+}
+
+
+double NoiseModel::unbiasedCorrelation(const std::string& block, double estimate) const
+{
+    const auto it = correlationBias_.find(block);
+    if (it == correlationBias_.end()) return estimate;
+    const std::vector<double>& mean = it->second;
+    // below the curve's start or beyond its end: shifted by the nearest point's bias
+    if (estimate <= mean.front()) return estimate - mean.front();
+    if (estimate >= mean.back()) return estimate - mean.back() + (biasGridPoints - 1)*biasGridStep;
+    const std::size_t g = std::size_t(std::upper_bound(mean.begin(), mean.end(), estimate) - mean.begin());
+    const double t = (estimate - mean[g - 1])/(mean[g] - mean[g - 1]);
+    return (double(g - 1) + t)*biasGridStep;
 }
 
 
@@ -48,7 +154,6 @@ NoiseCovariance NoiseModel::pooled
 ) const
 {
     Eigen::VectorXd sigma(variance.size());
-    const int w = settings_.halfWindow;
     std::vector<ProfileCorrelation> raw;
     for (const ObservableBlock& b : layout_.blocks())
     {
@@ -68,27 +173,8 @@ NoiseCovariance NoiseModel::pooled
             }
             continue;
         }
-        const double rms = magnitude.segment(begin, size).norm()/std::sqrt(double(size));
-        const double floor = settings_.profileFloor*rms;
-        for (Eigen::Index k = 0; k < size; ++k)
-        {
-            const Eigen::Index lo = std::max<Eigen::Index>(0, k - w);
-            const Eigen::Index hi = std::min<Eigen::Index>(size - 1, k + w);
-            const double mean = variance.segment(begin + lo, hi - lo + 1).mean();
-            sigma(begin + k) = std::max(std::sqrt(mean), floor);
-        }
-        // lag-1 correlation of the standardised deviations, pooled over samples
-        double lag0 = 0.0, lag1 = 0.0;
-        for (const Eigen::VectorXd& d : deviations)
-        {
-            for (Eigen::Index k = 0; k < size; ++k)
-            {
-                const double zk = d(begin + k)/sigma(begin + k);
-                lag0 += zk*zk;
-                if (k + 1 < size) lag1 += zk*d(begin + k + 1)/sigma(begin + k + 1);
-            }
-        }
-        const double rho = lag0 > 0.0 && size > 1 ? lag1/lag0*double(size)/double(size - 1) : 0.0;
+        profileSigma(b, variance, magnitude, sigma);
+        const double rho = unbiasedCorrelation(b.name, rawCorrelation(b, deviations, sigma));
         raw.push_back({b.name, rho, samples*double(std::max<Eigen::Index>(size - 1, 1))});
     }
     std::map<std::string, double> correlation;
@@ -116,8 +202,12 @@ std::vector<ProfileCorrelation> shrunkCorrelations(const std::vector<ProfileCorr
         sumW += weight;
         sumW2 += weight*weight;
     }
-    // between-profile variance of the true ρ beyond sampling (DerSimonian-Laird)
-    const double between = std::max(0.0, (q - double(raw.size() - 1))/(sumW - sumW2/sumW));
+    // between-profile variance of the true ρ beyond sampling (DerSimonian-Laird), only when
+    // the estimates differ beyond sampling (Cochran's Q at 1 %): from three profiles τ² is
+    // noisy, and a profile left with its own low ρ by chance (0.08 where the truth is 0.6)
+    // whitens its smooth noise as if it were rough
+    const bool differ = chiSquaredSurvival(q, double(raw.size() - 1)) < heterogeneityLevel;
+    const double between = differ ? std::max(0.0, (q - double(raw.size() - 1))/(sumW - sumW2/sumW)) : 0.0;
     std::vector<ProfileCorrelation> shrunk = raw;
     for (ProfileCorrelation& p : shrunk)
     {

@@ -7,11 +7,18 @@ Description
     other). Within a profile the noise is correlated along depth as an AR(1)
     process, Σ_jk = σ_j σ_k ρ^|j-k|, with ρ estimated per profile; scalars
     have a variance only. One difference of two views gives ρ of an 18-bin
-    profile to ±0.2 only, so the profiles' ρ are shrunk towards their pooled
-    value by as much as they do not differ beyond that sampling spread
+    profile to ±0.13 only, and low: 0.47 on average at ρ 0.6, as a lag-1
+    estimate from few bins standardised by its own σ is. So each profile's
+    estimate is first mapped to the ρ whose estimates, simulated with the
+    same σ and estimator, average it (NoiseModel::calibrateCorrelationBias);
+    the profiles then share one ρ, their pooled value, unless they differ
+    beyond that sampling spread (Cochran's Q at 1 %); only then is each
+    shrunk towards it by as much as it differs beyond sampling
     (random-effects pooling, DerSimonian & Laird 1986): profiles measured
-    alike share one ρ, profiles whose ρ clearly differ keep their own. A profile's σ is never below a floor (a fraction of
-    its RMS), so that an accidentally small replicate difference cannot give
+    alike share one ρ, profiles whose ρ clearly differ keep their own. A
+    profile's σ is pooled over the 2 halfWindow + 1 bins nearest each bin
+    and never below a floor (a fraction of its RMS), so that an
+    accidentally small replicate difference cannot give
     a bin infinite weight. A scalar has only a few samples (one difference
     for two views), so its variance is shrunk towards the stated resolution
     r (relative to the value): σ² = (v + ν_0 r²)/(1 + ν_0), the conjugate
@@ -62,6 +69,9 @@ struct NoiseSettings
     //- ρ of the profiles shrunk towards their pooled value by how much they
     //  differ beyond sampling (random effects, DerSimonian & Laird 1986)
     bool poolCorrelation = true;
+    //- Draws per ρ of the simulation that maps a profile's lag-1 estimate to the ρ whose
+    //  estimates average it (ReplicateNoiseModel; 0: the raw estimate)
+    int correlationBiasDraws = 200;
     double modelNoise = 0.0;            //!< m: model variance / measured-mean variance
 };
 
@@ -73,9 +83,10 @@ struct ProfileCorrelation
     double pairs = 0.0;
 };
 
-//- Each ρ shrunk towards the pairs-weighted mean by the share of its deviation
-//  that sampling ((1 - ρ²)/pairs) cannot explain: DerSimonian-Laird's
-//  between-profile variance τ², ρ_b' = ρ̄ + τ²/(τ² + v_b) (ρ_b - ρ̄)
+//- The pairs-weighted mean for every profile, unless Cochran's Q of their deviations
+//  (sampling variance (1 - ρ²)/pairs) rejects one ρ at 1 %; then each shrunk towards
+//  the mean by the share of its deviation that sampling cannot explain:
+//  DerSimonian-Laird's between-profile variance τ², ρ_b' = ρ̄ + τ²/(τ² + v_b) (ρ_b - ρ̄)
 std::vector<ProfileCorrelation> shrunkCorrelations(const std::vector<ProfileCorrelation>& raw);
 
 struct NoiseCovariance
@@ -107,6 +118,29 @@ public:
     const NoiseSettings& settings() const { return settings_; }
 
 protected:
+    //- For each profile, the mean lag-1 estimate (rawCorrelation of one difference of two
+    //  views with σ `sigmaOfMean`) at true ρ = 0, 0.05, … 0.95, from
+    //  `correlationBiasDraws` draws with common random numbers (a monotone curve);
+    //  pooled() then maps an estimate through its inverse
+    void calibrateCorrelationBias(const Eigen::VectorXd& sigmaOfMean, const Eigen::VectorXd& magnitude);
+
+    //- σ of a profile block's entries: the spread pooled over ±halfWindow bins, floored
+    void profileSigma
+    (
+        const ObservableBlock& b, const Eigen::VectorXd& variance, const Eigen::VectorXd& magnitude,
+        Eigen::VectorXd& sigma
+    ) const;
+
+    //- The lag-1 correlation of a block's deviations standardised by sigma
+    static double rawCorrelation
+    (
+        const ObservableBlock& b, const std::vector<Eigen::VectorXd>& deviations,
+        const Eigen::VectorXd& sigma
+    );
+
+    //- The ρ whose simulated estimates average `estimate` (the estimate itself without a curve)
+    double unbiasedCorrelation(const std::string& block, double estimate) const;
+
     //- σ and ρ from per-entry squared deviations `spread2` (variance estimates of
     //  the mean, unpooled) and standardisable deviations `deviations` (for ρ),
     //  which hold `samples` independent draws of the noise (1 for the difference
@@ -119,6 +153,8 @@ protected:
 
     ObservableLayout layout_;
     NoiseSettings settings_;
+    //- Per profile: the mean estimate at each true ρ of the grid (calibrateCorrelationBias)
+    std::map<std::string, std::vector<double>> correlationBias_;
 };
 
 

@@ -83,7 +83,10 @@ NullCalibration::NullCalibration
     // the scaled χ² of its first two moments
     omnibus = ScaledChiSquared::matchWithEstimatedNoise(omni, omnibusDof);
     structure = ScaledChiSquared::matchWithEstimatedNoise(struc, structureDof);
-    for (const auto& c : cand) candidates.push_back(ScaledChiSquared::match(c));
+    // a candidate's Δχ² is one degree of freedom whitened by the estimated noise: its
+    // tail is that of c F(1, ν₂), heavier than the scaled χ² of the same two moments
+    // (which at 300 samples made the candidates' tests 1–4.5 times too liberal at α/K)
+    for (const auto& c : cand) candidates.push_back(ScaledChiSquared::matchWithEstimatedNoise(c, 1.0));
 }
 
 } // namespace gf

@@ -6,7 +6,9 @@ Description
     noise estimate it would have produced (NoiseModel::simulate), whitens the
     noise, the baseline sensitivities, the structure basis and the candidate
     signatures with that estimate, and computes gf::GapStatistics. Each
-    statistic's samples are matched by a scaled χ² (Satterthwaite), whose
+    statistic's samples are matched by c ν F(ν, ν₂), ν its nominal degrees
+    of freedom (1 for a candidate's Δχ²), c and ν₂ from their mean and
+    variance: the heavier tail of a χ² whitened by an estimated noise, whose
     survival function gives the p-values. With an exactly known noise this
     reduces to the plain χ² tests.
 

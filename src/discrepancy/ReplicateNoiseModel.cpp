@@ -20,6 +20,8 @@ ReplicateNoiseModel::ReplicateNoiseModel
     const Eigen::VectorXd va = layout_.stack(a), vb = layout_.stack(b);
     mean_ = 0.5*(va + vb);
     difference_ = va - vb;
+    // the raw estimate's σ (without the model's share) sets the bias curve of its ρ
+    calibrateCorrelationBias(estimate().sigma/std::sqrt(1.0 + settings_.modelNoise), mean_);
     const Eigen::LLT<Eigen::MatrixXd> llt(estimate().matrix);
     if (llt.info() != Eigen::Success)
     {

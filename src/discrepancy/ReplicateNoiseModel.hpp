@@ -4,8 +4,9 @@ Description
     the same flow (SV1 and SV2: the two side walls, different grains), from
     their difference d = a - b. For independent views of equal noise σ_v the
     mean has variance σ_v²/2 and E[d²] = 2σ_v², so var(mean) = d²/4, pooled
-    over ±halfWindow bins along a profile (the noise varies slowly with
-    depth); ρ is the lag-1 correlation of d. Scalars have one d each: their
+    over the 2 halfWindow + 1 bins nearest each bin along a profile (the
+    noise varies slowly with depth; the window shifted inwards at the ends);
+    ρ is the lag-1 correlation of d, mapped through its bias curve. Scalars have one d each: their
     σ is |d|/2, bounded below by the scalar floor (the stated resolution).
 
 Usage

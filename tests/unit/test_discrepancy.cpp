@@ -233,6 +233,20 @@ TEST(ObservableLayout, PointProfilesAreBinAveraged)
 }
 
 
+namespace
+{
+//- One view: the stacked truth y plus the correlated noise L z
+ChuteObservables noisyView(const ObservableLayout& layout, const Eigen::VectorXd& y, const Eigen::MatrixXd& L,
+                           std::mt19937_64& rng)
+{
+    std::normal_distribution<double> normal;
+    Eigen::VectorXd z(y.size());
+    for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = normal(rng);
+    return layout.unstack(y + L*z);
+}
+} // namespace
+
+
 TEST(NoiseModel, ReplicatesRecoverAKnownCorrelatedNoise)
 {
     const ChuteObservables truth = synthetic(24, 0.0);
@@ -247,22 +261,12 @@ TEST(NoiseModel, ReplicatesRecoverAKnownCorrelatedNoise)
     NoiseSettings settings;
     settings.scalarResolution = {{"flowHeight", 0.2*d/std::sqrt(2.0)/truth.flowHeight}};
     std::mt19937_64 rng(7);
-    std::normal_distribution<double> normal;
     double meanRatio = 0.0, meanRho = 0.0, meanHeight = 0.0;
     const int pairs = 300;
     for (int r = 0; r < pairs; ++r)
     {
-        auto draw = [&]
-        {
-            Eigen::VectorXd z(y.size());
-            for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = normal(rng);
-            const Eigen::VectorXd v = y + L*z;
-            ChuteObservables o = truth;
-            for (int k = 0; k < 24; ++k) o.u[k] = v(k);
-            o.flowHeight = v(24);
-            return o;
-        };
-        const ReplicateNoiseModel noise(layout, draw(), draw(), settings);
+        const ReplicateNoiseModel noise(layout, noisyView(layout, y, L, rng), noisyView(layout, y, L, rng),
+                                        settings);
         const NoiseCovariance c = noise.estimate();
         for (Eigen::Index i = 4; i < 20; ++i)
         {
@@ -271,11 +275,37 @@ TEST(NoiseModel, ReplicatesRecoverAKnownCorrelatedNoise)
         meanRho += c.correlation.at("velocity")/pairs;
         meanHeight += c.sigma(24)/(sigmaView(24)/std::sqrt(2.0))/pairs;
     }
-    // var(mean) = σ_view²/2, unbiased; ρ is biased low by the pooled σ (documented)
+    // var(mean) = σ_view²/2, unbiased; ρ too, through the bias curve (the raw lag-1 estimate,
+    // standardised by its own pooled σ, is low: below)
     EXPECT_NEAR(meanRatio, 1.0, 0.1);
-    EXPECT_GT(meanRho, 0.3);
-    EXPECT_LT(meanRho, 0.6);
+    EXPECT_NEAR(meanRho, 0.5, 0.04);
     EXPECT_NEAR(meanHeight, 1.0, 0.2);
+}
+
+
+TEST(NoiseModel, RawCorrelationEstimateIsLowAndTheBiasCurveMendsIt)
+{
+    // one difference of two views of an 18-bin profile, AR(1) with ρ 0.6 (the blind
+    // generator's): the raw lag-1 estimate averages about 0.47, the mapped one 0.6
+    const ChuteObservables truth = synthetic(18, 0.0);
+    const ObservableLayout layout = ObservableLayout::forMeasured({"velocity"}, truth);
+    const Eigen::VectorXd y = layout.stack(truth);
+    const Eigen::VectorXd sigmaView = Eigen::VectorXd::Constant(y.size(), 0.01);
+    const NoiseCovariance view = NoiseCovariance::build(layout, sigmaView, {{"velocity", 0.6}});
+    const Eigen::MatrixXd L = Eigen::LLT<Eigen::MatrixXd>(view.matrix).matrixL();
+    std::mt19937_64 rng(11);
+    NoiseSettings raw;
+    raw.correlationBiasDraws = 0;
+    double meanRaw = 0.0, meanMapped = 0.0;
+    const int pairs = 400;
+    for (int r = 0; r < pairs; ++r)
+    {
+        const ChuteObservables a = noisyView(layout, y, L, rng), b = noisyView(layout, y, L, rng);
+        meanRaw += ReplicateNoiseModel(layout, a, b, raw).estimate().correlation.at("velocity")/pairs;
+        meanMapped += ReplicateNoiseModel(layout, a, b).estimate().correlation.at("velocity")/pairs;
+    }
+    EXPECT_LT(meanRaw, 0.52);
+    EXPECT_NEAR(meanMapped, 0.6, 0.04);
 }
 
 
@@ -290,12 +320,19 @@ TEST(NoiseModel, ShrunkCorrelationsPoolAlikeProfilesAndKeepDifferentOnesApart)
         shrunkCorrelations({{"velocity", 0.1, 200}, {"temperature", 0.8, 200}});
     EXPECT_NEAR(apart[0].rho, 0.1, 0.02);
     EXPECT_NEAR(apart[1].rho, 0.8, 0.02);
-    // between: shrunk part of the way, the order kept
+    // between: apart beyond sampling at 1 % (Cochran's Q 9, p 0.003), shrunk part of the way,
+    // the order kept
     const std::vector<ProfileCorrelation> between =
+        shrunkCorrelations({{"velocity", 0.15, 40}, {"temperature", 0.75, 40}});
+    EXPECT_GT(between[0].rho, 0.15);
+    EXPECT_LT(between[0].rho, between[1].rho - 0.3);
+    EXPECT_LT(between[1].rho, 0.75);
+    // apart by less (Q 6.3, p 0.012): sampling can explain it, so one ρ (DerSimonian-Laird
+    // alone kept 0.22 and 0.68 apart; with three profiles its τ² is itself noisy)
+    const std::vector<ProfileCorrelation> within =
         shrunkCorrelations({{"velocity", 0.2, 40}, {"temperature", 0.7, 40}});
-    EXPECT_GT(between[0].rho, 0.2);
-    EXPECT_LT(between[0].rho, between[1].rho);
-    EXPECT_LT(between[1].rho, 0.7);
+    EXPECT_NEAR(within[0].rho, 0.45, 1e-12);
+    EXPECT_NEAR(within[1].rho, 0.45, 1e-12);
     // one profile: its own
     EXPECT_DOUBLE_EQ(shrunkCorrelations({{"velocity", 0.37, 17}})[0].rho, 0.37);
 }

@@ -487,15 +487,17 @@ TEST(EffectAttribution, LaterStepKeepsTheFirstStepsFamily)
         return EffectAttribution(AttributionSettings()).decide(stats, t.noise.null, {t.rolling.get(), t.wall.get()},
                                                                {"a", "b"}, t.noise.layout, scores, {}, {}, family);
     };
-    // the gap whose rolling-resistance p lies between α/6 and α/2
+    // the gap whose rolling-resistance p lies between α/6 and α/2 ...
     double scale = 0.0;
     std::vector<CandidateScore> scores;
     for (double s = 0.2; s < 20.0 && scale == 0.0; s *= 1.02)
     {
         decide(s, 0, scores);
-        if (scores[0].pValue < 0.5*alpha && scores[0].pValue > alpha/6.0) scale = s;
+        // ... and a lead over the other that names it at α/2
+        const bool leads = scores[0].deltaChi2 - scores[1].deltaChi2 >= AttributionSettings().beatMargin;
+        if (scores[0].pValue < 0.5*alpha && scores[0].pValue > alpha/6.0 && leads) scale = s;
     }
-    ASSERT_GT(scale, 0.0) << "no gap with p between alpha/6 and alpha/2";
+    ASSERT_GT(scale, 0.0) << "no gap with p between alpha/6 and alpha/2 and a lead of beatMargin";
     const Verdict two = decide(scale, 0, scores);
     EXPECT_EQ(two.kind, "named") << two.message;
     EXPECT_EQ(two.effect, "rollingResistance");

@@ -8,6 +8,7 @@ Description
 
 #include <cmath>
 #include <iomanip>
+#include <map>
 #include <sstream>
 
 namespace gf
@@ -34,6 +35,17 @@ std::string number(double x)
     std::ostringstream s;
     s << std::setprecision(8) << x;
     return s.str();
+}
+
+//- {"name": value, ...}
+std::string object(const std::map<std::string, double>& values)
+{
+    std::string out = "{";
+    for (const auto& [name, value] : values)
+    {
+        out += (out.size() > 1 ? ", " : "") + quoted(name) + ": " + number(value);
+    }
+    return out + "}";
 }
 
 } // namespace
@@ -267,13 +279,8 @@ std::string StudyReportWriter::json() const
     }
     j << "\n  ],\n  \"experiments\": [";
     for (std::size_t i = 0; i < context_.experiments.size(); ++i) j << (i ? ", " : "") << quoted(context_.experiments[i]);
-    j << "], \"modelSeeds\": " << context_.modelSeeds << ",\n  \"noiseCorrelation\": {";
-    bool first = true;
-    for (const auto& [k, rho] : r.noise.correlation) { j << (first ? "" : ", ") << quoted(k) << ": " << number(rho); first = false; }
-    j << "},\n  \"retuned\": {";
-    first = true;
-    for (const auto& [k, v] : r.retuned) { j << (first ? "" : ", ") << quoted(k) << ": " << number(v); first = false; }
-    j << "},\n  \"fit\": ";
+    j << "], \"modelSeeds\": " << context_.modelSeeds << ",\n  \"noiseCorrelation\": "
+      << object(r.noise.correlation) << ",\n  \"retuned\": " << object(r.retuned) << ",\n  \"fit\": ";
     if (r.verdict.kind == "named")
     {
         j << "{\"key\": " << quoted(r.fittedKey) << ", \"size\": " << number(r.fit.size)

@@ -106,8 +106,9 @@ void NoiseModel::calibrateCorrelationBias(const Eigen::VectorXd& sigmaOfMean, co
         if (!b.profile || b.size < 3) continue;
         const Eigen::Index begin = Eigen::Index(b.begin), size = Eigen::Index(b.size);
         std::vector<double> mean(biasGridPoints, 0.0);
-        Eigen::VectorXd d = Eigen::VectorXd::Zero(magnitude.size()), variance = d, sigma = d;
-        Eigen::VectorXd z(size);
+        std::vector<Eigen::VectorXd> one(1, Eigen::VectorXd::Zero(magnitude.size()));   // d
+        Eigen::VectorXd& d = one.front();
+        Eigen::VectorXd variance = d, sigma = d, z(size);
         for (int m = 0; m < draws; ++m)
         {
             for (Eigen::Index k = 0; k < size; ++k) z(k) = normal(rng);
@@ -123,7 +124,7 @@ void NoiseModel::calibrateCorrelationBias(const Eigen::VectorXd& sigmaOfMean, co
                     variance(begin + k) = 0.25*d(begin + k)*d(begin + k);
                 }
                 profileSigma(b, variance, magnitude, sigma);
-                mean[std::size_t(g)] += rawCorrelation(b, {d}, sigma)/draws;
+                mean[std::size_t(g)] += rawCorrelation(b, one, sigma)/draws;
             }
         }
         // common random numbers make the curve nearly monotone; make it so

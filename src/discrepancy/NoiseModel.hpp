@@ -66,8 +66,8 @@ struct NoiseSettings
         {{"flowHeight", 0.005}, {"surfaceVelocity", 0.005}, {"holdup", 0.005}};
     double resolutionWeight = 4.0;      //!< ν_0
     double maxCorrelation = 0.9;
-    //- ρ of the profiles shrunk towards their pooled value by how much they
-    //  differ beyond sampling (random effects, DerSimonian & Laird 1986)
+    //- ρ of the profiles pooled: one ρ unless Cochran's Q rejects it, then each shrunk
+    //  towards the pooled value by how much it differs beyond sampling (shrunkCorrelations)
     bool poolCorrelation = true;
     //- Draws per ρ of the simulation that maps a profile's lag-1 estimate to the ρ whose
     //  estimates average it (ReplicateNoiseModel; 0: the raw estimate)
@@ -124,7 +124,8 @@ protected:
     //  pooled() then maps an estimate through its inverse
     void calibrateCorrelationBias(const Eigen::VectorXd& sigmaOfMean, const Eigen::VectorXd& magnitude);
 
-    //- σ of a profile block's entries: the spread pooled over ±halfWindow bins, floored
+    //- σ of a profile block's entries: the spread pooled over the 2 halfWindow + 1 bins
+    //  nearest each (shifted inwards at the ends), floored
     void profileSigma
     (
         const ObservableBlock& b, const Eigen::VectorXd& variance, const Eigen::VectorXd& magnitude,

@@ -85,7 +85,7 @@ NullCalibration::NullCalibration
     structure = ScaledChiSquared::matchWithEstimatedNoise(struc, structureDof);
     // a candidate's Δχ² is one degree of freedom whitened by the estimated noise: its
     // tail is that of c F(1, ν₂), heavier than the scaled χ² of the same two moments
-    // (which at 300 samples made the candidates' tests 1–4.5 times too liberal at α/K)
+    // (whose α/K point held up to 4.5 times its share of further draws at 300 samples)
     for (const auto& c : cand) candidates.push_back(ScaledChiSquared::matchWithEstimatedNoise(c, 1.0));
 }
 

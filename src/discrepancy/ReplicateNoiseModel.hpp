@@ -6,8 +6,9 @@ Description
     mean has variance σ_v²/2 and E[d²] = 2σ_v², so var(mean) = d²/4, pooled
     over the 2 halfWindow + 1 bins nearest each bin along a profile (the
     noise varies slowly with depth; the window shifted inwards at the ends);
-    ρ is the lag-1 correlation of d, mapped through its bias curve. Scalars have one d each: their
-    σ is |d|/2, bounded below by the scalar floor (the stated resolution).
+    ρ is the lag-1 correlation of d, mapped through its bias curve. Scalars
+    have one d each: their σ is |d|/2, bounded below by the scalar floor
+    (the stated resolution).
 
 Usage
     gf::ReplicateNoiseModel noise(layout, sv1, sv2);

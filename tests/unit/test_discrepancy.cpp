@@ -285,27 +285,36 @@ TEST(NoiseModel, ReplicatesRecoverAKnownCorrelatedNoise)
 
 TEST(NoiseModel, RawCorrelationEstimateIsLowAndTheBiasCurveMendsIt)
 {
-    // one difference of two views of an 18-bin profile, AR(1) with ρ 0.6 (the blind
-    // generator's): the raw lag-1 estimate averages about 0.47, the mapped one 0.6
+    // one difference of two views of an 18-bin profile, AR(1): the raw lag-1 estimate is low,
+    // the mapped one the truth within 0.04. Measured (400 pairs): ρ 0.6, constant σ (the case
+    // the curve was first measured on): raw 0.50, mapped 0.61; ρ 0.3 and 0.8 with a σ that
+    // grows 3 times along depth (as a velocity's does): raw 0.27 and 0.66, mapped 0.34 and
+    // 0.77 (at 0.3 the estimates mapped below 0, clamped there, raise the mean; near the cap
+    // of 0.9 the clamp lowers it)
     const ChuteObservables truth = synthetic(18, 0.0);
     const ObservableLayout layout = ObservableLayout::forMeasured({"velocity"}, truth);
     const Eigen::VectorXd y = layout.stack(truth);
-    const Eigen::VectorXd sigmaView = Eigen::VectorXd::Constant(y.size(), 0.01);
-    const NoiseCovariance view = NoiseCovariance::build(layout, sigmaView, {{"velocity", 0.6}});
-    const Eigen::MatrixXd L = Eigen::LLT<Eigen::MatrixXd>(view.matrix).matrixL();
-    std::mt19937_64 rng(11);
     NoiseSettings raw;
     raw.correlationBiasDraws = 0;
-    double meanRaw = 0.0, meanMapped = 0.0;
-    const int pairs = 400;
-    for (int r = 0; r < pairs; ++r)
+    struct Case { double rho; double growth; };
+    for (const Case c : {Case{0.6, 1.0}, Case{0.3, 3.0}, Case{0.8, 3.0}})
     {
-        const ChuteObservables a = noisyView(layout, y, L, rng), b = noisyView(layout, y, L, rng);
-        meanRaw += ReplicateNoiseModel(layout, a, b, raw).estimate().correlation.at("velocity")/pairs;
-        meanMapped += ReplicateNoiseModel(layout, a, b).estimate().correlation.at("velocity")/pairs;
+        Eigen::VectorXd sigmaView(y.size());
+        for (Eigen::Index k = 0; k < y.size(); ++k) sigmaView(k) = 0.01*(1.0 + (c.growth - 1.0)*k/(y.size() - 1.0));
+        const NoiseCovariance view = NoiseCovariance::build(layout, sigmaView, {{"velocity", c.rho}});
+        const Eigen::MatrixXd L = Eigen::LLT<Eigen::MatrixXd>(view.matrix).matrixL();
+        std::mt19937_64 rng(11);
+        double meanRaw = 0.0, meanMapped = 0.0;
+        const int pairs = 400;
+        for (int r = 0; r < pairs; ++r)
+        {
+            const ChuteObservables a = noisyView(layout, y, L, rng), b = noisyView(layout, y, L, rng);
+            meanRaw += ReplicateNoiseModel(layout, a, b, raw).estimate().correlation.at("velocity")/pairs;
+            meanMapped += ReplicateNoiseModel(layout, a, b).estimate().correlation.at("velocity")/pairs;
+        }
+        EXPECT_LT(meanRaw, c.rho - 0.02) << "rho " << c.rho;
+        EXPECT_NEAR(meanMapped, c.rho, 0.04) << "rho " << c.rho;
     }
-    EXPECT_LT(meanRaw, 0.52);
-    EXPECT_NEAR(meanMapped, 0.6, 0.04);
 }
 
 

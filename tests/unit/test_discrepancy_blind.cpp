@@ -323,7 +323,9 @@ TEST(BlindReplicates, ConfoundedPairIsAmbiguous)
     // from 0.6 to 0 lowers T by 36 % at most, so a larger hidden share is PIV averaging
     // alone (the restitution fit sits on its bound, e = 0, and is never named)
     // at 1x its median detectable size a study whose noise estimate is pessimistic detects
-    // nothing ("none", 3 of 20 since the noise's ρ is estimated without its bias)
+    // nothing ("none", 3 of 20 since the noise's ρ is estimated without its bias). At 100
+    // seeds (GF_BLIND_SEEDS=100) 93 of 100, with 1 wrong (restitution named) and 1 PIV named
+    // at 0.32; before the unbiased ρ 99 of 100, with 1 PIV named at 0.32 (docs/validation.md)
     EXPECT_GE(r.ambiguous + r.right, (8*r.n + 9)/10);
     EXPECT_GE(r.ambiguous, r.n/4);
     EXPECT_EQ(r.wrong, 0);
@@ -356,7 +358,8 @@ TEST(BlindReplicates, EffectOutsideTheCatalogueIsUnexplained)
     };
     const Rates r = replicate("non-local temperature (outside the catalogue)", nonLocal, "none-of-them");
     // "none" where it is not detected (3 of 20 since the noise's ρ is estimated without its
-    // bias: a level of T has less weight), never a name
+    // bias: a level of T has less weight), never a name. At 100 seeds 82 of 100 unexplained,
+    // 18 none; before the unbiased ρ 88 and 12 (so 90 % held on the CI's seeds only)
     EXPECT_GE(r.unexplained, (8*r.n + 9)/10);
     EXPECT_EQ(r.right + r.wrong, 0);
 }

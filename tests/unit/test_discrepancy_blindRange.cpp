@@ -641,11 +641,12 @@ void effectAtSizes(const std::string& effect, const std::vector<std::string>& ca
         name << effect << (sign > 0 ? " raised " : " lowered ") << factor << "x (" << s << ")";
         const Rates r = replicate(name.str(), {{{keyword.at(effect), base + s}}, {}}, {effect},
                                   candidates, firstSeed + unsigned(100*factor), {{effect, s}});
-        // an effect that changes temperature alone (restitution) at 1x: the level of T is what
-        // it changes, and the noise of that level, from one difference of two views, has few
-        // degrees of freedom; measured at 30 seeds 63-83 % (docs/validation.md), below the
-        // issue's 90 %, so its gate is 70 %, which a real loss still fails
-        const bool levelOfT = temperatureAlone.count(effect) && factor == 1.0;
+        // restitution at 1x: the level of T is all it changes, and the noise of that level,
+        // from one difference of two views, has few degrees of freedom; measured at 30 seeds
+        // 63-83 % (docs/validation.md), below the 90 %, so its gate is 70 %, which a
+        // real loss still fails. PIV averaging, which changes T's shape too, keeps 90 %
+        // (right or ambiguous with restitution: 28-30 of 30)
+        const bool levelOfT = effect == "restitution" && factor == 1.0;
         EXPECT_GE(r.right + r.lookAlike, levelOfT ? (7*r.n + 9)/10 : (9*r.n + 9)/10) << name.str();
         if (!temperatureAlone.count(effect)) { EXPECT_EQ(r.lookAlike, 0) << name.str(); }
         EXPECT_EQ(r.wrong, 0) << name.str();

@@ -232,7 +232,8 @@ MissingEffectStudy::Fit MissingEffectStudy::solve
 
 
 //- A candidate's χ² against its size: each trial a joint fit of the free parameters,
-//  started from the nearest trial shifted by their linear response to the effect
+//  started between the fits of the trials on either side (interpolated), or beyond
+//  the outermost from the nearest shifted by their linear response to the effect
 struct MissingEffectStudy::SizeProfile
 {
     MissingEffectStudy& study;
@@ -246,13 +247,22 @@ struct MissingEffectStudy::SizeProfile
     double operator()(double s)
     {
         const std::pair<double, Fit>* nearest = nullptr;
+        const std::pair<double, Fit>* below = nullptr;
+        const std::pair<double, Fit>* above = nullptr;
         for (const auto& t : trials)
         {
             if (t.first == s) return t.second.chi2;
-            if (std::isfinite(t.second.chi2)
-             && (!nearest || std::abs(t.first - s) < std::abs(nearest->first - s))) nearest = &t;
+            if (!std::isfinite(t.second.chi2)) continue;
+            if (!nearest || std::abs(t.first - s) < std::abs(nearest->first - s)) nearest = &t;
+            if (t.first < s && (!below || t.first > below->first)) below = &t;
+            if (t.first > s && (!above || t.first < above->first)) above = &t;
         }
-        const Eigen::VectorXd start = nearest->second.x + (s - nearest->first)*perSize;
+        // inside: the free parameters along the valley the trials have found (a large
+        // effect traded against μ_s bends far from the linear response of the first probe)
+        const Eigen::VectorXd start = below && above
+            ? Eigen::VectorXd(below->second.x + (s - below->first)/(above->first - below->first)
+                                               *(above->second.x - below->second.x))
+            : Eigen::VectorXd(nearest->second.x + (s - nearest->first)*perSize);
         Fit f = study.solve(free, start, {{key, base + s}}, study.settings_.candidateRetuneIterations);
         trials.emplace_back(s, std::move(f));
         return trials.back().second.chi2;

@@ -112,18 +112,52 @@ Eigen::MatrixXd MissingEffectStudy::jacobian
                 continue;
             }
         }
-        if (x(c) + step > free[i].maximum) step = -step;
-        x(c) += step;
-        Eigen::VectorXd m = evaluate(values(free, x, fixed));
-        if (m.size() == 0)
+        const auto widened = noisyStep_.find(free[i].key);
+        if (!central && widened != noisyStep_.end()) step = std::max(step, widened->second);
+        for (int widening = 0; ; ++widening)
         {
-            x(c) -= 2.0*step;
-            step = -step;
-            m = evaluate(values(free, x, fixed));
+            x = at.x;
+            if (x(c) + step > free[i].maximum) step = -step;
+            x(c) += step;
+            Eigen::VectorXd m = evaluate(values(free, x, fixed));
+            if (m.size() == 0)
+            {
+                x(c) -= 2.0*step;
+                step = -step;
+                m = evaluate(values(free, x, fixed));
+            }
+            if (m.size() == 0) break;                   // no direction: left zero
+            J.col(c) = (m - at.model)/step;
+            if (central || widening >= maxWidenings) break;   // central: a model without noise
+            const double wider = widerStep(free[i], std::abs(step), m - at.model);
+            if (wider <= std::abs(step)) break;
+            step = wider;
+            noisyStep_[free[i].key] = wider;
         }
-        if (m.size()) J.col(c) = (m - at.model)/step;   // else no direction: left zero
     }
     return J;
+}
+
+
+double MissingEffectStudy::widerStep
+(
+    const RetuneParameter& q, double step, const Eigen::VectorXd& difference
+) const
+{
+    // a model with sampling noise of its own: the difference of two runs carries the
+    // noise of both, 2m Σ, or 2m/(1 + m) per fitted entry whitened by the gap's
+    // (1 + m) Σ. That noise adds to JᵀJ and not to Jᵀr, so a column of a step whose
+    // signal is below it shrinks every Gauss-Newton step towards zero (by
+    // noise/(signal + noise)): the fit stays where it started. The step is widened
+    // until the signal is jacobianSignal times the noise, within half the range
+    const double m = noise_.settings().modelNoise;
+    if (m <= 0.0) return step;
+    const double noise = 2.0*m/(1.0 + m)*double(fitRows_.size());
+    const double signal = whitenedColumns(difference).squaredNorm() - noise;
+    if (signal >= jacobianSignal*noise) return step;
+    const double factor = std::clamp(std::sqrt(jacobianSignal*noise/std::max(signal, 0.01*noise)), 2.0, 10.0);
+    const double half = 0.5*(q.maximum - q.minimum);
+    return std::min(factor*step, std::isfinite(half) ? half : HUGE_VAL);
 }
 
 

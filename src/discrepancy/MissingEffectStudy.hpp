@@ -214,6 +214,12 @@ private:
     //  parameter's step, or central ones of `fraction` of it
     Eigen::MatrixXd jacobian(const std::vector<RetuneParameter>& free, const Fit& at,
                              const ParameterValues& fixed, double fraction = 1.0, bool central = false);
+    //- A model with sampling noise of its own: the step of a one-sided difference widened
+    //  (up to maxWidenings times) until its signal is jacobianSignal times the noise of
+    //  the two runs' difference (else `step`), within half the parameter's range
+    double widerStep(const RetuneParameter& q, double step, const Eigen::VectorXd& difference) const;
+    static constexpr double jacobianSignal = 4.0;
+    static constexpr int maxWidenings = 2;
     //- The share of each parameter's step of the central differences (exactJacobian, and
     //  the retry of a step that did not lower χ²)
     static constexpr double exactStepFraction = 0.125;
@@ -318,6 +324,8 @@ private:
     double omnibusScale_ = 1.0;                  //!< null scale of the omnibus statistic
     std::pair<int, int> lastDof_{0, 0};          //!< of the last step's omnibus, structure
     double lastStructuredGap_ = 0.0;
+    //- Steps widened by widerStep, by key (the next Jacobian starts from them)
+    std::map<std::string, double> noisyStep_;
 };
 
 } // namespace gf

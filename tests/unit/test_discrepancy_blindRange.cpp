@@ -860,6 +860,17 @@ TEST(BlindRange, NoisyModelNamesNoWrongEffect)
             EXPECT_EQ(cosine.wrong, 0) << name.str();
             // the lead rule names at least what the cosine rule names
             EXPECT_GE(lead.right, cosine.right) << name.str();
+            // μ_s re-fitted at every trial from a noisy Jacobian: with the retune step as
+            // given (0.002) its signal was a thirtieth of the two runs' noise, and the fit
+            // stayed where it started. Wall friction 5x was right in 8 of 30 (fitted 1.54x
+            // the truth), rolling resistance 2x in 13 (0.58x); with the step widened until
+            // the signal is 4x the noise, 30 of 30 in every class, fitted 0.94-0.98x
+            // (docs/validation.md)
+            EXPECT_GE(lead.right, (9*lead.n + 9)/10) << name.str();
+            ASSERT_FALSE(lead.sizeRatio.empty()) << name.str();
+            const double median = lead.sizeRatio[lead.sizeRatio.size()/2];
+            EXPECT_GT(median, 0.8) << name.str();
+            EXPECT_LT(median, 1.25) << name.str();
         }
     }
     const Rates null = replicate("null, noisy model", {}, {}, frictionsAndPiv, 9900, {}, nullptr, 1, noisy);

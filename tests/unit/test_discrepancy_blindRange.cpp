@@ -839,7 +839,8 @@ TEST(BlindRange, NoisyModelNamesNoWrongEffect)
     // the null case; decisiveLead off for comparison (docs/validation.md)
     const auto& det = nullRuns().detectable;
     Design noisy;
-    noisy.modelNoise = 2.0;
+    // GF_BLIND_MODEL_NOISE: another model noise (the DEM chain's calibrated 2 by default)
+    noisy.modelNoise = std::getenv("GF_BLIND_MODEL_NOISE") ? std::atof(std::getenv("GF_BLIND_MODEL_NOISE")) : 2.0;
     Design cosineOnly = noisy;
     cosineOnly.decisiveLead = 0.0;
     unsigned seed = 9000;

@@ -329,7 +329,18 @@ SelectedEffect MissingEffectStudy::calibrate(std::size_t c, const CandidateFit& 
     fit.evaluations = int(fit.trace.size());
     // the 95 % interval: where a parabola through the three best trials rises by 3.84
     // times the null scale of the omnibus statistic
-    parabolaInterval(fit, 3.84*omnibusScale_, e.minimumSize(), e.maximumSize());
+    // (a noisy model: a parabola fitted to every trial near the best, whose noise the
+    // three best alone would take for curvature)
+    if (noise_.settings().modelNoise > 0.0)
+    {
+        const double m = noise_.settings().modelNoise;
+        regressionInterval(fit, 3.84*omnibusScale_, e.minimumSize(), e.maximumSize(),
+                           m/(1.0 + m), double(fitRows_.size()));
+    }
+    else
+    {
+        parabolaInterval(fit, 3.84*omnibusScale_, e.minimumSize(), e.maximumSize());
+    }
 
     Fit joined;
     joined.x.resize(best->second.x.size() + 1);
@@ -473,7 +484,14 @@ void MissingEffectStudy::refitSelected(StudyReport& report, Selection& s)
         const double base = model_.baseline(e.key);
         const double size = s.fit.x(i) - base;
         const double half = 1.96*std::sqrt(std::max(0.0, omnibusScale_*cov(i, i)));   // 95 %
-        if (e.fit.trace.empty() || std::abs(size - e.fit.size) > 1e-12*(1.0 + std::abs(size))
+        const bool noisy = noise_.settings().modelNoise > 0.0;
+        if (noisy && !e.fit.trace.empty() && e.fit.upper > e.fit.lower)
+        {
+            // the trials' interval, which knows their noise, stretched to the refit's size
+            e.fit.lower = std::min(e.fit.lower, size);
+            e.fit.upper = std::max(e.fit.upper, size);
+        }
+        else if (e.fit.trace.empty() || std::abs(size - e.fit.size) > 1e-12*(1.0 + std::abs(size))
          || !(e.fit.upper > e.fit.lower))
         {
             e.fit.lower = std::max(s.free[p + k].minimum - base, size - half);

@@ -6,6 +6,8 @@ Description
 
 #include "caseDict/Error.hpp"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 
@@ -38,6 +40,60 @@ void parabolaInterval(SizeFit& fit, double deltaChi2, double lower, double upper
         fit.lower = std::max(lower, fit.size - halfWidth);
         fit.upper = std::min(upper, fit.size + halfWidth);
     }
+}
+
+
+void regressionInterval
+(
+    SizeFit& fit, double deltaChi2, double lower, double upper, double share, double entries
+)
+{
+    // a weighted least-squares parabola through the trials within `window` of the best
+    // (scaled about it). A trial's χ² carries its own run's noise: the cross term of the
+    // residual r with that noise, whitened share r² of it (share = m/(1 + m)), has variance
+    // 4 share χ², and its square 2 n share². The half-width where the parabola rises by
+    // deltaChi2 is combined with the spread of its vertex (the delta method), the
+    // variances raised to the trials' own scatter where that is larger
+    fit.lower = lower;
+    fit.upper = upper;
+    double best = HUGE_VAL;
+    for (const auto& p : fit.trace) if (std::isfinite(p.second)) best = std::min(best, p.second);
+    if (!std::isfinite(best)) return;
+    std::vector<std::pair<double, double>> points;
+    double spread = 0.0;
+    for (const auto& p : fit.trace)
+    {
+        if (!std::isfinite(p.second) || p.second > best + regressionWindow*deltaChi2) continue;
+        bool distinct = true;
+        for (const auto& q : points) distinct &= std::abs(p.first - q.first) > 1e-12*(1.0 + std::abs(p.first));
+        if (!distinct) continue;
+        points.push_back(p);
+        spread = std::max(spread, std::abs(p.first - fit.size));
+    }
+    const Eigen::Index k = Eigen::Index(points.size());
+    if (k < 3 || spread <= 0.0) return;
+    Eigen::MatrixXd X(k, 3);
+    Eigen::VectorXd y(k), w(k);
+    for (Eigen::Index i = 0; i < k; ++i)
+    {
+        const double u = (points[std::size_t(i)].first - fit.size)/spread;
+        X.row(i) << 1.0, u, u*u;
+        y(i) = points[std::size_t(i)].second;
+        w(i) = 1.0/(4.0*share*std::max(y(i), 0.0) + 2.0*entries*share*share + 1e-300);
+    }
+    const Eigen::Matrix3d XtWX = X.transpose()*w.asDiagonal()*X;
+    const Eigen::Vector3d c = XtWX.ldlt().solve(X.transpose()*w.asDiagonal()*y);
+    if (!(c(2) > 0.0)) return;
+    const double scatter = k > 5 ? (y - X*c).cwiseAbs2().dot(w)/double(k - 3) : 1.0;
+    const Eigen::Matrix3d cov = std::max(1.0, scatter)*XtWX.inverse();
+    const double vertex = -c(1)/(2.0*c(2));
+    const Eigen::Vector2d g(-1.0/(2.0*c(2)), c(1)/(2.0*c(2)*c(2)));
+    const double vertexVariance = g.dot(cov.bottomRightCorner<2, 2>()*g);
+    const double rise = std::sqrt(deltaChi2/c(2));
+    const double half = spread*std::sqrt(rise*rise + 3.84*vertexVariance);
+    const double centre = fit.size + spread*std::clamp(vertex, -1.0, 1.0);
+    fit.lower = std::max(lower, std::min(centre, fit.size) - half);
+    fit.upper = std::min(upper, std::max(centre, fit.size) + half);
 }
 
 

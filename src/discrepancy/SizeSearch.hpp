@@ -30,6 +30,16 @@ struct SizeFit
 //  (left at the bounds when the three points are not convex)
 void parabolaInterval(SizeFit& fit, double deltaChi2, double lower, double upper);
 
+//- For a model with sampling noise of its own, whose every trial carries noise: fit.lower/
+//  upper from a parabola fitted by weighted least squares to the distinct finite trials
+//  within regressionWindow × deltaChi2 of the best (at least 3), each weighted by the
+//  variance its run's noise gives its χ² (share = m/(1 + m) of the gap's noise, `entries`
+//  the fitted entries): where it rises by deltaChi2, widened by the 95 % spread of its
+//  vertex, around both the vertex and fit.size (left at the bounds when not convex)
+void regressionInterval(SizeFit& fit, double deltaChi2, double lower, double upper,
+                        double share, double entries);
+constexpr double regressionWindow = 25.0;
+
 class SizeSearch
 {
 public:

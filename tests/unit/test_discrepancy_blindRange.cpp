@@ -350,6 +350,7 @@ struct Rates
     //  as far as the observables can tell
     int lookAlike = 0;
     std::vector<double> sizeRatio;       //!< fitted / true size of the right names
+    int covered = 0;                     //!< right names' sizes whose 95 % interval holds the truth
     double gapBefore = 0.0, gapAfter = 0.0, runs = 0.0;
 };
 
@@ -447,7 +448,9 @@ Rates replicateEach(const std::string& name, const std::function<SeedTruth(int)>
                 for (const SelectedEffect& e : o.report.effects)
                 {
                     const auto t = trueSizes.find(e.name);
-                    if (t != trueSizes.end()) r.sizeRatio.push_back(e.fit.size/t->second);
+                    if (t == trueSizes.end()) continue;
+                    r.sizeRatio.push_back(e.fit.size/t->second);
+                    if (e.fit.lower <= t->second && t->second <= e.fit.upper) ++r.covered;
                 }
             }
         }
@@ -481,7 +484,8 @@ Rates replicateEach(const std::string& name, const std::function<SeedTruth(int)>
     {
         std::cout << "; fitted/true size median " << std::setprecision(3)
                   << r.sizeRatio[r.sizeRatio.size()/2] << " (" << r.sizeRatio.front() << " … "
-                  << r.sizeRatio.back() << ")";
+                  << r.sizeRatio.back() << "), the 95 % interval holds the truth in " << r.covered
+                  << " of " << r.sizeRatio.size();
     }
     std::cout << std::setprecision(4) << "; mean gap χ² " << r.gapBefore << " -> " << r.gapAfter
               << "; " << r.runs << " runs per study" << std::endl;
@@ -872,6 +876,11 @@ TEST(BlindRange, NoisyModelNamesNoWrongEffect)
             const double median = lead.sizeRatio[lead.sizeRatio.size()/2];
             EXPECT_GT(median, 0.8) << name.str();
             EXPECT_LT(median, 1.25) << name.str();
+            // the interval of a noisy model's size: a parabola through the three best trials
+            // took their noise for curvature and held the truth in 15-19 of 30; fitted by
+            // weighted least squares to every trial near the best, 28-30 of 30
+            const int sized = int(lead.sizeRatio.size());
+            EXPECT_GE(lead.covered, (17*sized + 19)/20) << name.str();
         }
     }
     const Rates null = replicate("null, noisy model", {}, {}, frictionsAndPiv, 9900, {}, nullptr, 1, noisy);

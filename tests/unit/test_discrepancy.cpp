@@ -513,6 +513,50 @@ TEST(SizeSearch, ParabolaMinimumAndInterval)
 }
 
 
+TEST(SizeSearch, NoisyTrialsIntervalHoldsTheTruth)
+{
+    // a model with sampling noise of its own (m = 2): each trial's run adds its own noise,
+    // m/(1 + m) of the gap's per whitened entry, to a measured gap of 1/(1 + m); the
+    // effect's signature g gives a 95 % half-width of 20 % of the truth from the gap's
+    // noise. The interval fitted to every trial holds the truth in 397 of 400 draws; the
+    // parabola through the three best trials, which takes their noise for curvature, in 215
+    const int n = 36, draws = 400;
+    const double m = 2.0, share = m/(1.0 + m), truth = 0.1;
+    const Eigen::VectorXd g = Eigen::VectorXd::Constant(n, 1.96/(0.2*truth)/std::sqrt(double(n)));
+    std::mt19937_64 rng(4242);
+    std::normal_distribution<double> normal;
+    auto draw = [&](double variance)
+    {
+        Eigen::VectorXd v(n);
+        for (int i = 0; i < n; ++i) v(i) = std::sqrt(variance)*normal(rng);
+        return v;
+    };
+    int regression = 0, threeBest = 0;
+    std::vector<double> halfWidths;
+    for (int k = 0; k < draws; ++k)
+    {
+        const Eigen::VectorXd measured = truth*g + draw(1.0 - share);
+        SizeFit fit = SizeSearch(10).minimise(
+            [&](double size) { return (measured - size*g - draw(share)).squaredNorm(); },
+            0.0, 2.0*truth, 3.84);
+        threeBest += fit.lower <= truth && truth <= fit.upper;
+        regressionInterval(fit, 3.84, 0.0, 2.0*truth, share, double(n));
+        regression += fit.lower <= truth && truth <= fit.upper;
+        halfWidths.push_back(0.5*(fit.upper - fit.lower)/truth);
+    }
+    std::sort(halfWidths.begin(), halfWidths.end());
+    const double median = halfWidths[halfWidths.size()/2];
+    std::cout << "held the truth in " << regression << " of " << draws << " (three best: "
+              << threeBest << "), median half-width " << median << " of the truth" << std::endl;
+    EXPECT_GE(regression, int(0.9*draws));
+    // wider than the 0.2 the gap's noise alone gives (the trials' own noise spreads the
+    // best of them; measured 0.32), but not the whole range
+    EXPECT_GT(median, 0.25);
+    EXPECT_LT(median, 0.6);
+    EXPECT_LT(threeBest, int(0.8*draws));
+}
+
+
 TEST(MissingEffectStudy, SetUpErrorsComeBeforeAnyRun)
 {
     ContinuumModel model(chute());

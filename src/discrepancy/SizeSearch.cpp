@@ -48,10 +48,10 @@ void regressionInterval
     SizeFit& fit, double deltaChi2, double lower, double upper, double share, double entries
 )
 {
-    // a weighted least-squares parabola through the trials within `window` of the best
-    // (scaled about it). A trial's χ² carries its own run's noise: the cross term of the
-    // residual r with that noise, whitened share r² of it (share = m/(1 + m)), has variance
-    // 4 share χ², and its square 2 n share². The half-width where the parabola rises by
+    // a weighted least-squares parabola through the trials within regressionWindow ×
+    // deltaChi2 of the best (sizes scaled about it). A trial's χ² carries its own run's
+    // noise ε (whitened, share = m/(1 + m) per entry): the cross term 2 rᵀε has variance
+    // 4 share χ², and |ε|² adds 2 n share². The half-width where the parabola rises by
     // deltaChi2 is combined with the spread of its vertex (the delta method), the
     // variances raised to the trials' own scatter where that is larger
     fit.lower = lower;

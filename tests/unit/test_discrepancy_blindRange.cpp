@@ -64,6 +64,8 @@ namespace
 constexpr double pi = 3.14159265358979323846;
 constexpr double d = 8.754e-4;
 const int seeds = std::getenv("GF_BLIND_SEEDS") ? std::atoi(std::getenv("GF_BLIND_SEEDS")) : 10;
+//- μ_s's finite-difference step in every study (GF_BLIND_RETUNE_STEP: another)
+const double retuneStep = std::getenv("GF_BLIND_RETUNE_STEP") ? std::atof(std::getenv("GF_BLIND_RETUNE_STEP")) : 0.002;
 constexpr double modelMuS = 0.38;
 constexpr double truthMuS = 0.386;
 constexpr double noiseScale = 1.5;
@@ -321,7 +323,7 @@ Outcome study(const Truth& truth, unsigned seed, const std::vector<std::string>&
     // μ_s known to ±0.04 (about 10 %): the nuisance's range is what the user knows of
     // it; a range that lets it absorb anything lets it absorb a missing effect too
     MissingEffectStudy s(model, layout, means, *noise,
-                         {{key("muS"), 0.002, modelMuS - 0.04, modelMuS + 0.04}}, candidates, settings);
+                         {{key("muS"), retuneStep, modelMuS - 0.04, modelMuS + 0.04}}, candidates, settings);
     Outcome o;
     o.report = s.run();
     o.structuredFall = 1.0 - o.report.structureAfter/o.report.structureBefore;

@@ -14,22 +14,35 @@ Description
 namespace gf
 {
 
-void parabolaInterval(SizeFit& fit, double deltaChi2, double lower, double upper)
+namespace
 {
-    auto points = fit.trace;
+//- The finite trials of `trace` with χ² at most `ceiling`, one per size, best first
+std::vector<std::pair<double, double>> distinctTrials
+(
+    const std::vector<std::pair<double, double>>& trace, double ceiling = HUGE_VAL
+)
+{
+    auto points = trace;
     std::sort(points.begin(), points.end(),
               [](const auto& p, const auto& q) { return p.second < q.second; });
-    fit.lower = lower;
-    fit.upper = upper;
-    std::vector<std::pair<double, double>> best;
+    std::vector<std::pair<double, double>> kept;
     for (const auto& p : points)
     {
-        if (!std::isfinite(p.second)) continue;
+        if (!std::isfinite(p.second) || p.second > ceiling) continue;
         bool distinct = true;
-        for (const auto& q : best) distinct &= std::abs(p.first - q.first) > 1e-12*(1.0 + std::abs(p.first));
-        if (distinct) best.push_back(p);
-        if (best.size() == 3) break;
+        for (const auto& q : kept) distinct &= std::abs(p.first - q.first) > 1e-12*(1.0 + std::abs(p.first));
+        if (distinct) kept.push_back(p);
     }
+    return kept;
+}
+} // namespace
+
+
+void parabolaInterval(SizeFit& fit, double deltaChi2, double lower, double upper)
+{
+    fit.lower = lower;
+    fit.upper = upper;
+    const std::vector<std::pair<double, double>> best = distinctTrials(fit.trace);
     if (best.size() < 3) return;
     const double xa = best[0].first, xb = best[1].first, xc = best[2].first;
     const double ya = best[0].second, yb = best[1].second, yc = best[2].second;
@@ -56,20 +69,12 @@ void regressionInterval
     // variances raised to the trials' own scatter where that is larger
     fit.lower = lower;
     fit.upper = upper;
-    double best = HUGE_VAL;
-    for (const auto& p : fit.trace) if (std::isfinite(p.second)) best = std::min(best, p.second);
-    if (!std::isfinite(best)) return;
-    std::vector<std::pair<double, double>> points;
+    const std::vector<std::pair<double, double>> finite = distinctTrials(fit.trace);
+    if (finite.empty()) return;
+    const std::vector<std::pair<double, double>> points =
+        distinctTrials(fit.trace, finite.front().second + regressionWindow*deltaChi2);
     double spread = 0.0;
-    for (const auto& p : fit.trace)
-    {
-        if (!std::isfinite(p.second) || p.second > best + regressionWindow*deltaChi2) continue;
-        bool distinct = true;
-        for (const auto& q : points) distinct &= std::abs(p.first - q.first) > 1e-12*(1.0 + std::abs(p.first));
-        if (!distinct) continue;
-        points.push_back(p);
-        spread = std::max(spread, std::abs(p.first - fit.size));
-    }
+    for (const auto& p : points) spread = std::max(spread, std::abs(p.first - fit.size));
     const Eigen::Index k = Eigen::Index(points.size());
     if (k < 3 || spread <= 0.0) return;
     Eigen::MatrixXd X(k, 3);

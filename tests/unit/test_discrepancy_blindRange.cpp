@@ -868,10 +868,12 @@ TEST(BlindRange, NoisyModelNamesNoWrongEffect)
             // the lead rule names at least what the cosine rule names
             EXPECT_GE(lead.right, cosine.right) << name.str();
             // μ_s re-fitted at every trial from a noisy Jacobian: with the retune step as
-            // given (0.002) its signal was a thirtieth of the two runs' noise, and the fit
-            // stayed where it started. Wall friction 5x was right in 8 of 30 (fitted 1.54x
-            // the truth), rolling resistance 2x in 13 (0.58x); with the step widened until
-            // the signal is 4x the noise, 30 of 30 in every class, fitted 0.94-0.98x
+            // given (0.002) its signal was about a thirtieth of the two runs' noise (an
+            // estimate), and the fit stayed where it started. Wall friction 5x was right in
+            // 8 of 30 (fitted 1.54x the truth), rolling resistance 2x in 13 (0.58x); with the
+            // step widened until the signal is 4x the noise, 29-30 of 30 in these classes on
+            // seeds 0- and 20000-, fitted 0.94-1.00x (rolling resistance 5x, which flows near
+            // stopping on seeds 60000- only, stays at 1 of 30 and fails this gate there)
             // (docs/validation.md)
             EXPECT_GE(lead.right, (9*lead.n + 9)/10) << name.str();
             ASSERT_FALSE(lead.sizeRatio.empty()) << name.str();

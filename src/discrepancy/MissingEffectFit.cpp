@@ -265,50 +265,36 @@ MissingEffectStudy::Fit MissingEffectStudy::solve
 }
 
 
-//- A candidate's χ² against its size: each trial a joint fit of the free parameters,
-//  started between the fits of the trials on either side (interpolated), or beyond
-//  the outermost from the nearest shifted by their linear response to the effect
-struct MissingEffectStudy::SizeProfile
+double MissingEffectStudy::SizeProfile::operator()(double s)
 {
-    MissingEffectStudy& study;
-    const std::vector<RetuneParameter>& free;
-    const std::string& key;
-    double base;
-    std::vector<std::pair<double, Fit>> trials;
-    Eigen::VectorXd perSize;
-
-    //- χ² at size s (a trial made once)
-    double operator()(double s)
+    const std::pair<double, Fit>* nearest = nullptr;
+    const std::pair<double, Fit>* below = nullptr;
+    const std::pair<double, Fit>* above = nullptr;
+    for (const auto& t : trials)
     {
-        const std::pair<double, Fit>* nearest = nullptr;
-        const std::pair<double, Fit>* below = nullptr;
-        const std::pair<double, Fit>* above = nullptr;
-        for (const auto& t : trials)
-        {
-            if (t.first == s) return t.second.chi2;
-            if (!std::isfinite(t.second.chi2)) continue;
-            if (!nearest || std::abs(t.first - s) < std::abs(nearest->first - s)) nearest = &t;
-            if (t.first < s && (!below || t.first > below->first)) below = &t;
-            if (t.first > s && (!above || t.first < above->first)) above = &t;
-        }
-        // inside: the free parameters along the valley the trials have found (a large
-        // effect traded against μ_s bends far from the linear response of the first probe)
-        const Eigen::VectorXd start = below && above
-            ? Eigen::VectorXd(below->second.x + (s - below->first)/(above->first - below->first)
-                                               *(above->second.x - below->second.x))
-            : Eigen::VectorXd(nearest->second.x + (s - nearest->first)*perSize);
-        Fit f = study.solve(free, start, {{key, base + s}}, study.settings_.candidateRetuneIterations);
-        trials.emplace_back(s, std::move(f));
-        return trials.back().second.chi2;
+        if (t.first == s) return t.second.chi2;
+        if (!std::isfinite(t.second.chi2)) continue;
+        if (!nearest || std::abs(t.first - s) < std::abs(nearest->first - s)) nearest = &t;
+        if (t.first < s && (!below || t.first > below->first)) below = &t;
+        if (t.first > s && (!above || t.first < above->first)) above = &t;
     }
+    // inside: the free parameters along the valley the trials have found (a large
+    // effect traded against μ_s bends far from the linear response of the first probe)
+    const Eigen::VectorXd start = below && above
+        ? Eigen::VectorXd(below->second.x + (s - below->first)/(above->first - below->first)
+                                           *(above->second.x - below->second.x))
+        : Eigen::VectorXd(nearest->second.x + (s - nearest->first)*perSize);
+    Fit f = study.solve(free, start, {{key, base + s}}, study.settings_.candidateRetuneIterations);
+    trials.emplace_back(s, std::move(f));
+    return trials.back().second.chi2;
+}
 
-    //- The size of the smallest χ² so far
-    double best() const
-    {
-        return std::min_element(trials.begin(), trials.end(),
-            [](const auto& a, const auto& b) { return a.second.chi2 < b.second.chi2; })->first;
-    }
-};
+
+MissingEffectStudy::SizeProfile::Trials::const_iterator MissingEffectStudy::SizeProfile::bestTrial() const
+{
+    return std::min_element(trials.begin(), trials.end(),
+        [](const auto& a, const auto& b) { return a.second.chi2 < b.second.chi2; });
+}
 
 
 std::vector<double> MissingEffectStudy::probeSides(std::size_t c) const
@@ -442,6 +428,8 @@ MissingEffectStudy::CandidateFit MissingEffectStudy::fitCandidate
         if (t.first == best) { cf.size = best; cf.fit = t.second; cf.chi2 = t.second.chi2; }
     }
     cf.trials.evaluations = int(profile.trials.size()) - 1;
+    cf.trialFits = std::move(profile.trials);
+    cf.perSize = profile.perSize;
     cf.trials.size = cf.size;
     cf.trials.chi2 = cf.chi2;
     if (cf.size != 0.0 && cf.fit.model.size())

@@ -303,7 +303,11 @@ SelectedEffect MissingEffectStudy::calibrate(std::size_t c, const CandidateFit& 
     const std::string& key = keys_[c];
     const double base = model_.baseline(key);
     const Effect& e = *expressible_[c];
-    std::vector<std::pair<double, Fit>> trials = {{cf.size, cf.fit}};
+    // each trial started along the valley the candidate's trials found (from the fit
+    // without the effect, a trial near a flow that nearly stops ends far from its floor)
+    SizeProfile trials{*this, s.free, key, base, cf.trialFits, cf.perSize};
+    if (trials.trials.empty()) trials.trials = {{cf.size, cf.fit}};
+    if (trials.perSize.size() != cf.fit.x.size()) trials.perSize = Eigen::VectorXd::Zero(cf.fit.x.size());
     std::vector<double> sizes;
     for (const auto& [size, value] : cf.trials.trace) sizes.push_back(size);
     std::sort(sizes.begin(), sizes.end());
@@ -313,17 +317,16 @@ SelectedEffect MissingEffectStudy::calibrate(std::size_t c, const CandidateFit& 
     SizeFit fit = cf.trials;
     auto profile = [&](double size) -> double
     {
-        trials.emplace_back(size, solve(s.free, s.fit.x, {{key, base + size}},
-                                        settings_.candidateRetuneIterations));
-        fit.trace.emplace_back(size, trials.back().second.chi2);
-        return trials.back().second.chi2;
+        const std::size_t before = trials.trials.size();
+        const double value = trials(size);
+        if (trials.trials.size() > before) fit.trace.emplace_back(size, value);
+        return value;
     };
     if (settings_.calibrationEvaluations >= 2 && b > a)
     {
         SizeSearch(settings_.calibrationEvaluations).minimise(profile, a, b, 1.0);
     }
-    const auto best = std::min_element(trials.begin(), trials.end(),
-        [](const auto& x, const auto& y) { return x.second.chi2 < y.second.chi2; });
+    const auto best = trials.bestTrial();
     fit.size = best->first;
     fit.chi2 = best->second.chi2;
     fit.evaluations = int(fit.trace.size());

@@ -192,6 +192,10 @@ private:
         double size = 0.0, chi2 = HUGE_VAL;
         Fit fit;
         SizeFit trials;               //!< every trial size and its χ²
+        //- every trial's fit of the free parameters (size, fit), and their linear
+        //  response per unit size: where a refinement of the size starts its trials
+        std::vector<std::pair<double, Fit>> trialFits;
+        Eigen::VectorXd perSize;
         Eigen::VectorXd signature;    //!< (model - current)/size, every row
         std::string note;             //!< why it cannot be named ("" when it can)
     };
@@ -236,8 +240,25 @@ private:
     //- Bracketing search of candidate c's size, the free parameters re-fitted per trial
     CandidateFit fitCandidate(std::size_t c, const std::vector<RetuneParameter>& free,
                               const Fit& current, int refine);
-    //- Candidate c's χ² against its size (MissingEffectFit.cpp)
-    struct SizeProfile;
+    //- A candidate's χ² against its size: each trial a joint fit of the free parameters,
+    //  started between the fits of the trials on either side (interpolated), or beyond
+    //  the outermost from the nearest shifted by their linear response to the effect
+    struct SizeProfile
+    {
+        using Trials = std::vector<std::pair<double, Fit>>;
+        MissingEffectStudy& study;
+        const std::vector<RetuneParameter>& free;
+        const std::string& key;
+        double base;
+        Trials trials;                 //!< (size, fit); one at size 0 at least
+        Eigen::VectorXd perSize;
+
+        //- χ² at size s (a trial made once)
+        double operator()(double s);
+        //- The trial of the smallest χ² so far, and its size
+        Trials::const_iterator bestTrial() const;
+        double best() const { return bestTrial()->first; }
+    };
     //- The first trial sizes of candidate c: the probe's side of zero, then the other
     std::vector<double> probeSides(std::size_t c) const;
     //- The free parameters' response per unit size of candidate c (one run at `side`)

@@ -768,6 +768,23 @@ TEST(BlindRange, TwoEffectsAtOnce)
 }
 
 
+//- One effect where the flow nearly stops: rolling resistance alone that brings μ_s + μ_r
+//  within 0.001 of tan θ (rolling resistance 5x flows that near it on seeds 60000- only).
+//  μ_s and μ_r trade along a valley that bends there, and the size's refinement started
+//  every trial's μ_s from the fit without the effect: 8 of the CI's 10 seeds right (22 and
+//  19 of 30 on seeds 0- and 20000-), fitted 1.08x; its trials now start along the valley
+//  the candidate's trials found: 10 (30, 28) (docs/validation.md)
+TEST(BlindRange, OneEffectNearTheStoppingPoint)
+{
+    const double mur = std::tan(chute().slope) - truthMuS - 0.001;
+    const std::string name = "rollingResistance alone near the stopping point";
+    const Rates r = replicate(name, {{{keyword.at("rollingResistance"), mur}}, {}},
+                              {"rollingResistance"}, frictionsAndPiv, 13000, {{"rollingResistance", mur}});
+    EXPECT_GE(r.right, (9*r.n + 9)/10) << name;
+    EXPECT_EQ(r.wrong, 0) << name;
+}
+
+
 //- Two effects where the flow nearly stops: rolling resistance that brings μ_s + μ_r within
 //  0.02 of tan θ, with PIV averaging. μ_s and μ_r are nearly collinear there; after rolling
 //  resistance alone the residual is far above the noise, and the detection tests must see it

@@ -456,8 +456,8 @@ bool MissingEffectStudy::pairLookAhead
 
 void MissingEffectStudy::refitSelected(StudyReport& report, Selection& s)
 {
-    // a final joint fit of every free parameter; the effects' sizes and intervals from it
-    // (a trial-based interval is kept where the joint fit did not move the effect)
+    // a final joint fit of every free parameter; the effects' sizes from it, their
+    // intervals from it and from their trials
     if (report.effects.empty()) return;
     if (settings_.refitIterations > 0)
     {
@@ -487,18 +487,27 @@ void MissingEffectStudy::refitSelected(StudyReport& report, Selection& s)
         const double base = model_.baseline(e.key);
         const double size = s.fit.x(i) - base;
         const double half = 1.96*std::sqrt(std::max(0.0, omnibusScale_*cov(i, i)));   // 95 %
-        const bool noisy = noise_.settings().modelNoise > 0.0;
-        if (noisy && !e.fit.trace.empty() && e.fit.upper > e.fit.lower)
+        const bool trialsInterval = !e.fit.trace.empty() && e.fit.upper > e.fit.lower;
+        const double lower = std::max(s.free[p + k].minimum - base, size - half);
+        const double upper = std::min(s.free[p + k].maximum - base, size + half);
+        if (noise_.settings().modelNoise > 0.0 && trialsInterval)
         {
             // the trials' interval, which knows their noise, stretched to the refit's size
             e.fit.lower = std::min(e.fit.lower, size);
             e.fit.upper = std::max(e.fit.upper, size);
         }
-        else if (e.fit.trace.empty() || std::abs(size - e.fit.size) > 1e-12*(1.0 + std::abs(size))
-         || !(e.fit.upper > e.fit.lower))
+        else if (trialsInterval)
         {
-            e.fit.lower = std::max(s.free[p + k].minimum - base, size - half);
-            e.fit.upper = std::min(s.free[p + k].maximum - base, size + half);
+            // both: the joint fit's holds the effects' correlation (a pair), the trials'
+            // (each a re-fit of the others) a valley that bends, where J's linear one is far
+            // too narrow (rolling resistance near stopping: ±0.0002 against fits ±5 % apart)
+            e.fit.lower = std::min(e.fit.lower, lower);
+            e.fit.upper = std::max(e.fit.upper, upper);
+        }
+        else
+        {
+            e.fit.lower = lower;
+            e.fit.upper = upper;
         }
         e.fit.size = size;
         e.fit.chi2 = s.fit.chi2;

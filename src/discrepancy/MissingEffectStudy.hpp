@@ -86,7 +86,7 @@ struct StudySettings
     unsigned seed = 1;
     int runBudget = 400;              //!< runs allowed; a study that needs more stops
     int maxRetuneIterations = 5;      //!< Gauss-Newton steps of the baseline and final fits
-    int candidateRetuneIterations = 3;   //!< Gauss-Newton steps per trial size
+    int candidateRetuneIterations = 6;   //!< Gauss-Newton steps per trial size
     int bracketSteps = 6;             //!< doublings of the bracket beyond the first probe
     int refineEvaluations = 6;        //!< golden-section trials inside each candidate's bracket
     int calibrationEvaluations = 8;   //!< further trials for the interval of a selected effect

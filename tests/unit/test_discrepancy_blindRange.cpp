@@ -773,7 +773,11 @@ TEST(BlindRange, TwoEffectsAtOnce)
 //  μ_s and μ_r trade along a valley that bends there, and the size's refinement started
 //  every trial's μ_s from the fit without the effect: 8 of the CI's 10 seeds right (22 and
 //  19 of 30 on seeds 0- and 20000-), fitted 1.08x; its trials now start along the valley
-//  the candidate's trials found: 10 (30, 28) (docs/validation.md)
+//  the candidate's trials found: 10 (30, 28). With 3 Gauss-Newton steps per trial those
+//  fits stopped short of the valley's floor (fitted 1.03x), and the final interval, the
+//  joint fit's linear one (±0.0002 where fits lie ±5 % apart), held the truth in 5 of 10
+//  (7 of 29 on rolling resistance 5x, seeds 60000-); with 6 steps and the trials' interval
+//  joined to it, 10 of 10 (30, 27 of 29; 26 of 30) (docs/validation.md)
 TEST(BlindRange, OneEffectNearTheStoppingPoint)
 {
     const double mur = std::tan(chute().slope) - truthMuS - 0.001;
@@ -782,6 +786,13 @@ TEST(BlindRange, OneEffectNearTheStoppingPoint)
                               {"rollingResistance"}, frictionsAndPiv, 13000, {{"rollingResistance", mur}});
     EXPECT_GE(r.right, (9*r.n + 9)/10) << name;
     EXPECT_EQ(r.wrong, 0) << name;
+    expectNamedAreClean(r, name);
+    ASSERT_FALSE(r.sizeRatio.empty()) << name;
+    const double median = r.sizeRatio[r.sizeRatio.size()/2];
+    EXPECT_GT(median, 0.95) << name;
+    EXPECT_LT(median, 1.05) << name;
+    const int sized = int(r.sizeRatio.size());
+    EXPECT_GE(r.covered, (17*sized + 19)/20) << name;
 }
 
 

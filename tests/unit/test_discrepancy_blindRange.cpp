@@ -891,6 +891,7 @@ TEST(BlindRange, NoisyModelNamesNoWrongEffect)
                                          {{effect, size}}, nullptr, 1, noisy);
             const Rates cosine = replicate(name.str() + ", cosine only", truth, {effect}, frictionsAndPiv,
                                            seed, {{effect, size}}, nullptr, 1, cosineOnly);
+            if (lead.n == 0) continue;   // left out by GF_BLIND_ONLY
             EXPECT_EQ(lead.wrong, 0) << name.str();
             EXPECT_EQ(cosine.wrong, 0) << name.str();
             // the lead rule names at least what the cosine rule names

@@ -12,6 +12,9 @@ Description
       - 0.5×: no wrong name; null: "none" in >= 90 %, never "ambiguous";
       - each catalogue effect at 1× the size its own study reports (on the
         null data of the same seed): no wrong name, right in >= 70 %;
+      - near the stopping point: rolling resistance alone within 0.001 of
+        tan θ − μ_s (right in >= 90 %, fitted within 5 %, the interval holding
+        the truth in >= 85 %), and two pairs within 0.02 of it;
       - two catalogue effects at once, every pair the catalogue can separate
         (the frictions with each other, with PIV averaging and with
         restitution): both named in >= 70 %, no wrong name;

@@ -251,6 +251,16 @@ Verdict MissingEffectStudy::selectionStep
     std::vector<double> linear = stats.size;
     for (std::size_t k = 0; k < fits.size(); ++k)
     {
+        // no run at a positive size lowered χ², and the linear size lies beyond the range:
+        // the linear Δχ² is no fit (it named side-wall friction at a linear size of 47)
+        if (fits[k].size == 0.0 && candidates[k]->oneSided() && vetoes[k].empty()
+         && stats.size[k] > candidates[k]->maximumSize())
+        {
+            std::ostringstream m;
+            m << "no run at a positive size lowered χ² and the linear size (" << stats.size[k]
+              << ") lies beyond the range";
+            vetoes[k] = m.str();
+        }
         // the joint fit replaces the linear one where it found a size (a size at zero
         // keeps the linear one: its sign says whether the gap runs the effect backwards)
         if (fits[k].size != 0.0 && std::isfinite(fits[k].chi2))

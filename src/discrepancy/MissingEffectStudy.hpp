@@ -240,6 +240,9 @@ private:
     //- Bracketing search of candidate c's size, the free parameters re-fitted per trial
     CandidateFit fitCandidate(std::size_t c, const std::vector<RetuneParameter>& free,
                               const Fit& current, int refine);
+    //- A one-sided probe that raised χ² though its secant's gain is this many standard
+    //  deviations: probed again shorter (a model without sampling noise)
+    static constexpr double shortProbeZ = 5.0;
     //- A candidate's χ² against its size: each trial a joint fit of the free parameters,
     //  started between the fits of the trials on either side (interpolated), or beyond
     //  the outermost from the nearest shifted by their linear response to the effect

@@ -15,6 +15,8 @@ Description
       - near the stopping point: rolling resistance alone within 0.001 of
         tan θ − μ_s (right in >= 90 %, fitted within 5 %, the interval holding
         the truth in >= 85 %), and two pairs within 0.02 of it;
+      - the frictions at 1× with probe steps a user set 10-20× too long
+        (right in >= 90 %, no wrong name);
       - two catalogue effects at once, every pair the catalogue can separate
         (the frictions with each other, with PIV averaging and with
         restitution): both named in >= 70 %, no wrong name;
@@ -191,6 +193,8 @@ struct Design
     //- An effect of the catalogue hidden while not a candidate (an outside kind): an
     //  ambiguous verdict with it as the look-alike is not wrong
     std::string hiddenLookAlike;
+    //- The user's probe steps (findMissingEffectDict probeSteps; empty: the catalogue's)
+    std::map<std::string, double> probeSteps;
 };
 
 //- A model with sampling noise of its own: the exact model's observables plus noise of
@@ -316,6 +320,7 @@ Outcome study(const Truth& truth, unsigned seed, const std::vector<std::string>&
     settings.seed = seed;
     settings.runBudget = 4000;
     settings.experiments = conditions;
+    settings.probeSteps = design.probeSteps;
     for (const std::string& h : heldOut)
     {
         if (!std::getenv("GF_NO_HELDOUT") && std::find(obs.begin(), obs.end(), h) != obs.end())
@@ -796,6 +801,29 @@ TEST(BlindRange, OneEffectNearTheStoppingPoint)
     EXPECT_LT(median, 1.05) << name;
     const int sized = int(r.sizeRatio.size());
     EXPECT_GE(r.covered, (17*sized + 19)/20) << name;
+}
+
+
+//- Probe steps a careless user sets too long, 0.1 (10 and 20 times the catalogue's): the one
+//  probe of a one-sided friction overshoots its valley and raises χ². Before such a probe
+//  was retried shorter, this class named rolling resistance 1x in 8 of the CI's 10 seeds
+//  with one wrong name (side-wall friction 9 of 10 either way), and the utility's tutorial
+//  studies with these probes named rolling resistance 1x in 2 of 10 and side-wall friction
+//  1x in 1 of 10; now 10 and 10 (docs/validation.md)
+TEST(BlindRange, AProbeTooLongIsRetriedShorter)
+{
+    Design longProbes;
+    longProbes.probeSteps = {{"rollingResistance", 0.1}, {"sidewallFriction", 0.1}};
+    unsigned seed = 14000;
+    for (const std::string effect : {"rollingResistance", "sidewallFriction"})
+    {
+        const double size = nullRuns().detectable.at(effect);
+        const std::string name = effect + " 1x, probe 0.1";
+        const Rates r = replicate(name, {{{keyword.at(effect), size}}, {}}, {effect}, frictionsAndPiv,
+                                  seed += 100, {{effect, size}}, nullptr, 1, longProbes);
+        EXPECT_GE(r.right, (9*r.n + 9)/10) << name;
+        EXPECT_EQ(r.wrong, 0) << name;
+    }
 }
 
 

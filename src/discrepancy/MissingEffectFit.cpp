@@ -401,27 +401,6 @@ MissingEffectStudy::CandidateFit MissingEffectStudy::fitCandidate
                         linearResponse(c, free, current, sides.empty() ? 0.0 : sides.front())};
     CandidateFit cf;
     for (double s : sides) profile(s);
-    // a model without sampling noise whose one probe of a one-sided effect raised χ² though
-    // its secant promises a gain far beyond any noise (z > shortProbeZ): the probe overshot a
-    // narrow valley (near a flow that nearly stops, a second friction's response after the
-    // first is far from linear), so up to two probes, each a quarter as long
-    if (settings_.attribution.runnerMustFit && expressible_[c]->oneSided() && !sides.empty()
-     && profile.best() == 0.0)
-    {
-        const auto probe = std::find_if(profile.trials.begin(), profile.trials.end(),
-                                        [&](const auto& t) { return t.first == sides.front(); });
-        if (probe != profile.trials.end() && probe->second.model.size())
-        {
-            const Eigen::VectorXd g = whitenedColumns(
-                Eigen::VectorXd((probe->second.model - current.model)/sides.front()));
-            const double z = g.dot(whitenedResidual(current.model))/std::max(g.norm(), 1e-300);
-            for (double shorter = 0.25*sides.front(); z > shortProbeZ && profile.best() == 0.0
-                 && std::abs(shorter) >= 0.05*std::abs(sides.front()); shorter *= 0.25)
-            {
-                profile(shorter);
-            }
-        }
-    }
     // signature from the first probe (re-fitted: its projection is the effect's own)
     for (const auto& t : profile.trials)
     {
@@ -432,6 +411,21 @@ MissingEffectStudy::CandidateFit MissingEffectStudy::fitCandidate
         }
     }
     if (cf.signature.size() == 0) cf.signature = Eigen::VectorXd::Zero(measured_.size());
+    // a model without sampling noise whose one probe of a one-sided effect raised χ² though
+    // its secant promises a gain far beyond any noise (z > shortProbeZ): the probe overshot a
+    // narrow valley (near a flow that nearly stops, a second friction's response after the
+    // first is far from linear), so up to two probes, each a quarter as long
+    if (settings_.attribution.runnerMustFit && expressible_[c]->oneSided() && !sides.empty()
+     && profile.best() == 0.0)
+    {
+        const Eigen::VectorXd g = whitenedColumns(cf.signature);
+        const double z = g.dot(whitenedResidual(current.model))/std::max(g.norm(), 1e-300);
+        for (double shorter = 0.25*sides.front(); z > shortProbeZ && profile.best() == 0.0
+             && std::abs(shorter) >= 0.05*std::abs(sides.front()); shorter *= 0.25)
+        {
+            profile(shorter);
+        }
+    }
 
     // a one-sided effect that only raises χ² has nothing to refine
     const bool nothing = profile.best() == 0.0 && expressible_[c]->oneSided();

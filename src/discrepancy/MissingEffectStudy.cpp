@@ -306,7 +306,7 @@ Verdict MissingEffectStudy::selectionStep
 }
 
 
-SelectedEffect MissingEffectStudy::calibrate(std::size_t c, const CandidateFit& cf, Selection& s)
+SelectedEffect MissingEffectStudy::calibrate(std::size_t c, CandidateFit cf, Selection& s)
 {
     // refine the size inside the bracket around the best trial, the other free
     // parameters re-fitted per trial; then add the effect to the free parameters
@@ -315,9 +315,8 @@ SelectedEffect MissingEffectStudy::calibrate(std::size_t c, const CandidateFit& 
     const Effect& e = *expressible_[c];
     // each trial started along the valley the candidate's trials found (from the fit
     // without the effect, a trial near a flow that nearly stops ends far from its floor)
-    SizeProfile trials{*this, s.free, key, base, cf.trialFits, cf.perSize};
-    if (trials.trials.empty()) trials.trials = {{cf.size, cf.fit}};
-    if (trials.perSize.size() != cf.fit.x.size()) trials.perSize = Eigen::VectorXd::Zero(cf.fit.x.size());
+    // (fitCandidate's trials hold size 0 at least, and their response has a row per free parameter)
+    SizeProfile trials{*this, s.free, key, base, std::move(cf.trialFits), std::move(cf.perSize)};
     std::vector<double> sizes;
     for (const auto& [size, value] : cf.trials.trace) sizes.push_back(size);
     std::sort(sizes.begin(), sizes.end());
@@ -622,7 +621,7 @@ MissingEffectStudy::Selection MissingEffectStudy::select(StudyReport& report, co
             break;
         }
         const std::size_t c = index(v.effect);
-        SelectedEffect e = calibrate(c, added, s);
+        SelectedEffect e = calibrate(c, std::move(added), s);
         e.deltaChi2 = chi2Before - s.fit.chi2;
         report.effects.push_back(e);
         remaining.erase(std::find(remaining.begin(), remaining.end(), c));

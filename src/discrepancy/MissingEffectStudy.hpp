@@ -309,7 +309,7 @@ private:
     void replaceByLookAlikes(StudyReport& report, const Selection& s, std::size_t i,
                              std::vector<std::string>& alike, std::ostringstream& found);
     //- Refines a named candidate's size and adds it to the free parameters
-    SelectedEffect calibrate(std::size_t c, const CandidateFit& cf, Selection& s);
+    SelectedEffect calibrate(std::size_t c, CandidateFit cf, Selection& s);
     RetuneParameter effectParameter(std::size_t c) const;
 
     //- Free parameter i at value x lies on a bound (a one-sided effect at zero excepted:

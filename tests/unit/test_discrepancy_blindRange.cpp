@@ -782,10 +782,10 @@ TEST(BlindRange, TwoEffectsAtOnce)
 //  every trial's μ_s from the fit without the effect: 8 of the CI's 10 seeds right (22 and
 //  19 of 30 on seeds 0- and 20000-), fitted 1.08x; its trials now start along the valley
 //  the candidate's trials found: 10 (30, 28). With 3 Gauss-Newton steps per trial those
-//  fits stopped short of the valley's floor (fitted 1.03x), and the final interval, the
-//  joint fit's linear one (±0.0002 where fits lie ±5 % apart), held the truth in 5 of 10
-//  (7 of 29 on rolling resistance 5x, seeds 60000-); with 6 steps and the trials' interval
-//  joined to it, 10 of 10 (30, 27 of 29; 26 of 30) (docs/validation.md)
+//  fits stopped short of the valley's floor (fitted 1.03x) and the interval held the truth
+//  in 3 of 10 (7 of 29 on rolling resistance 5x, seeds 60000-); with 6 steps and the joint
+//  fit's linear interval alone (±0.0002 where fits lie ±5 % apart), 5 of 10; with the
+//  trials' interval joined to it, 10 of 10 (30, 27 of 29; 26 of 30) (docs/validation.md)
 TEST(BlindRange, OneEffectNearTheStoppingPoint)
 {
     const double mur = std::tan(chute().slope) - truthMuS - 0.001;

@@ -809,7 +809,8 @@ TEST(BlindRange, OneEffectNearTheStoppingPoint)
 //  was retried shorter, this class named rolling resistance 1x in 8 of the CI's 10 seeds
 //  with one wrong name (side-wall friction 9 of 10 either way), and the utility's tutorial
 //  studies with these probes named rolling resistance 1x in 2 of 10 and side-wall friction
-//  1x in 1 of 10; now 10 and 10 (docs/validation.md)
+//  1x in 1 of 10; now 10 and 10. On 30 seeds off the CI's it is only partly mended (side-wall
+//  friction 23-30 of 30, the z > 5 gate keeps the short probes off at 1x; docs/validation.md)
 TEST(BlindRange, AProbeTooLongIsRetriedShorter)
 {
     Design longProbes;

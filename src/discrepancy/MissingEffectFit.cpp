@@ -412,13 +412,19 @@ MissingEffectStudy::CandidateFit MissingEffectStudy::fitCandidate
     }
     if (cf.signature.size() == 0) cf.signature = Eigen::VectorXd::Zero(measured_.size());
     // a model without sampling noise whose one probe of a one-sided effect raised χ² though
-    // its secant promises a gain far beyond any noise (z > shortProbeZ): the probe overshot a
-    // narrow valley (near a flow that nearly stops, a second friction's response after the
-    // first is far from linear), so up to two probes, each a quarter as long
+    // its secant, less what a re-fit of the free parameters takes of it, promises a gain a
+    // detection test could see (z > shortProbeZ): the probe overshot a narrow valley (near
+    // a flow that nearly stops, a second friction's response after the first is far from
+    // linear, probe steps far too long), so up to two probes, each a quarter as long
     if (settings_.attribution.runnerMustFit && expressible_[c]->oneSided() && !sides.empty()
      && profile.best() == 0.0)
     {
-        const Eigen::VectorXd g = whitenedColumns(cf.signature);
+        Eigen::VectorXd g = whitenedColumns(cf.signature);
+        if (current.J.cols() > 0)
+        {
+            const Eigen::MatrixXd Jw = whitenedColumns(current.J);
+            g -= Jw*Jw.colPivHouseholderQr().solve(g);
+        }
         const double z = g.dot(whitenedResidual(current.model))/std::max(g.norm(), 1e-300);
         for (double shorter = 0.25*sides.front(); z > shortProbeZ && profile.best() == 0.0
              && std::abs(shorter) >= 0.05*std::abs(sides.front()); shorter *= 0.25)

@@ -240,9 +240,12 @@ private:
     //- Bracketing search of candidate c's size, the free parameters re-fitted per trial
     CandidateFit fitCandidate(std::size_t c, const std::vector<RetuneParameter>& free,
                               const Fit& current, int refine);
-    //- A one-sided probe that raised χ² though its secant's gain is this many standard
-    //  deviations: probed again shorter (a model without sampling noise)
-    static constexpr double shortProbeZ = 5.0;
+    //- A one-sided probe that raised χ² though its secant's gain, beyond the free
+    //  parameters', is this many standard deviations: probed again shorter (a model
+    //  without sampling noise). Below the detection tests' critical z (about 3.1 at
+    //  α = 0.01 shared over 6 candidates, more for an estimated noise): a gain that
+    //  could be named is never left to an overshooting probe
+    static constexpr double shortProbeZ = 2.5;
     //- A candidate's χ² against its size: each trial a joint fit of the free parameters,
     //  started between the fits of the trials on either side (interpolated), or beyond
     //  the outermost from the nearest shifted by their linear response to the effect

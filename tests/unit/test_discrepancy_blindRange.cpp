@@ -809,19 +809,22 @@ TEST(BlindRange, OneEffectNearTheStoppingPoint)
 //  was retried shorter, this class named rolling resistance 1x in 8 of the CI's 10 seeds
 //  with one wrong name (side-wall friction 9 of 10 either way), and the utility's tutorial
 //  studies with these probes named rolling resistance 1x in 2 of 10 and side-wall friction
-//  1x in 1 of 10; now 10 and 10. On 30 seeds off the CI's it is only partly mended (side-wall
-//  friction 23-30 of 30, the z > 5 gate keeps the short probes off at 1x; docs/validation.md)
+//  1x in 1 of 10; now 10 and 10. The retry was first gated on the secant's z > 5 without the
+//  part μ_s's re-fit takes of it, which kept it off at 1x: side-wall friction 6 of 10 on the
+//  second seed set, 23 of 30 on the seeds 60000- (docs/validation.md); with the re-fit's part
+//  taken out and z > 2.5, 9 of 10 and 30 of 30
 TEST(BlindRange, AProbeTooLongIsRetriedShorter)
 {
     Design longProbes;
     longProbes.probeSteps = {{"rollingResistance", 0.1}, {"sidewallFriction", 0.1}};
-    unsigned seed = 14000;
-    for (const std::string effect : {"rollingResistance", "sidewallFriction"})
+    // side-wall friction on a second seed set too, where the z > 5 gate failed
+    for (const auto& [effect, seed] : std::vector<std::pair<std::string, unsigned>>
+         {{"rollingResistance", 14100}, {"sidewallFriction", 14200}, {"sidewallFriction", 74220}})
     {
         const double size = nullRuns().detectable.at(effect);
-        const std::string name = effect + " 1x, probe 0.1";
+        const std::string name = effect + " 1x, probe 0.1" + (seed > 20000 ? ", second seeds" : "");
         const Rates r = replicate(name, {{{keyword.at(effect), size}}, {}}, {effect}, frictionsAndPiv,
-                                  seed += 100, {{effect, size}}, nullptr, 1, longProbes);
+                                  seed, {{effect, size}}, nullptr, 1, longProbes);
         EXPECT_GE(r.right, (9*r.n + 9)/10) << name;
         EXPECT_EQ(r.wrong, 0) << name;
     }

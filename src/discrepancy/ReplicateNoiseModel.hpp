@@ -37,8 +37,10 @@ public:
     //- The stacked mean (a + b)/2: the "measured" observables
     const Eigen::VectorXd& mean() const { return mean_; }
 
-private:
+    //- The estimate from one difference of two views (as estimate() from the data's)
     NoiseCovariance fromDifference(const Eigen::VectorXd& difference) const;
+
+private:
 
     Eigen::VectorXd mean_, difference_;
     Eigen::MatrixXd choleskyL_;   //!< of the estimated covariance, for simulate()

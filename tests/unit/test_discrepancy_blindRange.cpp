@@ -34,6 +34,10 @@ Description
     along depth, 0.5 unless set) and GF_BLIND_NOISE_SHAPE (uniform: one σ per
     profile; base: σ growing 3-fold towards the base; the mean σ kept);
     GF_SHARE sets the attribution's shareThreshold (0.5 unless set).
+    Oracles, to locate what a class loses to the noise estimate:
+    GF_BLIND_KNOWN_NOISE=1 gives the studies the true noise covariance,
+    GF_BLIND_NULL_FROM_TRUTH=1 keeps their estimate but draws their null
+    from the truth (one width only).
     A designed second experiment (the same chute twice as wide, side views
     only) is tested in SecondWidthSeparatesTheFrictions; GF_BLIND_SECOND_WIDTH=2
     runs every class with one. NoisyModelNamesNoWrongEffect: a model with
@@ -67,6 +71,53 @@ using namespace gf;
 namespace
 {
 constexpr double pi = 3.14159265358979323846;
+//- GF_BLIND_KNOWN_NOISE: the true covariance of the mean given to the study, its null drawn
+//  from it and never re-estimated (an oracle: what the noise estimate costs)
+class KnownNoiseModel : public NoiseModel
+{
+public:
+    KnownNoiseModel(const ObservableLayout& l, const Eigen::MatrixXd& c)
+    : NoiseModel(l, NoiseSettings()), c_(c), L_(Eigen::LLT<Eigen::MatrixXd>(c).matrixL()) {}
+    std::string type() const override { return "replicates"; }
+    NoiseCovariance estimate() const override
+    {
+        NoiseCovariance n; n.matrix = c_; n.sigma = c_.diagonal().cwiseSqrt();
+        for (const ObservableBlock& b : layout_.blocks()) if (b.profile) n.correlation[b.name] = 0.5;
+        return n;
+    }
+    NoiseCovariance simulate(std::mt19937_64& rng, Eigen::VectorXd& e) const override
+    {
+        static thread_local std::normal_distribution<double> normal;
+        Eigen::VectorXd z(c_.rows());
+        for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = normal(rng);
+        e = L_*z;
+        return estimate();
+    }
+private:
+    Eigen::MatrixXd c_, L_;
+};
+//- GF_BLIND_NULL_FROM_TRUTH: the study's own estimate, its null drawn from the true covariance
+//  and re-estimated as the data were (an oracle: what the plug-in null calibration costs)
+class TrueNullModel : public NoiseModel
+{
+public:
+    TrueNullModel(const ObservableLayout& l, std::unique_ptr<NoiseModel> r, const Eigen::MatrixXd& c)
+    : NoiseModel(l, NoiseSettings()), r_(std::move(r)), L_(Eigen::LLT<Eigen::MatrixXd>(c).matrixL()) {}
+    std::string type() const override { return "replicates"; }
+    NoiseCovariance estimate() const override { return r_->estimate(); }
+    NoiseCovariance simulate(std::mt19937_64& rng, Eigen::VectorXd& e) const override
+    {
+        static thread_local std::normal_distribution<double> normal;
+        Eigen::VectorXd za(L_.rows()), zb(L_.rows());
+        for (Eigen::Index i = 0; i < za.size(); ++i) { za(i) = normal(rng); zb(i) = normal(rng); }
+        const Eigen::VectorXd ea = std::sqrt(2.0)*(L_*za), eb = std::sqrt(2.0)*(L_*zb);
+        e = 0.5*(ea + eb);
+        return dynamic_cast<const ReplicateNoiseModel&>(*r_).fromDifference(ea - eb);
+    }
+private:
+    std::unique_ptr<NoiseModel> r_;
+    Eigen::MatrixXd L_;
+};
 constexpr double d = 8.754e-4;
 const int seeds = std::getenv("GF_BLIND_SEEDS") ? std::atoi(std::getenv("GF_BLIND_SEEDS")) : 10;
 //- μ_s's finite-difference step in every study (GF_BLIND_RETUNE_STEP: another)
@@ -302,6 +353,12 @@ Outcome study(const Truth& truth, unsigned seed, const std::vector<std::string>&
         trueMean.block(at, at, c.rows(), c.cols()) = c;
         at += c.rows();
     }
+    if (std::getenv("GF_BLIND_NULL_FROM_TRUTH"))
+    {
+        if (widths.size() > 1) throw Error("GF_BLIND_NULL_FROM_TRUTH: one width only");
+        noise = std::make_unique<TrueNullModel>(layout, std::move(noise), trueMean);
+    }
+    if (std::getenv("GF_BLIND_KNOWN_NOISE")) noise = std::make_unique<KnownNoiseModel>(layout, trueMean);
     ContinuumModel exact(chute());
     std::unique_ptr<NoisyModel> noisy;
     if (design.modelNoise > 0.0)

@@ -246,8 +246,21 @@ StudyReport MissingEffectStudy::run()
     confirm(report, s);
     if (!report.effects.empty()) decideSelected(report, s);
     if (report.verdict.kind == "named") checkLookAlikes(report, s);
-
-    recordGaps(report, original, base, s);
+    if (report.verdict.kind == "none" && !report.effects.empty())
+    {
+        // a look-alike took the name back: the report is that of the baseline re-tuned alone
+        for (const SelectedEffect& e : report.effects) report.calibratedBaseline.erase(e.key);
+        for (std::size_t i = 0; i < retune_.size(); ++i)
+        {
+            report.calibratedBaseline[retune_[i].key] = base.x(Eigen::Index(i));
+        }
+        report.effects.clear();
+        report.verdict.effects.clear();
+        report.fit = SizeFit();
+        report.fittedKey.clear();
+        recordGaps(report, original, base, Selection{retune_, base, Verdict(), Verdict(), {}});
+    }
+    else recordGaps(report, original, base, s);
     report.runs = model_.runs() - runsAtStart_;
     return report;
 }

@@ -8,7 +8,9 @@ Description
     Each named effect is replaced by each look-alike, whose size is found by
     the candidates' own bracketing search (the other free parameters
     re-fitted per trial); a look-alike that fits as well (also on a bound of
-    its range, where it would never be named) makes the verdict "ambiguous".
+    its range, where it would never be named) makes the verdict "ambiguous",
+    or "none" when neither detection test saw the gap and one effect was named
+    on its own test alone.
 \*---------------------------------------------------------------------------*/
 #include "discrepancy/MissingEffectStudy.hpp"
 
@@ -96,6 +98,18 @@ void MissingEffectStudy::checkLookAlikes(StudyReport& report, const Selection& s
     }
     if (alike.empty()) return;
     Verdict& v = report.verdict;
+    if (!v.detected && v.effects.size() == 1)
+    {
+        // neither detection test saw the gap, and what the one candidate's own test saw an
+        // effect outside the candidates explains as well: as for two look-alikes among the
+        // candidates (EffectAttribution::ambiguousPair), nothing to report as ambiguous
+        v.kind = "none";
+        v.lookAlike = true;
+        v.message = "no missing effect detectable" + EffectAttribution::tests(v) + "; "
+                  + v.effects.front() + " alone passes its own test, but outside the candidates "
+                  + found.str() + ". With the candidates alone it would be: " + v.message;
+        return;
+    }
     v.kind = "ambiguous";
     v.lookAlike = true;
     v.message = "ambiguous: " + joined(v.effects, " + ") + ", or outside the candidates " + found.str()

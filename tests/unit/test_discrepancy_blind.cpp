@@ -186,7 +186,13 @@ double detectableSize(const std::string& effectName, const std::vector<std::stri
 
 //- lookAlike: ambiguous between the truth and a look-alike outside the candidates that
 //  changes the observables alike (restitution lowered scales T as PIV averaging does)
-struct Rates { int right = 0, wrong = 0, none = 0, ambiguous = 0, unexplained = 0, fell = 0, n = 0, lookAlike = 0; };
+//  lookAlikeNone: "none" where the truth passed its own test alone (neither detection test
+//  fired) and such a look-alike fits as well: the same outcome, undetected
+struct Rates
+{
+    int right = 0, wrong = 0, none = 0, ambiguous = 0, unexplained = 0, fell = 0, n = 0, lookAlike = 0;
+    int lookAlikeNone = 0;
+};
 
 //- `seeds` studies of one truth; prints a RATE line
 Rates replicate(const std::string& name, const Truth& truth, const std::string& expected,
@@ -233,14 +239,15 @@ void effectAtSizes(const std::string& effect)
     {
         const Rates r = replicate(effect + " at " + std::to_string(factor).substr(0, 3) + "x",
                                   {{{k, base + factor*size}}, {}}, effect);
-        EXPECT_GE(r.right + r.lookAlike, (9*r.n + 9)/10) << effect << " at " << factor << "x";
+        EXPECT_GE(r.right + r.lookAlike + r.lookAlikeNone, (9*r.n + 9)/10) << effect << " at " << factor << "x";
         // PIV averaging has a look-alike (restitution lowered: T alone, as
         // BlindRange.WhichObservablesEachEffectChanges asserts), and so has rolling resistance
         // here, where neither the solid fraction nor the holdup is measured: with μ_s re-tuned
-        // it is a looser packing, as a larger dilatancy is (19 of 20 at 1x, 15 at 2x are
-        // "ambiguous: rollingResistance, or outside the candidates dilatancy"); side-wall
-        // friction has none
-        if (effect == "sidewallFriction") { EXPECT_EQ(r.lookAlike, 0) << effect << " at " << factor << "x"; }
+        // it is a looser packing, as a larger dilatancy is (19 of 20 at 1x, 20 at 2x: at 1x 6
+        // "ambiguous: rollingResistance, or outside the candidates dilatancy" and 13 "none",
+        // where neither detection test fired and rolling resistance passed its own test
+        // alone; "ambiguous" only when a detection test fired); side-wall friction has none
+        if (effect == "sidewallFriction") { EXPECT_EQ(r.lookAlike + r.lookAlikeNone, 0) << effect << " at " << factor << "x"; }
         EXPECT_EQ(r.wrong, 0);
         EXPECT_EQ(r.fell, r.right) << "named, but the structured gap did not fall by half";
     }
@@ -273,7 +280,11 @@ Rates replicate(const std::string& name, const Truth& truth, const std::string& 
             (v.effect == expected ? r.right : r.wrong)++;
             if (o.fallOfStructuredGap >= 0.5) ++r.fell;
         }
-        else if (v.kind == "none") ++r.none;
+        else if (v.kind == "none")
+        {
+            ++r.none;
+            if (v.lookAlike && v.effect == expected) ++r.lookAlikeNone;
+        }
         else if (v.kind == "ambiguous" && !expected.empty() && v.effect != expected
               && v.alternative != expected) ++r.wrong;
         else if (v.kind == "ambiguous")
@@ -287,7 +298,10 @@ Rates replicate(const std::string& name, const Truth& truth, const std::string& 
               << ", wrong " << r.wrong << ", none " << r.none << ", ambiguous " << r.ambiguous
               << ", unexplained " << r.unexplained
               << (r.lookAlike ? " (ambiguous with a look-alike outside the candidates: "
-                                + std::to_string(r.lookAlike) + ")" : std::string()) << "; gap fell >= 50 % in " << r.fell
+                                + std::to_string(r.lookAlike) + ")" : std::string())
+              << (r.lookAlikeNone ? " (none, its own test alone passed and a look-alike outside the"
+                                    " candidates fits as well: " + std::to_string(r.lookAlikeNone) + ")"
+                                  : std::string()) << "; gap fell >= 50 % in " << r.fell
               << "/" << r.right + r.wrong << " named" << std::endl;
     return r;
 }

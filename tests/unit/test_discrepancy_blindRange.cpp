@@ -416,12 +416,18 @@ struct Rates
     //  observables alike (PIV averaging and a lower restitution both scale T alone): right
     //  as far as the observables can tell
     int lookAlike = 0;
+    //- "none" where one candidate passed its own test alone (neither detection test fired)
+    //  and such a look-alike fits as well: the same outcome, undetected
+    int lookAlikeNone = 0;
+    int alike() const { return lookAlike + lookAlikeNone; }
     std::vector<double> sizeRatio;       //!< fitted / true size of the right names
     int covered = 0;                     //!< right names' sizes whose 95 % interval holds the truth
     double gapBefore = 0.0, gapAfter = 0.0, runs = 0.0;
 };
 
 int wrongNamesOverall = 0, studiesOverall = 0;
+//- Verdicts "ambiguous" where neither detection test fired (the issue: never)
+int ambiguousUndetectedOverall = 0;
 //- Over the whole set: the named studies, those whose structured gap fell by half, and
 //  those whose residual passes the true noise (the issue's "whenever an effect is named")
 int namedOverall = 0, fellOverall = 0, passedOverall = 0;
@@ -479,6 +485,7 @@ Rates replicateEach(const std::string& name, const std::function<SeedTruth(int)>
             wrong = !expected.count(v.effect) && !expected.count(v.alternative);
             wrong |= expected.empty();
         }
+        if (v.kind == "ambiguous" && !v.detected) ++ambiguousUndetectedOverall;
         if (std::getenv("GF_DEBUG"))
         {
             std::cout << "  " << name << " seed " << k << ": " << v.kind << " | " << v.message << "\n";
@@ -524,7 +531,11 @@ Rates replicateEach(const std::string& name, const std::function<SeedTruth(int)>
         else if (v.kind == "partly") ++r.partly;
         else if (v.kind == "ambiguous") { ++r.ambiguous; if (lookAlike) ++r.lookAlike; }
         else if (v.kind == "unexplained") ++r.unexplained;
-        else ++r.none;
+        else
+        {
+            ++r.none;
+            if (v.lookAlike && (expected.count(v.effect) || v.alternative == design.hiddenLookAlike)) ++r.lookAlikeNone;
+        }
         if (wrong) ++r.wrong;
     }
     if (r.n > 0)
@@ -544,6 +555,9 @@ Rates replicateEach(const std::string& name, const std::function<SeedTruth(int)>
               << r.unexplained << ", none " << r.none
               << (r.lookAlike ? " (ambiguous with a look-alike outside the candidates: "
                                 + std::to_string(r.lookAlike) + ")" : std::string())
+              << (r.lookAlikeNone ? " (none, its own test alone passed and a look-alike outside the"
+                                    " candidates fits as well: " + std::to_string(r.lookAlikeNone) + ")"
+                                  : std::string())
               << (r.notTried ? "; " + std::to_string(r.notTried) + " beyond the range, not run" : std::string())
               << "; named " << r.named << " (gap fell >= 50 % in "
               << r.fell << ", residual passed in " << r.passed << ")";
@@ -718,8 +732,8 @@ void effectAtSizes(const std::string& effect, const std::vector<std::string>& ca
         // real loss still fails. PIV averaging, which changes T's shape too, keeps 90 %
         // (right or ambiguous with restitution: 28-30 of 30)
         const bool levelOfT = effect == "restitution" && factor == 1.0;
-        EXPECT_GE(r.right + r.lookAlike, levelOfT ? (7*r.n + 9)/10 : (9*r.n + 9)/10) << name.str();
-        if (!temperatureAlone.count(effect)) { EXPECT_EQ(r.lookAlike, 0) << name.str(); }
+        EXPECT_GE(r.right + r.alike(), levelOfT ? (7*r.n + 9)/10 : (9*r.n + 9)/10) << name.str();
+        if (!temperatureAlone.count(effect)) { EXPECT_EQ(r.alike(), 0) << name.str(); }
         EXPECT_EQ(r.wrong, 0) << name.str();
         expectNamedAreClean(r, name.str());
     }
@@ -757,10 +771,10 @@ void effectAtOwnDetectable(const std::string& effect, double sign)
         t.tried = s > e->minimumSize() && s < e->maximumSize() && flows(t.truth);
         return t;
     }, {effect}, candidates, n.firstSeed.at(effect));
-    EXPECT_GE(r.right + r.lookAlike, (7*r.n + 9)/10) << name;
+    EXPECT_GE(r.right + r.alike(), (7*r.n + 9)/10) << name;
     // dilatancy, the look-alike of rolling resistance at small sizes (a loosening that grows
     // with I), is as good a fit now and then: 4 of 30 at 30 seeds
-    if (!temperatureAlone.count(effect)) { EXPECT_LE(r.lookAlike, (r.n + 4)/5) << name; }
+    if (!temperatureAlone.count(effect)) { EXPECT_LE(r.alike(), (r.n + 4)/5) << name; }
     EXPECT_EQ(r.wrong, 0) << name;
     // the gap's fall and the residual are printed, not gated: at its own detectable size a
     // named restitution's structured gap halves in 8 of 9 on the CI seeds
@@ -819,7 +833,7 @@ TEST(BlindRange, TwoEffectsAtOnce)
         // the right names: with the friction re-fitted, PIV's noise floor in place of
         // restitution fits as well in 3 of the CI's 10 wall + restitution studies
         // (docs/validation.md); that is no name, and an honest one
-        EXPECT_GE(r.right + (temperatureAlone.count(p.b) ? r.lookAlike : 0), (7*r.n + 9)/10) << name;
+        EXPECT_GE(r.right + (temperatureAlone.count(p.b) ? r.alike() : 0), (7*r.n + 9)/10) << name;
         // ... and both named outright in at least half (CI seeds: 7 and 6 of 10)
         EXPECT_GE(r.right, (r.n + 1)/2) << name;
         EXPECT_EQ(r.wrong, 0) << name;
@@ -1070,6 +1084,11 @@ TEST(BlindRange, WrongNamesOverTheWholeSetAtMostOnePercent)
               << "; named " << namedOverall << ", the structured gap fell by half in " << fellOverall
               << ", the residual passed the true noise in " << passedOverall << std::endl;
     EXPECT_LE(100*wrongNamesOverall, studiesOverall);
+    // "ambiguous" only when a detection test fired: a look-alike, among the candidates or
+    // outside them, of what one candidate's own test alone saw is "none" (before it was,
+    // outside them, "ambiguous": rolling resistance 0.5x in 11 of 30 at 30 seeds)
+    std::cout << "RATE whole blind set: ambiguous without a detection " << ambiguousUndetectedOverall << std::endl;
+    EXPECT_EQ(ambiguousUndetectedOverall, 0);
     // whenever an effect is named, over the whole set (one class may fall short: the
     // rolling resistance + restitution pair passes in 89-93 %, docs/validation.md)
     EXPECT_GE(10*fellOverall, 9*namedOverall);

@@ -258,7 +258,9 @@ StudyReport MissingEffectStudy::run()
         report.verdict.effects.clear();
         report.fit = SizeFit();
         report.fittedKey.clear();
-        recordGaps(report, original, base, Selection{retune_, base, Verdict(), Verdict(), {}});
+        const Selection alone{retune_, base, Verdict(), Verdict(), {}};
+        confirm(report, alone);   // the tests "after" are those of the baseline, too
+        recordGaps(report, original, base, alone);
     }
     else recordGaps(report, original, base, s);
     report.runs = model_.runs() - runsAtStart_;

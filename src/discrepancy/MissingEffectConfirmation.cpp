@@ -226,7 +226,8 @@ StudyReport MissingEffectStudy::run()
         g.entries = int(b.size);
         report.gaps.push_back(g);
     }
-    const Selection s = candidates_ == 0 ? Selection{retune_, base, Verdict(), Verdict(), {}} : select(report, base);
+    const Selection baselineAlone{retune_, base, Verdict(), Verdict(), {}};
+    Selection s = candidates_ == 0 ? baselineAlone : select(report, base);
     if (candidates_ == 0)
     {
         std::vector<CandidateScore> scores;
@@ -240,29 +241,21 @@ StudyReport MissingEffectStudy::run()
         report.structureDof = lastDof_.second;
         report.structuredGap = lastStructuredGap_;
     }
-    recordCalibration(report, s);
-
     // 3. confirmation of the selected set, and the verdict
     confirm(report, s);
     if (!report.effects.empty()) decideSelected(report, s);
     if (report.verdict.kind == "named") checkLookAlikes(report, s);
     if (report.verdict.kind == "none" && !report.effects.empty())
     {
-        // a look-alike took the name back: the report is that of the baseline re-tuned alone
-        for (const SelectedEffect& e : report.effects) report.calibratedBaseline.erase(e.key);
-        for (std::size_t i = 0; i < retune_.size(); ++i)
-        {
-            report.calibratedBaseline[retune_[i].key] = base.x(Eigen::Index(i));
-        }
+        // a look-alike took the name back (checkLookAlikes): the report is that of the
+        // baseline re-tuned alone, its tests "after" included
         report.effects.clear();
         report.verdict.effects.clear();
-        report.fit = SizeFit();
-        report.fittedKey.clear();
-        const Selection alone{retune_, base, Verdict(), Verdict(), {}};
-        confirm(report, alone);   // the tests "after" are those of the baseline, too
-        recordGaps(report, original, base, alone);
+        s = baselineAlone;
+        confirm(report, s);
     }
-    else recordGaps(report, original, base, s);
+    recordCalibration(report, s);
+    recordGaps(report, original, base, s);
     report.runs = model_.runs() - runsAtStart_;
     return report;
 }

@@ -419,13 +419,14 @@ MissingEffectStudy::CandidateFit MissingEffectStudy::fitCandidate
     if (settings_.attribution.runnerMustFit && expressible_[c]->oneSided() && !sides.empty()
      && profile.best() == 0.0)
     {
-        Eigen::VectorXd g = whitenedColumns(cf.signature);
-        if (current.J.cols() > 0)
-        {
-            const Eigen::MatrixXd Jw = whitenedColumns(current.J);
-            g -= Jw*Jw.colPivHouseholderQr().solve(g);
-        }
-        const double z = g.dot(whitenedResidual(current.model))/std::max(g.norm(), 1e-300);
+        // z = g̃·r⊥/|g̃|, from the probe's linear Δχ² as the selection step computes it
+        const Eigen::VectorXd r = whitenedResidual(current.model);
+        const GapStatistics linear = GapStatistics::compute
+        (
+            r, current.J.cols() ? whitenedColumns(current.J) : Eigen::MatrixXd(r.size(), 0),
+            Eigen::MatrixXd(r.size(), 0), whitenedColumns(cf.signature)
+        );
+        const double z = std::copysign(std::sqrt(linear.deltaChi2.front()), linear.size.front());
         for (double shorter = 0.25*sides.front(); z > shortProbeZ && profile.best() == 0.0
              && std::abs(shorter) >= 0.05*std::abs(sides.front()); shorter *= 0.25)
         {

@@ -242,9 +242,9 @@ private:
                               const Fit& current, int refine);
     //- A one-sided probe that raised χ² though its secant's gain, beyond the free
     //  parameters', is this many standard deviations: probed again shorter (a model
-    //  without sampling noise). Below the detection tests' critical z (about 3.1 at
-    //  α = 0.01 shared over 6 candidates, more for an estimated noise): a gain that
-    //  could be named is never left to an overshooting probe
+    //  without sampling noise). Below a candidate test's critical z (2.9-3.1 at α = 0.01
+    //  shared over 3-6 candidates, more for an estimated noise): a gain that could be
+    //  named is never left to an overshooting probe
     static constexpr double shortProbeZ = 2.5;
     //- A candidate's χ² against its size: each trial a joint fit of the free parameters,
     //  started between the fits of the trials on either side (interpolated), or beyond

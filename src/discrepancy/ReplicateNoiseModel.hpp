@@ -41,7 +41,6 @@ public:
     NoiseCovariance fromDifference(const Eigen::VectorXd& difference) const;
 
 private:
-
     Eigen::VectorXd mean_, difference_;
     Eigen::MatrixXd choleskyL_;   //!< of the estimated covariance, for simulate()
 };

@@ -71,31 +71,39 @@ using namespace gf;
 namespace
 {
 constexpr double pi = 3.14159265358979323846;
+//- The views' correlation along depth: GF_BLIND_RHO, 0.5 unless set
+double viewCorrelation()
+{
+    return std::getenv("GF_BLIND_RHO") ? std::atof(std::getenv("GF_BLIND_RHO")) : 0.5;
+}
+
 //- GF_BLIND_KNOWN_NOISE: the true covariance of the mean given to the study, its null drawn
 //  from it and never re-estimated (an oracle: what the noise estimate costs)
 class KnownNoiseModel : public NoiseModel
 {
 public:
     KnownNoiseModel(const ObservableLayout& l, const Eigen::MatrixXd& c)
-    : NoiseModel(l, NoiseSettings()), c_(c), L_(Eigen::LLT<Eigen::MatrixXd>(c).matrixL()) {}
-    std::string type() const override { return "replicates"; }
-    NoiseCovariance estimate() const override
+    : NoiseModel(l, NoiseSettings()), L_(Eigen::LLT<Eigen::MatrixXd>(c).matrixL())
     {
-        NoiseCovariance n; n.matrix = c_; n.sigma = c_.diagonal().cwiseSqrt();
-        for (const ObservableBlock& b : layout_.blocks()) if (b.profile) n.correlation[b.name] = 0.5;
-        return n;
+        known_.matrix = c;
+        known_.sigma = c.diagonal().cwiseSqrt();
+        for (const ObservableBlock& b : l.blocks()) if (b.profile) known_.correlation[b.name] = viewCorrelation();
     }
+    std::string type() const override { return "replicates"; }
+    NoiseCovariance estimate() const override { return known_; }
     NoiseCovariance simulate(std::mt19937_64& rng, Eigen::VectorXd& e) const override
     {
         static thread_local std::normal_distribution<double> normal;
-        Eigen::VectorXd z(c_.rows());
+        Eigen::VectorXd z(L_.rows());
         for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = normal(rng);
         e = L_*z;
-        return estimate();
+        return known_;
     }
 private:
-    Eigen::MatrixXd c_, L_;
+    NoiseCovariance known_;
+    Eigen::MatrixXd L_;
 };
+
 //- GF_BLIND_NULL_FROM_TRUTH: the study's own estimate, its null drawn from the true covariance
 //  and re-estimated as the data were (an oracle: what the plug-in null calibration costs)
 class TrueNullModel : public NoiseModel
@@ -118,6 +126,7 @@ private:
     std::unique_ptr<NoiseModel> r_;
     Eigen::MatrixXd L_;
 };
+
 constexpr double d = 8.754e-4;
 const int seeds = std::getenv("GF_BLIND_SEEDS") ? std::atoi(std::getenv("GF_BLIND_SEEDS")) : 10;
 //- μ_s's finite-difference step in every study (GF_BLIND_RETUNE_STEP: another)
@@ -156,7 +165,7 @@ std::string key(const std::string& k) { return "constant/muIProperties/" + k; }
 //  structures the engine was not developed on
 Eigen::MatrixXd viewCovariance(const ObservableLayout& layout, const Eigen::VectorXd& truth)
 {
-    const double correlation = std::getenv("GF_BLIND_RHO") ? std::atof(std::getenv("GF_BLIND_RHO")) : 0.5;
+    const double correlation = viewCorrelation();
     const std::string shape = std::getenv("GF_BLIND_NOISE_SHAPE") ? std::getenv("GF_BLIND_NOISE_SHAPE") : "";
     if (!shape.empty() && shape != "uniform" && shape != "base")
     {
@@ -352,6 +361,11 @@ Outcome study(const Truth& truth, unsigned seed, const std::vector<std::string>&
     {
         trueMean.block(at, at, c.rows(), c.cols()) = c;
         at += c.rows();
+    }
+    // the oracles know the measured mean's noise, not a noisy model's
+    if ((std::getenv("GF_BLIND_NULL_FROM_TRUTH") || std::getenv("GF_BLIND_KNOWN_NOISE")) && design.modelNoise > 0.0)
+    {
+        throw Error("GF_BLIND_NULL_FROM_TRUTH, GF_BLIND_KNOWN_NOISE: a model without sampling noise only");
     }
     if (std::getenv("GF_BLIND_NULL_FROM_TRUTH"))
     {
